@@ -1,0 +1,153 @@
+//! Sparse Cholesky factorisation of a symmetric positive definite matrix on a [`Pattern`]:
+//! the fill-reducing ordering and symbolic analysis are done once, numeric refactorisation and
+//! solves run in preallocated memory (no allocation in the time-step loop).
+
+use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
+use faer::sparse::linalg::cholesky::{
+    factorize_symbolic_cholesky, LltRef, SymbolicCholesky, SymmetricOrdering,
+};
+use faer::{Conj, MatMut, Par, Side};
+
+use super::error::ModelError;
+use super::sparse::Pattern;
+
+/// Most right-hand sides solved at once without reallocating the workspace.
+pub const MAX_RHS: usize = 4;
+
+/// The symbolic analysis of a pattern, shared by all numeric factors on it.
+#[derive(Debug)]
+pub struct SymbolicFactor {
+    symbolic: SymbolicCholesky<usize>,
+    /// Workspace big enough for a numeric factorisation or a solve with `MAX_RHS` columns.
+    workspace: StackReq,
+}
+
+impl SymbolicFactor {
+    /// Orders (AMD) and analyses the pattern.
+    pub fn analyse(pattern: &Pattern) -> Result<Self, ModelError> {
+        let symbolic = factorize_symbolic_cholesky(
+            pattern.symbolic(),
+            Side::Lower,
+            SymmetricOrdering::Amd,
+            Default::default(),
+        )
+        .map_err(|e| ModelError::Singular(format!("symbolic Cholesky failed: {e:?}")))?;
+        let workspace = StackReq::any_of(&[
+            symbolic.factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default()),
+            symbolic.solve_in_place_scratch::<f64>(MAX_RHS, Par::Seq),
+        ]);
+        Ok(Self {
+            symbolic,
+            workspace,
+        })
+    }
+
+    /// Number of stored values of the factor L.
+    pub fn factor_len(&self) -> usize {
+        self.symbolic.len_val()
+    }
+}
+
+/// A numeric factor L L^T of one matrix, with its own workspace.
+pub struct CholeskyFactor {
+    values: Vec<f64>,
+    buffer: MemBuffer,
+}
+
+impl std::fmt::Debug for CholeskyFactor {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("CholeskyFactor")
+            .field("factor_len", &self.values.len())
+            .finish_non_exhaustive()
+    }
+}
+
+impl CholeskyFactor {
+    /// Allocates an (unfactorised) factor for the given symbolic analysis.
+    pub fn new(symbolic: &SymbolicFactor) -> Self {
+        Self {
+            values: vec![0.0; symbolic.factor_len()],
+            buffer: MemBuffer::new(symbolic.workspace),
+        }
+    }
+
+    /// Factorises the matrix with `values` on `pattern` in place; fails if it is not positive definite.
+    pub fn factorize(
+        &mut self,
+        symbolic: &SymbolicFactor,
+        pattern: &Pattern,
+        values: &[f64],
+    ) -> Result<(), ModelError> {
+        let stack = MemStack::new(&mut self.buffer);
+        symbolic
+            .symbolic
+            .factorize_numeric_llt(
+                &mut self.values,
+                pattern.view(values),
+                Side::Lower,
+                Default::default(),
+                Par::Seq,
+                stack,
+                Default::default(),
+            )
+            .map(|_| ())
+            .map_err(|_| {
+                ModelError::Singular(
+                    "the matrix is not positive definite (a mechanism, or a missing support)"
+                        .into(),
+                )
+            })
+    }
+
+    /// Solves A X = B in place for the columns of `rhs` (column-major, `n` rows each,
+    /// at most `MAX_RHS` columns).
+    pub fn solve_in_place(&mut self, symbolic: &SymbolicFactor, rhs: &mut [f64]) {
+        let n = symbolic.symbolic.nrows();
+        let ncols = rhs.len() / n;
+        debug_assert!(ncols * n == rhs.len() && ncols <= MAX_RHS);
+        let stack = MemStack::new(&mut self.buffer);
+        let rhs = MatMut::from_column_major_slice_mut(rhs, n, ncols);
+        LltRef::new(&symbolic.symbolic, &self.values).solve_in_place_with_conj(
+            Conj::No,
+            rhs,
+            Par::Seq,
+            stack,
+        );
+    }
+}
+
+/// A matrix factorised once and solved many times (statics, eigen iteration).
+#[derive(Debug)]
+pub struct FactorisedMatrix {
+    symbolic: SymbolicFactor,
+    factor: CholeskyFactor,
+    n: usize,
+}
+
+impl FactorisedMatrix {
+    /// Analyses and factorises a symmetric positive definite matrix.
+    pub fn new(pattern: &Pattern, values: &[f64]) -> Result<Self, ModelError> {
+        let symbolic = SymbolicFactor::analyse(pattern)?;
+        let mut factor = CholeskyFactor::new(&symbolic);
+        factor.factorize(&symbolic, pattern, values)?;
+        Ok(Self {
+            symbolic,
+            factor,
+            n: pattern.dim(),
+        })
+    }
+
+    /// Solves A x = b in place; `b` may hold several columns of length n.
+    pub fn solve_in_place(&mut self, b: &mut [f64]) {
+        for chunk in b.chunks_mut(self.n * MAX_RHS) {
+            self.factor.solve_in_place(&self.symbolic, chunk);
+        }
+    }
+
+    /// Solution of A x = b.
+    pub fn solve(&mut self, b: &[f64]) -> Vec<f64> {
+        let mut x = b.to_vec();
+        self.solve_in_place(&mut x);
+        x
+    }
+}

@@ -1,0 +1,22 @@
+//! The physics of the crane, free of FMI: plain structs, SI units, `Result` errors.
+//!
+//! Structure (finite elements): [`section`], [`element`], [`frame`], [`assembly`],
+//! [`structures`]; linear algebra: [`sparse`], [`cholesky`]; dynamics: [`modal`], [`damping`],
+//! [`newmark`]; the moving contact: [`point`], [`contact`]; statics: [`statics`].
+
+pub mod assembly;
+pub mod cholesky;
+pub mod contact;
+pub mod damping;
+pub mod element;
+pub mod error;
+pub mod frame;
+pub mod modal;
+pub mod newmark;
+pub mod point;
+pub mod section;
+pub mod sparse;
+pub mod statics;
+pub mod structures;
+
+pub use error::ModelError;

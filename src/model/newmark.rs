@@ -1,0 +1,399 @@
+//! Newmark time integration of `M q_dd + C q_d + K q = f` (Rayleigh C) with an optional rigid
+//! point inertia `N M_p N^T` that changes every step, solved by Sherman–Morrison–Woodbury over
+//! the once-factorised effective stiffness (Newmark 1959; Bathe, §9.2.4).
+//!
+//! A step runs in two stages so that a coupled subsystem can iterate at the point alone:
+//! [`Newmark::prepare`] does the four sparse solves (predictor and the three columns of
+//! `K_eff^-1 N`); [`Newmark::point_response`] then gives, in 3 x 3 algebra, the point's motion for
+//! any point inertia and force; [`Newmark::finish`] updates the full state once.
+
+use std::sync::Arc;
+
+use nalgebra::{Matrix3, Vector3};
+
+use super::assembly::StructuralMatrices;
+use super::cholesky::{CholeskyFactor, SymbolicFactor};
+use super::damping::Rayleigh;
+use super::error::ModelError;
+use super::point::PointShape;
+
+/// Newmark's parameters; the default is the average-acceleration rule (gamma 1/2, beta 1/4).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NewmarkParameters {
+    pub gamma: f64,
+    pub beta: f64,
+}
+
+impl Default for NewmarkParameters {
+    fn default() -> Self {
+        Self {
+            gamma: 0.5,
+            beta: 0.25,
+        }
+    }
+}
+
+/// Displacements, velocities and accelerations of the free DOFs (relative to the base).
+#[derive(Clone, Debug, PartialEq)]
+pub struct StructuralState {
+    pub q: Vec<f64>,
+    pub q_d: Vec<f64>,
+    pub q_dd: Vec<f64>,
+}
+
+impl StructuralState {
+    /// The structure at rest, undeformed.
+    pub fn at_rest(n: usize) -> Self {
+        Self {
+            q: vec![0.0; n],
+            q_d: vec![0.0; n],
+            q_dd: vec![0.0; n],
+        }
+    }
+
+    /// Kinetic plus strain energy, 1/2 q_d^T M q_d + 1/2 q^T K q.
+    pub fn mechanical_energy(&self, matrices: &StructuralMatrices) -> f64 {
+        let p = &matrices.pattern;
+        0.5 * p.bilinear(&matrices.mass, &self.q_d, &self.q_d)
+            + 0.5 * p.bilinear(&matrices.stiffness, &self.q, &self.q)
+    }
+}
+
+/// The point's motion at the end of the step for a given inertia and force.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PointResponse {
+    /// N^T q at t_{n+1}.
+    pub displacement: Vector3<f64>,
+    /// N^T q_dd at t_{n+1}.
+    pub acceleration: Vector3<f64>,
+    /// Total force on the structure at the point, `force - M_p acceleration`.
+    pub force: Vector3<f64>,
+}
+
+/// Solution of `(A + N W N^T) x = b + N h` by Woodbury, from `x0 = A^-1 b` and `Z = A^-1 N`.
+#[derive(Clone, Debug)]
+struct LowRankSolve {
+    /// Columns: x0, then Z's three columns (n each).
+    columns: Vec<f64>,
+    shape: PointShape,
+    /// N^T x0.
+    n_x0: Vector3<f64>,
+    /// S = N^T Z (symmetric positive definite for SPD A).
+    s: Matrix3<f64>,
+    n: usize,
+    coupled: bool,
+}
+
+impl LowRankSolve {
+    fn new(n: usize) -> Self {
+        Self {
+            columns: vec![0.0; 4 * n],
+            shape: PointShape::default(),
+            n_x0: Vector3::zeros(),
+            s: Matrix3::zeros(),
+            n,
+            coupled: false,
+        }
+    }
+
+    /// Loads b and the columns of N as right-hand sides (before the solve).
+    fn load(&mut self, b: &[f64], shape: Option<&PointShape>) {
+        let n = self.n;
+        self.columns[..n].copy_from_slice(b);
+        self.coupled = shape.is_some();
+        if let Some(shape) = shape {
+            self.shape = *shape;
+            for axis in 0..3 {
+                let col = &mut self.columns[(axis + 1) * n..(axis + 2) * n];
+                shape.column_into(axis, col);
+            }
+        }
+    }
+
+    /// Right-hand-side block to solve in place (1 or 4 columns).
+    fn rhs_mut(&mut self) -> &mut [f64] {
+        let cols = if self.coupled { 4 } else { 1 };
+        &mut self.columns[..cols * self.n]
+    }
+
+    /// After the solve: N^T x0 and S = N^T Z.
+    fn finish_solve(&mut self) {
+        let n = self.n;
+        self.n_x0 = self.shape.interpolate(&self.columns[..n]);
+        if self.coupled {
+            let c = &self.columns;
+            let s = self
+                .shape
+                .project_columns([&c[n..2 * n], &c[2 * n..3 * n], &c[3 * n..4 * n]]);
+            self.s = 0.5 * (s + s.transpose());
+        }
+    }
+
+    /// Point value N^T x and the effective point force `h - W N^T x`.
+    fn point(&self, w: &Matrix3<f64>, h: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+        let lhs = Matrix3::identity() + self.s * w;
+        let p = lhs
+            .lu()
+            .solve(&(self.n_x0 + self.s * h))
+            .unwrap_or(self.n_x0);
+        (p, h - w * p)
+    }
+
+    /// x = x0 + Z f.
+    fn solution_into(&self, f: &Vector3<f64>, x: &mut [f64]) {
+        let n = self.n;
+        x.copy_from_slice(&self.columns[..n]);
+        if self.coupled {
+            for axis in 0..3 {
+                let z = &self.columns[(axis + 1) * n..(axis + 2) * n];
+                x.iter_mut().zip(z).for_each(|(xi, zi)| *xi += f[axis] * zi);
+            }
+        }
+    }
+}
+
+/// A factor of K_eff for one step length, remembered for reuse.
+#[derive(Debug)]
+struct CachedFactor {
+    dt: f64,
+    last_used: u64,
+    factor: CholeskyFactor,
+}
+
+/// How many distinct step lengths keep their factor (the nominal step and the cut sub-steps).
+const FACTOR_CACHE: usize = 3;
+
+/// The Newmark integrator over a structure.
+#[derive(Debug)]
+pub struct Newmark {
+    matrices: Arc<StructuralMatrices>,
+    damping: Rayleigh,
+    params: NewmarkParameters,
+    symbolic: SymbolicFactor,
+    factors: Vec<CachedFactor>,
+    mass_factor: CholeskyFactor,
+    clock: u64,
+    /// Scratch values of K_eff on the shared pattern.
+    effective: Vec<f64>,
+    /// Newmark predictors A* = c0 q + c2 q_d + c3 q_dd and V* = c1 q + c4 q_d + c5 q_dd, with
+    /// q_dd(n+1) = c0 q(n+1) - A* and q_d(n+1) = c1 q(n+1) - V*.
+    a_star: Vec<f64>,
+    v_star: Vec<f64>,
+    b: Vec<f64>,
+    scratch: Vec<f64>,
+    solve: LowRankSolve,
+    /// Step length of the prepared step (0 when none is prepared).
+    dt: f64,
+    factorisations: usize,
+}
+
+impl Newmark {
+    /// Analyses the effective-stiffness pattern and factorises M (for consistent accelerations).
+    pub fn new(
+        matrices: Arc<StructuralMatrices>,
+        damping: Rayleigh,
+        params: NewmarkParameters,
+    ) -> Result<Self, ModelError> {
+        let n = matrices.dim();
+        let symbolic = SymbolicFactor::analyse(&matrices.pattern)?;
+        let mut mass_factor = CholeskyFactor::new(&symbolic);
+        mass_factor.factorize(&symbolic, &matrices.pattern, &matrices.mass)?;
+        let factors = (0..FACTOR_CACHE)
+            .map(|_| CachedFactor {
+                dt: f64::NAN,
+                last_used: 0,
+                factor: CholeskyFactor::new(&symbolic),
+            })
+            .collect();
+        Ok(Self {
+            effective: vec![0.0; matrices.pattern.nnz()],
+            matrices,
+            damping,
+            params,
+            symbolic,
+            factors,
+            mass_factor,
+            clock: 0,
+            a_star: vec![0.0; n],
+            v_star: vec![0.0; n],
+            b: vec![0.0; n],
+            scratch: vec![0.0; n],
+            solve: LowRankSolve::new(n),
+            dt: 0.0,
+            factorisations: 0,
+        })
+    }
+
+    /// The structure this integrator advances.
+    pub fn matrices(&self) -> &Arc<StructuralMatrices> {
+        &self.matrices
+    }
+
+    /// Rayleigh damping in use.
+    pub fn damping(&self) -> Rayleigh {
+        self.damping
+    }
+
+    /// Number of numeric factorisations of K_eff so far (for benchmarks and tests).
+    pub fn factorisation_count(&self) -> usize {
+        self.factorisations
+    }
+
+    /// c0 = 1/(beta dt^2), the factor of the point inertia in K_eff.
+    fn c0(&self, dt: f64) -> f64 {
+        1.0 / (self.params.beta * dt * dt)
+    }
+
+    /// Index of the cached factor of K_eff for `dt`, factorising it if needed.
+    fn effective_factor(&mut self, dt: f64) -> Result<usize, ModelError> {
+        self.clock += 1;
+        if let Some(i) = self.factors.iter().position(|f| f.dt == dt) {
+            self.factors[i].last_used = self.clock;
+            return Ok(i);
+        }
+        let i = (0..self.factors.len())
+            .min_by_key(|&i| self.factors[i].last_used)
+            .expect("cache is not empty");
+        let NewmarkParameters { gamma, beta } = self.params;
+        let c0 = 1.0 / (beta * dt * dt);
+        let c1 = gamma / (beta * dt);
+        let (ck, cm) = (
+            1.0 + c1 * self.damping.beta_k,
+            c0 + c1 * self.damping.alpha_m,
+        );
+        let m = &self.matrices;
+        for ((e, k), mm) in self.effective.iter_mut().zip(&m.stiffness).zip(&m.mass) {
+            *e = ck * k + cm * mm;
+        }
+        let slot = &mut self.factors[i];
+        slot.dt = f64::NAN;
+        slot.factor
+            .factorize(&self.symbolic, &m.pattern, &self.effective)?;
+        slot.dt = dt;
+        slot.last_used = self.clock;
+        self.factorisations += 1;
+        Ok(i)
+    }
+
+    /// Stage 1 of a step of length `dt` from `state` with external load `load` at t_{n+1}
+    /// (free DOFs) and, optionally, the shape of a point carrying an implicit inertia.
+    pub fn prepare(
+        &mut self,
+        state: &StructuralState,
+        dt: f64,
+        load: &[f64],
+        point: Option<&PointShape>,
+    ) -> Result<(), ModelError> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(ModelError::parameter("time step", dt, "a finite value > 0"));
+        }
+        let slot = self.effective_factor(dt)?;
+        let NewmarkParameters { gamma, beta } = self.params;
+        let (c0, c1) = (1.0 / (beta * dt * dt), gamma / (beta * dt));
+        let (c2, c3) = (1.0 / (beta * dt), 0.5 / beta - 1.0);
+        let (c4, c5) = (gamma / beta - 1.0, dt * (0.5 * gamma / beta - 1.0));
+        let alpha_m = self.damping.alpha_m;
+        for i in 0..load.len() {
+            let (q, v, a) = (state.q[i], state.q_d[i], state.q_dd[i]);
+            self.a_star[i] = c0 * q + c2 * v + c3 * a;
+            self.v_star[i] = c1 * q + c4 * v + c5 * a;
+        }
+        // b = f + beta_K K V* + M (A* + alpha_M V*).
+        self.b.copy_from_slice(load);
+        let m = &self.matrices;
+        m.pattern
+            .mul_vec_add(&m.stiffness, self.damping.beta_k, &self.v_star, &mut self.b);
+        for (w, (a, v)) in self.scratch.iter_mut().zip(self.a_star.iter().zip(&self.v_star)) {
+            *w = a + alpha_m * v;
+        }
+        m.pattern.mul_vec_add(&m.mass, 1.0, &self.scratch, &mut self.b);
+
+        self.solve.load(&self.b, point);
+        let factor = &mut self.factors[slot].factor;
+        factor.solve_in_place(&self.symbolic, self.solve.rhs_mut());
+        self.solve.finish_solve();
+        self.dt = dt;
+        Ok(())
+    }
+
+    /// Stage 2: the point's motion at t_{n+1} if it carries inertia `inertia` (M_p, symmetric
+    /// positive semi-definite) and force `force` (everything but -M_p N^T q_dd). Cheap: 3 x 3 only.
+    pub fn point_response(
+        &self,
+        inertia: &Matrix3<f64>,
+        force: &Vector3<f64>,
+    ) -> PointResponse {
+        let c0 = self.c0(self.dt);
+        // N^T A*: the point's part of the acceleration predictor of the prepared step.
+        let a_star_p = self.solve.shape.interpolate(&self.a_star);
+        let w = inertia * c0;
+        let h = force + inertia * a_star_p;
+        let (displacement, total_force) = self.solve.point(&w, &h);
+        PointResponse {
+            displacement,
+            acceleration: c0 * displacement - a_star_p,
+            force: total_force,
+        }
+    }
+
+    /// Stage 3: completes the step with the total point force on the structure (from
+    /// [`point_response`](Self::point_response); ignored without a point).
+    pub fn finish(&mut self, state: &mut StructuralState, point_force: &Vector3<f64>) {
+        let dt = self.dt;
+        let NewmarkParameters { gamma, .. } = self.params;
+        let c0 = self.c0(dt);
+        // New displacement into b (scratch), then a and v from the Newmark relations.
+        self.solve.solution_into(point_force, &mut self.b);
+        for i in 0..self.b.len() {
+            let q_new = self.b[i];
+            let a_new = c0 * q_new - self.a_star[i];
+            state.q_d[i] += dt * ((1.0 - gamma) * state.q_dd[i] + gamma * a_new);
+            state.q_dd[i] = a_new;
+            state.q[i] = q_new;
+        }
+        self.dt = 0.0;
+    }
+
+    /// One plain step without a point inertia.
+    pub fn step(
+        &mut self,
+        state: &mut StructuralState,
+        dt: f64,
+        load: &[f64],
+    ) -> Result<(), ModelError> {
+        self.prepare(state, dt, load, None)?;
+        self.finish(state, &Vector3::zeros());
+        Ok(())
+    }
+
+    /// Sets `state.q_dd` to the acceleration in equilibrium with `load`, the current q and q_d,
+    /// and optionally a point of inertia `M_p` carrying `force`:
+    /// `(M + N M_p N^T) q_dd = load - C q_d - K q + N force`. Returns the point's response.
+    pub fn equilibrate_acceleration(
+        &mut self,
+        state: &mut StructuralState,
+        load: &[f64],
+        point: Option<(&PointShape, &Matrix3<f64>, &Vector3<f64>)>,
+    ) -> PointResponse {
+        let m = &self.matrices;
+        let Rayleigh { alpha_m, beta_k } = self.damping;
+        self.b.copy_from_slice(load);
+        for (w, (q, v)) in self.scratch.iter_mut().zip(state.q.iter().zip(&state.q_d)) {
+            *w = q + beta_k * v;
+        }
+        m.pattern.mul_vec_add(&m.stiffness, -1.0, &self.scratch, &mut self.b);
+        m.pattern.mul_vec_add(&m.mass, -alpha_m, &state.q_d, &mut self.b);
+        self.solve.load(&self.b, point.map(|p| p.0));
+        self.mass_factor
+            .solve_in_place(&self.symbolic, self.solve.rhs_mut());
+        self.solve.finish_solve();
+        let (inertia, force) = point.map_or((Matrix3::zeros(), Vector3::zeros()), |p| (*p.1, *p.2));
+        let (acceleration, total_force) = self.solve.point(&inertia, &force);
+        self.solve.solution_into(&total_force, &mut state.q_dd);
+        PointResponse {
+            displacement: point.map_or(Vector3::zeros(), |p| p.0.interpolate(&state.q)),
+            acceleration,
+            force: total_force,
+        }
+    }
+}

@@ -1,0 +1,105 @@
+//! Symmetric sparse matrices that share one sparsity pattern (stiffness, mass, and any
+//! combination of them), stored column-compressed with both triangles.
+
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
+
+/// The sparsity pattern of a square symmetric matrix (both triangles, sorted rows).
+#[derive(Clone, Debug)]
+pub struct Pattern {
+    n: usize,
+    col_ptr: Vec<usize>,
+    row_idx: Vec<usize>,
+}
+
+impl Pattern {
+    /// Pattern holding every (row, col) pair given (duplicates merged).
+    pub fn from_entries(n: usize, entries: impl IntoIterator<Item = (usize, usize)>) -> Self {
+        let mut columns: Vec<Vec<usize>> = vec![Vec::new(); n];
+        for (r, c) in entries {
+            columns[c].push(r);
+        }
+        let mut col_ptr = Vec::with_capacity(n + 1);
+        let mut row_idx = Vec::new();
+        col_ptr.push(0);
+        for mut col in columns {
+            col.sort_unstable();
+            col.dedup();
+            row_idx.extend_from_slice(&col);
+            col_ptr.push(row_idx.len());
+        }
+        Self {
+            n,
+            col_ptr,
+            row_idx,
+        }
+    }
+
+    /// Matrix dimension.
+    pub fn dim(&self) -> usize {
+        self.n
+    }
+
+    /// Number of stored entries.
+    pub fn nnz(&self) -> usize {
+        self.row_idx.len()
+    }
+
+    /// Position of entry (row, col) in the value array, if stored.
+    pub fn position(&self, row: usize, col: usize) -> Option<usize> {
+        let start = self.col_ptr[col];
+        let rows = &self.row_idx[start..self.col_ptr[col + 1]];
+        rows.binary_search(&row).ok().map(|p| start + p)
+    }
+
+    /// The faer view of the pattern.
+    pub fn symbolic(&self) -> SymbolicSparseColMatRef<'_, usize> {
+        SymbolicSparseColMatRef::new_checked(self.n, self.n, &self.col_ptr, None, &self.row_idx)
+    }
+
+    /// A faer matrix view of `values` laid out on this pattern.
+    pub fn view<'a>(&'a self, values: &'a [f64]) -> SparseColMatRef<'a, usize, f64> {
+        SparseColMatRef::new(self.symbolic(), values)
+    }
+
+    /// y = A x for the symmetric matrix with these values.
+    pub fn mul_vec(&self, values: &[f64], x: &[f64], y: &mut [f64]) {
+        y.iter_mut().for_each(|v| *v = 0.0);
+        self.mul_vec_add(values, 1.0, x, y);
+    }
+
+    /// y += alpha A x.
+    pub fn mul_vec_add(&self, values: &[f64], alpha: f64, x: &[f64], y: &mut [f64]) {
+        debug_assert_eq!(values.len(), self.nnz());
+        for (c, &xc) in x.iter().enumerate().take(self.n) {
+            let ax = alpha * xc;
+            if ax == 0.0 {
+                continue;
+            }
+            let range = self.col_ptr[c]..self.col_ptr[c + 1];
+            for (&r, &v) in self.row_idx[range.clone()].iter().zip(&values[range]) {
+                y[r] += v * ax;
+            }
+        }
+    }
+
+    /// x^T A y.
+    pub fn bilinear(&self, values: &[f64], x: &[f64], y: &[f64]) -> f64 {
+        let mut sum = 0.0;
+        for (c, &yc) in y.iter().enumerate().take(self.n) {
+            let range = self.col_ptr[c]..self.col_ptr[c + 1];
+            let mut col = 0.0;
+            for (&r, &v) in self.row_idx[range.clone()].iter().zip(&values[range]) {
+                col += v * x[r];
+            }
+            sum += col * yc;
+        }
+        sum
+    }
+
+    /// Diagonal entries.
+    pub fn diagonal(&self, values: &[f64]) -> Vec<f64> {
+        (0..self.n)
+            .map(|i| self.position(i, i).map_or(0.0, |p| values[p]))
+            .collect()
+    }
+}
