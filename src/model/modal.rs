@@ -43,8 +43,8 @@ impl Modes {
     }
 }
 
-/// Relative residual ||K phi - w^2 M phi|| / ||K phi|| below which a mode counts as converged.
-const RESIDUAL_TOLERANCE: f64 = 1e-10;
+/// Residual of the inverse eigenproblem (see [`inverse_residual`]) at which modes have converged.
+const TOLERANCE: f64 = 1e-11;
 const MAX_ITERATIONS: usize = 200;
 
 /// The `count` lowest eigenpairs of the free structure.
@@ -66,27 +66,28 @@ pub fn lowest_modes(matrices: &StructuralMatrices, count: usize) -> Result<Modes
     for iteration in 1..=MAX_ITERATIONS {
         // Y = M X, X_new = K^-1 Y.
         for j in 0..q {
-            matrices
-                .pattern
-                .mul_vec(&matrices.mass, x.col(j).try_as_col_major().unwrap().as_slice(), column_mut(&mut y, j));
+            let xj = x.col(j).try_as_col_major().unwrap().as_slice();
+            matrices.pattern.mul_vec(&matrices.mass, xj, column_mut(&mut y, j));
         }
         let mut x_new = y.clone();
         for j in 0..q {
             stiffness.solve_in_place(column_mut(&mut x_new, j));
         }
-        // Rayleigh–Ritz: K_r = X_new^T K X_new = X_new^T Y, M_r = X_new^T M X_new.
-        let k_r = symmetrised(x_new.transpose() * &y);
         let mut m_x = Mat::<f64>::zeros(n, q);
         for j in 0..q {
-            let col = x_new.col(j).try_as_col_major().unwrap().as_slice().to_vec();
-            matrices.pattern.mul_vec(&matrices.mass, &col, column_mut(&mut m_x, j));
+            let xj = x_new.col(j).try_as_col_major().unwrap().as_slice();
+            matrices.pattern.mul_vec(&matrices.mass, xj, column_mut(&mut m_x, j));
         }
+        let was_converged =
+            iteration > 1 && inverse_residual(&x, &y, &x_new, &m_x, &eigenvalues[..count]) < TOLERANCE;
+        // Rayleigh–Ritz: K_r = X_new^T K X_new = X_new^T Y, M_r = X_new^T M X_new.
+        let k_r = symmetrised(x_new.transpose() * &y);
         let m_r = symmetrised(x_new.transpose() * &m_x);
         let (values, ritz) = generalised_eigen(&k_r, &m_r)?;
         x = &x_new * &ritz;
         eigenvalues.copy_from_slice(&values);
 
-        if iteration > 1 && converged(matrices, &x, &eigenvalues[..count]) {
+        if was_converged {
             return Ok(Modes {
                 eigenvalues: eigenvalues[..count].to_vec(),
                 shapes: (0..count)
@@ -148,19 +149,28 @@ fn generalised_eigen(k_r: &Mat<f64>, m_r: &Mat<f64>) -> Result<(Vec<f64>, Mat<f6
     Ok((values, phi))
 }
 
-/// True when every requested mode has a small relative residual.
-fn converged(matrices: &StructuralMatrices, x: &Mat<f64>, eigenvalues: &[f64]) -> bool {
-    let n = matrices.dim();
-    let (mut kx, mut mx) = (vec![0.0; n], vec![0.0; n]);
-    eigenvalues.iter().enumerate().all(|(j, &lambda)| {
-        let phi = x.col(j).try_as_col_major().unwrap().as_slice();
-        matrices.pattern.mul_vec(&matrices.stiffness, phi, &mut kx);
-        matrices.pattern.mul_vec(&matrices.mass, phi, &mut mx);
-        let (mut r2, mut k2) = (0.0, 0.0);
-        for (k, m) in kx.iter().zip(&mx) {
-            r2 += (k - lambda * m).powi(2);
-            k2 += k * k;
-        }
-        r2.sqrt() <= RESIDUAL_TOLERANCE * k2.sqrt()
-    })
+/// Largest residual of the inverse eigenproblem over the requested Ritz pairs (x_i, lambda_i):
+/// lambda_i ||K^-1 M x_i - x_i / lambda_i||_M. The operator K^-1 M is well conditioned on the
+/// low modes, so this reaches round-off level, unlike the residual of K x = lambda M x.
+fn inverse_residual(
+    x: &Mat<f64>,
+    m_x: &Mat<f64>,
+    x_new: &Mat<f64>,
+    m_x_new: &Mat<f64>,
+    eigenvalues: &[f64],
+) -> f64 {
+    eigenvalues
+        .iter()
+        .enumerate()
+        .map(|(j, &lambda)| {
+            let r2: f64 = (0..x.nrows())
+                .map(|i| {
+                    let d = x_new[(i, j)] - x[(i, j)] / lambda;
+                    let md = m_x_new[(i, j)] - m_x[(i, j)] / lambda;
+                    d * md
+                })
+                .sum();
+            lambda * r2.abs().sqrt()
+        })
+        .fold(0.0, f64::max)
 }

@@ -20,7 +20,18 @@ pub fn solve_static(
     load: &[f64],
 ) -> Result<StaticSolution, ModelError> {
     let mut stiffness = FactorisedMatrix::new(&matrices.pattern, &matrices.stiffness)?;
-    let q = stiffness.solve(load);
+    let mut q = stiffness.solve(load);
+    // Iterative refinement: stiff members (large EA/l next to small EI/l^3) make K ill
+    // conditioned; two residual corrections recover the digits the factorisation lost.
+    let mut residual = vec![0.0; q.len()];
+    for _ in 0..2 {
+        residual.copy_from_slice(load);
+        matrices
+            .pattern
+            .mul_vec_add(&matrices.stiffness, -1.0, &q, &mut residual);
+        stiffness.solve_in_place(&mut residual);
+        q.iter_mut().zip(&residual).for_each(|(qi, ri)| *qi += ri);
+    }
     let zero = vec![0.0; q.len()];
     let mut reactions = vec![0.0; matrices.supports.len()];
     let no_base_motion = vec![0.0; matrices.supports.len()];

@@ -1,0 +1,81 @@
+//! Natural frequencies of textbook beams against Euler–Bernoulli theory
+//! (Blevins, "Formulas for Natural Frequency and Mode Shape", table 8-1):
+//! w_n = (beta_n L)^2 sqrt(E I / (rho A L^4)).
+
+use gantry_crane::model::assembly::StructuralMatrices;
+use gantry_crane::model::modal::lowest_modes;
+use gantry_crane::model::section::{Material, Section};
+use gantry_crane::model::structures::{straight_beam, BeamSupports};
+
+const LENGTH: f64 = 12.0;
+
+fn beam_frequencies(supports: BeamSupports, elements: usize) -> Vec<f64> {
+    let (frame, _) = straight_beam(LENGTH, elements, Material::STEEL, Section::IPE_300, supports, true)
+        .unwrap();
+    let matrices = StructuralMatrices::assemble(&frame);
+    let modes = lowest_modes(&matrices, 3).unwrap();
+    (0..3).map(|i| modes.angular_frequency(i)).collect()
+}
+
+fn euler_bernoulli(beta_l: [f64; 3]) -> Vec<f64> {
+    let s = Section::IPE_300;
+    let m = Material::STEEL;
+    let scale = (m.youngs_modulus * s.inertia_in_plane / (m.density * s.area * LENGTH.powi(4))).sqrt();
+    beta_l.iter().map(|b| b * b * scale).collect()
+}
+
+const PI: f64 = std::f64::consts::PI;
+const SIMPLY_SUPPORTED: [f64; 3] = [PI, 2.0 * PI, 3.0 * PI];
+const CLAMPED_CLAMPED: [f64; 3] = [4.730041, 7.853205, 10.995608];
+const CANTILEVER: [f64; 3] = [1.875104, 4.694091, 7.854757];
+
+fn relative_errors(supports: BeamSupports, beta_l: [f64; 3], elements: usize) -> Vec<f64> {
+    let exact = euler_bernoulli(beta_l);
+    beam_frequencies(supports, elements)
+        .iter()
+        .zip(&exact)
+        .map(|(fe, ex)| (fe - ex) / ex)
+        .collect()
+}
+
+fn check_case(supports: BeamSupports, beta_l: [f64; 3]) {
+    let errors = relative_errors(supports, beta_l, 20);
+    println!("{supports:?}, 20 elements: relative errors {errors:?}");
+    for (n, e) in errors.iter().enumerate() {
+        assert!(e.abs() < 1e-4, "{supports:?} mode {}: error {e}", n + 1);
+        // The consistent mass matrix bounds the frequencies from above (Rayleigh–Ritz).
+        // The tabulated beta_n L are rounded to 7 digits, so allow that much below.
+        assert!(*e > -2e-7, "{supports:?} mode {}: below the exact value, {e}", n + 1);
+    }
+}
+
+#[test]
+fn simply_supported_beam_frequencies_within_0_01_percent() {
+    check_case(BeamSupports::SimplySupported, SIMPLY_SUPPORTED);
+}
+
+#[test]
+fn clamped_clamped_beam_frequencies_within_0_01_percent() {
+    check_case(BeamSupports::ClampedClamped, CLAMPED_CLAMPED);
+}
+
+#[test]
+fn cantilever_frequencies_within_0_01_percent() {
+    check_case(BeamSupports::Cantilever, CANTILEVER);
+}
+
+#[test]
+fn frequency_error_falls_as_h_to_the_fourth() {
+    // Cubic Hermite elements with consistent mass: eigenvalue error O(h^4) (Strang & Fix, §6.3),
+    // so halving h divides the error by about 16. The simply supported beta_n L are exact,
+    // which keeps the table's rounding out of the ratio.
+    let coarse = relative_errors(BeamSupports::SimplySupported, SIMPLY_SUPPORTED, 5);
+    let fine = relative_errors(BeamSupports::SimplySupported, SIMPLY_SUPPORTED, 10);
+    let finer = relative_errors(BeamSupports::SimplySupported, SIMPLY_SUPPORTED, 20);
+    for n in 0..3 {
+        let (r1, r2) = (coarse[n] / fine[n], fine[n] / finer[n]);
+        let order = r2.log2();
+        println!("mode {}: errors {:.3e} {:.3e} {:.3e}, ratios {r1:.2} {r2:.2}, order {order:.3}", n + 1, coarse[n], fine[n], finer[n]);
+        assert!((order - 4.0).abs() < 0.1, "mode {}: observed order {order}", n + 1);
+    }
+}
