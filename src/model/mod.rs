@@ -2,21 +2,28 @@
 //!
 //! Structure (finite elements): [`section`], [`element`], [`frame`], [`assembly`],
 //! [`structures`]; linear algebra: [`sparse`], [`cholesky`]; dynamics: [`modal`], [`damping`],
-//! [`newmark`]; the moving contact: [`point`], [`contact`]; statics: [`statics`].
+//! [`newmark`]; the moving contact: [`point`], [`contact`]; statics: [`statics`];
+//! the coupled crane: [`parameters`], [`crane`], [`outputs`].
 
 pub mod assembly;
 pub mod cholesky;
 pub mod contact;
+pub mod crane;
 pub mod damping;
 pub mod element;
 pub mod error;
 pub mod frame;
 pub mod modal;
 pub mod newmark;
+pub mod outputs;
+pub mod parameters;
 pub mod point;
 pub mod section;
 pub mod sparse;
 pub mod statics;
 pub mod structures;
 
+pub use crane::{Crane, CraneSnapshot};
 pub use error::ModelError;
+pub use outputs::{CalculatedParameters, CraneInputs, CraneOutputs, EventLevel, ModelEvent};
+pub use parameters::CraneParameters;

@@ -1,0 +1,114 @@
+//! What the crane model reports (MODEL.md §8, INTERFACE.md "Outputs"), and its calculated
+//! parameters.
+
+/// Values computed once from the parameters (`calculatedParameter` in the FMU).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CalculatedParameters {
+    /// Free structural DOFs (`frame.nDof`).
+    pub n_dof: usize,
+    /// Lowest two natural frequencies of the bare frame [Hz] (`frame.f1`, `frame.f2`).
+    pub f1: f64,
+    pub f2: f64,
+    /// Rayleigh coefficients (`damping.alphaM` [1/s], `damping.betaK` [s]).
+    pub alpha_m: f64,
+    pub beta_k: f64,
+    /// Static mid-span deflection with trolley and payload at mid-span [m] (`static.midspanZ`).
+    pub static_midspan_z: f64,
+}
+
+/// Drive inputs (`*.accelerationIn`), used by the drives in input mode.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CraneInputs {
+    /// Trolley acceleration along the beam [m/s^2].
+    pub trolley_acceleration: f64,
+    /// Gantry acceleration along the rails [m/s^2].
+    pub gantry_acceleration: f64,
+    /// Hoist acceleration r_dd [m/s^2].
+    pub hoist_acceleration: f64,
+}
+
+impl CraneInputs {
+    /// True when every input is a finite number.
+    pub fn is_finite(&self) -> bool {
+        self.trolley_acceleration.is_finite()
+            && self.gantry_acceleration.is_finite()
+            && self.hoist_acceleration.is_finite()
+    }
+}
+
+/// Outputs at the current time (SI units, Z up, angles in rad).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CraneOutputs {
+    /// Displacement of the mid-span point C_P [m] (`midspan.x`, `.y`, `.z`).
+    pub midspan_x: f64,
+    pub midspan_y: f64,
+    pub midspan_z: f64,
+    /// Vertical-plane bending moment at C_P, sagging positive [N m] (`midspan.moment`).
+    pub midspan_moment: f64,
+    /// Lateral-plane bending moment at C_P [N m] (`midspan.lateralMoment`).
+    pub midspan_lateral_moment: f64,
+    /// Axial force at C_P, tension positive [N] (`midspan.axialForce`).
+    pub midspan_axial_force: f64,
+    /// Combined normal stress at C_P [Pa] (`midspan.stress`).
+    pub midspan_stress: f64,
+    /// Trolley position, speed, acceleration along the beam (`trolley.s`, `.v`, `.a`).
+    pub trolley_s: f64,
+    pub trolley_v: f64,
+    pub trolley_a: f64,
+    /// Gantry position, speed, acceleration along the rails (`gantry.y`, `.v`, `.a`).
+    pub gantry_y: f64,
+    pub gantry_v: f64,
+    pub gantry_a: f64,
+    /// Cable length, rate, acceleration (`hoist.length`, `.rate`, `.acceleration`).
+    pub hoist_length: f64,
+    pub hoist_rate: f64,
+    pub hoist_acceleration: f64,
+    /// Swing angles from the vertical [rad] (`payload.thetaX`, `.thetaY`).
+    pub payload_theta_x: f64,
+    pub payload_theta_y: f64,
+    /// Payload position in the ground frame [m] (`payload.x`, `.y`, `.z`).
+    pub payload_x: f64,
+    pub payload_y: f64,
+    pub payload_z: f64,
+    /// Cable tension F [N] (`cable.tension`).
+    pub cable_tension: f64,
+    /// Force of trolley and cable on the beam [N] (`contact.fx`, `.fy`, `.fz`).
+    pub contact_fx: f64,
+    pub contact_fy: f64,
+    pub contact_fz: f64,
+    /// Forces the drives must deliver [N] (`drive.trolleyForce`, `.gantryForce`, `.hoistForce`).
+    pub drive_trolley_force: f64,
+    pub drive_gantry_force: f64,
+    pub drive_hoist_force: f64,
+    /// Sum of both base reactions [N] (`base.Rx`, `.Ry`, `.Rz`).
+    pub base_rx: f64,
+    pub base_ry: f64,
+    pub base_rz: f64,
+    /// Running maxima since t = 0 (`max.midspanZ`, `.swing`, `.tension`, `.stress`).
+    pub max_midspan_z: f64,
+    pub max_swing: f64,
+    pub max_tension: f64,
+    pub max_stress: f64,
+    /// Alarms (`flag.slackCable`, `.endStop`, `.notConverged`, `.minLength`).
+    pub flag_slack_cable: bool,
+    pub flag_end_stop: bool,
+    pub flag_not_converged: bool,
+    pub flag_min_length: bool,
+}
+
+/// Severity of a model event for the logger.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EventLevel {
+    /// Something the user should know (a drive reached an end stop, the hoist stopped).
+    Info,
+    /// A physical guard rail was hit (slack cable, coupling not converged).
+    Warning,
+}
+
+/// A message the model raised while stepping, for the FMU's logger.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModelEvent {
+    pub level: EventLevel,
+    pub time: f64,
+    pub message: String,
+}
