@@ -303,10 +303,15 @@ impl Newmark {
         let m = &self.matrices;
         m.pattern
             .mul_vec_add(&m.stiffness, self.damping.beta_k, &self.v_star, &mut self.b);
-        for (w, (a, v)) in self.scratch.iter_mut().zip(self.a_star.iter().zip(&self.v_star)) {
+        for (w, (a, v)) in self
+            .scratch
+            .iter_mut()
+            .zip(self.a_star.iter().zip(&self.v_star))
+        {
             *w = a + alpha_m * v;
         }
-        m.pattern.mul_vec_add(&m.mass, 1.0, &self.scratch, &mut self.b);
+        m.pattern
+            .mul_vec_add(&m.mass, 1.0, &self.scratch, &mut self.b);
 
         self.solve.load(&self.b, point);
         let factor = &mut self.factors[slot].factor;
@@ -318,11 +323,7 @@ impl Newmark {
 
     /// Stage 2: the point's motion at t_{n+1} if it carries inertia `inertia` (M_p, symmetric
     /// positive semi-definite) and force `force` (everything but -M_p N^T q_dd). Cheap: 3 x 3 only.
-    pub fn point_response(
-        &self,
-        inertia: &Matrix3<f64>,
-        force: &Vector3<f64>,
-    ) -> PointResponse {
+    pub fn point_response(&self, inertia: &Matrix3<f64>, force: &Vector3<f64>) -> PointResponse {
         let c0 = self.c0(self.dt);
         // N^T A*: the point's part of the acceleration predictor of the prepared step.
         let a_star_p = self.solve.shape.interpolate(&self.a_star);
@@ -381,8 +382,10 @@ impl Newmark {
         for (w, (q, v)) in self.scratch.iter_mut().zip(state.q.iter().zip(&state.q_d)) {
             *w = q + beta_k * v;
         }
-        m.pattern.mul_vec_add(&m.stiffness, -1.0, &self.scratch, &mut self.b);
-        m.pattern.mul_vec_add(&m.mass, -alpha_m, &state.q_d, &mut self.b);
+        m.pattern
+            .mul_vec_add(&m.stiffness, -1.0, &self.scratch, &mut self.b);
+        m.pattern
+            .mul_vec_add(&m.mass, -alpha_m, &state.q_d, &mut self.b);
         self.solve.load(&self.b, point.map(|p| p.0));
         self.mass_factor
             .solve_in_place(&self.symbolic, self.solve.rhs_mut());

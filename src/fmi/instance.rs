@@ -1,0 +1,481 @@
+//! One FMU instance in safe Rust: the simulation state behind an `fmi2Component`, and every
+//! operation the C functions delegate to. The caller ([`super::api`]) has already checked the
+//! pointers and the allowed-state table.
+
+use std::collections::HashMap;
+use std::path::PathBuf;
+
+use crate::model::{Crane, CraneInputs, CraneParameters, EventLevel};
+
+use super::bindings::{binding, parameter_value, value_type, Binding, Value};
+use super::logger::{Category, Logger};
+use super::snapshot::FmuState;
+use super::states::{Function, Phase};
+use super::table::{variable, VarType, Variable};
+use super::types::Fmi2Status;
+
+/// Marks a live instance, so that a stray pointer is refused rather than used.
+pub const INSTANCE_MAGIC: u64 = 0x4743_5241_4e45_4649; // "GCRANEFI"
+
+/// Why a call did not succeed: the status to return and the message for the logger.
+#[derive(Debug)]
+pub struct Failure {
+    pub status: Fmi2Status,
+    pub message: String,
+}
+
+impl Failure {
+    /// An fmi2Error with its reason.
+    pub fn error(message: impl Into<String>) -> Self {
+        Self {
+            status: Fmi2Status::Error,
+            message: message.into(),
+        }
+    }
+
+    /// An fmi2Discard with its reason (a status the FMU cannot give).
+    pub fn discard(message: impl Into<String>) -> Self {
+        Self {
+            status: Fmi2Status::Discard,
+            message: message.into(),
+        }
+    }
+}
+
+/// The outcome of an instance operation.
+pub type Outcome<T = Fmi2Status> = Result<T, Failure>;
+
+/// Relative and absolute tolerance on the communication point (masters' times differ in the
+/// last bits: fmpy subtracts, libcosim rounds to nanoseconds, Ecos accumulates).
+const TIME_REL_TOL: f64 = 1e-9;
+const TIME_ABS_TOL: f64 = 1e-9;
+
+/// An FMU instance.
+pub struct Instance {
+    pub magic: u64,
+    pub logger: Logger,
+    logging_on: bool,
+    pub name: String,
+    pub resources: Option<PathBuf>,
+    pub phase: Phase,
+    params: CraneParameters,
+    inputs: CraneInputs,
+    start_time: f64,
+    stop_time: Option<f64>,
+    /// The running model, from fmi2ExitInitializationMode on.
+    crane: Option<Crane>,
+    /// A model built on demand in initialization mode so that getters see consistent values;
+    /// reused by fmi2ExitInitializationMode when the parameters have not changed since.
+    provisional: Option<Crane>,
+    /// FMU states handed out by fmi2GetFMUstate / fmi2DeSerializeFMUstate, keyed by address:
+    /// looking a pointer up here means a stale or foreign pointer is refused, never read.
+    states: HashMap<usize, Box<FmuState>>,
+}
+
+impl Instance {
+    /// A freshly instantiated instance.
+    pub fn new(name: &str, logger: Logger, logging_on: bool, resources: Option<PathBuf>) -> Self {
+        Self {
+            magic: INSTANCE_MAGIC,
+            logger,
+            logging_on,
+            name: name.to_string(),
+            resources,
+            phase: Phase::Instantiated,
+            params: CraneParameters::default(),
+            inputs: CraneInputs::default(),
+            start_time: 0.0,
+            stop_time: None,
+            crane: None,
+            provisional: None,
+            states: HashMap::new(),
+        }
+    }
+
+    /// Logs an fmi2Error / fmi2Discard / internal fault of `function`.
+    pub fn report(&self, function: Function, failure: &Failure) {
+        let category = if failure.status >= Fmi2Status::Error {
+            Category::StatusError
+        } else {
+            Category::StatusWarning
+        };
+        self.logger.log(
+            failure.status,
+            category,
+            &format!("{}: {}", function.name(), failure.message),
+        );
+    }
+
+    /// Logs a call (category logCalls), building the text only if someone listens.
+    pub fn log_call(&self, text: impl FnOnce() -> String) {
+        if self.logger.enabled(Category::Calls) {
+            self.logger.log(Fmi2Status::Ok, Category::Calls, &text());
+        }
+    }
+
+    /// The FMU's current time: start time plus the model's elapsed time.
+    pub fn time(&self) -> f64 {
+        self.start_time + self.crane.as_ref().map_or(0.0, Crane::time)
+    }
+
+    /// fmi2Reset: back to the freshly instantiated state, all flags and settings cleared.
+    /// FMU states handed out stay valid (they belong to the master until it frees them).
+    pub fn reset(&mut self) -> Outcome {
+        self.logger
+            .set_debug_logging(self.logging_on, &[])
+            .map_err(Failure::error)?;
+        self.phase = Phase::Instantiated;
+        self.params = CraneParameters::default();
+        self.inputs = CraneInputs::default();
+        self.start_time = 0.0;
+        self.stop_time = None;
+        self.crane = None;
+        self.provisional = None;
+        Ok(Fmi2Status::Ok)
+    }
+
+    /// fmi2SetDebugLogging.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Outcome {
+        self.logger
+            .set_debug_logging(on, categories)
+            .map_err(Failure::error)?;
+        Ok(Fmi2Status::Ok)
+    }
+
+    /// fmi2SetupExperiment. The tolerance is not used: the model iterates to
+    /// solver.tolerance.
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Outcome {
+        if !start.is_finite() {
+            return Err(Failure::error(format!(
+                "startTime = {start} is invalid: expected a finite time"
+            )));
+        }
+        if let Some(stop) = stop {
+            if !(stop.is_finite() && stop >= start) {
+                return Err(Failure::error(format!(
+                    "stopTime = {stop} is invalid: expected a finite time >= startTime = {start}"
+                )));
+            }
+        }
+        self.start_time = start;
+        self.stop_time = stop;
+        Ok(Fmi2Status::Ok)
+    }
+
+    /// fmi2EnterInitializationMode.
+    pub fn enter_initialization_mode(&mut self) -> Outcome {
+        self.phase = Phase::InitializationMode;
+        Ok(Fmi2Status::Ok)
+    }
+
+    /// fmi2ExitInitializationMode: builds the model from the parameters; invalid parameters
+    /// are an error naming the variable, and the instance stays in initialization mode so
+    /// that the master can correct them.
+    pub fn exit_initialization_mode(&mut self) -> Outcome {
+        let mut crane = match self.provisional.take() {
+            Some(c) if *c.parameters() == self.params => c,
+            _ => Crane::new(&self.params)
+                .map_err(|e| Failure::error(format!("the model cannot be built: {e}")))?,
+        };
+        crane
+            .set_inputs(self.inputs)
+            .map_err(|e| Failure::error(e.to_string()))?;
+        self.forward_events(&mut crane);
+        self.crane = Some(crane);
+        self.phase = Phase::StepComplete;
+        Ok(Fmi2Status::Ok)
+    }
+
+    /// fmi2Terminate.
+    pub fn terminate(&mut self) -> Outcome {
+        self.phase = Phase::Terminated;
+        Ok(Fmi2Status::Ok)
+    }
+
+    fn forward_events(&self, crane: &mut Crane) {
+        for event in crane.take_events() {
+            let (status, category) = match event.level {
+                EventLevel::Info => (Fmi2Status::Ok, Category::Events),
+                EventLevel::Warning => (Fmi2Status::Warning, Category::StatusWarning),
+            };
+            self.logger.log(
+                status,
+                category,
+                &format!("t = {} s: {}", event.time, event.message),
+            );
+        }
+    }
+
+    fn lookup(vr: u32, ty: VarType) -> Outcome<&'static Variable> {
+        let var = variable(vr).ok_or_else(|| {
+            Failure::error(format!("value reference {vr} does not exist in this FMU"))
+        })?;
+        if var.ty != ty {
+            return Err(Failure::error(format!(
+                "value reference {vr} is {} ({}), not a {}",
+                var.name,
+                var.ty.name(),
+                ty.name()
+            )));
+        }
+        Ok(var)
+    }
+
+    /// The model outputs are read from: the running model, or in initialization mode a
+    /// provisional one built from the current parameters.
+    fn model_for(&mut self, var: &Variable) -> Outcome<&Crane> {
+        // `if let` would keep `self` borrowed below (a known limit of the borrow checker).
+        #[allow(clippy::unnecessary_unwrap)]
+        if self.crane.is_some() {
+            return Ok(self.crane.as_ref().expect("checked"));
+        }
+        if self
+            .provisional
+            .as_ref()
+            .is_none_or(|c| *c.parameters() != self.params)
+        {
+            let mut crane = Crane::new(&self.params).map_err(|e| {
+                Failure::error(format!(
+                    "{} cannot be computed in {}, the model cannot be built: {e}",
+                    var.name,
+                    self.phase.name()
+                ))
+            })?;
+            crane
+                .set_inputs(self.inputs)
+                .map_err(|e| Failure::error(e.to_string()))?;
+            self.provisional = Some(crane);
+        }
+        Ok(self.provisional.as_ref().expect("built above"))
+    }
+
+    /// The value of one variable.
+    fn value(&mut self, var: &Variable) -> Outcome<Value> {
+        Ok(match binding(var.var) {
+            Binding::Parameter(_) => parameter_value(&self.params, var).expect("a parameter"),
+            Binding::Input(f) => Value::Real(*f(&mut self.inputs.clone())),
+            Binding::Calculated(f) => f(self.model_for(var)?.calculated()),
+            Binding::Output(f) => f(self.model_for(var)?.outputs()),
+        })
+    }
+
+    /// fmi2Get*: calls `write(k, value)` for the k-th value reference.
+    pub fn get(
+        &mut self,
+        vrs: &[u32],
+        ty: VarType,
+        mut write: impl FnMut(usize, Value),
+    ) -> Outcome {
+        for (k, &vr) in vrs.iter().enumerate() {
+            let var = Self::lookup(vr, ty)?;
+            write(k, self.value(var)?);
+        }
+        Ok(Fmi2Status::Ok)
+    }
+
+    /// fmi2Set*: all or nothing; a refused value leaves every variable as it was.
+    pub fn set(&mut self, vrs: &[u32], values: impl Iterator<Item = Value>) -> Outcome {
+        let mut params = self.params;
+        let mut inputs = self.inputs;
+        for (&vr, value) in vrs.iter().zip(values) {
+            let var = Self::lookup(vr, value_type(value))?;
+            match binding(var.var) {
+                Binding::Parameter(slot) => {
+                    if !matches!(self.phase, Phase::Instantiated | Phase::InitializationMode) {
+                        return Err(Failure::error(format!(
+                            "{} is a fixed parameter: it can be set only before \
+                             fmi2ExitInitializationMode (the instance is in {})",
+                            var.name,
+                            self.phase.name()
+                        )));
+                    }
+                    slot(&mut params)
+                        .store(var.name, value)
+                        .map_err(Failure::error)?;
+                }
+                Binding::Input(f) => {
+                    let Value::Real(x) = value else {
+                        unreachable!("inputs are Real")
+                    };
+                    if !x.is_finite() {
+                        return Err(Failure::error(format!(
+                            "{} = {x} is invalid: expected a finite number",
+                            var.name
+                        )));
+                    }
+                    *f(&mut inputs) = x;
+                }
+                Binding::Calculated(_) | Binding::Output(_) => {
+                    return Err(Failure::error(format!(
+                        "{} cannot be set: its causality is {}",
+                        var.name,
+                        var.causality.name()
+                    )))
+                }
+            }
+        }
+        if params != self.params {
+            self.provisional = None;
+        }
+        self.params = params;
+        self.inputs = inputs;
+        Ok(Fmi2Status::Ok)
+    }
+
+    /// fmi2DoStep: one communication step, all or nothing. A failed step is an fmi2Error
+    /// with the model's reason; the instance stays at its last good state, ready for a
+    /// retry (say with a smaller step) or fmi2SetFMUstate.
+    pub fn do_step(&mut self, point: f64, h: f64) -> Outcome {
+        let now = self.time();
+        if !(h.is_finite() && h > 0.0) {
+            return Err(Failure::error(format!(
+                "communicationStepSize = {h} is invalid: expected a finite step > 0 s"
+            )));
+        }
+        let tolerance = TIME_ABS_TOL + TIME_REL_TOL * now.abs();
+        let offset = (point - now).abs();
+        if offset.is_nan() || offset > tolerance {
+            return Err(Failure::error(format!(
+                "currentCommunicationPoint = {point} s does not match the FMU's time {now} s \
+                 (tolerance {tolerance:e} s)"
+            )));
+        }
+        if let Some(stop) = self.stop_time {
+            if now + h > stop + TIME_ABS_TOL + TIME_REL_TOL * stop.abs() {
+                return Err(Failure::error(format!(
+                    "a step of {h} s from t = {now} s would pass stopTime = {stop} s"
+                )));
+            }
+        }
+        let inputs = self.inputs;
+        let crane = self
+            .crane
+            .as_mut()
+            .expect("a model exists in step complete");
+        let result = crane.set_inputs(inputs).and_then(|()| crane.do_step(h));
+        let mut crane = self.crane.take().expect("present");
+        self.forward_events(&mut crane);
+        self.crane = Some(crane);
+        result.map_err(|e| {
+            Failure::error(format!(
+                "the step from t = {now} s by {h} s failed: {e}; the instance stays at t = {now} s"
+            ))
+        })?;
+        Ok(Fmi2Status::Ok)
+    }
+
+    /// The complete state of this instance.
+    fn capture(&self) -> FmuState {
+        FmuState {
+            phase: self.phase,
+            params: self.params,
+            inputs: self.inputs,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            crane: self.crane.as_ref().map(Crane::snapshot),
+        }
+    }
+
+    /// Stores `state` in the slot `existing` (one of ours, or 0 for a new one); returns its
+    /// address.
+    fn keep_state(&mut self, existing: usize, state: FmuState) -> Outcome<usize> {
+        if existing != 0 {
+            let slot = self.states.get_mut(&existing).ok_or_else(|| {
+                Failure::error("*FMUstate is neither NULL nor a state of this instance")
+            })?;
+            **slot = state;
+            return Ok(existing);
+        }
+        let boxed = Box::new(state);
+        let address = &*boxed as *const FmuState as usize;
+        self.states.insert(address, boxed);
+        Ok(address)
+    }
+
+    fn state(&self, address: usize) -> Outcome<&FmuState> {
+        self.states
+            .get(&address)
+            .map(|b| &**b)
+            .ok_or_else(|| Failure::error("the FMUstate is not a live state of this instance"))
+    }
+
+    /// fmi2GetFMUstate.
+    pub fn get_state(&mut self, existing: usize) -> Outcome<usize> {
+        let state = self.capture();
+        self.keep_state(existing, state)
+    }
+
+    /// fmi2SetFMUstate: all or nothing.
+    pub fn set_state(&mut self, address: usize) -> Outcome {
+        let state = self.state(address)?.clone();
+        self.restore(state)
+    }
+
+    fn restore(&mut self, state: FmuState) -> Outcome {
+        let crane = match &state.crane {
+            Some(snapshot) => {
+                let reusable =
+                    |c: &Option<Crane>| c.as_ref().is_some_and(|c| *c.parameters() == state.params);
+                let mut crane = if reusable(&self.crane) {
+                    self.crane.clone().expect("checked")
+                } else if reusable(&self.provisional) {
+                    self.provisional.clone().expect("checked")
+                } else {
+                    Crane::new(&state.params).map_err(|e| {
+                        Failure::error(format!("the state's model cannot be built: {e}"))
+                    })?
+                };
+                crane
+                    .restore(snapshot)
+                    .map_err(|e| Failure::error(format!("the state cannot be restored: {e}")))?;
+                Some(crane)
+            }
+            None => None,
+        };
+        if crane.is_some()
+            || self
+                .provisional
+                .as_ref()
+                .is_some_and(|c| *c.parameters() != state.params)
+        {
+            self.provisional = None;
+        }
+        self.crane = crane;
+        self.phase = state.phase;
+        self.params = state.params;
+        self.inputs = state.inputs;
+        self.start_time = state.start_time;
+        self.stop_time = state.stop_time;
+        Ok(Fmi2Status::Ok)
+    }
+
+    /// fmi2FreeFMUstate.
+    pub fn free_state(&mut self, address: usize) -> Outcome {
+        self.states
+            .remove(&address)
+            .ok_or_else(|| Failure::error("the FMUstate is not a live state of this instance"))?;
+        Ok(Fmi2Status::Ok)
+    }
+
+    /// fmi2SerializeFMUstate's bytes for a state.
+    pub fn serialize(&self, address: usize) -> Outcome<Vec<u8>> {
+        Ok(self.state(address)?.to_bytes())
+    }
+
+    /// fmi2DeSerializeFMUstate: validates the bytes and keeps the state like
+    /// fmi2GetFMUstate.
+    pub fn deserialize(&mut self, bytes: &[u8], existing: usize) -> Outcome<usize> {
+        let state = FmuState::from_bytes(bytes).map_err(Failure::error)?;
+        self.keep_state(existing, state)
+    }
+
+    /// Number of FMU states currently held.
+    pub fn state_count(&self) -> usize {
+        self.states.len()
+    }
+
+    /// The parameters in effect.
+    pub fn parameters(&self) -> &CraneParameters {
+        &self.params
+    }
+}
