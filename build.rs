@@ -434,7 +434,11 @@ fn generate(text: &str) -> Result<(), String> {
     let version = std::env::var("CARGO_PKG_VERSION").expect("cargo sets CARGO_PKG_VERSION");
     let guid = guid(text, &version);
     let out_dir = std::env::var("OUT_DIR").expect("cargo sets OUT_DIR");
-    let described = text.replacen(GUID_PLACEHOLDER, &guid, 1);
+    let described = text.replacen(
+        &format!("guid=\"{GUID_PLACEHOLDER}\""),
+        &format!("guid=\"{guid}\""),
+        1,
+    );
     let xml_path = Path::new(&out_dir).join("modelDescription.xml");
     std::fs::write(&xml_path, described).map_err(|e| e.to_string())?;
 

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- The one list of the FMU's variables. build.rs reads it, checks it and generates the Rust
-     value-reference table; packaging replaces @GUID@ with the guid derived from this file
+     value-reference table; the guid attribute is filled in with the guid derived from this file
      (guid attribute aside) and the crate version. Value references are unique across types. -->
 <fmiModelDescription
   fmiVersion="2.0"

@@ -1,1 +1,160 @@
-fn main() {}
+//! `cargo run --release -p packaging`: builds the release cdylib and writes
+//! `target/fmu/GantryCrane.fmu` (modelDescription.xml with this build's guid,
+//! binaries/linux64/GantryCrane.so, documentation/index.html).
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+
+use gantry_crane::fmi::{Causality, VarType, GUID, MODEL_DESCRIPTION, VARIABLES};
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, DateTime, ZipWriter};
+
+fn main() -> ExitCode {
+    match run() {
+        Ok(path) => {
+            println!("{}", path.display());
+            ExitCode::SUCCESS
+        }
+        Err(message) => {
+            eprintln!("packaging failed: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run() -> Result<PathBuf, String> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .ok_or("packaging/ has no parent")?
+        .to_path_buf();
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root.join("target"));
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    eprintln!("packaging: building the release cdylib");
+    let status = Command::new(cargo)
+        .current_dir(&root)
+        .args(["build", "--release", "-p", "gantry-crane", "--lib"])
+        .status()
+        .map_err(|e| format!("cannot run cargo: {e}"))?;
+    if !status.success() {
+        return Err(format!("cargo build --release failed ({status})"));
+    }
+    let library = target.join("release").join("libgantry_crane.so");
+    let binary = std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
+    // The binary and the model description must come from the same build: the guid that
+    // fmi2Instantiate checks is compiled into both.
+    if !binary.windows(GUID.len()).any(|w| w == GUID.as_bytes()) {
+        return Err(format!(
+            "{} does not contain guid {GUID}: rebuild (the packaging tool and the library \
+             were built from different sources)",
+            library.display()
+        ));
+    }
+    let out_dir = target.join("fmu");
+    std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    let fmu = out_dir.join("GantryCrane.fmu");
+    let partial = out_dir.join("GantryCrane.fmu.partial");
+    write_archive(&partial, &binary).map_err(|e| format!("{}: {e}", partial.display()))?;
+    std::fs::rename(&partial, &fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
+    eprintln!("packaging: wrote {} (guid {GUID})", fmu.display());
+    Ok(fmu)
+}
+
+fn write_archive(path: &Path, binary: &[u8]) -> Result<(), Box<dyn std::error::Error>> {
+    let file = std::fs::File::create(path)?;
+    let mut zip = ZipWriter::new(file);
+    // A fixed timestamp: the same sources give the same archive.
+    let options = SimpleFileOptions::default()
+        .compression_method(CompressionMethod::Deflated)
+        .last_modified_time(DateTime::default())
+        .unix_permissions(0o644);
+    zip.start_file("modelDescription.xml", options)?;
+    zip.write_all(MODEL_DESCRIPTION.as_bytes())?;
+    zip.start_file(
+        "binaries/linux64/GantryCrane.so",
+        options.unix_permissions(0o755),
+    )?;
+    zip.write_all(binary)?;
+    zip.start_file("documentation/index.html", options)?;
+    zip.write_all(documentation().as_bytes())?;
+    zip.finish()?;
+    Ok(())
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+/// documentation/index.html: what the model is, how it behaves as an FMU, every variable.
+fn documentation() -> String {
+    let mut rows = String::new();
+    for v in &VARIABLES {
+        let start = match v.start {
+            Some(gantry_crane::fmi::table::Start::Real(x)) => format!("{x}"),
+            Some(gantry_crane::fmi::table::Start::Integer(n)) => format!("{n}"),
+            Some(gantry_crane::fmi::table::Start::Boolean(b)) => format!("{b}"),
+            None => String::new(),
+        };
+        rows.push_str(&format!(
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            escape(v.name),
+            v.vr,
+            type_name(v.ty),
+            v.causality.name(),
+            start,
+            escape(v.unit.unwrap_or("")),
+            escape(v.description)
+        ));
+    }
+    let count = |c: Causality| VARIABLES.iter().filter(|v| v.causality == c).count();
+    format!(
+        r#"<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>GantryCrane FMU</title>
+<style>body{{font-family:sans-serif;max-width:70em;margin:auto}}table{{border-collapse:collapse}}
+td,th{{border:1px solid #ccc;padding:2px 6px;text-align:left}}</style></head><body>
+<h1>GantryCrane</h1>
+<p>FMI 2.0 Co-Simulation FMU of the nonlinear vibration of a moving gantry crane: a 3D
+finite-element portal frame (top beam and two columns), a trolley travelling along the top
+beam, a gantry travelling along the rails, and a hoisted payload swinging on its cable.
+Outputs are in SI units, Z up, angles in rad. guid <code>{GUID}</code>.</p>
+<h2>Use</h2>
+<ul>
+<li>{params} parameters (fixed: set them before <code>fmi2ExitInitializationMode</code>),
+{calc} calculated parameters, {inputs} inputs (used when the matching mode is "input"),
+{outputs} outputs.</li>
+<li>Default experiment: 0 to 30 s, step 0.01 s. Any positive communication step is accepted
+and split into internal steps of <code>solver.dt</code>.</li>
+<li>The model is built at <code>fmi2ExitInitializationMode</code>; invalid parameters are an
+<code>fmi2Error</code> whose log message names the variable, and the instance stays in
+initialization mode. Getters work in initialization mode.</li>
+<li>A refused call (wrong state, unknown value reference, a value a variable cannot take, a
+parameter set after initialization, a non-finite input, a wrong communication point, a
+non-positive step) returns <code>fmi2Error</code>, logs why and changes nothing.</li>
+<li>A failed <code>fmi2DoStep</code> returns <code>fmi2Error</code> and leaves the instance at
+its last good state (retry, or restore an FMU state). <code>fmi2Discard</code> is never
+returned by <code>fmi2DoStep</code>.</li>
+<li>FMU states can be got, set, serialized and deserialized (also into another instance of the
+same build); serialized states carry a magic, a format version, the guid and a checksum.</li>
+<li>Errors are always logged (category <code>logStatusError</code>); <code>logStatusWarning</code>,
+<code>logEvents</code> and <code>logCalls</code> follow <code>loggingOn</code> and
+<code>fmi2SetDebugLogging</code>.</li>
+</ul>
+<h2>Variables</h2>
+<table><tr><th>name</th><th>value reference</th><th>type</th><th>causality</th><th>start</th><th>unit</th><th>description</th></tr>
+{rows}</table>
+</body></html>
+"#,
+        params = count(Causality::Parameter),
+        calc = count(Causality::CalculatedParameter),
+        inputs = count(Causality::Input),
+        outputs = count(Causality::Output),
+    )
+}
+
+fn type_name(t: VarType) -> &'static str {
+    t.name()
+}

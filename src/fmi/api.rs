@@ -209,10 +209,11 @@ pub unsafe extern "C" fn fmi2Instantiate(
         match guid {
             Some(g) if g == GUID => {}
             other => {
+                let other = other.map_or("NULL".to_string(), |g| format!("{g:?}"));
                 return refuse(format!(
-                    "fmuGUID {other:?} does not match this binary's guid {GUID}: the model \
+                    "fmuGUID {other} does not match this binary's guid {GUID}: the model \
                      description and the binary come from different builds"
-                ))
+                ));
             }
         }
         // Resources are optional for this model: a location it cannot read is a warning.
