@@ -1,0 +1,489 @@
+//! The FMI boundary through the real cdylib: symbols, instantiation, the state machine,
+//! variable access and every refusal with its message.
+
+mod common;
+
+use common::*;
+use gantry_crane::fmi::{Causality, VarType, VARIABLES};
+use gantry_crane::model::{Crane, CraneParameters};
+
+#[test]
+fn all_34_functions_are_exported_unprefixed() {
+    let fmu = Fmu::load();
+    for name in ALL_FUNCTIONS {
+        let symbol = format!("{name}\0");
+        let f: Result<libloading::Symbol<unsafe extern "C" fn()>, _> =
+            unsafe { fmu.lib.get(symbol.as_bytes()) };
+        assert!(f.is_ok(), "{name} is not exported");
+    }
+    assert_eq!(fmu.version(), "2.0");
+    assert_eq!(fmu.types_platform(), "default");
+}
+
+#[test]
+fn instantiate_refuses_a_wrong_guid_model_exchange_and_a_null_name_with_a_message() {
+    let fmu = Fmu::load();
+    let (inst, log) = fmu.instantiate_raw(
+        Some("a"),
+        1,
+        Some("{00000000-0000-0000-0000-000000000000}"),
+        None,
+        false,
+    );
+    assert!(inst.is_none());
+    assert!(
+        log.iter().any(|m| m.status == ERROR
+            && m.text.contains("fmuGUID")
+            && m.category == "logStatusError"),
+        "{log:?}"
+    );
+    let (inst, log) = fmu.instantiate_raw(Some("a"), 1, None, None, false);
+    assert!(inst.is_none() && log[0].text.contains("NULL"), "{log:?}");
+    let (inst, log) = fmu.instantiate_raw(Some("a"), 0, Some(gantry_crane::fmi::GUID), None, false);
+    assert!(
+        inst.is_none() && log[0].text.contains("Co-Simulation"),
+        "{log:?}"
+    );
+    let (inst, log) = fmu.instantiate_raw(None, 1, Some(gantry_crane::fmi::GUID), None, false);
+    assert!(
+        inst.is_none() && log[0].text.contains("instanceName"),
+        "{log:?}"
+    );
+}
+
+#[test]
+fn instantiate_accepts_every_resource_location_form_and_any_name() {
+    let fmu = Fmu::load();
+    for uri in [
+        None,
+        Some(""),
+        Some("file:///tmp/x%20y/resources"),
+        Some("file:/tmp/x/resources/"),
+        Some("file:////tmp/x/resources"),
+        Some("file://localhost/tmp/x/resources"),
+    ] {
+        let name = "/home/ecos/models/GantryCrane.fmu %s %n ünïcode";
+        let (inst, log) =
+            fmu.instantiate_raw(Some(name), 1, Some(gantry_crane::fmi::GUID), uri, true);
+        let inst = inst.unwrap_or_else(|| panic!("{uri:?}: {log:?}"));
+        assert!(log.iter().all(|m| m.status == OK), "{uri:?}: {log:?}");
+        assert_eq!(
+            inst.set_real(&[vr("frame.L")], &[f64::NAN]),
+            OK,
+            "parameters are checked at exit"
+        );
+        assert_eq!(inst.set_real(&[vr("frame.L")], &[12.0]), OK);
+        inst.initialize();
+        assert_eq!(inst.do_step(0.0, 0.01), OK);
+        assert_eq!(inst.set_real(&[vr("frame.L")], &[1.0]), ERROR);
+        let log = inst.log.take();
+        assert!(
+            log.iter()
+                .all(|m| m.instance == name.replace('%', "\u{FF05}")),
+            "{log:?}"
+        );
+    }
+    // A location that is not a file URI is a warning only: the model reads no resources.
+    let (inst, log) = fmu.instantiate_raw(
+        Some("w"),
+        1,
+        Some(gantry_crane::fmi::GUID),
+        Some("http://x/y"),
+        true,
+    );
+    assert!(inst.is_some());
+    assert!(
+        log.iter()
+            .any(|m| m.status == WARNING && m.text.contains("not a file: URI")),
+        "{log:?}"
+    );
+}
+
+#[test]
+fn a_null_callbacks_pointer_and_null_components_are_tolerated() {
+    let fmu = Fmu::load();
+    let c = fmu.instantiate_without_callbacks();
+    assert!(!c.is_null());
+    assert_eq!(fmu.enter_raw(c), OK);
+    assert_eq!(
+        fmu.do_step_raw(c, 0.0, 0.01),
+        ERROR,
+        "refused without a logger to tell"
+    );
+    fmu.free_raw(c);
+    fmu.free_raw(std::ptr::null_mut());
+    assert_eq!(fmu.do_step_raw(std::ptr::null_mut(), 0.0, 0.01), ERROR);
+    assert_eq!(fmu.enter_raw(std::ptr::null_mut()), ERROR);
+}
+
+#[test]
+fn a_run_through_the_c_abi_equals_the_in_process_model_bit_for_bit() {
+    let fmu = Fmu::load();
+    let inst = fmu.instantiate("run");
+    inst.initialize();
+    let mut crane = Crane::new(&CraneParameters::default()).unwrap();
+    assert_eq!(output_bits(&inst), model_output_bits(&crane), "at t = 0");
+    let h = 0.01;
+    for (k, outputs) in run(&inst, 0.0, h, 200).into_iter().enumerate() {
+        crane.do_step(h).unwrap();
+        assert_eq!(outputs, model_output_bits(&crane), "after step {}", k + 1);
+    }
+    let (s, t) = inst.real_status(2);
+    assert_eq!((s, t.to_bits()), (OK, crane.time().to_bits()));
+}
+
+#[test]
+fn parameters_read_back_the_model_defaults_and_calculated_values_match_in_init_mode() {
+    let fmu = Fmu::load();
+    let inst = fmu.instantiate("init");
+    assert_eq!(inst.setup(0.0, Some(30.0)), OK);
+    assert_eq!(inst.enter(), OK);
+    let crane = Crane::new(&CraneParameters::default()).unwrap();
+    let c = crane.calculated();
+    let (s, values) = inst.get_real(&[
+        vr("frame.f1"),
+        vr("frame.f2"),
+        vr("damping.alphaM"),
+        vr("damping.betaK"),
+        vr("static.midspanZ"),
+    ]);
+    assert_eq!(s, OK);
+    let expected = [c.f1, c.f2, c.alpha_m, c.beta_k, c.static_midspan_z];
+    assert_eq!(
+        values.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+        expected.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+    );
+    let (s, n) = inst.get_integer(&[vr("frame.nDof"), vr("frame.nTop"), vr("trolley.mode")]);
+    assert_eq!((s, n), (OK, vec![c.n_dof as i32, 30, 1]));
+    assert_eq!(
+        output_bits(&inst),
+        model_output_bits(&crane),
+        "outputs in initialization mode"
+    );
+    for ty in [VarType::Real, VarType::Integer, VarType::Boolean] {
+        let all = vrs(ty, None);
+        let s = match ty {
+            VarType::Real => inst.get_real(&all).0,
+            VarType::Integer => inst.get_integer(&all).0,
+            VarType::Boolean => inst.get_boolean(&all).0,
+        };
+        assert_eq!(
+            s, OK,
+            "libcosim reads every {ty:?} variable in initialization mode"
+        );
+    }
+    assert_eq!(inst.exit(), OK);
+}
+
+#[test]
+fn calls_in_a_disallowed_state_are_refused_with_a_message_and_change_nothing() {
+    let fmu = Fmu::load();
+    let inst = fmu.instantiate("states");
+    // Instantiated.
+    assert_eq!(inst.do_step(0.0, 0.01), ERROR);
+    inst.expect_error(&["fmi2DoStep", "not allowed", "instantiated"]);
+    assert_eq!(inst.exit(), ERROR);
+    inst.expect_error(&["fmi2ExitInitializationMode"]);
+    assert_eq!(inst.terminate(), ERROR);
+    inst.expect_error(&["fmi2Terminate"]);
+    assert_eq!(inst.get_real(&[vr("midspan.z")]).0, ERROR);
+    inst.expect_error(&["fmi2GetReal", "instantiated"]);
+    assert_eq!(inst.status(0), ERROR);
+    inst.expect_error(&["fmi2GetStatus"]);
+    assert_eq!(inst.cancel_step(), ERROR);
+    inst.expect_error(&["fmi2CancelStep", "synchronously"]);
+    // Initialization mode.
+    assert_eq!(inst.setup(0.0, None), OK);
+    assert_eq!(inst.enter(), OK);
+    assert_eq!(inst.setup(0.0, None), ERROR);
+    inst.expect_error(&["fmi2SetupExperiment", "initialization mode"]);
+    assert_eq!(inst.enter(), ERROR);
+    inst.expect_error(&["fmi2EnterInitializationMode"]);
+    assert_eq!(inst.do_step(0.0, 0.01), ERROR);
+    inst.expect_error(&["fmi2DoStep"]);
+    assert_eq!(inst.get_output_derivatives(), ERROR);
+    inst.expect_error(&["fmi2GetRealOutputDerivatives"]);
+    assert_eq!(inst.exit(), OK);
+    // Step complete.
+    assert_eq!(inst.exit(), ERROR);
+    inst.expect_error(&["fmi2ExitInitializationMode", "step complete"]);
+    assert_eq!(inst.do_step(0.0, 0.01), OK);
+    assert_eq!(inst.cancel_step(), ERROR);
+    inst.expect_error(&["fmi2CancelStep"]);
+    // Terminated: reading still works, stepping does not.
+    assert_eq!(inst.terminate(), OK);
+    assert_eq!(inst.get_real(&[vr("midspan.z")]).0, OK);
+    assert_eq!(inst.do_step(0.01, 0.01), ERROR);
+    inst.expect_error(&["fmi2DoStep", "terminated"]);
+    assert_eq!(inst.terminate(), ERROR);
+    inst.expect_error(&["fmi2Terminate"]);
+    assert_eq!(
+        inst.set_real(&[vr("trolley.accelerationIn")], &[1.0]),
+        ERROR
+    );
+    inst.expect_error(&["fmi2SetReal", "terminated"]);
+    // Reset: freshly instantiated again.
+    assert_eq!(inst.reset(), OK);
+    assert_eq!(inst.do_step(0.0, 0.01), ERROR);
+    inst.expect_error(&["instantiated"]);
+    inst.initialize();
+    assert_eq!(inst.do_step(0.0, 0.01), OK);
+}
+
+#[test]
+fn a_parameter_set_after_initialization_is_an_error_naming_it_and_the_instance_steps_on() {
+    let fmu = Fmu::load();
+    let inst = fmu.instantiate("late");
+    inst.initialize();
+    assert_eq!(inst.set_real(&[vr("payload.mass")], &[100.0]), ERROR);
+    inst.expect_error(&[
+        "payload.mass",
+        "fixed parameter",
+        "fmi2ExitInitializationMode",
+    ]);
+    assert_eq!(inst.set_integer(&[vr("frame.nTop")], &[10]), ERROR);
+    inst.expect_error(&["frame.nTop"]);
+    assert_eq!(inst.set_boolean(&[vr("options.planar")], &[1]), ERROR);
+    inst.expect_error(&["options.planar"]);
+    assert_eq!(inst.get_real(&[vr("payload.mass")]), (OK, vec![400.0]));
+    assert_eq!(inst.do_step(0.0, 0.01), OK);
+}
+
+#[test]
+fn invalid_parameters_are_reported_at_exit_naming_the_variable_and_can_be_corrected() {
+    let fmu = Fmu::load();
+    let cases: [(&str, f64); 5] = [
+        ("payload.mass", -1.0),
+        ("hoist.length0", 0.0),
+        ("trolley.mass", f64::NAN),
+        ("material.E", f64::INFINITY),
+        ("solver.dt", -0.01),
+    ];
+    for (name, bad) in cases {
+        let inst = fmu.instantiate("bad");
+        assert_eq!(inst.setup(0.0, None), OK);
+        assert_eq!(
+            inst.set_real(&[vr(name)], &[bad]),
+            OK,
+            "{name}: sets are checked at exit"
+        );
+        assert_eq!(inst.enter(), OK);
+        assert_eq!(inst.get_real(&[vr("frame.f1")]).0, ERROR, "{name}");
+        inst.expect_error(&[name, "frame.f1"]);
+        assert_eq!(inst.exit(), ERROR, "{name}");
+        inst.expect_error(&["fmi2ExitInitializationMode", name]);
+        let default = gantry_crane::fmi::VARIABLES
+            .iter()
+            .find(|v| v.name == name)
+            .unwrap()
+            .start;
+        let Some(gantry_crane::fmi::table::Start::Real(x)) = default else {
+            panic!()
+        };
+        assert_eq!(inst.set_real(&[vr(name)], &[x]), OK);
+        assert_eq!(inst.exit(), OK, "{name}: corrected in initialization mode");
+    }
+    let inst = fmu.instantiate("zero elements");
+    assert_eq!(inst.set_integer(&[vr("frame.nTop")], &[0]), OK);
+    assert_eq!(inst.enter(), OK);
+    assert_eq!(inst.exit(), ERROR);
+    inst.expect_error(&["frame.nTop"]);
+    assert_eq!(inst.set_integer(&[vr("frame.nLeg")], &[-3]), ERROR);
+    inst.expect_error(&["frame.nLeg", "-3"]);
+}
+
+#[test]
+fn out_of_range_mode_codes_are_refused_naming_the_variable_and_the_codes() {
+    let fmu = Fmu::load();
+    let inst = fmu.instantiate("modes");
+    assert_eq!(inst.enter(), OK);
+    for (name, code, allowed) in [
+        ("trolley.mode", 4, "3 (input)"),
+        ("gantry.mode", -1, "0 (none)"),
+        ("payload.model", 2, "1 (linear)"),
+        ("hoist.mode", 7, "1 (input)"),
+    ] {
+        let (_, before) = inst.get_integer(&[vr(name)]);
+        assert_eq!(inst.set_integer(&[vr(name)], &[code]), ERROR);
+        inst.expect_error(&[name, &code.to_string(), allowed]);
+        assert_eq!(inst.get_integer(&[vr(name)]).1, before, "{name} unchanged");
+    }
+}
+
+#[test]
+fn non_finite_inputs_are_refused_naming_the_input_and_leave_it_unchanged() {
+    let fmu = Fmu::load();
+    let inst = fmu.instantiate("inputs");
+    inst.initialize();
+    let input = vr("trolley.accelerationIn");
+    assert_eq!(inst.set_real(&[input], &[0.5]), OK);
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        assert_eq!(inst.set_real(&[input], &[bad]), ERROR);
+        inst.expect_error(&["trolley.accelerationIn", "finite"]);
+    }
+    // A set of several values is all or nothing.
+    assert_eq!(
+        inst.set_real(
+            &[vr("gantry.accelerationIn"), vr("hoist.accelerationIn")],
+            &[0.25, f64::NAN]
+        ),
+        ERROR
+    );
+    inst.expect_error(&["hoist.accelerationIn"]);
+    assert_eq!(
+        inst.get_real(&[input, vr("gantry.accelerationIn")]),
+        (OK, vec![0.5, 0.0])
+    );
+    assert_eq!(inst.do_step(0.0, 0.01), OK);
+}
+
+#[test]
+fn wrong_communication_points_and_bad_step_sizes_are_refused_and_the_instance_steps_on() {
+    let fmu = Fmu::load();
+    let inst = fmu.instantiate("steps");
+    assert_eq!(inst.setup(0.0, Some(1.0)), OK);
+    assert_eq!(inst.enter(), OK);
+    assert_eq!(inst.exit(), OK);
+    assert_eq!(inst.do_step(0.5, 0.01), ERROR);
+    inst.expect_error(&["currentCommunicationPoint", "0.5"]);
+    assert_eq!(inst.do_step(f64::NAN, 0.01), ERROR);
+    inst.expect_error(&["currentCommunicationPoint"]);
+    for h in [-0.01, 0.0, f64::NAN, f64::INFINITY] {
+        assert_eq!(inst.do_step(0.0, h), ERROR, "h = {h}");
+        inst.expect_error(&["communicationStepSize"]);
+    }
+    assert_eq!(inst.real_status(2), (OK, 0.0));
+    // Variable steps that are not multiples of anything, and a point off in the last bits.
+    let mut t = 0.0;
+    for h in [0.01, 0.003, 0.1 / 3.0, 0.01] {
+        assert_eq!(inst.do_step(t * (1.0 + 1e-15), h), OK);
+        t += h;
+    }
+    assert_eq!(inst.do_step(t, 2.0), ERROR, "past the stop time");
+    inst.expect_error(&["stopTime"]);
+}
+
+#[test]
+fn unknown_and_mistyped_value_references_and_null_arrays_are_refused() {
+    let fmu = Fmu::load();
+    let inst = fmu.instantiate("vrs");
+    inst.initialize();
+    assert_eq!(inst.get_real(&[9999]).0, ERROR);
+    inst.expect_error(&["9999", "does not exist"]);
+    assert_eq!(inst.get_real(&[vr("frame.nTop")]).0, ERROR);
+    inst.expect_error(&["frame.nTop", "Integer", "not a Real"]);
+    assert_eq!(inst.get_boolean(&[vr("midspan.z")]).0, ERROR);
+    inst.expect_error(&["midspan.z"]);
+    assert_eq!(inst.set_real(&[vr("midspan.z")], &[1.0]), ERROR);
+    inst.expect_error(&["midspan.z", "output"]);
+    assert_eq!(inst.set_real(&[vr("frame.f1")], &[1.0]), ERROR);
+    inst.expect_error(&["frame.f1", "calculatedParameter"]);
+    assert_eq!(inst.get_real(&[]), (OK, vec![]));
+    assert_eq!(inst.get_string(&[]), OK);
+    assert_eq!(inst.get_string(&[vr("midspan.z")]), ERROR);
+    inst.expect_error(&["String"]);
+    assert_eq!(inst.set_string(&[1]), ERROR);
+    inst.expect_error(&["String"]);
+    let f: libloading::Symbol<
+        unsafe extern "C" fn(*mut std::ffi::c_void, *const u32, usize, *mut f64) -> i32,
+    > = unsafe { fmu.lib.get(b"fmi2GetReal\0") }.unwrap();
+    assert_eq!(
+        unsafe { f(inst.c, std::ptr::null(), 1, std::ptr::null_mut()) },
+        ERROR
+    );
+    inst.expect_error(&["NULL"]);
+}
+
+#[test]
+fn derivatives_and_unavailable_statuses_answer_as_a_synchronous_fmu_without_them() {
+    let fmu = Fmu::load();
+    let inst = fmu.instantiate("derivatives");
+    inst.initialize();
+    assert_eq!(inst.directional_derivative(), ERROR);
+    inst.expect_error(&["providesDirectionalDerivative"]);
+    assert_eq!(inst.set_input_derivatives(), ERROR);
+    inst.expect_error(&["canInterpolateInputs"]);
+    assert_eq!(inst.get_output_derivatives(), ERROR);
+    inst.expect_error(&["maxOutputDerivativeOrder"]);
+    assert_eq!(inst.do_step(0.0, 0.01), OK);
+    assert_eq!(inst.status(0), DISCARD);
+    assert_eq!(inst.string_status(1), DISCARD);
+    assert_eq!(inst.integer_status(0), DISCARD);
+    assert_eq!(inst.real_status(0).0, DISCARD);
+    assert_eq!(inst.real_status(2), (OK, 0.01));
+    assert_eq!(inst.boolean_status(3), (OK, 0));
+    let log = inst.log.take();
+    assert!(
+        log.iter().filter(|m| m.status == DISCARD).count() >= 4,
+        "every discard says why: {log:?}"
+    );
+}
+
+#[test]
+fn debug_logging_switches_categories_and_errors_are_always_logged() {
+    let fmu = Fmu::load();
+    let (inst, _) =
+        fmu.instantiate_raw(Some("quiet"), 1, Some(gantry_crane::fmi::GUID), None, false);
+    let inst = inst.unwrap();
+    assert_eq!(inst.set_debug_logging(true, &["logCalls"]), OK);
+    inst.initialize();
+    assert_eq!(inst.do_step(0.0, 0.01), OK);
+    let log = inst.log.take();
+    assert!(
+        log.iter()
+            .any(|m| m.category == "logCalls" && m.text.contains("fmi2DoStep")),
+        "{log:?}"
+    );
+    assert_eq!(inst.set_debug_logging(false, &[]), OK);
+    assert_eq!(inst.do_step(0.01, 0.01), OK);
+    assert!(inst.log.take().is_empty());
+    assert_eq!(inst.do_step(5.0, 0.01), ERROR);
+    inst.expect_error(&["currentCommunicationPoint"]);
+    assert_eq!(inst.set_debug_logging(true, &["logNonsense"]), ERROR);
+    inst.expect_error(&["logNonsense", "logStatusWarning"]);
+    assert_eq!(inst.set_debug_logging(true, &["logAll"]), OK);
+    assert_eq!(
+        inst.set_debug_logging(true, &["logEvents", "logStatusWarning"]),
+        OK
+    );
+}
+
+#[test]
+fn reset_restores_defaults_and_a_rerun_is_identical() {
+    let fmu = Fmu::load();
+    let inst = fmu.instantiate("reset");
+    inst.initialize();
+    let first = run(&inst, 0.0, 0.01, 50);
+    assert_eq!(inst.terminate(), OK);
+    assert_eq!(inst.reset(), OK);
+    assert_eq!(inst.set_real(&[vr("payload.mass")], &[10.0]), OK);
+    assert_eq!(inst.reset(), OK);
+    assert_eq!(inst.setup(0.0, None), OK);
+    assert_eq!(inst.enter(), OK);
+    assert_eq!(
+        inst.get_real(&[vr("payload.mass")]),
+        (OK, vec![400.0]),
+        "reset restores the defaults"
+    );
+    assert_eq!(inst.exit(), OK);
+    assert_eq!(run(&inst, 0.0, 0.01, 50), first);
+}
+
+#[test]
+fn every_variable_is_readable_in_every_state_after_initialization() {
+    let fmu = Fmu::load();
+    let inst = fmu.instantiate("readable");
+    inst.initialize();
+    assert_eq!(inst.do_step(0.0, 0.01), OK);
+    for v in &VARIABLES {
+        let s = match v.ty {
+            VarType::Real => inst.get_real(&[v.vr]).0,
+            VarType::Integer => inst.get_integer(&[v.vr]).0,
+            VarType::Boolean => inst.get_boolean(&[v.vr]).0,
+        };
+        assert_eq!(s, OK, "{}", v.name);
+        if v.causality == Causality::Parameter {
+            assert!(v.start.is_some());
+        }
+    }
+}
