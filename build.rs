@@ -60,7 +60,7 @@ fn attributes(e: &BytesStart) -> Result<BTreeMap<String, String>, String> {
     Ok(map)
 }
 
-struct Parsed {
+pub struct Parsed {
     root: BTreeMap<String, String>,
     cosim: BTreeMap<String, String>,
     units: BTreeMap<String, BTreeSet<String>>,
@@ -71,7 +71,7 @@ struct Parsed {
     default_experiment: BTreeMap<String, String>,
 }
 
-fn parse(text: &str) -> Result<Parsed, String> {
+pub fn parse(text: &str) -> Result<Parsed, String> {
     let mut reader = Reader::from_str(text);
     let mut p = Parsed {
         root: BTreeMap::new(),
@@ -191,7 +191,7 @@ fn parse(text: &str) -> Result<Parsed, String> {
 }
 
 /// Checks everything the FMI 2.0 standard and this project's rules demand of the file.
-fn check(p: &Parsed) -> Result<(), String> {
+pub fn check(p: &Parsed) -> Result<(), String> {
     let want =
         |map: &BTreeMap<String, String>, key: &str, value: &str, what: &str| match map.get(key) {
             Some(v) if v == value => Ok(()),
@@ -402,7 +402,7 @@ fn fnv1a(basis: u64, bytes: &[u8]) -> u64 {
 
 /// A guid from the file's text (which carries the placeholder, never a guid) and the crate
 /// version: any change of the variable list or the version gives another guid.
-fn guid(text: &str, version: &str) -> String {
+pub fn guid(text: &str, version: &str) -> String {
     let content = format!("{text}\0{version}");
     let a = fnv1a(0xcbf2_9ce4_8422_2325, content.as_bytes());
     let b = fnv1a(0x6c62_272e_07bb_0142, content.as_bytes());
