@@ -34,7 +34,9 @@ fn main() {
         let row: Vec<String> = outputs
             .iter()
             .map(|v| {
-                let Binding::Output(f) = binding(v.var) else { unreachable!("an output") };
+                let Binding::Output(f) = binding(v.var) else {
+                    unreachable!("an output")
+                };
                 let x = match f(crane.outputs()) {
                     Value::Real(x) => x,
                     Value::Boolean(b) => f64::from(u8::from(b)),

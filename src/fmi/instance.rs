@@ -180,7 +180,7 @@ impl Instance {
         crane
             .set_inputs(self.inputs)
             .map_err(|e| Failure::error(e.to_string()))?;
-        self.forward_events(&mut crane);
+        forward_events(&self.logger, &mut crane);
         self.crane = Some(crane);
         self.phase = Phase::StepComplete;
         Ok(Fmi2Status::Ok)
@@ -190,20 +190,6 @@ impl Instance {
     pub fn terminate(&mut self) -> Outcome {
         self.phase = Phase::Terminated;
         Ok(Fmi2Status::Ok)
-    }
-
-    fn forward_events(&self, crane: &mut Crane) {
-        for event in crane.take_events() {
-            let (status, category) = match event.level {
-                EventLevel::Info => (Fmi2Status::Ok, Category::Events),
-                EventLevel::Warning => (Fmi2Status::Warning, Category::StatusWarning),
-            };
-            self.logger.log(
-                status,
-                category,
-                &format!("t = {} s: {}", event.time, event.message),
-            );
-        }
     }
 
     fn lookup(vr: u32, ty: VarType) -> Outcome<&'static Variable> {
@@ -354,7 +340,7 @@ impl Instance {
             .expect("a model exists in step complete");
         let result = crane.set_inputs(inputs).and_then(|()| crane.do_step(h));
         let mut crane = self.crane.take().expect("present");
-        self.forward_events(&mut crane);
+        forward_events(&self.logger, &mut crane);
         self.crane = Some(crane);
         result.map_err(|e| {
             Failure::error(format!(
@@ -477,5 +463,20 @@ impl Instance {
     /// The parameters in effect.
     pub fn parameters(&self) -> &CraneParameters {
         &self.params
+    }
+}
+
+/// Passes the model's events to the logger: notes as logEvents, guard rails as warnings.
+fn forward_events(logger: &Logger, crane: &mut Crane) {
+    for event in crane.take_events() {
+        let (status, category) = match event.level {
+            EventLevel::Info => (Fmi2Status::Ok, Category::Events),
+            EventLevel::Warning => (Fmi2Status::Warning, Category::StatusWarning),
+        };
+        logger.log(
+            status,
+            category,
+            &format!("t = {} s: {}", event.time, event.message),
+        );
     }
 }
