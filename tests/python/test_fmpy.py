@@ -1,6 +1,7 @@
 """The packaged FMU through fmpy: validation, the default experiment against the in-process
 Rust model and against fmpy's low-level API, FMU states, reset, threads."""
 
+import pathlib
 import subprocess
 import threading
 
@@ -139,3 +140,28 @@ def test_eight_instances_in_threads_agree_with_one(md, unzipdir, outputs):
     for k in range(8):
         assert results[k] == expected, f"thread {k}"
         slaves[k].free()
+
+
+def test_the_archive_has_the_fmi2_layout_and_documents_every_variable(fmu, md):
+    import zipfile
+
+    with zipfile.ZipFile(fmu) as z:
+        names = set(z.namelist())
+        assert {"modelDescription.xml", "binaries/linux64/GantryCrane.so", "documentation/index.html"} <= names
+        doc = z.read("documentation/index.html").decode()
+        xml = z.read("modelDescription.xml").decode()
+    assert "@GUID@" not in xml and md.guid in xml
+    assert md.guid in doc
+    for v in md.modelVariables:
+        assert f"<code>{v.name}</code>" in doc, v.name
+
+
+def test_fmpy_command_line_simulate_runs(fmu, tmp_path):
+    import sys
+
+    out = tmp_path / "cli.csv"
+    fmpy_cli = pathlib.Path(sys.executable).parent / "fmpy"
+    subprocess.run([str(fmpy_cli), "simulate", fmu, "--output-file", str(out)], check=True)
+    lines = out.read_text().splitlines()
+    assert lines[0].startswith('"time","midspan.x"')
+    assert float(lines[-1].split(",")[0]) == 30.0
