@@ -10,8 +10,15 @@ use gantry_crane::model::structures::{straight_beam, BeamSupports};
 const LENGTH: f64 = 12.0;
 
 fn beam_frequencies(supports: BeamSupports, elements: usize) -> Vec<f64> {
-    let (frame, _) = straight_beam(LENGTH, elements, Material::STEEL, Section::IPE_300, supports, true)
-        .unwrap();
+    let (frame, _) = straight_beam(
+        LENGTH,
+        elements,
+        Material::STEEL,
+        Section::IPE_300,
+        supports,
+        true,
+    )
+    .unwrap();
     let matrices = StructuralMatrices::assemble(&frame);
     let modes = lowest_modes(&matrices, 3).unwrap();
     (0..3).map(|i| modes.angular_frequency(i)).collect()
@@ -20,7 +27,8 @@ fn beam_frequencies(supports: BeamSupports, elements: usize) -> Vec<f64> {
 fn euler_bernoulli(beta_l: [f64; 3]) -> Vec<f64> {
     let s = Section::IPE_300;
     let m = Material::STEEL;
-    let scale = (m.youngs_modulus * s.inertia_in_plane / (m.density * s.area * LENGTH.powi(4))).sqrt();
+    let scale =
+        (m.youngs_modulus * s.inertia_in_plane / (m.density * s.area * LENGTH.powi(4))).sqrt();
     beta_l.iter().map(|b| b * b * scale).collect()
 }
 
@@ -45,7 +53,11 @@ fn check_case(supports: BeamSupports, beta_l: [f64; 3]) {
         assert!(e.abs() < 1e-4, "{supports:?} mode {}: error {e}", n + 1);
         // The consistent mass matrix bounds the frequencies from above (Rayleigh–Ritz).
         // The tabulated beta_n L are rounded to 7 digits, so allow that much below.
-        assert!(*e > -2e-7, "{supports:?} mode {}: below the exact value, {e}", n + 1);
+        assert!(
+            *e > -2e-7,
+            "{supports:?} mode {}: below the exact value, {e}",
+            n + 1
+        );
     }
 }
 
@@ -75,7 +87,17 @@ fn frequency_error_falls_as_h_to_the_fourth() {
     for n in 0..3 {
         let (r1, r2) = (coarse[n] / fine[n], fine[n] / finer[n]);
         let order = r2.log2();
-        println!("mode {}: errors {:.3e} {:.3e} {:.3e}, ratios {r1:.2} {r2:.2}, order {order:.3}", n + 1, coarse[n], fine[n], finer[n]);
-        assert!((order - 4.0).abs() < 0.1, "mode {}: observed order {order}", n + 1);
+        println!(
+            "mode {}: errors {:.3e} {:.3e} {:.3e}, ratios {r1:.2} {r2:.2}, order {order:.3}",
+            n + 1,
+            coarse[n],
+            fine[n],
+            finer[n]
+        );
+        assert!(
+            (order - 4.0).abs() < 0.1,
+            "mode {}: observed order {order}",
+            n + 1
+        );
     }
 }

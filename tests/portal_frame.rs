@@ -39,7 +39,13 @@ fn lowest_modes_match_model_md() {
     let (_, m3) = modes(false, 2);
     let (_, m2) = modes(true, 2);
     let f = |m: &Modes, i| m.frequency_hz(i);
-    println!("3D: {} {}  planar: {} {}", f(&m3, 0), f(&m3, 1), f(&m2, 0), f(&m2, 1));
+    println!(
+        "3D: {} {}  planar: {} {}",
+        f(&m3, 0),
+        f(&m3, 1),
+        f(&m2, 0),
+        f(&m2, 1)
+    );
     assert!((f(&m3, 0) - 0.59).abs() < 0.005);
     assert!((f(&m3, 1) - 0.96).abs() < 0.005);
     assert!((f(&m2, 0) - 3.87).abs() < 0.005);
@@ -71,13 +77,19 @@ fn planar_frequencies_are_the_in_plane_subset_of_the_3d_frame() {
         .map(|i| m3.frequency_hz(i))
         .collect();
     assert!(in_plane.len() >= 6, "in-plane modes among 40: {in_plane:?}");
-    for i in 0..6 {
-        let rel = (in_plane[i] - m2.frequency_hz(i)).abs() / m2.frequency_hz(i);
-        assert!(rel < 1e-9, "mode {i}: 3D {} vs planar {}", in_plane[i], m2.frequency_hz(i));
+    for (i, &f3) in in_plane.iter().enumerate().take(6) {
+        let f2 = m2.frequency_hz(i);
+        assert!(
+            (f3 - f2).abs() / f2 < 1e-9,
+            "mode {i}: 3D {f3} vs planar {f2}"
+        );
     }
     // and every other 3D mode is purely out of plane.
     for i in 0..m3.len() {
         let share = out_of_plane_share(&frame3, &m3.shapes[i]);
-        assert!(share < 1e-8 || share > 1.0 - 1e-8, "mode {i} mixes planes: {share}");
+        assert!(
+            !(1e-8..=1.0 - 1e-8).contains(&share),
+            "mode {i} mixes planes: {share}"
+        );
     }
 }

@@ -16,9 +16,15 @@ fn rel(a: f64, b: f64) -> f64 {
 #[test]
 fn cantilever_tip_deflection_is_pl3_over_3ei_and_twist_tl_over_gj() {
     let (l, p, t) = (12.0, 1000.0, 250.0);
-    let (frame, _) =
-        straight_beam(l, 20, Material::STEEL, Section::IPE_300, BeamSupports::Cantilever, false)
-            .unwrap();
+    let (frame, _) = straight_beam(
+        l,
+        20,
+        Material::STEEL,
+        Section::IPE_300,
+        BeamSupports::Cantilever,
+        false,
+    )
+    .unwrap();
     let tip = frame.node_count() - 1;
     let matrices = StructuralMatrices::assemble(&frame);
     let mut load = vec![0.0; frame.free_dof_count()];
@@ -33,15 +39,27 @@ fn cantilever_tip_deflection_is_pl3_over_3ei_and_twist_tl_over_gj() {
     let w = nodal_value(&frame, &sol.q, tip, Dof::Uz);
     let v = nodal_value(&frame, &sol.q, tip, Dof::Uy);
     let phi = nodal_value(&frame, &sol.q, tip, Dof::RotX);
-    assert!(rel(w, -p * l.powi(3) / (3.0 * e * s.inertia_in_plane)) < 1e-9, "w = {w}");
-    assert!(rel(v, p * l.powi(3) / (3.0 * e * s.inertia_out_of_plane)) < 1e-9, "v = {v}");
-    assert!(rel(phi, t * l / (g * s.torsion_constant)) < 1e-9, "twist = {phi}");
+    assert!(
+        rel(w, -p * l.powi(3) / (3.0 * e * s.inertia_in_plane)) < 1e-9,
+        "w = {w}"
+    );
+    assert!(
+        rel(v, p * l.powi(3) / (3.0 * e * s.inertia_out_of_plane)) < 1e-9,
+        "v = {v}"
+    );
+    assert!(
+        rel(phi, t * l / (g * s.torsion_constant)) < 1e-9,
+        "twist = {phi}"
+    );
     // Tip slope P L^2 / (2 E I), dw/dx = -theta_Y.
     let slope = -nodal_value(&frame, &sol.q, tip, Dof::RotY);
     assert!(rel(slope, -p * l * l / (2.0 * e * s.inertia_in_plane)) < 1e-9);
     // The support carries the load: R_Z = +P, R_Y = -P, and the fixed-end moment.
     let r = matrices.supports.resultant_force(&sol.reactions);
-    assert!(rel(r[2], p) < 1e-9 && rel(r[1], -p) < 1e-9 && r[0].abs() < 1e-9 * p, "{r:?}");
+    assert!(
+        rel(r[2], p) < 1e-9 && rel(r[1], -p) < 1e-9 && r[0].abs() < 1e-9 * p,
+        "{r:?}"
+    );
 }
 
 struct Portal {
@@ -83,21 +101,30 @@ fn portal_midspan_deflection_matches_the_closed_form_with_column_shortening() {
     let d = PortalParameters::default();
     let e = d.material.youngs_modulus;
     let k = stiffness_ratio();
-    let bending = p * d.span.powi(3) / (96.0 * e * d.top_beam.inertia_in_plane) * (2.0 + k) / (1.0 + 2.0 * k);
+    let bending =
+        p * d.span.powi(3) / (96.0 * e * d.top_beam.inertia_in_plane) * (2.0 + k) / (1.0 + 2.0 * k);
     let shortening = p * d.height / (2.0 * e * d.legs.area);
 
     let mut load = vec![0.0; pf.frame.free_dof_count()];
     add_nodal_load(&pf.frame, pf.midspan, Dof::Uz, -p, &mut load);
     let sol = solve_static(&pf.matrices, &load).unwrap();
     let w = -nodal_value(&pf.frame, &sol.q, pf.midspan, Dof::Uz);
-    println!("mid-span deflection {w:.6e}, closed form {:.6e} (shortening {:.2e})", bending + shortening, shortening);
+    println!(
+        "mid-span deflection {w:.6e}, closed form {:.6e} (shortening {:.2e})",
+        bending + shortening,
+        shortening
+    );
     assert!(rel(w, bending + shortening) < 1e-3);
 
     // The same load applied through the contact shape functions at s = L/2 is the nodal load.
     let cp = pf.line.contact_point(d.span / 2.0, Travel::Forward);
     let mut distributed = vec![0.0; pf.frame.free_dof_count()];
-    cp.shape.distribute(&Vector3::new(0.0, 0.0, -p), &mut distributed);
-    assert!(distributed.iter().zip(&load).all(|(a, b)| (a - b).abs() < 1e-9 * p));
+    cp.shape
+        .distribute(&Vector3::new(0.0, 0.0, -p), &mut distributed);
+    assert!(distributed
+        .iter()
+        .zip(&load)
+        .all(|(a, b)| (a - b).abs() < 1e-9 * p));
     // and the contact interpolation reads the same deflection.
     assert!(rel(-cp.shape.interpolate(&sol.q)[2], w) < 1e-12);
 
@@ -127,13 +154,22 @@ fn sway(axial_stiffening: f64) -> (f64, f64) {
 fn portal_sway_matches_the_closed_form_and_axial_strain_explains_the_rest() {
     // Delta = F H^3 (2k + 3) / (12 E I_c (k + 6)), a formula that neglects axial strain.
     let (fe, closed) = sway(1.0);
-    println!("sway {fe:.6e}, closed form {closed:.6e}, relative {:.2e}", rel(fe, closed));
+    println!(
+        "sway {fe:.6e}, closed form {closed:.6e}, relative {:.2e}",
+        rel(fe, closed)
+    );
     assert!(rel(fe, closed) < 5e-3);
     // The remaining difference is axial strain: it falls as 1/EA (x100 stiffer, x100 closer) ...
     let (fe100, closed100) = sway(100.0);
     let ratio = rel(fe, closed) / rel(fe100, closed100);
-    println!("EA x 100: relative {:.3e}, ratio {ratio:.2}", rel(fe100, closed100));
-    assert!((ratio - 100.0).abs() < 2.0, "discrepancy is not axial: ratio {ratio}");
+    println!(
+        "EA x 100: relative {:.3e}, ratio {ratio:.2}",
+        rel(fe100, closed100)
+    );
+    assert!(
+        (ratio - 100.0).abs() < 2.0,
+        "discrepancy is not axial: ratio {ratio}"
+    );
     // ... and an axially near-rigid frame, as the formula assumes, agrees to better than 1e-5.
     // EA x 1e5 is used, not 1e6: at 1e6 the agreement stops at 1.2e-5, the round-off floor of
     // the solve (eps x cond(K), with cond(K) ~ 1e13 once EA/l is 1e6 x the bending stiffness).

@@ -41,8 +41,9 @@ impl StructuralMatrices {
     /// Assembles K and M of every element of the frame.
     pub fn assemble(frame: &Frame) -> Self {
         let n = frame.free_dof_count();
-        let element_dofs: Vec<[usize; 12]> =
-            (0..frame.elements.len()).map(|e| frame.element_dofs(e)).collect();
+        let element_dofs: Vec<[usize; 12]> = (0..frame.elements.len())
+            .map(|e| frame.element_dofs(e))
+            .collect();
 
         let free_pairs = element_dofs.iter().flat_map(|dofs| {
             let free: Vec<usize> = dofs.iter().filter_map(|&d| frame.free_index(d)).collect();
@@ -111,7 +112,8 @@ impl StructuralMatrices {
             .map(|&d| if d % DOFS_PER_NODE == axis { 1.0 } else { 0.0 })
             .collect();
         let mut load = vec![0.0; self.dim()];
-        self.pattern.mul_vec_add(&self.mass, -accel, &r_f, &mut load);
+        self.pattern
+            .mul_vec_add(&self.mass, -accel, &r_f, &mut load);
         self.supports.add_transposed_mass(axis, -accel, &mut load);
         load
     }
@@ -176,7 +178,8 @@ impl SupportRows {
             for p in self.row_ptr[r]..self.row_ptr[r + 1] {
                 let c = self.free_col[p];
                 let (k, m) = (self.k_rf[p], self.m_rf[p]);
-                sum += k * (q[c] + damping.beta_k * q_d[c]) + m * (damping.alpha_m * q_d[c] + a_f[c]);
+                sum +=
+                    k * (q[c] + damping.beta_k * q_d[c]) + m * (damping.alpha_m * q_d[c] + a_f[c]);
             }
             for p in self.rr_ptr[r]..self.rr_ptr[r + 1] {
                 sum += self.m_rr[p] * a_r[self.restrained_col[p]];

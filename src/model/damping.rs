@@ -23,7 +23,10 @@ impl Rayleigh {
     /// alpha_M = 2 w_i w_j (xi_i w_j - xi_j w_i) / (w_j^2 - w_i^2),
     /// beta_K = 2 (xi_j w_j - xi_i w_i) / (w_j^2 - w_i^2).
     pub fn fit(w_i: f64, xi_i: f64, w_j: f64, xi_j: f64) -> Result<Self, ModelError> {
-        for (name, w) in [("first fitted frequency", w_i), ("second fitted frequency", w_j)] {
+        for (name, w) in [
+            ("first fitted frequency", w_i),
+            ("second fitted frequency", w_j),
+        ] {
             if !(w.is_finite() && w > 0.0) {
                 return Err(ModelError::parameter(name, w, "a finite frequency > 0"));
             }

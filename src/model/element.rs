@@ -229,7 +229,10 @@ mod tests {
         let scale = k.abs().max();
         for d in rigid_body_modes(&e) {
             let f = k * d;
-            assert!(f.abs().max() < 1e-9 * scale, "rigid motion loads the element: {f}");
+            assert!(
+                f.abs().max() < 1e-9 * scale,
+                "rigid motion loads the element: {f}"
+            );
         }
     }
 

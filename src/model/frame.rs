@@ -155,7 +155,11 @@ impl FrameBuilder {
         let mut chain = vec![start];
         for i in 1..=divisions {
             let t = i as f64 / divisions as f64;
-            let position = if i == divisions { end } else { a + (end - a) * t };
+            let position = if i == divisions {
+                end
+            } else {
+                a + (end - a) * t
+            };
             chain.push(self.add_node(position));
         }
         for pair in chain.windows(2) {

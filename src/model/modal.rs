@@ -67,7 +67,9 @@ pub fn lowest_modes(matrices: &StructuralMatrices, count: usize) -> Result<Modes
         // Y = M X, X_new = K^-1 Y.
         for j in 0..q {
             let xj = x.col(j).try_as_col_major().unwrap().as_slice();
-            matrices.pattern.mul_vec(&matrices.mass, xj, column_mut(&mut y, j));
+            matrices
+                .pattern
+                .mul_vec(&matrices.mass, xj, column_mut(&mut y, j));
         }
         let mut x_new = y.clone();
         for j in 0..q {
@@ -76,10 +78,12 @@ pub fn lowest_modes(matrices: &StructuralMatrices, count: usize) -> Result<Modes
         let mut m_x = Mat::<f64>::zeros(n, q);
         for j in 0..q {
             let xj = x_new.col(j).try_as_col_major().unwrap().as_slice();
-            matrices.pattern.mul_vec(&matrices.mass, xj, column_mut(&mut m_x, j));
+            matrices
+                .pattern
+                .mul_vec(&matrices.mass, xj, column_mut(&mut m_x, j));
         }
-        let was_converged =
-            iteration > 1 && inverse_residual(&x, &y, &x_new, &m_x, &eigenvalues[..count]) < TOLERANCE;
+        let was_converged = iteration > 1
+            && inverse_residual(&x, &y, &x_new, &m_x, &eigenvalues[..count]) < TOLERANCE;
         // Rayleigh–Ritz: K_r = X_new^T K X_new = X_new^T Y, M_r = X_new^T M X_new.
         let k_r = symmetrised(x_new.transpose() * &y);
         let m_r = symmetrised(x_new.transpose() * &m_x);
@@ -131,9 +135,17 @@ fn generalised_eigen(k_r: &Mat<f64>, m_r: &Mat<f64>) -> Result<(Vec<f64>, Mat<f6
     let l = llt.L().to_owned();
     // A = L^-1 K_r L^-T.
     let mut a = k_r.clone();
-    faer::linalg::triangular_solve::solve_lower_triangular_in_place(l.as_ref(), a.as_mut(), faer::Par::Seq);
+    faer::linalg::triangular_solve::solve_lower_triangular_in_place(
+        l.as_ref(),
+        a.as_mut(),
+        faer::Par::Seq,
+    );
     let mut a_t = a.transpose().to_owned();
-    faer::linalg::triangular_solve::solve_lower_triangular_in_place(l.as_ref(), a_t.as_mut(), faer::Par::Seq);
+    faer::linalg::triangular_solve::solve_lower_triangular_in_place(
+        l.as_ref(),
+        a_t.as_mut(),
+        faer::Par::Seq,
+    );
     let a = symmetrised(a_t);
     let eig = a
         .self_adjoint_eigen(Side::Lower)

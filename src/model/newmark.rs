@@ -12,7 +12,7 @@ use std::sync::Arc;
 use nalgebra::{Matrix3, Vector3};
 
 use super::assembly::StructuralMatrices;
-use super::cholesky::{CholeskyFactor, SymbolicFactor};
+use super::cholesky::{CholeskyFactor, SymbolicFactor, MAX_RHS};
 use super::damping::Rayleigh;
 use super::error::ModelError;
 use super::point::PointShape;
@@ -70,10 +70,60 @@ pub struct PointResponse {
     pub force: Vector3<f64>,
 }
 
+/// Columns of A^-1 for the DOFs a point shape touches, `g_d = A^-1 e_d`: with them a step
+/// needs one sparse solve instead of four (`A^-1 N = sum_d e_d^T N g_d`).
+#[derive(Clone, Debug)]
+struct InfluenceColumns {
+    /// Factor slot and its generation the columns belong to.
+    key: Option<(usize, u64)>,
+    dofs: [usize; 12],
+    len: usize,
+    /// Column j (for `dofs[j]`) at `j * n..(j + 1) * n`.
+    columns: Vec<f64>,
+}
+
+impl InfluenceColumns {
+    fn new(n: usize) -> Self {
+        Self {
+            key: None,
+            dofs: [0; 12],
+            len: 0,
+            columns: vec![0.0; 12 * n],
+        }
+    }
+
+    /// True when the columns are for this factor and cover every DOF of the shape.
+    fn covers(&self, key: (usize, u64), shape: &PointShape) -> bool {
+        self.key == Some(key)
+            && shape
+                .entries()
+                .all(|(d, _)| self.dofs[..self.len].contains(&d))
+    }
+
+    /// Position of DOF d among the columns.
+    fn index(&self, d: usize) -> usize {
+        self.dofs[..self.len]
+            .iter()
+            .position(|&x| x == d)
+            .expect("covered DOF")
+    }
+}
+
+/// How the point's coupling columns `Z = A^-1 N` are available for the prepared solve.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Coupling {
+    /// No point: x = x0.
+    None,
+    /// Z solved directly as three extra right-hand sides.
+    Direct,
+    /// Z from the cached influence columns.
+    Cached,
+}
+
 /// Solution of `(A + N W N^T) x = b + N h` by Woodbury, from `x0 = A^-1 b` and `Z = A^-1 N`.
 #[derive(Clone, Debug)]
 struct LowRankSolve {
-    /// Columns: x0, then Z's three columns (n each).
+    /// Columns: x0, then (direct coupling) Z's three columns, n each.
     columns: Vec<f64>,
     shape: PointShape,
     /// N^T x0.
@@ -81,7 +131,7 @@ struct LowRankSolve {
     /// S = N^T Z (symmetric positive definite for SPD A).
     s: Matrix3<f64>,
     n: usize,
-    coupled: bool,
+    coupling: Coupling,
 }
 
 impl LowRankSolve {
@@ -92,41 +142,63 @@ impl LowRankSolve {
             n_x0: Vector3::zeros(),
             s: Matrix3::zeros(),
             n,
-            coupled: false,
+            coupling: Coupling::None,
         }
     }
 
-    /// Loads b and the columns of N as right-hand sides (before the solve).
-    fn load(&mut self, b: &[f64], shape: Option<&PointShape>) {
+    /// Loads b (and, for direct coupling, the columns of N) as right-hand sides.
+    fn load(&mut self, b: &[f64], shape: Option<&PointShape>, coupling: Coupling) {
         let n = self.n;
         self.columns[..n].copy_from_slice(b);
-        self.coupled = shape.is_some();
+        self.coupling = if shape.is_some() {
+            coupling
+        } else {
+            Coupling::None
+        };
         if let Some(shape) = shape {
             self.shape = *shape;
-            for axis in 0..3 {
-                let col = &mut self.columns[(axis + 1) * n..(axis + 2) * n];
-                shape.column_into(axis, col);
+            if coupling == Coupling::Direct {
+                for axis in 0..3 {
+                    let col = &mut self.columns[(axis + 1) * n..(axis + 2) * n];
+                    shape.column_into(axis, col);
+                }
             }
         }
     }
 
     /// Right-hand-side block to solve in place (1 or 4 columns).
     fn rhs_mut(&mut self) -> &mut [f64] {
-        let cols = if self.coupled { 4 } else { 1 };
+        let cols = if self.coupling == Coupling::Direct {
+            4
+        } else {
+            1
+        };
         &mut self.columns[..cols * self.n]
     }
 
     /// After the solve: N^T x0 and S = N^T Z.
-    fn finish_solve(&mut self) {
+    fn finish_solve(&mut self, influence: &InfluenceColumns) {
         let n = self.n;
         self.n_x0 = self.shape.interpolate(&self.columns[..n]);
-        if self.coupled {
-            let c = &self.columns;
-            let s = self
-                .shape
-                .project_columns([&c[n..2 * n], &c[2 * n..3 * n], &c[3 * n..4 * n]]);
-            self.s = 0.5 * (s + s.transpose());
-        }
+        let s = match self.coupling {
+            Coupling::None => return,
+            Coupling::Direct => {
+                let c = &self.columns;
+                self.shape
+                    .project_columns([&c[n..2 * n], &c[2 * n..3 * n], &c[3 * n..4 * n]])
+            }
+            Coupling::Cached => {
+                let mut s = Matrix3::zeros();
+                for (dj, nj) in self.shape.entries() {
+                    let g = &influence.columns[influence.index(dj) * n..][..n];
+                    for (di, ni) in self.shape.entries() {
+                        s += ni * nj.transpose() * g[di];
+                    }
+                }
+                s
+            }
+        };
+        self.s = 0.5 * (s + s.transpose());
     }
 
     /// Point value N^T x and the effective point force `h - W N^T x`.
@@ -140,13 +212,23 @@ impl LowRankSolve {
     }
 
     /// x = x0 + Z f.
-    fn solution_into(&self, f: &Vector3<f64>, x: &mut [f64]) {
+    fn solution_into(&self, f: &Vector3<f64>, influence: &InfluenceColumns, x: &mut [f64]) {
         let n = self.n;
         x.copy_from_slice(&self.columns[..n]);
-        if self.coupled {
-            for axis in 0..3 {
-                let z = &self.columns[(axis + 1) * n..(axis + 2) * n];
-                x.iter_mut().zip(z).for_each(|(xi, zi)| *xi += f[axis] * zi);
+        match self.coupling {
+            Coupling::None => {}
+            Coupling::Direct => {
+                for axis in 0..3 {
+                    let z = &self.columns[(axis + 1) * n..(axis + 2) * n];
+                    x.iter_mut().zip(z).for_each(|(xi, zi)| *xi += f[axis] * zi);
+                }
+            }
+            Coupling::Cached => {
+                for (d, row) in self.shape.entries() {
+                    let c = row.dot(f);
+                    let g = &influence.columns[influence.index(d) * n..][..n];
+                    x.iter_mut().zip(g).for_each(|(xi, gi)| *xi += c * gi);
+                }
             }
         }
     }
@@ -157,6 +239,8 @@ impl LowRankSolve {
 struct CachedFactor {
     dt: f64,
     last_used: u64,
+    /// Bumped at each refactorisation, so influence columns of an old factor are not reused.
+    generation: u64,
     factor: CholeskyFactor,
 }
 
@@ -175,13 +259,16 @@ pub struct Newmark {
     clock: u64,
     /// Scratch values of K_eff on the shared pattern.
     effective: Vec<f64>,
-    /// Newmark predictors A* = c0 q + c2 q_d + c3 q_dd and V* = c1 q + c4 q_d + c5 q_dd, with
-    /// q_dd(n+1) = c0 q(n+1) - A* and q_d(n+1) = c1 q(n+1) - V*.
+    /// Newmark predictor A* = c0 q + c2 q_d + c3 q_dd, with q_dd(n+1) = c0 q(n+1) - A*.
     a_star: Vec<f64>,
+    /// beta_K V*, V* = c1 q + c4 q_d + c5 q_dd the velocity predictor (q_d(n+1) = c1 q(n+1) - V*).
     v_star: Vec<f64>,
     b: Vec<f64>,
     scratch: Vec<f64>,
     solve: LowRankSolve,
+    influence: InfluenceColumns,
+    /// Factor and point DOFs of the previous coupled step: a repeat builds influence columns.
+    previous_request: Option<((usize, u64), [usize; 12], usize)>,
     /// Step length of the prepared step (0 when none is prepared).
     dt: f64,
     factorisations: usize,
@@ -202,6 +289,7 @@ impl Newmark {
             .map(|_| CachedFactor {
                 dt: f64::NAN,
                 last_used: 0,
+                generation: 0,
                 factor: CholeskyFactor::new(&symbolic),
             })
             .collect();
@@ -219,6 +307,8 @@ impl Newmark {
             b: vec![0.0; n],
             scratch: vec![0.0; n],
             solve: LowRankSolve::new(n),
+            influence: InfluenceColumns::new(n),
+            previous_request: None,
             dt: 0.0,
             factorisations: 0,
         })
@@ -270,6 +360,7 @@ impl Newmark {
         slot.factor
             .factorize(&self.symbolic, &m.pattern, &self.effective)?;
         slot.dt = dt;
+        slot.generation += 1;
         slot.last_used = self.clock;
         self.factorisations += 1;
         Ok(i)
@@ -293,36 +384,76 @@ impl Newmark {
         let (c2, c3) = (1.0 / (beta * dt), 0.5 / beta - 1.0);
         let (c4, c5) = (gamma / beta - 1.0, dt * (0.5 * gamma / beta - 1.0));
         let alpha_m = self.damping.alpha_m;
+        // b = f + M (A* + alpha_M V*) + K (beta_K V*): the load, inertia and damping parts.
+        let beta_k = self.damping.beta_k;
         for i in 0..load.len() {
             let (q, v, a) = (state.q[i], state.q_d[i], state.q_dd[i]);
-            self.a_star[i] = c0 * q + c2 * v + c3 * a;
-            self.v_star[i] = c1 * q + c4 * v + c5 * a;
+            let (a_star, v_star) = (c0 * q + c2 * v + c3 * a, c1 * q + c4 * v + c5 * a);
+            self.a_star[i] = a_star;
+            self.scratch[i] = a_star + alpha_m * v_star;
+            self.v_star[i] = beta_k * v_star;
         }
-        // b = f + beta_K K V* + M (A* + alpha_M V*).
         self.b.copy_from_slice(load);
         let m = &self.matrices;
-        m.pattern
-            .mul_vec_add(&m.stiffness, self.damping.beta_k, &self.v_star, &mut self.b);
-        for (w, (a, v)) in self.scratch.iter_mut().zip(self.a_star.iter().zip(&self.v_star)) {
-            *w = a + alpha_m * v;
-        }
-        m.pattern.mul_vec_add(&m.mass, 1.0, &self.scratch, &mut self.b);
+        m.pattern.mul_vec_add_pair(
+            &m.mass,
+            &self.scratch,
+            &m.stiffness,
+            &self.v_star,
+            &mut self.b,
+        );
 
-        self.solve.load(&self.b, point);
+        let coupling = match point {
+            Some(shape) => self.coupling_for(slot, shape),
+            None => Coupling::None,
+        };
+        self.solve.load(&self.b, point, coupling);
         let factor = &mut self.factors[slot].factor;
         factor.solve_in_place(&self.symbolic, self.solve.rhs_mut());
-        self.solve.finish_solve();
+        self.solve.finish_solve(&self.influence);
         self.dt = dt;
         Ok(())
     }
 
+    /// Cached influence columns when valid; built when the same factor and point DOFs repeat
+    /// (a trolley stays in an element for many steps); otherwise three direct solves (a cut
+    /// sub-step of odd length is used once).
+    fn coupling_for(&mut self, slot: usize, shape: &PointShape) -> Coupling {
+        let key = (slot, self.factors[slot].generation);
+        if self.influence.covers(key, shape) {
+            return Coupling::Cached;
+        }
+        let mut dofs = [0; 12];
+        let mut len = 0;
+        for (d, _) in shape.entries() {
+            dofs[len] = d;
+            len += 1;
+        }
+        let request = (key, dofs, len);
+        if self.previous_request != Some(request) {
+            self.previous_request = Some(request);
+            return Coupling::Direct;
+        }
+        let n = self.matrices.dim();
+        let columns = &mut self.influence.columns;
+        for (j, &d) in dofs[..len].iter().enumerate() {
+            let g = &mut columns[j * n..(j + 1) * n];
+            g.iter_mut().for_each(|v| *v = 0.0);
+            g[d] = 1.0;
+        }
+        let factor = &mut self.factors[slot].factor;
+        for chunk in columns[..len * n].chunks_mut(MAX_RHS * n) {
+            factor.solve_in_place(&self.symbolic, chunk);
+        }
+        self.influence.key = Some(key);
+        self.influence.dofs = dofs;
+        self.influence.len = len;
+        Coupling::Cached
+    }
+
     /// Stage 2: the point's motion at t_{n+1} if it carries inertia `inertia` (M_p, symmetric
     /// positive semi-definite) and force `force` (everything but -M_p N^T q_dd). Cheap: 3 x 3 only.
-    pub fn point_response(
-        &self,
-        inertia: &Matrix3<f64>,
-        force: &Vector3<f64>,
-    ) -> PointResponse {
+    pub fn point_response(&self, inertia: &Matrix3<f64>, force: &Vector3<f64>) -> PointResponse {
         let c0 = self.c0(self.dt);
         // N^T A*: the point's part of the acceleration predictor of the prepared step.
         let a_star_p = self.solve.shape.interpolate(&self.a_star);
@@ -343,7 +474,8 @@ impl Newmark {
         let NewmarkParameters { gamma, .. } = self.params;
         let c0 = self.c0(dt);
         // New displacement into b (scratch), then a and v from the Newmark relations.
-        self.solve.solution_into(point_force, &mut self.b);
+        self.solve
+            .solution_into(point_force, &self.influence, &mut self.b);
         for i in 0..self.b.len() {
             let q_new = self.b[i];
             let a_new = c0 * q_new - self.a_star[i];
@@ -381,15 +513,19 @@ impl Newmark {
         for (w, (q, v)) in self.scratch.iter_mut().zip(state.q.iter().zip(&state.q_d)) {
             *w = q + beta_k * v;
         }
-        m.pattern.mul_vec_add(&m.stiffness, -1.0, &self.scratch, &mut self.b);
-        m.pattern.mul_vec_add(&m.mass, -alpha_m, &state.q_d, &mut self.b);
-        self.solve.load(&self.b, point.map(|p| p.0));
+        m.pattern
+            .mul_vec_add(&m.stiffness, -1.0, &self.scratch, &mut self.b);
+        m.pattern
+            .mul_vec_add(&m.mass, -alpha_m, &state.q_d, &mut self.b);
+        self.solve
+            .load(&self.b, point.map(|p| p.0), Coupling::Direct);
         self.mass_factor
             .solve_in_place(&self.symbolic, self.solve.rhs_mut());
-        self.solve.finish_solve();
+        self.solve.finish_solve(&self.influence);
         let (inertia, force) = point.map_or((Matrix3::zeros(), Vector3::zeros()), |p| (*p.1, *p.2));
         let (acceleration, total_force) = self.solve.point(&inertia, &force);
-        self.solve.solution_into(&total_force, &mut state.q_dd);
+        self.solve
+            .solution_into(&total_force, &self.influence, &mut state.q_dd);
         PointResponse {
             displacement: point.map_or(Vector3::zeros(), |p| p.0.interpolate(&state.q)),
             acceleration,

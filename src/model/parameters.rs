@@ -292,7 +292,11 @@ impl CraneParameters {
         }
         for (name, m) in ["damping.mode1", "damping.mode2"].iter().zip(d.modes) {
             if !(1..=100).contains(&m) {
-                return Err(ModelError::parameter(*name, m, "a mode number from 1 to 100"));
+                return Err(ModelError::parameter(
+                    *name,
+                    m,
+                    "a mode number from 1 to 100",
+                ));
             }
         }
         if d.modes[0] == d.modes[1] {
@@ -318,7 +322,10 @@ impl CraneParameters {
         self.trolley.validate("trolley", ["s0", "s1"])?;
         self.gantry.validate("gantry", ["y0", "y1"])?;
         let span = self.portal.span;
-        for (name, s) in [("trolley.s0", self.trolley.start), ("trolley.s1", self.trolley.end)] {
+        for (name, s) in [
+            ("trolley.s0", self.trolley.start),
+            ("trolley.s1", self.trolley.end),
+        ] {
             if !(0.0..=span).contains(&s) {
                 return Err(ModelError::parameter(
                     name,
@@ -333,7 +340,11 @@ impl CraneParameters {
         for (name, a) in names.iter().zip(p.initial_angle) {
             check_finite(name, a)?;
             if a.abs() >= std::f64::consts::FRAC_PI_2 {
-                return Err(ModelError::parameter(*name, a, "an angle in (-pi/2, pi/2) rad"));
+                return Err(ModelError::parameter(
+                    *name,
+                    a,
+                    "an angle in (-pi/2, pi/2) rad",
+                ));
             }
         }
         check_finite("payload.omega0X", p.initial_rate[0])?;

@@ -28,7 +28,10 @@ impl Default for PointShape {
 impl PointShape {
     /// Adds the row of N for free DOF `dof` (its contribution to the X, Y, Z displacement).
     pub fn push(&mut self, dof: usize, row: Vector3<f64>) {
-        assert!(self.len < MAX_ENTRIES, "a point shape spans at most one element");
+        assert!(
+            self.len < MAX_ENTRIES,
+            "a point shape spans at most one element"
+        );
         self.dofs[self.len] = dof;
         self.rows[self.len] = row;
         self.len += 1;
@@ -36,7 +39,10 @@ impl PointShape {
 
     /// The (free DOF, row of N) pairs.
     pub fn entries(&self) -> impl Iterator<Item = (usize, &Vector3<f64>)> {
-        self.dofs[..self.len].iter().copied().zip(&self.rows[..self.len])
+        self.dofs[..self.len]
+            .iter()
+            .copied()
+            .zip(&self.rows[..self.len])
     }
 
     /// N^T q: the point's displacement (or velocity, acceleration) from a free-DOF vector.

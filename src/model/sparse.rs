@@ -82,6 +82,19 @@ impl Pattern {
         }
     }
 
+    /// out += A x + B y for two matrices on this pattern (one pass over the indices).
+    pub fn mul_vec_add_pair(&self, a: &[f64], x: &[f64], b: &[f64], y: &[f64], out: &mut [f64]) {
+        debug_assert!(a.len() == self.nnz() && b.len() == self.nnz());
+        for c in 0..self.n {
+            let (xc, yc) = (x[c], y[c]);
+            let range = self.col_ptr[c]..self.col_ptr[c + 1];
+            let rows = &self.row_idx[range.clone()];
+            for ((&r, &va), &vb) in rows.iter().zip(&a[range.clone()]).zip(&b[range]) {
+                out[r] += va * xc + vb * yc;
+            }
+        }
+    }
+
     /// x^T A y.
     pub fn bilinear(&self, values: &[f64], x: &[f64], y: &[f64]) -> f64 {
         let mut sum = 0.0;

@@ -35,9 +35,14 @@ pub fn solve_static(
     let zero = vec![0.0; q.len()];
     let mut reactions = vec![0.0; matrices.supports.len()];
     let no_base_motion = vec![0.0; matrices.supports.len()];
-    matrices
-        .supports
-        .reactions(&q, &zero, &zero, &no_base_motion, Rayleigh::NONE, &mut reactions);
+    matrices.supports.reactions(
+        &q,
+        &zero,
+        &zero,
+        &no_base_motion,
+        Rayleigh::NONE,
+        &mut reactions,
+    );
     Ok(StaticSolution { q, reactions })
 }
 

@@ -95,9 +95,23 @@ impl PortalParameters {
         let left = b.line_to(base_left, Vector3::new(0.0, 0.0, h), n_leg, x, m, self.legs)?;
         let corner_left = *left.last().expect("member has nodes");
         let first_top = b.element_count();
-        let top = b.line_to(corner_left, Vector3::new(l, 0.0, h), n_top, z, m, self.top_beam)?;
+        let top = b.line_to(
+            corner_left,
+            Vector3::new(l, 0.0, h),
+            n_top,
+            z,
+            m,
+            self.top_beam,
+        )?;
         let corner_right = *top.last().expect("member has nodes");
-        let right = b.line_to(corner_right, Vector3::new(l, 0.0, 0.0), n_leg, x, m, self.legs)?;
+        let right = b.line_to(
+            corner_right,
+            Vector3::new(l, 0.0, 0.0),
+            n_leg,
+            x,
+            m,
+            self.legs,
+        )?;
         let base_right = *right.last().expect("member has nodes");
         b.clamp(base_left).clamp(base_right).planar(self.planar);
         Ok(PortalFrame {
@@ -144,7 +158,14 @@ pub fn straight_beam(
 ) -> Result<(Frame, Vec<usize>), ModelError> {
     let mut b = FrameBuilder::new();
     let a = b.add_node(Vector3::zeros());
-    let nodes = b.line_to(a, Vector3::new(length, 0.0, 0.0), elements, Vector3::z(), material, section)?;
+    let nodes = b.line_to(
+        a,
+        Vector3::new(length, 0.0, 0.0),
+        elements,
+        Vector3::z(),
+        material,
+        section,
+    )?;
     let e = *nodes.last().expect("member has nodes");
     match supports {
         BeamSupports::SimplySupported => {

@@ -1,0 +1,74 @@
+//! The time-step hot path allocates nothing: a counting global allocator watches one
+//! Newmark step with the Woodbury point inertia and the contact-point evaluation.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+use std::sync::Arc;
+
+use gantry_crane::model::assembly::StructuralMatrices;
+use gantry_crane::model::contact::{BeamLine, Travel};
+use gantry_crane::model::damping::Rayleigh;
+use gantry_crane::model::newmark::{Newmark, NewmarkParameters, StructuralState};
+use gantry_crane::model::structures::PortalParameters;
+use nalgebra::{Matrix3, Vector3};
+
+struct Counting;
+
+thread_local! {
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+// SAFETY: forwards to the system allocator; the counter is thread-local and never allocates.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.with(|c| c.set(c.get() + 1));
+        // SAFETY: same contract as the caller's.
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: same contract as the caller's.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn allocations() -> usize {
+    ALLOCATIONS.with(|c| c.get())
+}
+
+#[test]
+fn a_newmark_step_with_point_inertia_allocates_nothing() {
+    let portal = PortalParameters::default().build().unwrap();
+    let line = BeamLine::new(&portal.frame, &portal.top_beam).unwrap();
+    let matrices = Arc::new(StructuralMatrices::assemble(&portal.frame));
+    let damping = Rayleigh {
+        alpha_m: 0.1,
+        beta_k: 1e-3,
+    };
+    let mut newmark =
+        Newmark::new(matrices.clone(), damping, NewmarkParameters::default()).unwrap();
+    let n = matrices.dim();
+    let mut state = StructuralState::at_rest(n);
+    let load = vec![0.0; n];
+    let inertia = Matrix3::identity() * 410.0;
+    let force = Vector3::new(0.0, 0.0, -4000.0);
+    // Warm up: the first step of each length factorises into preallocated storage.
+    for dt in [0.01, 0.004] {
+        let cp = line.contact_point(3.0, Travel::Forward);
+        newmark.prepare(&state, dt, &load, Some(&cp.shape)).unwrap();
+        let r = newmark.point_response(&inertia, &force);
+        newmark.finish(&mut state, &r.force);
+    }
+    let before = allocations();
+    for step in 0..100 {
+        let s = 3.0 + 0.05 * step as f64;
+        let cp = line.contact_point(s, Travel::Forward);
+        let dt = if step % 2 == 0 { 0.01 } else { 0.004 };
+        newmark.prepare(&state, dt, &load, Some(&cp.shape)).unwrap();
+        let r = newmark.point_response(&inertia, &force);
+        newmark.finish(&mut state, &r.force);
+    }
+    assert_eq!(allocations() - before, 0, "the step loop allocated");
+}
