@@ -150,8 +150,20 @@ impl BeamLine {
 
     /// The contact point at arc position s for a point moving in direction `travel`.
     pub fn contact_point(&self, s: f64, travel: Travel) -> ContactPoint {
-        let (index, xi) = self.locate(s, travel);
+        let (index, _) = self.locate(s, travel);
+        self.contact_point_in(index, s)
+    }
+
+    /// Number of elements along the line.
+    pub fn element_count(&self) -> usize {
+        self.elements.len()
+    }
+
+    /// The contact point at arc position s evaluated in element `index` (s clamped to it): the
+    /// shape functions of the element a step is taken in, also at its end nodes.
+    pub fn contact_point_in(&self, index: usize, s: f64) -> ContactPoint {
         let e = &self.elements[index];
+        let xi = ((s - e.start) / e.length).clamp(0.0, 1.0);
         let [n0, n1, n2] = local_shape_functions(xi, e.length);
         // N_global = T^T N_local R, one 3 x 3 block per node translation or rotation triple.
         let global = |n_local: &SMatrix<f64, 12, 3>| {

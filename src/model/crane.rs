@@ -1,46 +1,133 @@
 //! The coupled crane: portal frame, moving trolley, hoisted payload, drives (MODEL.md §3–§8).
 //!
-//! This is the model the FMU wraps. Its public face: build from [`CraneParameters`], set
-//! [`CraneInputs`], advance by communication steps with [`Crane::do_step`] (all or nothing: on an
-//! error the state is left at the last good step), read [`CraneOutputs`], save and restore a
-//! [`CraneSnapshot`].
+//! This is the model the FMU wraps. Build it from [`CraneParameters`], set [`CraneInputs`],
+//! advance by communication steps with [`Crane::do_step`] (all or nothing: on an error the state
+//! is left at the last good step), read [`CraneOutputs`], save and restore a [`CraneSnapshot`].
+//!
+//! Each communication step is split into equal internal steps, cut further wherever the forcing
+//! jumps (a drive's corner, an input change, the trolley crossing a node). Per internal step the
+//! structure (Newmark) and the payload (RK4) are iterated to convergence at the contact point, with
+//! trolley and payload inertia implicit in the structure's solve (MODEL.md §7).
 
+use std::sync::Arc;
+
+use nalgebra::Vector3;
+
+use super::assembly::StructuralMatrices;
+use super::contact::{BeamLine, ContactPoint, Travel};
+use super::coupling::{CarriageMotion, ContactDeformation, ContactLoad};
+use super::damping::Rayleigh;
 use super::error::ModelError;
-use super::outputs::{CalculatedParameters, CraneInputs, CraneOutputs, ModelEvent};
+use super::modal::lowest_modes;
+use super::motion::Kinematics;
+use super::newmark::{Newmark, NewmarkParameters};
+use super::outputs::{CalculatedParameters, CraneInputs, CraneOutputs, EventLevel, ModelEvent};
 use super::parameters::CraneParameters;
+use super::payload::{Cable, Payload};
+use super::snapshot::{CraneSnapshot, Forcing};
+use super::statics::solve_static;
+use super::structures::PortalFrame;
+
+/// Most internal steps one communication step may take (bounds the work of a single call).
+pub const MAX_INTERNAL_STEPS: usize = 10_000_000;
+
+/// The parts of the model that do not change while it runs.
+#[derive(Debug)]
+pub(super) struct Structure {
+    pub matrices: Arc<StructuralMatrices>,
+    pub line: BeamLine,
+    /// Interior node positions along the beam (where N' and N'' jump).
+    pub interior_nodes: Vec<f64>,
+    /// Free-DOF load per unit gantry acceleration, -(M r_Y) (zero with gantry inertia off).
+    pub gantry_load: Vec<f64>,
+    /// M_ff r_f + M_fr r_r: the structure's Y momentum per unit free acceleration.
+    pub gantry_momentum: Vec<f64>,
+    /// r_Y^T M r_Y: the structure's mass moved by the gantry drive.
+    pub structural_mass: f64,
+    pub self_weight: Vec<f64>,
+    /// Free and restrained Y-translation influence vectors.
+    pub r_free: Vec<f64>,
+    pub r_restrained: Vec<f64>,
+    /// The contact evaluated just behind and just ahead of mid-span (one element or two).
+    pub midspan: [ContactPoint; 2],
+}
 
 /// The crane model.
-#[derive(Clone, Debug)]
+#[derive(Debug)]
 pub struct Crane {
     params: CraneParameters,
     calculated: CalculatedParameters,
-    state: CraneSnapshot,
+    pub(super) structure: Structure,
+    newmark: Newmark,
+    pub(super) load: ContactLoad,
+    pub(super) state: CraneSnapshot,
     events: Vec<ModelEvent>,
-}
-
-/// The complete dynamic state of a crane: restoring it and stepping reproduces the original
-/// run bit for bit.
-#[derive(Clone, Debug, PartialEq)]
-pub struct CraneSnapshot {
-    time: f64,
-    inputs: CraneInputs,
-    outputs: CraneOutputs,
+    external: Vec<f64>,
+    cuts: Vec<f64>,
 }
 
 impl Crane {
     /// Builds the model and its initial state from validated parameters.
     pub fn new(params: &CraneParameters) -> Result<Self, ModelError> {
         params.validate()?;
-        Ok(Self {
-            params: *params,
-            calculated: CalculatedParameters::default(),
-            state: CraneSnapshot {
-                time: 0.0,
-                inputs: CraneInputs::default(),
-                outputs: CraneOutputs::default(),
+        let portal = params.portal.build()?;
+        let matrices = Arc::new(StructuralMatrices::assemble(&portal.frame));
+        let count = 2.max(params.damping.modes[0]).max(params.damping.modes[1]);
+        if count > matrices.dim() {
+            return Err(ModelError::parameter(
+                "damping.mode2",
+                count,
+                format!("a mode number up to frame.nDof = {}", matrices.dim()),
+            ));
+        }
+        let modes = lowest_modes(&matrices, count)?;
+        let d = &params.damping;
+        let damping = if d.by_frequency {
+            let w = d.frequencies.map(|f| 2.0 * std::f64::consts::PI * f);
+            Rayleigh::fit_equal(w[0], w[1], d.ratio)?
+        } else {
+            let w = d.modes.map(|m| modes.angular_frequency(m - 1));
+            Rayleigh::fit_equal(w[0], w[1], d.ratio)?
+        };
+        let mut newmark = Newmark::new(matrices.clone(), damping, NewmarkParameters::default())?;
+        newmark.set_nominal_step(params.solver.dt);
+        let structure = Structure::new(portal, matrices, params)?;
+        let gravity = Vector3::new(0.0, 0.0, -params.gravity);
+        let load = ContactLoad {
+            trolley_mass: params.trolley_mass,
+            payload: Payload {
+                mass: params.payload.mass,
+                model: params.payload.model,
+                gravity,
             },
+            convective: params.options.convective_terms,
+        };
+        let calculated = CalculatedParameters {
+            n_dof: structure.matrices.dim(),
+            f1: modes.frequency_hz(0),
+            f2: modes.frequency_hz(1),
+            alpha_m: damping.alpha_m,
+            beta_k: damping.beta_k,
+            static_midspan_z: structure.static_midspan_deflection(params)?,
+        };
+        let state = CraneSnapshot::initial(params, &structure)?;
+        let n = structure.matrices.dim();
+        let mut crane = Self {
+            params: *params,
+            calculated,
+            structure,
+            newmark,
+            load,
+            state,
             events: Vec::new(),
-        })
+            external: vec![0.0; n],
+            cuts: Vec::new(),
+        };
+        let inside = 0.5 * params.solver.dt;
+        let start = crane.forcing(0.0, inside);
+        crane.equilibrate(&start);
+        crane.update_outputs();
+        Ok(crane)
     }
 
     /// The parameters the model was built with.
@@ -70,12 +157,15 @@ impl Crane {
 
     /// Sets the drive inputs, held constant over the next communication step.
     pub fn set_inputs(&mut self, inputs: CraneInputs) -> Result<(), ModelError> {
-        if !inputs.is_finite() {
-            return Err(ModelError::parameter(
-                "accelerationIn",
-                format!("{inputs:?}"),
-                "finite accelerations",
-            ));
+        let named = [
+            ("trolley.accelerationIn", inputs.trolley_acceleration),
+            ("gantry.accelerationIn", inputs.gantry_acceleration),
+            ("hoist.accelerationIn", inputs.hoist_acceleration),
+        ];
+        for (name, value) in named {
+            if !value.is_finite() {
+                return Err(ModelError::parameter(name, value, "a finite acceleration"));
+            }
         }
         self.state.inputs = inputs;
         Ok(())
@@ -90,8 +180,264 @@ impl Crane {
                 "a finite value > 0",
             ));
         }
-        self.state.time += h;
+        let dt = self.params.solver.dt;
+        let steps = (h / dt * (1.0 - 1e-12)).ceil().max(1.0);
+        if steps > MAX_INTERNAL_STEPS as f64 {
+            return Err(ModelError::parameter(
+                "communication step",
+                h,
+                format!(
+                    "at most {MAX_INTERNAL_STEPS} internal steps of solver.dt = {dt} s per step"
+                ),
+            ));
+        }
+        let backup = self.state.clone();
+        let events_before = self.events.len();
+        match self.advance(h, steps as usize) {
+            Ok(()) => Ok(()),
+            Err(e) => {
+                self.state = backup;
+                self.events.truncate(events_before);
+                Err(e)
+            }
+        }
+    }
+
+    fn advance(&mut self, h: f64, steps: usize) -> Result<(), ModelError> {
+        let (t0, t1) = (self.state.time, self.state.time + h);
+        self.state.alarms.begin_step();
+        self.plan_inputs(t0, t1);
+        self.cut_points(t0, t1, steps);
+        let cuts = std::mem::take(&mut self.cuts);
+        let mut ta = t0;
+        let result = cuts
+            .iter()
+            .chain(std::iter::once(&t1))
+            .try_for_each(|&tb| {
+                let r = self.internal_step(ta, tb);
+                ta = tb;
+                r
+            });
+        self.cuts = cuts;
+        result?;
+        self.state.time = t1;
+        self.check_finite()?;
+        self.update_outputs();
         Ok(())
+    }
+
+    /// Input-mode drives take their acceleration for [t0, t1]; end stops are reported.
+    fn plan_inputs(&mut self, t0: f64, t1: f64) {
+        let inputs = self.state.inputs;
+        let s = &mut self.state;
+        if let Some(hit) = s.trolley.plan(t0, t1, inputs.trolley_acceleration) {
+            s.alarms.end_stop = true;
+            self.events.push(ModelEvent {
+                level: EventLevel::Warning,
+                time: hit.time,
+                message: format!(
+                    "the trolley reached its end stop at s = {} m and stopped there",
+                    hit.position
+                ),
+            });
+        }
+        if s.trolley.held_at_limit() {
+            s.alarms.end_stop = true;
+        }
+        s.gantry.plan(t0, t1, inputs.gantry_acceleration);
+        if let Some(hit) = s.hoist.plan(t0, t1, inputs.hoist_acceleration) {
+            self.events.push(ModelEvent {
+                level: EventLevel::Info,
+                time: hit.time,
+                message: format!(
+                    "the hoist reached the minimum cable length {} m and stopped",
+                    hit.position
+                ),
+            });
+        }
+    }
+
+    /// Internal step ends inside (t0, t1): the equal split, drive corners, node crossings.
+    fn cut_points(&mut self, t0: f64, t1: f64, steps: usize) {
+        let h = t1 - t0;
+        let cuts = &mut self.cuts;
+        cuts.clear();
+        cuts.extend((1..steps).map(|k| t0 + h * k as f64 / steps as f64));
+        let s = &self.state;
+        for drive in [&s.trolley, &s.gantry, &s.hoist] {
+            cuts.extend(drive.breakpoints(t0, t1));
+        }
+        s.trolley
+            .crossings(t0, t1, &self.structure.interior_nodes, cuts);
+        cuts.sort_by(f64::total_cmp);
+        // Points closer than this are one: no sliver steps from round-off.
+        let merge = 1e-9 * h / steps as f64;
+        let mut last = t0;
+        cuts.retain(|&t| {
+            let keep = t - last > merge && t1 - t > merge;
+            if keep {
+                last = t;
+            }
+            keep
+        });
+    }
+
+    /// Drive kinematics and contact element at time t on the segments in force at `inside`.
+    fn forcing(&self, t: f64, inside: f64) -> Forcing {
+        let s = &self.state;
+        let trolley = s.trolley.kinematics(t, inside);
+        let mid = s.trolley.kinematics(inside, inside);
+        let travel = Travel::of_speed(mid.velocity);
+        let (element, _) = self.structure.line.locate(mid.position, travel);
+        Forcing {
+            element,
+            trolley,
+            gantry: s.gantry.kinematics(t, inside),
+            hoist: s.hoist.kinematics(t, inside),
+        }
+    }
+
+    fn free_load(&mut self, gantry_acceleration: f64) {
+        let st = &self.structure;
+        for ((f, w), g) in self
+            .external
+            .iter_mut()
+            .zip(&st.self_weight)
+            .zip(&st.gantry_load)
+        {
+            *f = w + g * gantry_acceleration;
+        }
+    }
+
+    /// Accelerations in equilibrium with the forcing just after a jump (the state's a_n^+),
+    /// with the payload keeping its absolute velocity if the contact point's speed jumped.
+    fn equilibrate(&mut self, start: &Forcing) {
+        let previous = self.state.forcing;
+        let dv = Vector3::new(
+            start.trolley.velocity - previous.trolley.velocity,
+            start.gantry.velocity - previous.gantry.velocity,
+            0.0,
+        );
+        if previous.element != usize::MAX && dv != Vector3::zeros() {
+            self.state.swing = self.state.swing.after_support_velocity_jump(&dv, start.hoist.position);
+        }
+        let cp = self
+            .structure
+            .line
+            .contact_point_in(start.element, start.trolley.position);
+        let q = &self.state.structure;
+        let deformation = ContactDeformation {
+            slope: cp.slope.interpolate(&q.q),
+            slope_rate: cp.slope.interpolate(&q.q_d),
+            curvature: cp.curvature.interpolate(&q.q),
+        };
+        let motion = CarriageMotion {
+            trolley: start.trolley,
+            gantry: start.gantry,
+        };
+        let a_rigid = self.load.rigid_acceleration(&motion, &deformation);
+        let swing = self.state.swing;
+        let cable = cable_of(&start.hoist);
+        let inertia = self.load.inertia(&swing);
+        let force = self.load.force_on_beam(&swing, &cable, &a_rigid);
+        self.free_load(start.gantry.acceleration);
+        let response = self.newmark.equilibrate_acceleration(
+            &mut self.state.structure,
+            &self.external,
+            Some((&cp.shape, &inertia, &force)),
+        );
+        self.state.contact_acceleration = a_rigid + response.acceleration;
+        self.state.contact_force = response.force;
+        self.state.forcing = *start;
+    }
+
+    /// One internal step [ta, tb] with no jump inside.
+    fn internal_step(&mut self, ta: f64, tb: f64) -> Result<(), ModelError> {
+        let (dt, mid) = (tb - ta, 0.5 * (ta + tb));
+        let start = self.forcing(ta, mid);
+        if start.jumps_from(&self.state.forcing) {
+            self.equilibrate(&start);
+        }
+        let end = self.forcing(tb, mid);
+        let cp = self
+            .structure
+            .line
+            .contact_point_in(start.element, end.trolley.position);
+        self.free_load(end.gantry.acceleration);
+        self.newmark
+            .prepare(&self.state.structure, dt, &self.external, Some(&cp.shape))?;
+
+        let hoist = *self.state.hoist.segment_at(mid);
+        let cable = cable_of(&end.hoist);
+        let motion = CarriageMotion {
+            trolley: end.trolley,
+            gantry: end.gantry,
+        };
+        let (a_start, swing_start) = (self.state.contact_acceleration, self.state.swing);
+        let payload = self.load.payload;
+        let (mut a_c, mut force, mut swing) = (a_start, self.state.contact_force, swing_start);
+        let solver = self.params.solver;
+        let mut converged = solver.max_iterations == 1;
+        for _ in 0..solver.max_iterations {
+            if payload.is_present() {
+                swing = payload.advance(&swing_start, &hoist, ta, dt, &a_start, &a_c);
+            }
+            let guess = self.deformation(&cp, &force);
+            let a_rigid = self.load.rigid_acceleration(&motion, &guess);
+            let inertia = self.load.inertia(&swing);
+            let point_force = self.load.force_on_beam(&swing, &cable, &a_rigid);
+            let response = self.newmark.point_response(&inertia, &point_force);
+            force = response.force;
+            let deformation = self.deformation(&cp, &force);
+            let a_new = self.load.rigid_acceleration(&motion, &deformation) + response.acceleration;
+            let change = (a_new - a_c).norm();
+            a_c = a_new;
+            if change <= solver.tolerance * (a_c.norm() + self.params.gravity) {
+                converged = true;
+                break;
+            }
+        }
+        self.newmark.finish(&mut self.state.structure, &force);
+        let s = &mut self.state;
+        s.swing = swing;
+        s.contact_acceleration = a_c;
+        s.contact_force = force;
+        s.forcing = end;
+        s.forcing.element = start.element;
+        if !converged {
+            s.alarms.not_converged = true;
+        }
+        self.track_extremes(&cable);
+        Ok(())
+    }
+
+    /// N'^T q, N'^T q_d and N''^T q at t_{n+1} for a total contact force.
+    fn deformation(&self, cp: &ContactPoint, force: &Vector3<f64>) -> ContactDeformation {
+        let (slope, slope_rate, _) = self.newmark.functional_response(&cp.slope, force);
+        let (curvature, _, _) = self.newmark.functional_response(&cp.curvature, force);
+        ContactDeformation {
+            slope,
+            slope_rate,
+            curvature,
+        }
+    }
+
+    fn check_finite(&self) -> Result<(), ModelError> {
+        let s = &self.state;
+        let q = &s.structure;
+        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        if !(finite(&q.q) && finite(&q.q_d) && finite(&q.q_dd)) {
+            return Err(ModelError::NonFinite("structural displacement".into()));
+        }
+        if !(s.contact_acceleration.iter().all(|x| x.is_finite()) && s.swing.is_finite()) {
+            return Err(ModelError::NonFinite("payload swing".into()));
+        }
+        Ok(())
+    }
+
+    /// Rayleigh damping in use.
+    pub fn damping(&self) -> Rayleigh {
+        self.newmark.damping()
     }
 
     /// The complete dynamic state.
@@ -101,7 +447,9 @@ impl Crane {
 
     /// Restores a state taken from a crane with the same parameters.
     pub fn restore(&mut self, snapshot: &CraneSnapshot) -> Result<(), ModelError> {
+        snapshot.check_compatible(&self.params, self.structure.matrices.dim())?;
         self.state = snapshot.clone();
+        self.update_outputs();
         Ok(())
     }
 
@@ -109,46 +457,101 @@ impl Crane {
     pub fn take_events(&mut self) -> Vec<ModelEvent> {
         std::mem::take(&mut self.events)
     }
+
+    pub(super) fn push_event(&mut self, level: EventLevel, message: String) {
+        self.events.push(ModelEvent {
+            level,
+            time: self.state.time,
+            message,
+        });
+    }
 }
 
-impl CraneSnapshot {
-    /// Simulation time of the snapshot [s].
-    pub fn time(&self) -> f64 {
-        self.time
+/// The cable as the hoist's kinematics.
+pub(super) fn cable_of(hoist: &Kinematics) -> Cable {
+    Cable {
+        length: hoist.position,
+        rate: hoist.velocity,
+        acceleration: hoist.acceleration,
     }
+}
 
-    /// The state as a flat little-endian byte string (the FMU adds its own header).
-    pub fn to_bytes(&self) -> Vec<u8> {
-        let values = [
-            self.time,
-            self.inputs.trolley_acceleration,
-            self.inputs.gantry_acceleration,
-            self.inputs.hoist_acceleration,
-        ];
-        values.iter().flat_map(|v| v.to_le_bytes()).collect()
-    }
-
-    /// Reads a state written by [`to_bytes`](Self::to_bytes); rejects a wrong length.
-    pub fn from_bytes(bytes: &[u8]) -> Result<Self, ModelError> {
-        if bytes.len() != 32 {
-            return Err(ModelError::parameter(
-                "FMU state",
-                format!("{} bytes", bytes.len()),
-                "a state serialized by this model",
-            ));
-        }
-        let v: Vec<f64> = bytes
-            .chunks_exact(8)
-            .map(|c| f64::from_le_bytes(c.try_into().expect("8-byte chunk")))
+impl Structure {
+    fn new(
+        portal: PortalFrame,
+        matrices: Arc<StructuralMatrices>,
+        params: &CraneParameters,
+    ) -> Result<Self, ModelError> {
+        let line = BeamLine::new(&portal.frame, &portal.top_beam)?;
+        let nodes = line.node_positions();
+        let interior_nodes = nodes[1..nodes.len() - 1].to_vec();
+        let frame = &portal.frame;
+        let unit_gantry = matrices.rigid_body_inertia_load(frame, 1, 1.0);
+        let gantry_momentum: Vec<f64> = unit_gantry.iter().map(|v| -v).collect();
+        let gantry_load = if params.options.gantry_inertia {
+            unit_gantry
+        } else {
+            vec![0.0; matrices.dim()]
+        };
+        let self_weight = if params.options.self_weight {
+            matrices.rigid_body_inertia_load(frame, 2, params.gravity)
+        } else {
+            vec![0.0; matrices.dim()]
+        };
+        let r_free: Vec<f64> = frame
+            .free_dofs()
+            .iter()
+            .map(|&d| if d % 6 == 1 { 1.0 } else { 0.0 })
             .collect();
+        let r_restrained = matrices.supports.translation_influence(1);
+        let structural_mass = structural_mass(frame);
+        let half = 0.5 * params.portal.span;
+        let midspan = [
+            line.contact_point(half, Travel::Backward),
+            line.contact_point(half, Travel::Forward),
+        ];
         Ok(Self {
-            time: v[0],
-            inputs: CraneInputs {
-                trolley_acceleration: v[1],
-                gantry_acceleration: v[2],
-                hoist_acceleration: v[3],
-            },
-            outputs: CraneOutputs::default(),
+            matrices,
+            line,
+            interior_nodes,
+            gantry_load,
+            gantry_momentum,
+            structural_mass,
+            self_weight,
+            r_free,
+            r_restrained,
+            midspan,
         })
     }
+
+    /// Static mid-span deflection with trolley and payload at mid-span (`static.midspanZ`).
+    fn static_midspan_deflection(&self, params: &CraneParameters) -> Result<f64, ModelError> {
+        let q = self.static_deflection(params, 0.5 * params.portal.span)?;
+        Ok(self.midspan[1].shape.interpolate(&q)[2])
+    }
+
+    /// K q = N(s) f0 (+ self-weight): the trolley and payload weight at s.
+    pub(super) fn static_deflection(
+        &self,
+        params: &CraneParameters,
+        s: f64,
+    ) -> Result<Vec<f64>, ModelError> {
+        let mut load = self.self_weight.clone();
+        let weight = (params.trolley_mass + params.payload.mass) * params.gravity;
+        self.line
+            .contact_point(s, Travel::Forward)
+            .shape
+            .distribute(&Vector3::new(0.0, 0.0, -weight), &mut load);
+        Ok(solve_static(&self.matrices, &load)?.q)
+    }
 }
+
+/// Total mass of the frame (rho A l over all elements): r_Y^T M r_Y of the consistent mass.
+fn structural_mass(frame: &super::frame::Frame) -> f64 {
+    frame
+        .elements
+        .iter()
+        .map(|e| e.element.material.density * e.element.section.area * e.element.length)
+        .sum()
+}
+

@@ -18,6 +18,9 @@ pub enum ModelError {
     /// An iterative method did not converge.
     #[error("{0} did not converge")]
     NotConverged(String),
+    /// A step produced a value that is not a finite number; the state was left as it was.
+    #[error("the step would produce a non-finite {0}; the state is left at the last good step")]
+    NonFinite(String),
 }
 
 impl ModelError {

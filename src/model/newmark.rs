@@ -244,6 +244,9 @@ struct CachedFactor {
     factor: CholeskyFactor,
 }
 
+/// Relative difference within which a step length counts as the nominal one.
+const NOMINAL_TOLERANCE: f64 = 1e-12;
+
 /// How many distinct step lengths keep their factor (the nominal step and the cut sub-steps).
 const FACTOR_CACHE: usize = 3;
 
@@ -261,14 +264,15 @@ pub struct Newmark {
     effective: Vec<f64>,
     /// Newmark predictor A* = c0 q + c2 q_d + c3 q_dd, with q_dd(n+1) = c0 q(n+1) - A*.
     a_star: Vec<f64>,
-    /// beta_K V*, V* = c1 q + c4 q_d + c5 q_dd the velocity predictor (q_d(n+1) = c1 q(n+1) - V*).
+    /// Velocity predictor V* = c1 q + c4 q_d + c5 q_dd, with q_d(n+1) = c1 q(n+1) - V*.
     v_star: Vec<f64>,
+    damping_scratch: Vec<f64>,
+    /// Step lengths this close (relative) to it use its factor: master step jitter.
+    nominal_dt: f64,
     b: Vec<f64>,
     scratch: Vec<f64>,
     solve: LowRankSolve,
     influence: InfluenceColumns,
-    /// Factor and point DOFs of the previous coupled step: a repeat builds influence columns.
-    previous_request: Option<((usize, u64), [usize; 12], usize)>,
     /// Step length of the prepared step (0 when none is prepared).
     dt: f64,
     factorisations: usize,
@@ -306,9 +310,10 @@ impl Newmark {
             v_star: vec![0.0; n],
             b: vec![0.0; n],
             scratch: vec![0.0; n],
+            damping_scratch: vec![0.0; n],
+            nominal_dt: f64::NAN,
             solve: LowRankSolve::new(n),
             influence: InfluenceColumns::new(n),
-            previous_request: None,
             dt: 0.0,
             factorisations: 0,
         })
@@ -322,6 +327,16 @@ impl Newmark {
     /// Rayleigh damping in use.
     pub fn damping(&self) -> Rayleigh {
         self.damping
+    }
+
+    /// Sets the usual internal step: steps within 1e-12 of it (relative) reuse its factor.
+    pub fn set_nominal_step(&mut self, dt: f64) {
+        self.nominal_dt = dt;
+    }
+
+    /// Length of the prepared step (the nominal one when it was snapped to it).
+    pub fn prepared_step(&self) -> f64 {
+        self.dt
     }
 
     /// Number of numeric factorisations of K_eff so far (for benchmarks and tests).
@@ -378,6 +393,13 @@ impl Newmark {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(ModelError::parameter("time step", dt, "a finite value > 0"));
         }
+        // Steps that differ from the nominal one only in the last bits (a master's t(i+1) - t(i))
+        // are taken as the nominal step: a relative change of at most 1e-12 in the step length.
+        let dt = if (dt - self.nominal_dt).abs() <= NOMINAL_TOLERANCE * self.nominal_dt {
+            self.nominal_dt
+        } else {
+            dt
+        };
         let slot = self.effective_factor(dt)?;
         let NewmarkParameters { gamma, beta } = self.params;
         let (c0, c1) = (1.0 / (beta * dt * dt), gamma / (beta * dt));
@@ -390,8 +412,9 @@ impl Newmark {
             let (q, v, a) = (state.q[i], state.q_d[i], state.q_dd[i]);
             let (a_star, v_star) = (c0 * q + c2 * v + c3 * a, c1 * q + c4 * v + c5 * a);
             self.a_star[i] = a_star;
+            self.v_star[i] = v_star;
             self.scratch[i] = a_star + alpha_m * v_star;
-            self.v_star[i] = beta_k * v_star;
+            self.damping_scratch[i] = beta_k * v_star;
         }
         self.b.copy_from_slice(load);
         let m = &self.matrices;
@@ -399,7 +422,7 @@ impl Newmark {
             &m.mass,
             &self.scratch,
             &m.stiffness,
-            &self.v_star,
+            &self.damping_scratch,
             &mut self.b,
         );
 
@@ -415,9 +438,9 @@ impl Newmark {
         Ok(())
     }
 
-    /// Cached influence columns when valid; built when the same factor and point DOFs repeat
-    /// (a trolley stays in an element for many steps); otherwise three direct solves (a cut
-    /// sub-step of odd length is used once).
+    /// Influence columns for the point's DOFs under the factor in `slot`, built on a miss.
+    /// Always this path (never three direct solves) so that a step's result depends only on
+    /// its inputs, not on what was cached before: restoring a state replays bit for bit.
     fn coupling_for(&mut self, slot: usize, shape: &PointShape) -> Coupling {
         let key = (slot, self.factors[slot].generation);
         if self.influence.covers(key, shape) {
@@ -428,11 +451,6 @@ impl Newmark {
         for (d, _) in shape.entries() {
             dofs[len] = d;
             len += 1;
-        }
-        let request = (key, dofs, len);
-        if self.previous_request != Some(request) {
-            self.previous_request = Some(request);
-            return Coupling::Direct;
         }
         let n = self.matrices.dim();
         let columns = &mut self.influence.columns;
@@ -465,6 +483,38 @@ impl Newmark {
             acceleration: c0 * displacement - a_star_p,
             force: total_force,
         }
+    }
+
+    /// The motion at t_{n+1} of another point functional `shape^T q` (e.g. N' or N'' of the
+    /// contact) for a total point force `force` on the prepared step's point: value, rate and
+    /// second rate. Cheap: it touches only the shape's and the point's DOFs.
+    pub fn functional_response(
+        &self,
+        shape: &PointShape,
+        force: &Vector3<f64>,
+    ) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
+        let n = self.matrices.dim();
+        let mut value = shape.interpolate(&self.solve.columns[..n]);
+        match self.solve.coupling {
+            Coupling::None => {}
+            Coupling::Direct => {
+                for axis in 0..3 {
+                    let z = &self.solve.columns[(axis + 1) * n..(axis + 2) * n];
+                    value += shape.interpolate(z) * force[axis];
+                }
+            }
+            Coupling::Cached => {
+                for (d, row) in self.solve.shape.entries() {
+                    let g = &self.influence.columns[self.influence.index(d) * n..][..n];
+                    value += shape.interpolate(g) * row.dot(force);
+                }
+            }
+        }
+        let NewmarkParameters { gamma, beta } = self.params;
+        let (c0, c1) = (self.c0(self.dt), gamma / (beta * self.dt));
+        let rate = c1 * value - shape.interpolate(&self.v_star);
+        let accel = c0 * value - shape.interpolate(&self.a_star);
+        (value, rate, accel)
     }
 
     /// Stage 3: completes the step with the total point force on the structure (from

@@ -1,0 +1,201 @@
+//! What the crane reports (MODEL.md §8): mid-span response, payload, forces, reactions, drive
+//! forces, running maxima and alarms, all derived from the dynamic state.
+
+use nalgebra::Vector3;
+
+use super::crane::{cable_of, Crane};
+use super::outputs::EventLevel;
+use super::payload::Cable;
+
+/// Displacement and section forces at mid-span C_P.
+struct Midspan {
+    displacement: Vector3<f64>,
+    /// M_v = E I_v w'', sagging positive.
+    moment: f64,
+    /// M_l = E I_l v''.
+    lateral_moment: f64,
+    /// N = E A u'.
+    axial_force: f64,
+    stress: f64,
+}
+
+impl Crane {
+    fn midspan(&self) -> Midspan {
+        let q = &self.state.structure.q;
+        let [behind, ahead] = &self.structure.midspan;
+        // Where C_P is a node, N' and N'' differ on its two sides: average the two elements.
+        let mean = |f: &dyn Fn(&super::contact::ContactPoint) -> Vector3<f64>| {
+            0.5 * (f(behind) + f(ahead))
+        };
+        let displacement = mean(&|cp| cp.shape.interpolate(q));
+        let curvature = mean(&|cp| cp.curvature.interpolate(q));
+        let strain = mean(&|cp| cp.slope.interpolate(q)).x;
+        let p = self.parameters();
+        let (e, s) = (p.portal.material.youngs_modulus, &p.portal.top_beam);
+        let moment = e * s.inertia_in_plane * curvature.z;
+        let lateral_moment = e * s.inertia_out_of_plane * curvature.y;
+        let axial_force = e * s.area * strain;
+        let stress = moment.abs() * s.depth / (2.0 * s.inertia_in_plane)
+            + lateral_moment.abs() * s.width / (2.0 * s.inertia_out_of_plane)
+            + axial_force.abs() / s.area;
+        Midspan {
+            displacement,
+            moment,
+            lateral_moment,
+            axial_force,
+            stress,
+        }
+    }
+
+    fn tension(&self, cable: &Cable) -> f64 {
+        let payload = &self.load.payload;
+        if payload.is_present() {
+            payload.tension(&self.state.swing, cable, &self.state.contact_acceleration)
+        } else {
+            0.0
+        }
+    }
+
+    /// After an internal step: running maxima and the slack-cable and minimum-length alarms.
+    pub(super) fn track_extremes(&mut self, cable: &Cable) {
+        let mid = self.midspan();
+        let tension = self.tension(cable);
+        let swing = (-self.state.swing.direction().z).clamp(-1.0, 1.0).acos();
+        let m = &mut self.state.maxima;
+        m.midspan_z = m.midspan_z.max(mid.displacement.z.abs());
+        m.stress = m.stress.max(mid.stress);
+        m.swing = m.swing.max(swing);
+        m.tension = m.tension.max(tension);
+        let alarms = &mut self.state.alarms;
+        if tension < 0.0 {
+            alarms.slack = true;
+            if !alarms.slack_reported {
+                alarms.slack_reported = true;
+                self.push_event(
+                    EventLevel::Warning,
+                    format!(
+                        "the cable went slack (tension {tension:.1} N): the model does not \
+                         represent a slack cable, results are not physical until it is taut"
+                    ),
+                );
+            }
+        } else {
+            alarms.slack_reported = false;
+        }
+        let min = self.parameters().hoist.min_length;
+        let at_min = cable.length <= min && cable.rate == 0.0;
+        let alarms = &mut self.state.alarms;
+        alarms.min_length = at_min;
+        if at_min && !alarms.min_length_reported {
+            alarms.min_length_reported = true;
+            self.push_event(
+                EventLevel::Info,
+                format!("the cable reached its minimum length hoist.minLength = {min} m: the hoist stopped"),
+            );
+        }
+    }
+
+    /// Recomputes every output from the state (at the end of a step, after a restore).
+    pub(super) fn update_outputs(&mut self) {
+        let not_converged = self.state.alarms.not_converged;
+        if not_converged && !self.state.alarms.not_converged_reported {
+            self.state.alarms.not_converged_reported = true;
+            let it = self.parameters().solver.max_iterations;
+            self.push_event(
+                EventLevel::Warning,
+                format!(
+                    "the structure–payload coupling did not converge within solver.maxIterations \
+                     = {it} in some internal step"
+                ),
+            );
+        } else if !not_converged {
+            self.state.alarms.not_converged_reported = false;
+        }
+        let mid = self.midspan();
+        let s = &self.state;
+        let f = s.forcing;
+        let cable = cable_of(&f.hoist);
+        let tension = self.tension(&cable);
+        let payload = &self.load.payload;
+        let a_c = s.contact_acceleration;
+        let cable_force = payload.cable_force(&s.swing, &cable, &a_c);
+        let m_t = self.load.trolley_mass;
+        let st = &self.structure;
+        let q = &s.structure;
+        let cp = st.line.contact_point_in(f.element.min(st.line.element_count() - 1), f.trolley.position);
+        let u_c = cp.shape.interpolate(&q.q);
+        let height = self.parameters().portal.height;
+        let contact = Vector3::new(f.trolley.position, f.gantry.position, height) + u_c;
+        let e = s.swing.direction();
+        let payload_position = contact + cable.length * e;
+        let angles = s.swing.angles();
+        let gantry_force = dot(&st.gantry_momentum, &q.q_dd)
+            + st.structural_mass * f.gantry.acceleration
+            + m_t * a_c.y
+            - cable_force.y;
+        let reactions = self.base_reactions();
+        let alarms = s.alarms;
+        let maxima = s.maxima;
+        let o = &mut self.state.outputs;
+        o.midspan_x = mid.displacement.x;
+        o.midspan_y = mid.displacement.y;
+        o.midspan_z = mid.displacement.z;
+        o.midspan_moment = mid.moment;
+        o.midspan_lateral_moment = mid.lateral_moment;
+        o.midspan_axial_force = mid.axial_force;
+        o.midspan_stress = mid.stress;
+        (o.trolley_s, o.trolley_v, o.trolley_a) =
+            (f.trolley.position, f.trolley.velocity, f.trolley.acceleration);
+        (o.gantry_y, o.gantry_v, o.gantry_a) =
+            (f.gantry.position, f.gantry.velocity, f.gantry.acceleration);
+        (o.hoist_length, o.hoist_rate, o.hoist_acceleration) =
+            (cable.length, cable.rate, cable.acceleration);
+        (o.payload_theta_x, o.payload_theta_y) = (angles.x, angles.y);
+        (o.payload_x, o.payload_y, o.payload_z) =
+            (payload_position.x, payload_position.y, payload_position.z);
+        o.cable_tension = tension;
+        let fc = self.state.contact_force;
+        (o.contact_fx, o.contact_fy, o.contact_fz) = (fc.x, fc.y, fc.z);
+        o.drive_trolley_force = m_t * a_c.x - cable_force.x;
+        o.drive_gantry_force = gantry_force;
+        o.drive_hoist_force = tension;
+        (o.base_rx, o.base_ry, o.base_rz) = (reactions[0], reactions[1], reactions[2]);
+        o.max_midspan_z = maxima.midspan_z;
+        o.max_swing = maxima.swing;
+        o.max_tension = maxima.tension;
+        o.max_stress = maxima.stress;
+        o.flag_slack_cable = alarms.slack;
+        o.flag_end_stop = alarms.end_stop;
+        o.flag_not_converged = alarms.not_converged;
+        o.flag_min_length = alarms.min_length;
+    }
+
+    /// Sum of both base reactions: restrained rows of K q + C q_d + M (q_dd + r_Y a_G).
+    fn base_reactions(&self) -> [f64; 3] {
+        let st = &self.structure;
+        let q = &self.state.structure;
+        let a_g = self.state.forcing.gantry.acceleration;
+        let a_free: Vec<f64> = q
+            .q_dd
+            .iter()
+            .zip(&st.r_free)
+            .map(|(a, r)| a + r * a_g)
+            .collect();
+        let a_restrained: Vec<f64> = st.r_restrained.iter().map(|r| r * a_g).collect();
+        let supports = &st.matrices.supports;
+        let mut reactions = vec![0.0; supports.len()];
+        supports.reactions(
+            &q.q,
+            &q.q_d,
+            &a_free,
+            &a_restrained,
+            self.damping(),
+            &mut reactions,
+        );
+        supports.resultant_force(&reactions)
+    }
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
