@@ -150,6 +150,21 @@ impl Crane {
         self.state.time
     }
 
+    /// The payload's swing state (unit vector or angles, with rates).
+    pub fn swing(&self) -> super::payload::Swing {
+        self.state.swing
+    }
+
+    /// Cable length, rate and acceleration now.
+    pub fn cable(&self) -> Cable {
+        cable_of(&self.state.forcing.hoist)
+    }
+
+    /// Acceleration of the contact point (trolley) in the ground frame now.
+    pub fn contact_acceleration(&self) -> Vector3<f64> {
+        self.state.contact_acceleration
+    }
+
     /// The drive inputs in effect.
     pub fn inputs(&self) -> CraneInputs {
         self.state.inputs
