@@ -400,29 +400,41 @@ impl Instance {
     fn restore(&mut self, state: FmuState) -> Outcome {
         let crane = match &state.crane {
             Some(snapshot) => {
+                // Reuse a model built with the state's parameters (restoring is all or nothing,
+                // so a refused snapshot leaves it as it was); build one otherwise. A provisional
+                // model is fresh (t = 0), so it may be restored too.
                 let reusable =
                     |c: &Option<Crane>| c.as_ref().is_some_and(|c| *c.parameters() == state.params);
-                let mut crane = if reusable(&self.crane) {
-                    self.crane.clone().expect("checked")
-                } else if reusable(&self.provisional) {
-                    self.provisional.clone().expect("checked")
+                let (from_running, from_provisional) = if reusable(&self.crane) {
+                    (true, false)
+                } else {
+                    (false, reusable(&self.provisional))
+                };
+                let mut crane = if from_running {
+                    self.crane.take().expect("checked")
+                } else if from_provisional {
+                    self.provisional.take().expect("checked")
                 } else {
                     Crane::new(&state.params).map_err(|e| {
                         Failure::error(format!("the state's model cannot be built: {e}"))
                     })?
                 };
-                crane
-                    .restore(snapshot)
-                    .map_err(|e| Failure::error(format!("the state cannot be restored: {e}")))?;
+                if let Err(e) = crane.restore(snapshot) {
+                    if from_running {
+                        self.crane = Some(crane);
+                    } else if from_provisional {
+                        self.provisional = Some(crane);
+                    }
+                    return Err(Failure::error(format!("the state cannot be restored: {e}")));
+                }
                 Some(crane)
             }
             None => None,
         };
-        if crane.is_some()
-            || self
-                .provisional
-                .as_ref()
-                .is_some_and(|c| *c.parameters() != state.params)
+        if self
+            .provisional
+            .as_ref()
+            .is_some_and(|c| *c.parameters() != state.params)
         {
             self.provisional = None;
         }
