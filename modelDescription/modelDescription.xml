@@ -75,7 +75,7 @@
     <Category name="logStatusWarning" description="Warnings: a physical guard rail was hit (slack cable, coupling not converged)"/>
     <Category name="logStatusError" description="Errors: refused calls and failed steps, with the reason (always logged)"/>
     <Category name="logEvents" description="Model events: a drive reached an end stop, the hoist stopped"/>
-    <Category name="logCalls" description="Every FMI call with its arguments"/>
+    <Category name="logCalls" description="Every FMI call with its arguments (only when named, or with logAll)"/>
     <Category name="logAll" description="All of the above"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="30" stepSize="0.01"/>

@@ -441,7 +441,16 @@ fn debug_logging_switches_categories_and_errors_are_always_logged() {
     inst.expect_error(&["currentCommunicationPoint"]);
     assert_eq!(inst.set_debug_logging(true, &["logNonsense"]), ERROR);
     inst.expect_error(&["logNonsense", "logStatusWarning"]);
+    assert_eq!(inst.set_debug_logging(true, &[]), OK);
+    assert_eq!(inst.do_step(0.02, 0.01), OK);
+    let log = inst.log.take();
+    assert!(
+        log.iter().all(|m| m.category != "logCalls"),
+        "logCalls only by name: {log:?}"
+    );
     assert_eq!(inst.set_debug_logging(true, &["logAll"]), OK);
+    assert_eq!(inst.do_step(0.03, 0.01), OK);
+    assert!(inst.log.take().iter().any(|m| m.category == "logCalls"));
     assert_eq!(
         inst.set_debug_logging(true, &["logEvents", "logStatusWarning"]),
         OK

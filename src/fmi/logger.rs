@@ -68,15 +68,21 @@ impl Logger {
             callback,
             environment,
             instance_name: c_message(instance_name),
-            enabled: [logging_on; 4],
+            enabled: Self::defaults(logging_on),
         }
+    }
+
+    /// The categories `loggingOn` (or fmi2SetDebugLogging without names) switches: all but
+    /// logCalls, which traces every call and is switched on only by name or by logAll.
+    fn defaults(on: bool) -> [bool; 4] {
+        [on, on, on, false]
     }
 
     /// Switches every category (`categories` empty) or the named ones; an unknown name is an
     /// error naming it and the declared categories.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), String> {
         if categories.is_empty() {
-            self.enabled = [on; 4];
+            self.enabled = Self::defaults(on);
             return Ok(());
         }
         let mut enabled = self.enabled;

@@ -4,10 +4,18 @@ in initialization mode, rounds times to nanoseconds and caches FMUs by guid."""
 from libcosimpy.CosimExecution import CosimExecution
 from libcosimpy.CosimObserver import CosimObserver
 from libcosimpy.CosimSlave import CosimLocalSlave
+from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 
 from conftest import Slave, bits, read_outputs
 
 H_NS = 10_000_000  # 0.01 s
+
+log_output_level(CosimLogLevel.WARNING)
+
+
+def libcosim_time(ns):
+    """libcosim's double time point: std::chrono's nanoseconds to seconds, count / 1e9."""
+    return ns / 1e9
 
 
 def test_libcosim_runs_the_fmu_and_agrees_with_fmpy_stepping_the_same_way(fmu, md, unzipdir, outputs):
@@ -21,13 +29,15 @@ def test_libcosim_runs_the_fmu_and_agrees_with_fmpy_stepping_the_same_way(fmu, m
     cosim = list(observer.last_real_values(slave_index=index, variable_references=[v.valueReference for v in reals]))
     cosim += [float(b) for b in observer.last_boolean_values(slave_index=index, variable_references=[v.valueReference for v in bools])]
 
-    # fmpy with libcosim's time points: integer nanoseconds.
+    # fmpy with libcosim's time points (integer nanoseconds as doubles) and step sizes (the
+    # difference of two such time points).
     slave = Slave(md, unzipdir)
     slave.fmu.setupExperiment(startTime=0.0)
     slave.fmu.enterInitializationMode()
     slave.fmu.exitInitializationMode()
     for k in range(n):
-        slave.fmu.doStep(currentCommunicationPoint=k * H_NS * 1e-9, communicationStepSize=H_NS * 1e-9)
+        t, t_next = libcosim_time(k * H_NS), libcosim_time((k + 1) * H_NS)
+        slave.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=t_next - t)
     expected = read_outputs(slave.fmu, outputs)
     slave.free()
     assert [bits(x) for x in cosim] == [bits(x) for x in expected]
