@@ -496,3 +496,26 @@ fn every_variable_is_readable_in_every_state_after_initialization() {
         }
     }
 }
+
+#[test]
+fn a_failed_model_step_is_an_error_with_the_reason_and_the_instance_keeps_its_last_good_state() {
+    let fmu = Fmu::load();
+    let inst = fmu.instantiate("too long");
+    assert_eq!(inst.set_real(&[vr("solver.dt")], &[1e-6]), OK);
+    assert_eq!(inst.setup(0.0, None), OK);
+    assert_eq!(inst.enter(), OK);
+    assert_eq!(inst.exit(), OK);
+    assert_eq!(inst.do_step(0.0, 1e-4), OK);
+    let before = output_bits(&inst);
+    let t = inst.real_status(2).1;
+    // 100 s in internal steps of 1e-6 s: beyond the model's bound on one call's work.
+    assert_eq!(inst.do_step(t, 100.0), ERROR);
+    inst.expect_error(&["fmi2DoStep", "internal steps", "solver.dt", "stays at t"]);
+    assert_eq!(output_bits(&inst), before, "outputs of the last good state");
+    assert_eq!(inst.real_status(2).1.to_bits(), t.to_bits());
+    assert_eq!(
+        inst.do_step(t, 1e-4),
+        OK,
+        "the master may retry with a smaller step"
+    );
+}
