@@ -240,3 +240,27 @@ fn interleaved_instances_do_not_share_state() {
     assert_eq!(a.get_real(&[vr("payload.mass")]), (OK, vec![400.0]));
     assert_eq!(b.get_real(&[vr("payload.mass")]), (OK, vec![50.0]));
 }
+
+#[test]
+fn a_save_and_restore_at_any_step_replays_exactly() {
+    let fmu = Fmu::load();
+    let inst = initialized(&fmu, "any step");
+    let reference = run_driven(&inst, 0.0, 0, 60);
+    assert_eq!(inst.reset(), OK);
+    assert_eq!(inst.set_integer(&[vr("trolley.mode")], &[3]), OK);
+    inst.initialize();
+    let mut state: State = std::ptr::null_mut();
+    for k in 0..55 {
+        assert_eq!(inst.get_state(&mut state), OK);
+        let t = k as f64 * H;
+        let ahead = run_driven(&inst, t, k, 5);
+        assert_eq!(ahead, reference[k..k + 5], "replay from step {k}");
+        assert_eq!(inst.set_state(state), OK);
+        assert_eq!(
+            run_driven(&inst, t, k, 1),
+            reference[k..k + 1],
+            "after restore at {k}"
+        );
+    }
+    assert_eq!(inst.free_state(&mut state), OK);
+}

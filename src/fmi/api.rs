@@ -30,11 +30,16 @@ unsafe fn instance<'a>(c: Fmi2Component) -> Option<&'a mut Instance> {
     if c.is_null() || (c as usize) % std::mem::align_of::<Instance>() != 0 {
         return None;
     }
-    // SAFETY: non-NULL and aligned; by the FMI contract `c` came from fmi2Instantiate (a
-    // `Box<Instance>` leaked to the master) and is not freed, and the master does not call
-    // into one instance from two threads at once, so this is the only live reference.
-    let inst = unsafe { &mut *(c as *mut Instance) };
-    (inst.magic == INSTANCE_MAGIC).then_some(inst)
+    // SAFETY: non-NULL and aligned, and by the caller's contract readable; `Instance` is
+    // `repr(C)` with `magic: u64` first, so this reads only that word.
+    let magic = unsafe { c.cast::<u64>().read() };
+    if magic != INSTANCE_MAGIC {
+        return None;
+    }
+    // SAFETY: the magic says `c` came from fmi2Instantiate (a `Box<Instance>` leaked to the
+    // master) and is not freed; the master does not call into one instance from two threads
+    // at once, so this is the only live reference.
+    Some(unsafe { &mut *(c as *mut Instance) })
 }
 
 /// Runs `body` on the instance if `function` is allowed in its state; every refusal, error
@@ -745,4 +750,53 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
             "status kind {s} is not available: fmi2DoStep is synchronous and never returns fmi2Pending"
         )))
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn instance_ptr() -> Fmi2Component {
+        let logger = Logger::new(None, std::ptr::null_mut(), "panics", true);
+        Box::into_raw(Box::new(Instance::new("panics", logger, true, None))) as Fmi2Component
+    }
+
+    #[test]
+    fn a_panic_inside_a_call_is_contained_and_puts_the_instance_in_the_error_state() {
+        let c = instance_ptr();
+        let status = call(c, Function::SetupExperiment, |_| panic!("a bug"));
+        assert_eq!(status, Fmi2Status::Error);
+        // SAFETY: `c` is the live instance made above.
+        let phase = unsafe { instance(c) }.expect("live").phase;
+        assert_eq!(phase, Phase::Error);
+        // In the error state only reading, restoring, reset and free remain.
+        // SAFETY: `c` is live; the arguments are valid for each call.
+        unsafe {
+            assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::Error);
+            let mut t = 0.0;
+            assert_eq!(
+                fmi2GetRealStatus(c, FMI2_LAST_SUCCESSFUL_TIME, &mut t),
+                Fmi2Status::Error
+            );
+            assert_eq!(fmi2Reset(c), Fmi2Status::Ok);
+            assert_eq!(instance(c).expect("live").phase, Phase::Instantiated);
+            assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::Ok);
+            fmi2FreeInstance(c);
+        }
+    }
+
+    #[test]
+    fn a_pointer_that_is_not_an_instance_is_refused() {
+        let not_an_instance = Box::into_raw(Box::new([0u64; 64])) as Fmi2Component;
+        // SAFETY: the pointer is valid, aligned memory that is not an instance.
+        unsafe {
+            assert_eq!(
+                fmi2EnterInitializationMode(not_an_instance),
+                Fmi2Status::Error
+            );
+            assert_eq!(fmi2DoStep(not_an_instance, 0.0, 0.01, 0), Fmi2Status::Error);
+            fmi2FreeInstance(not_an_instance);
+            drop(Box::from_raw(not_an_instance as *mut [u64; 64]));
+        }
+    }
 }

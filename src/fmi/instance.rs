@@ -50,7 +50,9 @@ pub type Outcome<T = Fmi2Status> = Result<T, Failure>;
 const TIME_REL_TOL: f64 = 1e-9;
 const TIME_ABS_TOL: f64 = 1e-9;
 
-/// An FMU instance.
+/// An FMU instance. `repr(C)` puts `magic` first, so that a pointer can be checked by reading
+/// one word before it is taken for an instance.
+#[repr(C)]
 pub struct Instance {
     pub magic: u64,
     pub logger: Logger,

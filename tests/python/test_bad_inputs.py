@@ -75,10 +75,27 @@ def test_a_refused_step_leaves_the_instance_stepping_on(md, unzipdir):
     slave.free()
 
 
+def test_a_step_the_model_refuses_is_an_error_and_the_instance_keeps_its_last_good_state(md, unzipdir):
+    slave = Slave(md, unzipdir)
+    in_init(slave)
+    slave.fmu.setReal([vref(md, "solver.dt")], [1e-6])
+    slave.fmu.exitInitializationMode()
+    slave.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-4)
+    z = slave.fmu.getReal([vref(md, "midspan.z")])
+    slave.errors()
+    with pytest.raises(FMICallException) as failure:
+        slave.fmu.doStep(currentCommunicationPoint=1e-4, communicationStepSize=100.0)
+    assert failure.value.status == ERROR
+    (error,) = slave.errors()
+    assert "internal steps" in error and "solver.dt" in error
+    assert slave.fmu.getReal([vref(md, "midspan.z")]) == z
+    slave.fmu.doStep(currentCommunicationPoint=1e-4, communicationStepSize=1e-4)
+    slave.free()
+
+
 def test_a_wrong_guid_is_refused_with_a_message(md, unzipdir):
-    messages = []
+    # Keep the object whose __init__ fails: its logger has recorded the refusal.
+    recorder = Slave.__new__(Slave)
     with pytest.raises(Exception, match="Failed to instantiate"):
-        s = Slave.__new__(Slave)
-        s.messages = messages
-        Slave.__init__(s, md, unzipdir, guid="{00000000-0000-0000-0000-000000000000}")
-    assert any("fmuGUID" in m for (_, _, m) in s.messages), s.messages
+        recorder.__init__(md, unzipdir, guid="{00000000-0000-0000-0000-000000000000}")
+    assert any("fmuGUID" in m and s == ERROR for (s, _, m) in recorder.messages), recorder.messages
