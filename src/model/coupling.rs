@@ -1,10 +1,10 @@
 //! What the beam feels at the contact point: the trolley (a moving mass) and the payload on
 //! its cable (MODEL.md §3).
 //!
-//! Contact acceleration: a_c = s_dd e_X + a_G e_Y + N^T q_dd + [2 s_d N'^T q_d + s_d^2 N''^T q
-//! + s_dd N'^T q] (convective terms in brackets, switchable). Force on the beam:
-//! f = T + m_T (g - a_c), affine in a_c; its a_c-part `-M_c a_c`, M_c = m_T I + (payload inertia),
-//! is put in the structure's implicit solve, never lagged as an explicit force.
+//! Contact acceleration: `a_c = s_dd e_X + a_G e_Y + N^T q_dd + [2 s_d N'^T q_d + s_d^2 N''^T q +
+//! s_dd N'^T q]` (the convective terms in brackets are switchable). Force on the beam:
+//! `f = T + m_T (g - a_c)`, affine in a_c; its a_c-part `-M_c a_c` with `M_c = m_T I` plus the
+//! payload's inertia is put in the structure's implicit solve, never lagged as an explicit force.
 
 use nalgebra::{Matrix3, Vector3};
 

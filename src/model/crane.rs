@@ -18,6 +18,7 @@ use super::contact::{BeamLine, ContactPoint, Travel};
 use super::coupling::{CarriageMotion, ContactDeformation, ContactLoad};
 use super::damping::Rayleigh;
 use super::error::ModelError;
+use super::frame::Frame;
 use super::modal::lowest_modes;
 use super::motion::Kinematics;
 use super::newmark::{Newmark, NewmarkParameters};
@@ -26,7 +27,6 @@ use super::parameters::CraneParameters;
 use super::payload::{Cable, Payload};
 use super::snapshot::{CraneSnapshot, Forcing};
 use super::statics::solve_static;
-use super::structures::PortalFrame;
 
 /// Most internal steps one communication step may take (bounds the work of a single call).
 pub const MAX_INTERNAL_STEPS: usize = 10_000_000;
@@ -71,7 +71,19 @@ impl Crane {
     pub fn new(params: &CraneParameters) -> Result<Self, ModelError> {
         params.validate()?;
         let portal = params.portal.build()?;
-        let matrices = Arc::new(StructuralMatrices::assemble(&portal.frame));
+        Self::on_frame(params, &portal.frame, &portal.top_beam)
+    }
+
+    /// The coupled model on another frame: the trolley travels the straight chain of elements
+    /// `beam` (a simply supported beam, say); `params.portal` then only gives the section used
+    /// for the moments and stresses at mid-span of that chain.
+    pub fn on_frame(
+        params: &CraneParameters,
+        frame: &Frame,
+        beam: &[usize],
+    ) -> Result<Self, ModelError> {
+        params.validate()?;
+        let matrices = Arc::new(StructuralMatrices::assemble(frame));
         let count = 2.max(params.damping.modes[0]).max(params.damping.modes[1]);
         if count > matrices.dim() {
             return Err(ModelError::parameter(
@@ -91,7 +103,7 @@ impl Crane {
         };
         let mut newmark = Newmark::new(matrices.clone(), damping, NewmarkParameters::default())?;
         newmark.set_nominal_step(params.solver.dt);
-        let structure = Structure::new(portal, matrices, params)?;
+        let structure = Structure::new(frame, beam, matrices, params)?;
         let gravity = Vector3::new(0.0, 0.0, -params.gravity);
         let load = ContactLoad {
             trolley_mass: params.trolley_mass,
@@ -225,14 +237,11 @@ impl Crane {
         self.cut_points(t0, t1, steps);
         let cuts = std::mem::take(&mut self.cuts);
         let mut ta = t0;
-        let result = cuts
-            .iter()
-            .chain(std::iter::once(&t1))
-            .try_for_each(|&tb| {
-                let r = self.internal_step(ta, tb);
-                ta = tb;
-                r
-            });
+        let result = cuts.iter().chain(std::iter::once(&t1)).try_for_each(|&tb| {
+            let r = self.internal_step(ta, tb);
+            ta = tb;
+            r
+        });
         self.cuts = cuts;
         result?;
         self.state.time = t1;
@@ -334,7 +343,10 @@ impl Crane {
             0.0,
         );
         if previous.element != usize::MAX && dv != Vector3::zeros() {
-            self.state.swing = self.state.swing.after_support_velocity_jump(&dv, start.hoist.position);
+            self.state.swing = self
+                .state
+                .swing
+                .after_support_velocity_jump(&dv, start.hoist.position);
         }
         let cp = self
             .structure
@@ -399,8 +411,16 @@ impl Crane {
             }
             let guess = self.deformation(&cp, &force);
             let a_rigid = self.load.rigid_acceleration(&motion, &guess);
-            let inertia = self.load.inertia(&swing);
-            let point_force = self.load.force_on_beam(&swing, &cable, &a_rigid);
+            let (inertia, point_force) = if solver.explicit_payload_inertia {
+                // Test switch: the cable force lagged from the last iterate (added-mass scheme).
+                let lagged = self.load.payload.cable_force(&swing, &cable, &a_c);
+                let m_t = self.load.trolley_mass;
+                let trolley = m_t * (self.load.payload.gravity - a_rigid);
+                (nalgebra::Matrix3::identity() * m_t, lagged + trolley)
+            } else {
+                let inertia = self.load.inertia(&swing);
+                (inertia, self.load.force_on_beam(&swing, &cable, &a_rigid))
+            };
             let response = self.newmark.point_response(&inertia, &point_force);
             force = response.force;
             let deformation = self.deformation(&cp, &force);
@@ -493,14 +513,14 @@ pub(super) fn cable_of(hoist: &Kinematics) -> Cable {
 
 impl Structure {
     fn new(
-        portal: PortalFrame,
+        frame: &Frame,
+        beam: &[usize],
         matrices: Arc<StructuralMatrices>,
         params: &CraneParameters,
     ) -> Result<Self, ModelError> {
-        let line = BeamLine::new(&portal.frame, &portal.top_beam)?;
+        let line = BeamLine::new(frame, beam)?;
         let nodes = line.node_positions();
         let interior_nodes = nodes[1..nodes.len() - 1].to_vec();
-        let frame = &portal.frame;
         let unit_gantry = matrices.rigid_body_inertia_load(frame, 1, 1.0);
         let gantry_momentum: Vec<f64> = unit_gantry.iter().map(|v| -v).collect();
         let gantry_load = if params.options.gantry_inertia {
@@ -520,7 +540,7 @@ impl Structure {
             .collect();
         let r_restrained = matrices.supports.translation_influence(1);
         let structural_mass = structural_mass(frame);
-        let half = 0.5 * params.portal.span;
+        let half = 0.5 * line.length();
         let midspan = [
             line.contact_point(half, Travel::Backward),
             line.contact_point(half, Travel::Forward),
@@ -541,7 +561,7 @@ impl Structure {
 
     /// Static mid-span deflection with trolley and payload at mid-span (`static.midspanZ`).
     fn static_midspan_deflection(&self, params: &CraneParameters) -> Result<f64, ModelError> {
-        let q = self.static_deflection(params, 0.5 * params.portal.span)?;
+        let q = self.static_deflection(params, 0.5 * self.line.length())?;
         Ok(self.midspan[1].shape.interpolate(&q)[2])
     }
 
@@ -562,11 +582,10 @@ impl Structure {
 }
 
 /// Total mass of the frame (rho A l over all elements): r_Y^T M r_Y of the consistent mass.
-fn structural_mass(frame: &super::frame::Frame) -> f64 {
+fn structural_mass(frame: &Frame) -> f64 {
     frame
         .elements
         .iter()
         .map(|e| e.element.material.density * e.element.section.area * e.element.length)
         .sum()
 }
-

@@ -29,7 +29,7 @@ pub mod statics;
 pub mod structures;
 
 pub use crane::Crane;
-pub use snapshot::CraneSnapshot;
 pub use error::ModelError;
 pub use outputs::{CalculatedParameters, CraneInputs, CraneOutputs, EventLevel, ModelEvent};
 pub use parameters::CraneParameters;
+pub use snapshot::CraneSnapshot;

@@ -75,7 +75,9 @@ impl Segment {
 
     /// Earliest time in (after, until) at which the position reaches `x`, if any.
     fn reaches(&self, x: f64, after: f64, until: f64) -> Option<f64> {
-        self.times_at(x).into_iter().find(|&t| t > after && t < until)
+        self.times_at(x)
+            .into_iter()
+            .find(|&t| t > after && t < until)
     }
 }
 
@@ -154,7 +156,11 @@ impl Drive {
         let start = Segment {
             start: 0.0,
             position: h.length0,
-            velocity: if h.mode == HoistMode::ConstantRate { h.rate0 } else { 0.0 },
+            velocity: if h.mode == HoistMode::ConstantRate {
+                h.rate0
+            } else {
+                0.0
+            },
             acceleration: 0.0,
         };
         Self {
@@ -182,10 +188,9 @@ impl Drive {
         upper: f64,
         segments: Vec<Segment>,
     ) -> Option<Self> {
-        let usable = |s: &[Segment]| {
-            !s.is_empty() && s.windows(2).all(|w| w[0].start <= w[1].start)
-        };
-        if !usable(profile.as_deref().unwrap_or(&segments)) || usable(&segments) != !segments.is_empty() {
+        let sorted = |s: &[Segment]| s.windows(2).all(|w| w[0].start <= w[1].start);
+        let followed = profile.as_deref().unwrap_or(&segments);
+        if followed.is_empty() || !sorted(followed) || !sorted(&segments) {
             return None;
         }
         let law = profile.map_or(Law::Input, Law::Profile);
@@ -243,7 +248,12 @@ impl Drive {
         let hit = [self.lower, self.upper]
             .into_iter()
             .filter(|x| x.is_finite())
-            .filter_map(|x| segment.reaches(x, t0, t1).map(|t| LimitHit { time: t, position: x }))
+            .filter_map(|x| {
+                segment.reaches(x, t0, t1).map(|t| LimitHit {
+                    time: t,
+                    position: x,
+                })
+            })
             .filter(|h| !(at_lower || at_upper) || h.time > t0)
             .min_by(|a, b| a.time.total_cmp(&b.time));
         if let Some(h) = hit {
@@ -306,7 +316,11 @@ impl Drive {
             let hi = positions.iter().copied().fold(f64::NEG_INFINITY, f64::max);
             let first = marks.partition_point(|&m| m < lo);
             for &m in marks[first..].iter().take_while(|&&m| m <= hi) {
-                out.extend(seg.times_at(m).into_iter().filter(|&t| t > begin && t < end));
+                out.extend(
+                    seg.times_at(m)
+                        .into_iter()
+                        .filter(|&t| t > begin && t < end),
+                );
             }
         }
     }
@@ -343,7 +357,13 @@ fn profile_segments(p: &DriveProfile) -> Vec<Segment> {
             };
             let coast = accelerate.continued(t1, 0.0);
             let brake = coast.continued(t2, -direction * b);
-            let mut segments = vec![rest(0.0, p.start), accelerate, coast, brake, rest(t3, p.end)];
+            let mut segments = vec![
+                rest(0.0, p.start),
+                accelerate,
+                coast,
+                brake,
+                rest(t3, p.end),
+            ];
             if p.start_time == 0.0 {
                 segments.remove(0);
             }
@@ -387,7 +407,10 @@ mod tests {
         let end = d.kinematics(8.0, 8.5);
         assert!((end.position - 12.0).abs() < 1e-12 && end.velocity.abs() < 1e-12);
         let mid = d.kinematics(4.0, 4.0);
-        assert_eq!((mid.position, mid.velocity, mid.acceleration), (6.0, 2.0, 0.0));
+        assert_eq!(
+            (mid.position, mid.velocity, mid.acceleration),
+            (6.0, 2.0, 0.0)
+        );
         // Left and right limits at a corner.
         assert_eq!(d.kinematics(2.0, 1.99).acceleration, 1.0);
         assert_eq!(d.kinematics(2.0, 2.01).acceleration, 0.0);
@@ -398,7 +421,13 @@ mod tests {
         let p = CraneParameters::default().gantry;
         let d = Drive::from_profile(&p, f64::NEG_INFINITY, f64::INFINITY);
         let corners: Vec<f64> = d.breakpoints(0.0, 100.0).collect();
-        assert!(corners.iter().zip([4.0, 8.0, 12.0]).all(|(a, b)| (a - b).abs() < 1e-12), "{corners:?}");
+        assert!(
+            corners
+                .iter()
+                .zip([4.0, 8.0, 12.0])
+                .all(|(a, b)| (a - b).abs() < 1e-12),
+            "{corners:?}"
+        );
         assert!((d.kinematics(12.0, 13.0).position - 9.6).abs() < 1e-12);
     }
 

@@ -122,10 +122,13 @@ impl Crane {
         let m_t = self.load.trolley_mass;
         let st = &self.structure;
         let q = &s.structure;
-        let cp = st.line.contact_point_in(f.element.min(st.line.element_count() - 1), f.trolley.position);
+        let cp = st.line.contact_point_in(
+            f.element.min(st.line.element_count() - 1),
+            f.trolley.position,
+        );
         let u_c = cp.shape.interpolate(&q.q);
-        let height = self.parameters().portal.height;
-        let contact = Vector3::new(f.trolley.position, f.gantry.position, height) + u_c;
+        let base = Vector3::new(0.0, f.gantry.position, 0.0);
+        let contact = st.line.position(f.trolley.position) + base + u_c;
         let e = s.swing.direction();
         let payload_position = contact + cable.length * e;
         let angles = s.swing.angles();
@@ -144,8 +147,11 @@ impl Crane {
         o.midspan_lateral_moment = mid.lateral_moment;
         o.midspan_axial_force = mid.axial_force;
         o.midspan_stress = mid.stress;
-        (o.trolley_s, o.trolley_v, o.trolley_a) =
-            (f.trolley.position, f.trolley.velocity, f.trolley.acceleration);
+        (o.trolley_s, o.trolley_v, o.trolley_a) = (
+            f.trolley.position,
+            f.trolley.velocity,
+            f.trolley.acceleration,
+        );
         (o.gantry_y, o.gantry_v, o.gantry_a) =
             (f.gantry.position, f.gantry.velocity, f.gantry.acceleration);
         (o.hoist_length, o.hoist_rate, o.hoist_acceleration) =

@@ -129,6 +129,9 @@ pub struct SolverParameters {
     pub max_iterations: usize,
     /// Convergence tolerance of the coupling iteration (relative).
     pub tolerance: f64,
+    /// Test switch, not a user option: lag the payload's cable force from the last iterate
+    /// instead of putting its inertia in the implicit solve, to show why MODEL.md §7 forbids it.
+    pub explicit_payload_inertia: bool,
 }
 
 /// Trolley, cable and payload.
@@ -225,6 +228,7 @@ impl Default for CraneParameters {
                 dt: 0.01,
                 max_iterations: 20,
                 tolerance: 1e-10,
+                explicit_payload_inertia: false,
             },
         }
     }

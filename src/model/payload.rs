@@ -135,16 +135,22 @@ impl Swing {
 
     fn scaled_add(&self, k: &Swing, h: f64) -> Swing {
         match (*self, *k) {
-            (Swing::Nonlinear { e, e_d }, Swing::Nonlinear { e: k1, e_d: k2 }) => Swing::Nonlinear {
-                e: e + k1 * h,
-                e_d: e_d + k2 * h,
-            },
-            (Swing::Linear { theta, theta_d }, Swing::Linear { theta: k1, theta_d: k2 }) => {
-                Swing::Linear {
-                    theta: theta + k1 * h,
-                    theta_d: theta_d + k2 * h,
+            (Swing::Nonlinear { e, e_d }, Swing::Nonlinear { e: k1, e_d: k2 }) => {
+                Swing::Nonlinear {
+                    e: e + k1 * h,
+                    e_d: e_d + k2 * h,
                 }
             }
+            (
+                Swing::Linear { theta, theta_d },
+                Swing::Linear {
+                    theta: k1,
+                    theta_d: k2,
+                },
+            ) => Swing::Linear {
+                theta: theta + k1 * h,
+                theta_d: theta_d + k2 * h,
+            },
             _ => unreachable!("one payload model per run"),
         }
     }
@@ -268,7 +274,9 @@ mod tests {
         let s = Swing::initial(PayloadModel::Nonlinear, [0.3, -0.2], [0.1, 0.05]);
         let a = s.angles();
         assert!((a.x - 0.3).abs() < 1e-15 && (a.y + 0.2).abs() < 1e-15);
-        let Swing::Nonlinear { e, e_d } = s else { panic!() };
+        let Swing::Nonlinear { e, e_d } = s else {
+            panic!()
+        };
         assert!((e.norm() - 1.0).abs() < 1e-15 && e.dot(&e_d).abs() < 1e-15);
         // d/dt atan2(e_X, -e_Z) = (e_dX (-e_Z) + e_X e_dZ) / (e_X^2 + e_Z^2).
         let rate_x = (e_d.x * -e.z + e.x * e_d.z) / (e.x * e.x + e.z * e.z);

@@ -166,7 +166,11 @@ impl CraneSnapshot {
         w.u64(self.fingerprint);
         w.f64(self.time);
         let i = &self.inputs;
-        w.f64s(&[i.trolley_acceleration, i.gantry_acceleration, i.hoist_acceleration]);
+        w.f64s(&[
+            i.trolley_acceleration,
+            i.gantry_acceleration,
+            i.hoist_acceleration,
+        ]);
         w.u64(self.structure.q.len() as u64);
         for v in [&self.structure.q, &self.structure.q_d, &self.structure.q_dd] {
             w.f64s(v);
@@ -339,7 +343,11 @@ impl Reader<'_> {
     fn malformed(&self) -> ModelError {
         ModelError::parameter(
             "FMU state",
-            format!("a malformed blob (at byte {} of {})", self.at, self.bytes.len()),
+            format!(
+                "a malformed blob (at byte {} of {})",
+                self.at,
+                self.bytes.len()
+            ),
             "a state serialized by this model",
         )
     }

@@ -22,13 +22,23 @@ pub fn shared_dir() -> PathBuf {
 impl Reference {
     pub fn load(name: &str) -> Self {
         let path = shared_dir().join("reference").join(name);
-        let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let text =
+            std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         let mut lines = text.lines();
-        let names: Vec<String> = lines.next().unwrap().split(',').map(str::to_owned).collect();
-        let mut columns: HashMap<String, Vec<f64>> = names.iter().map(|n| (n.clone(), vec![])).collect();
+        let names: Vec<String> = lines
+            .next()
+            .unwrap()
+            .split(',')
+            .map(str::to_owned)
+            .collect();
+        let mut columns: HashMap<String, Vec<f64>> =
+            names.iter().map(|n| (n.clone(), vec![])).collect();
         for line in lines.filter(|l| !l.trim().is_empty()) {
             for (name, value) in names.iter().zip(line.split(',')) {
-                columns.get_mut(name).unwrap().push(value.trim().parse().unwrap());
+                columns
+                    .get_mut(name)
+                    .unwrap()
+                    .push(value.trim().parse().unwrap());
             }
         }
         Self { columns }

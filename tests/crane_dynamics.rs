@@ -1,0 +1,243 @@
+//! The coupled crane model: moving-mass statics and dynamics, stability with heavy masses,
+//! planar decoupling, and exact state snapshots (issue 3 checks 4, 5, 7, 8).
+
+mod support;
+
+use gantry_crane::model::parameters::{DriveProfile, MotionMode};
+use gantry_crane::model::section::{Material, Section};
+use gantry_crane::model::structures::{straight_beam, BeamSupports};
+use gantry_crane::model::{Crane, CraneParameters, CraneSnapshot};
+use support::scenarios::{braking_mass, planar_without_gantry, run};
+
+#[test]
+fn at_rest_the_supports_carry_trolley_and_payload_weight_exactly() {
+    let mut p = CraneParameters::default();
+    p.trolley.mode = MotionMode::None;
+    p.trolley.start = 4.4;
+    p.gantry.mode = MotionMode::None;
+    p.hoist.rate0 = 0.0;
+    let mut crane = Crane::new(&p).unwrap();
+    let weight = (p.trolley_mass + p.payload.mass) * p.gravity;
+    for _ in 0..50 {
+        let o = crane.outputs();
+        assert!(
+            (o.base_rz - weight).abs() < 1e-9 * weight,
+            "R_z = {}",
+            o.base_rz
+        );
+        assert!(o.base_rx.abs() < 1e-9 * weight && o.base_ry.abs() < 1e-9 * weight);
+        assert!((o.cable_tension - p.payload.mass * p.gravity).abs() < 1e-9 * weight);
+        crane.do_step(0.01).unwrap();
+    }
+}
+
+#[test]
+fn a_slow_trolley_follows_the_static_influence_line() {
+    // V = 0.2 m/s, accel 0.05 m/s^2, no payload: quasi-static, so z_C(s) is the influence line.
+    let mut p = planar_without_gantry();
+    p.payload.mass = 0.0;
+    p.trolley_mass = 500.0;
+    p.trolley = DriveProfile {
+        max_speed: 0.2,
+        acceleration: 0.05,
+        deceleration: 0.05,
+        ..p.trolley
+    };
+    let history = run(&p, 64.0, 0.1);
+    let influence = |s: f64| {
+        let mut q = p;
+        q.trolley.mode = MotionMode::None;
+        q.trolley.start = s;
+        Crane::new(&q).unwrap().outputs().midspan_z
+    };
+    let peak = influence(6.0).abs();
+    let mut worst: f64 = 0.0;
+    for (_, o) in history.iter().step_by(20) {
+        worst = worst.max((o.midspan_z - influence(o.trolley_s)).abs());
+    }
+    println!(
+        "largest departure from the influence line: {:.3e} of the peak",
+        worst / peak
+    );
+    assert!(worst < 5e-3 * peak);
+}
+
+#[test]
+fn after_the_braking_mass_stops_z_c_settles_to_the_static_deflection() {
+    // Paper fig. 8 (500 kg at 9 m/s, braking to rest at L/2): 10 s after the stop z_C is the
+    // static mid-span deflection within 0.1 %.
+    let p = braking_mass(500.0);
+    let mut crane = Crane::new(&p).unwrap();
+    let target = crane.calculated().static_midspan_z;
+    let steps = (11.0_f64 / 0.01).round() as usize;
+    for _ in 0..steps {
+        crane.do_step(0.01).unwrap();
+    }
+    let z = crane.outputs().midspan_z;
+    println!("z_C after 11 s: {z:.6e}, static {target:.6e}");
+    assert!(((z - target) / target).abs() < 1e-3);
+}
+
+/// Mid-span dynamic amplification of a mass crossing a simply supported beam at speed
+/// parameter a = v / (2 f1 l), with or without the convective terms.
+fn moving_mass_amplification(convective: bool) -> f64 {
+    let (l, n) = (12.0, 20);
+    let (frame, beam) = straight_beam(
+        l,
+        n,
+        Material::STEEL,
+        Section::IPE_300,
+        BeamSupports::SimplySupported,
+        true,
+    )
+    .unwrap();
+    let (e, s, rho) = (2.06e11, Section::IPE_300, 7820.0);
+    let f1 =
+        std::f64::consts::PI / (2.0 * l * l) * (e * s.inertia_in_plane / (rho * s.area)).sqrt();
+    let speed = 0.5 * 2.0 * f1 * l;
+    let mass = 0.5 * rho * s.area * l;
+    let mut p = planar_without_gantry();
+    p.payload.mass = 0.0;
+    p.trolley_mass = mass;
+    p.damping.ratio = 0.0;
+    p.options.convective_terms = convective;
+    // Constant speed over the whole span, braking within the last millimetres.
+    p.trolley = DriveProfile {
+        mode: MotionMode::ConstantSpeedThenStop,
+        start: 0.0,
+        end: l,
+        max_speed: speed,
+        acceleration: 1.0,
+        deceleration: speed * speed / 0.002,
+        start_time: 0.0,
+    };
+    let crossing = (l - 0.001) / speed;
+    p.solver.dt = crossing / 2000.0;
+    let mut crane = Crane::on_frame(&p, &frame, &beam).unwrap();
+    let w_static = mass * p.gravity * l.powi(3) / (48.0 * e * s.inertia_in_plane);
+    let mut peak: f64 = 0.0;
+    for _ in 0..2000 {
+        crane.do_step(p.solver.dt).unwrap();
+        peak = peak.max(-crane.outputs().midspan_z);
+    }
+    peak / w_static
+}
+
+#[test]
+fn a_moving_mass_amplifies_more_than_a_moving_force_and_more_with_convective_terms() {
+    // Speed parameter 0.5, mass ratio m / (rho A l) = 0.5. The moving force gives 1.705
+    // (Fryba's series; tests/moving_force.rs checks it).
+    let with = moving_mass_amplification(true);
+    let without = moving_mass_amplification(false);
+    println!("mid-span amplification: moving mass {with:.4} with convective terms, {without:.4} without; moving force 1.705");
+    assert!(without > 1.705 && with > without, "{with} {without}");
+}
+
+#[test]
+fn ten_times_heavier_trolley_and_payload_stay_stable_and_converge() {
+    let mut p = CraneParameters::default();
+    p.trolley_mass *= 10.0;
+    p.payload.mass *= 10.0;
+    let mut crane = Crane::new(&p).unwrap();
+    let mut peak: f64 = 0.0;
+    for _ in 0..6000 {
+        crane.do_step(0.01).unwrap();
+        let o = crane.outputs();
+        assert!(
+            !o.flag_not_converged,
+            "coupling did not converge at t = {}",
+            crane.time()
+        );
+        peak = peak.max(o.midspan_z.abs());
+    }
+    let statics = crane.calculated().static_midspan_z.abs();
+    println!("10x masses, 60 s: peak |z_C| {peak:.4e} (static at mid-span {statics:.4e})");
+    assert!(peak < 3.0 * statics);
+}
+
+#[test]
+fn an_explicit_cable_inertia_diverges_as_model_md_warns() {
+    // MODEL.md §7: lagging the payload's inertia as an explicit force from the last iterate
+    // (an added-mass scheme) diverges for a 400 kg payload on this frame.
+    let mut p = CraneParameters::default();
+    p.solver.explicit_payload_inertia = true;
+    let mut crane = Crane::new(&p).unwrap();
+    let mut failed = false;
+    for _ in 0..200 {
+        match crane.do_step(0.01) {
+            Ok(()) if crane.outputs().flag_not_converged => {
+                failed = true;
+                break;
+            }
+            Ok(()) => {}
+            Err(_) => {
+                failed = true;
+                break;
+            }
+        }
+    }
+    println!(
+        "explicit cable inertia: diverged by t = {:.2} s",
+        crane.time()
+    );
+    assert!(
+        failed,
+        "the lagged added-mass iteration should not converge"
+    );
+}
+
+#[test]
+fn without_gantry_motion_or_y_swing_every_y_output_is_exactly_zero() {
+    // The 3D frame is symmetric about its plane: in-plane loads excite no out-of-plane DOF.
+    let mut p = CraneParameters::default();
+    p.gantry.mode = MotionMode::None;
+    for (_, o) in run(&p, 10.0, 0.01) {
+        let ys = [
+            o.midspan_y,
+            o.midspan_lateral_moment,
+            o.payload_theta_y,
+            o.payload_y,
+            o.contact_fy,
+            o.base_ry,
+            o.drive_gantry_force,
+        ];
+        assert!(ys.iter().all(|&v| v == 0.0), "{ys:?}");
+    }
+}
+
+#[test]
+fn a_restored_snapshot_replays_bit_for_bit_also_through_bytes_and_in_another_crane() {
+    let p = CraneParameters::default();
+    let mut a = Crane::new(&p).unwrap();
+    for _ in 0..347 {
+        a.do_step(0.01).unwrap();
+    }
+    let snap = a.snapshot();
+    let bytes = snap.to_bytes();
+    let mut original = Vec::new();
+    for _ in 0..300 {
+        a.do_step(0.01).unwrap();
+        original.push(*a.outputs());
+    }
+    let mut b = Crane::new(&p).unwrap();
+    b.restore(&CraneSnapshot::from_bytes(&bytes).unwrap())
+        .unwrap();
+    a.restore(&snap).unwrap();
+    for o in &original {
+        a.do_step(0.01).unwrap();
+        b.do_step(0.01).unwrap();
+        assert_eq!(a.outputs(), o);
+        assert_eq!(b.outputs(), o);
+    }
+    // Truncated, extended or foreign blobs are errors, not crashes.
+    assert!(CraneSnapshot::from_bytes(&bytes[..bytes.len() - 3]).is_err());
+    let mut longer = bytes.clone();
+    longer.push(0);
+    assert!(CraneSnapshot::from_bytes(&longer).is_err());
+    let mut other = p;
+    other.payload.mass = 300.0;
+    let mut c = Crane::new(&other).unwrap();
+    assert!(c
+        .restore(&CraneSnapshot::from_bytes(&bytes).unwrap())
+        .is_err());
+}

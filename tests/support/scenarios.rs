@@ -1,0 +1,60 @@
+//! Parameter sets of MODEL.md §9 used by several tests, and a runner that samples outputs.
+
+#![allow(dead_code)]
+
+use gantry_crane::model::parameters::{DriveProfile, MotionMode};
+use gantry_crane::model::{Crane, CraneOutputs, CraneParameters};
+
+/// The paper's moving-mass braking case (fig. 8): planar frame, no payload, mass `mass` at
+/// 9 m/s from s = 0 braking at 900 m/s^2 (0.01 s) to rest at L/2.
+pub fn braking_mass(mass: f64) -> CraneParameters {
+    let mut p = planar_without_gantry();
+    p.payload.mass = 0.0;
+    p.trolley_mass = mass;
+    p.trolley = DriveProfile {
+        mode: MotionMode::ConstantSpeedThenStop,
+        start: 0.0,
+        end: 6.0,
+        max_speed: 9.0,
+        acceleration: 1.0,
+        deceleration: 900.0,
+        start_time: 0.0,
+    };
+    p
+}
+
+/// Table 1 trolley profiles V1, V2, V3 over 12 m (MODEL.md §5).
+pub fn table1(profile: usize) -> DriveProfile {
+    let (accel, vmax) = [(0.5, 1.0), (1.0, 2.0), (1.5, 3.0)][profile - 1];
+    DriveProfile {
+        mode: MotionMode::Trapezoid,
+        start: 0.0,
+        end: 12.0,
+        max_speed: vmax,
+        acceleration: accel,
+        deceleration: accel,
+        start_time: 0.0,
+    }
+}
+
+/// The 2D frame of the paper's sections 4.1 and 4.2: planar switch on, gantry at rest.
+pub fn planar_without_gantry() -> CraneParameters {
+    let mut p = CraneParameters::default();
+    p.portal.planar = true;
+    p.gantry.mode = MotionMode::None;
+    p
+}
+
+/// Runs `duration` seconds in communication steps of `h`, returning the outputs at every
+/// communication point (t = 0 included).
+pub fn run(p: &CraneParameters, duration: f64, h: f64) -> Vec<(f64, CraneOutputs)> {
+    let mut crane = Crane::new(p).unwrap();
+    let steps = (duration / h).round() as usize;
+    let mut out = Vec::with_capacity(steps + 1);
+    out.push((0.0, *crane.outputs()));
+    for k in 1..=steps {
+        crane.do_step(h).unwrap();
+        out.push((k as f64 * h, *crane.outputs()));
+    }
+    out
+}
