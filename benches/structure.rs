@@ -110,5 +110,5 @@ fn main() {
             micros(step) * 1e3 / n as f64
         );
     }
-    println!("step = contact-point search + 4 sparse solves (predictor, K_eff^-1 N) + Woodbury 3x3 + state update; dt = 0.01 s");
+    println!("step = contact-point search + load (K, M products) + 1 sparse solve + Woodbury 3x3 on cached K_eff^-1 columns + state update; dt = 0.01 s");
 }

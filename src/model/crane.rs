@@ -64,6 +64,20 @@ pub struct Crane {
     events: Vec<ModelEvent>,
     external: Vec<f64>,
     cuts: Vec<f64>,
+    statistics: SolverStatistics,
+}
+
+/// Work counters since the crane was built (diagnostics, not part of the state).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct SolverStatistics {
+    /// Internal steps taken.
+    pub internal_steps: u64,
+    /// Coupling iterations over all internal steps.
+    pub coupling_iterations: u64,
+    /// Re-equilibrations at jumps of the forcing.
+    pub equilibrations: u64,
+    /// Numeric factorisations of the effective stiffness.
+    pub factorisations: u64,
 }
 
 impl Crane {
@@ -134,6 +148,7 @@ impl Crane {
             events: Vec::new(),
             external: vec![0.0; n],
             cuts: Vec::new(),
+            statistics: SolverStatistics::default(),
         };
         let inside = 0.5 * params.solver.dt;
         let start = crane.forcing(0.0, inside);
@@ -376,6 +391,7 @@ impl Crane {
         self.state.contact_acceleration = a_rigid + response.acceleration;
         self.state.contact_force = response.force;
         self.state.forcing = *start;
+        self.statistics.equilibrations += 1;
     }
 
     /// One internal step [ta, tb] with no jump inside.
@@ -403,13 +419,24 @@ impl Crane {
         let (a_start, swing_start) = (self.state.contact_acceleration, self.state.swing);
         let payload = self.load.payload;
         let (mut a_c, mut force, mut swing) = (a_start, self.state.contact_force, swing_start);
+        let slope = self.newmark.functional(&cp.slope);
+        let curvature = self.newmark.functional(&cp.curvature);
+        let deformation = |force: &Vector3<f64>| {
+            let (slope, slope_rate, _) = slope.at(force);
+            ContactDeformation {
+                slope,
+                slope_rate,
+                curvature: curvature.at(force).0,
+            }
+        };
         let solver = self.params.solver;
         let mut converged = solver.max_iterations == 1;
         for _ in 0..solver.max_iterations {
+            self.statistics.coupling_iterations += 1;
             if payload.is_present() {
                 swing = payload.advance(&swing_start, &hoist, ta, dt, &a_start, &a_c);
             }
-            let guess = self.deformation(&cp, &force);
+            let guess = deformation(&force);
             let a_rigid = self.load.rigid_acceleration(&motion, &guess);
             let (inertia, point_force) = if solver.explicit_payload_inertia {
                 // Test switch: the cable force lagged from the last iterate (added-mass scheme).
@@ -423,8 +450,8 @@ impl Crane {
             };
             let response = self.newmark.point_response(&inertia, &point_force);
             force = response.force;
-            let deformation = self.deformation(&cp, &force);
-            let a_new = self.load.rigid_acceleration(&motion, &deformation) + response.acceleration;
+            let a_new =
+                self.load.rigid_acceleration(&motion, &deformation(&force)) + response.acceleration;
             let change = (a_new - a_c).norm();
             a_c = a_new;
             if change <= solver.tolerance * (a_c.norm() + self.params.gravity) {
@@ -433,6 +460,7 @@ impl Crane {
             }
         }
         self.newmark.finish(&mut self.state.structure, &force);
+        self.statistics.internal_steps += 1;
         let s = &mut self.state;
         s.swing = swing;
         s.contact_acceleration = a_c;
@@ -446,17 +474,6 @@ impl Crane {
         Ok(())
     }
 
-    /// N'^T q, N'^T q_d and N''^T q at t_{n+1} for a total contact force.
-    fn deformation(&self, cp: &ContactPoint, force: &Vector3<f64>) -> ContactDeformation {
-        let (slope, slope_rate, _) = self.newmark.functional_response(&cp.slope, force);
-        let (curvature, _, _) = self.newmark.functional_response(&cp.curvature, force);
-        ContactDeformation {
-            slope,
-            slope_rate,
-            curvature,
-        }
-    }
-
     fn check_finite(&self) -> Result<(), ModelError> {
         let s = &self.state;
         let q = &s.structure;
@@ -468,6 +485,14 @@ impl Crane {
             return Err(ModelError::NonFinite("payload swing".into()));
         }
         Ok(())
+    }
+
+    /// Work done so far: internal steps, coupling iterations, re-equilibrations, factorisations.
+    pub fn statistics(&self) -> SolverStatistics {
+        SolverStatistics {
+            factorisations: self.newmark.factorisation_count() as u64,
+            ..self.statistics
+        }
     }
 
     /// Rayleigh damping in use.

@@ -120,6 +120,31 @@ enum Coupling {
     Cached,
 }
 
+/// A point functional `L^T q` at the end of a prepared step, affine in the point force f:
+/// value = L^T x0 + G f, rate = c1 value - L^T V*, acceleration = c0 value - L^T A*.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PointFunctional {
+    value: Vector3<f64>,
+    rate: Vector3<f64>,
+    acceleration: Vector3<f64>,
+    /// G = L^T K_eff^-1 N.
+    gain: Matrix3<f64>,
+    c0: f64,
+    c1: f64,
+}
+
+impl PointFunctional {
+    /// Value, rate and second rate of the functional at t_{n+1} for point force `force`.
+    pub fn at(&self, force: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
+        let dv = self.gain * force;
+        (
+            self.value + dv,
+            self.rate + self.c1 * dv,
+            self.acceleration + self.c0 * dv,
+        )
+    }
+}
+
 /// Solution of `(A + N W N^T) x = b + N h` by Woodbury, from `x0 = A^-1 b` and `Z = A^-1 N`.
 #[derive(Clone, Debug)]
 struct LowRankSolve {
@@ -485,36 +510,38 @@ impl Newmark {
         }
     }
 
-    /// The motion at t_{n+1} of another point functional `shape^T q` (e.g. N' or N'' of the
-    /// contact) for a total point force `force` on the prepared step's point: value, rate and
-    /// second rate. Cheap: it touches only the shape's and the point's DOFs.
-    pub fn functional_response(
-        &self,
-        shape: &PointShape,
-        force: &Vector3<f64>,
-    ) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
+    /// Another point functional `shape^T q` (e.g. N' or N'' of the contact) at t_{n+1} as an
+    /// affine function of the total point force of the prepared step: evaluate it with
+    /// [`PointFunctional::at`] in 3 x 3 algebra, as often as a coupling iteration needs.
+    pub fn functional(&self, shape: &PointShape) -> PointFunctional {
         let n = self.matrices.dim();
-        let mut value = shape.interpolate(&self.solve.columns[..n]);
-        match self.solve.coupling {
-            Coupling::None => {}
+        let value = shape.interpolate(&self.solve.columns[..n]);
+        let gain = match self.solve.coupling {
+            Coupling::None => Matrix3::zeros(),
             Coupling::Direct => {
-                for axis in 0..3 {
-                    let z = &self.solve.columns[(axis + 1) * n..(axis + 2) * n];
-                    value += shape.interpolate(z) * force[axis];
-                }
+                let z = |axis: usize| &self.solve.columns[(axis + 1) * n..(axis + 2) * n];
+                shape.project_columns([z(0), z(1), z(2)])
             }
             Coupling::Cached => {
+                // shape^T Z = sum over the point's DOFs d of (shape^T g_d) (row of N at d)^T.
+                let mut gain = Matrix3::zeros();
                 for (d, row) in self.solve.shape.entries() {
                     let g = &self.influence.columns[self.influence.index(d) * n..][..n];
-                    value += shape.interpolate(g) * row.dot(force);
+                    gain += shape.interpolate(g) * row.transpose();
                 }
+                gain
             }
-        }
+        };
         let NewmarkParameters { gamma, beta } = self.params;
         let (c0, c1) = (self.c0(self.dt), gamma / (beta * self.dt));
-        let rate = c1 * value - shape.interpolate(&self.v_star);
-        let accel = c0 * value - shape.interpolate(&self.a_star);
-        (value, rate, accel)
+        PointFunctional {
+            value,
+            rate: c1 * value - shape.interpolate(&self.v_star),
+            acceleration: c0 * value - shape.interpolate(&self.a_star),
+            gain,
+            c0,
+            c1,
+        }
     }
 
     /// Stage 3: completes the step with the total point force on the structure (from

@@ -34,6 +34,11 @@ impl Pattern {
         }
     }
 
+    /// Column pointers and row indices.
+    pub fn raw(&self) -> (&[usize], &[usize]) {
+        (&self.col_ptr, &self.row_idx)
+    }
+
     /// Matrix dimension.
     pub fn dim(&self) -> usize {
         self.n
