@@ -40,7 +40,8 @@ fn main() {
     for e in crane.take_events() {
         println!("event {e:?}");
     }
-    let cols: Vec<(&str, fn(&CraneOutputs) -> f64)> = vec![
+    type Pick = fn(&CraneOutputs) -> f64;
+    let cols: Vec<(&str, Pick)> = vec![
         ("s", |o| o.trolley_s),
         ("s_dd", |o| o.trolley_a),
         ("yG", |o| o.gantry_y),
