@@ -127,7 +127,10 @@ Outputs are in SI units, Z up, angles in rad. guid <code>{GUID}</code>.</p>
 {calc} calculated parameters, {inputs} inputs (used when the matching mode is "input"),
 {outputs} outputs.</li>
 <li>Default experiment: 0 to 30 s, step 0.01 s. Any positive communication step is accepted
-and split into internal steps of <code>solver.dt</code>.</li>
+and split into internal steps of <code>solver.dt</code>. The model's t = 0 (the reference of
+<code>trolley.tStart</code> and <code>gantry.tStart</code>) is the experiment's start time.
+Communication points are checked against the FMU's time with a tolerance of
+1e-9 s + 1e-9 |t|.</li>
 <li>The model is built at <code>fmi2ExitInitializationMode</code>; invalid parameters are an
 <code>fmi2Error</code> whose log message names the variable, and the instance stays in
 initialization mode. Getters work in initialization mode.</li>

@@ -19,6 +19,8 @@
 //! - A failed fmi2DoStep returns fmi2Error with the model's reason and leaves the instance at
 //!   its last good state, still in step complete. A panic (a bug) puts the instance in the
 //!   error state: reading, fmi2SetFMUstate, fmi2Reset and fmi2FreeInstance remain.
+//! - The model's t = 0 is the experiment's startTime; fmi2DoStep accepts any positive step and
+//!   a communication point within 1e-9 s + 1e-9 |t| of the FMU's time.
 //! - Errors are always passed to the logger; other categories follow `loggingOn` and
 //!   fmi2SetDebugLogging.
 
