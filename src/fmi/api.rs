@@ -183,9 +183,11 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let (callback, environment) = callbacks
             .map(|f| (f.logger, f.component_environment))
             .unwrap_or((None, std::ptr::null_mut()));
-        // SAFETY: NULL or NUL-terminated strings (FMI contract).
+        // SAFETY (all three): NULL or NUL-terminated strings (FMI contract).
         let name = unsafe { text(instanceName) };
+        // SAFETY: as above.
         let guid = unsafe { text(fmuGUID) };
+        // SAFETY: as above.
         let location = unsafe { text(fmuResourceLocation) };
         let logging_on = loggingOn != FMI2_FALSE;
         let logger = Logger::new(
@@ -326,8 +328,9 @@ unsafe fn get_values<T>(
     convert: fn(Value) -> T,
 ) -> Fmi2Status {
     call(c, function, |inst| {
-        // SAFETY: FMI contract: `nvr` value references and `nvr` writable values.
+        // SAFETY: FMI contract: `vr` holds `nvr` value references.
         let vrs = unsafe { slice(vr, nvr) }.ok_or_else(|| null("vr"))?;
+        // SAFETY: FMI contract: `value` holds `nvr` writable values, apart from `vr`.
         let out = unsafe { slice_mut(value, nvr) }.ok_or_else(|| null("value"))?;
         inst.get(vrs, ty, |k, v| out[k] = convert(v))
     })
@@ -346,8 +349,9 @@ unsafe fn set_values<T: Copy>(
     convert: fn(T) -> Value,
 ) -> Fmi2Status {
     call(c, function, |inst| {
-        // SAFETY: FMI contract: `nvr` value references and `nvr` values.
+        // SAFETY: FMI contract: `vr` holds `nvr` value references.
         let vrs = unsafe { slice(vr, nvr) }.ok_or_else(|| null("vr"))?;
+        // SAFETY: FMI contract: `value` holds `nvr` values.
         let values = unsafe { slice(value, nvr) }.ok_or_else(|| null("value"))?;
         inst.set(vrs, values.iter().map(|&v| convert(v)))
     })
@@ -589,10 +593,10 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     FMUstate: *mut Fmi2FmuState,
 ) -> Fmi2Status {
     call(c, Function::DeSerializeFMUstate, |inst| {
-        // SAFETY: FMI contract: `serializedState` holds `size` bytes; `FMUstate` is NULL or a
-        // writable handle.
+        // SAFETY: FMI contract: `serializedState` holds `size` bytes.
         let bytes = unsafe { slice(serializedState.cast::<u8>(), size) }
             .ok_or_else(|| null("serializedState"))?;
+        // SAFETY: FMI contract: `FMUstate` is NULL or a writable handle.
         let handle = unsafe { FMUstate.as_mut() }.ok_or_else(|| null("FMUstate"))?;
         *handle = inst.deserialize(bytes, *handle as usize)? as Fmi2FmuState;
         Ok(Fmi2Status::Ok)
