@@ -53,10 +53,11 @@ fn main() {
     println!("  median fmi2DoStep through the C ABI: {a:?}");
     println!("  median in-process Crane::do_step:     {d:?}");
     if d > Duration::ZERO {
+        let overhead = 100.0 * (a.as_secs_f64() / d.as_secs_f64() - 1.0);
         println!(
-            "  FMI layer overhead: {:+.1} % ({:?} per step)",
-            100.0 * (a.as_secs_f64() / d.as_secs_f64() - 1.0),
-            a.saturating_sub(d)
+            "  FMI layer overhead: {overhead:+.1} % ({:?} per step); budget 5 %: {}",
+            a.saturating_sub(d),
+            if overhead < 5.0 { "within" } else { "EXCEEDED" }
         );
     }
 }

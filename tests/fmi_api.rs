@@ -519,3 +519,27 @@ fn a_failed_model_step_is_an_error_with_the_reason_and_the_instance_keeps_its_la
         "the master may retry with a smaller step"
     );
 }
+
+#[test]
+fn getters_in_initialization_mode_follow_parameter_changes() {
+    let fmu = Fmu::load();
+    let inst = fmu.instantiate("provisional");
+    assert_eq!(inst.enter(), OK);
+    let n_dof = vr("frame.nDof");
+    let (_, default_dofs) = inst.get_integer(&[n_dof]);
+    assert_eq!(inst.set_integer(&[vr("frame.nTop")], &[10]), OK);
+    let mut params = CraneParameters::default();
+    params.portal.top_elements = 10;
+    let crane = Crane::new(&params).unwrap();
+    assert_eq!(
+        inst.get_integer(&[n_dof]),
+        (OK, vec![crane.calculated().n_dof as i32])
+    );
+    assert_ne!(crane.calculated().n_dof as i32, default_dofs[0]);
+    let (_, f1) = inst.get_real(&[vr("frame.f1")]);
+    assert_eq!(f1[0].to_bits(), crane.calculated().f1.to_bits());
+    assert_eq!(output_bits(&inst), model_output_bits(&crane));
+    assert_eq!(inst.set_integer(&[vr("frame.nTop")], &[30]), OK);
+    assert_eq!(inst.get_integer(&[n_dof]), (OK, default_dofs));
+    assert_eq!(inst.exit(), OK);
+}

@@ -264,3 +264,23 @@ fn a_save_and_restore_at_any_step_replays_exactly() {
     }
     assert_eq!(inst.free_state(&mut state), OK);
 }
+
+#[test]
+fn serialized_bytes_are_deterministic_and_round_trip() {
+    let fmu = Fmu::load();
+    let inst = initialized(&fmu, "bytes");
+    run_driven(&inst, 0.0, 0, 10);
+    let mut state: State = std::ptr::null_mut();
+    assert_eq!(inst.get_state(&mut state), OK);
+    let (_, first) = inst.serialize(state);
+    let (_, second) = inst.serialize(state);
+    assert_eq!(first, second);
+    let mut copy: State = std::ptr::null_mut();
+    assert_eq!(inst.deserialize(&first, &mut copy), OK);
+    assert_eq!(inst.serialize(copy).1, first);
+    let other = initialized(&fmu, "other");
+    run_driven(&other, 0.0, 0, 10);
+    let mut theirs: State = std::ptr::null_mut();
+    assert_eq!(other.get_state(&mut theirs), OK);
+    assert_eq!(other.serialize(theirs).1, first, "same run, same bytes");
+}
