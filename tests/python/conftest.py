@@ -17,15 +17,19 @@ from fmpy.fmi2 import (
 from fmpy import calloc, free
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-FMU_PATH = ROOT / "target" / "fmu" / "GantryCrane.fmu"
 
 
 @pytest.fixture(scope="session")
 def fmu():
-    """Builds the FMU exactly as a user does, once per test session."""
-    subprocess.run(["cargo", "run", "--release", "-q", "-p", "packaging"], cwd=ROOT, check=True)
-    assert FMU_PATH.is_file()
-    return str(FMU_PATH)
+    """Builds the FMU exactly as a user does, once per test session; packaging prints the
+    path it wrote (target/fmu/GantryCrane.fmu, under CARGO_TARGET_DIR if that is set)."""
+    done = subprocess.run(
+        ["cargo", "run", "--release", "-q", "-p", "packaging"],
+        cwd=ROOT, check=True, stdout=subprocess.PIPE, text=True,
+    )
+    path = pathlib.Path(done.stdout.strip().splitlines()[-1])
+    assert path.name == "GantryCrane.fmu" and path.is_file(), done.stdout
+    return str(path)
 
 
 @pytest.fixture(scope="session")
