@@ -543,3 +543,28 @@ fn getters_in_initialization_mode_follow_parameter_changes() {
     assert_eq!(inst.get_integer(&[n_dof]), (OK, default_dofs));
     assert_eq!(inst.exit(), OK);
 }
+
+#[test]
+fn a_nonzero_start_time_shifts_the_clock_not_the_model() {
+    let fmu = Fmu::load();
+    let shifted = fmu.instantiate("t0 = 5");
+    assert_eq!(shifted.setup(5.0, Some(6.0)), OK);
+    assert_eq!(shifted.enter(), OK);
+    assert_eq!(shifted.exit(), OK);
+    assert_eq!(
+        shifted.do_step(0.0, 0.01),
+        ERROR,
+        "the clock starts at startTime"
+    );
+    shifted.expect_error(&["currentCommunicationPoint"]);
+    let plain = fmu.instantiate("t0 = 0");
+    plain.initialize();
+    let mut t = 5.0;
+    for k in 0..50 {
+        assert_eq!(shifted.do_step(t, 0.01), OK);
+        assert_eq!(plain.do_step(k as f64 * 0.01, 0.01), OK);
+        t += 0.01;
+    }
+    assert_eq!(output_bits(&shifted), output_bits(&plain));
+    assert!((shifted.real_status(2).1 - 5.5).abs() < 1e-12);
+}

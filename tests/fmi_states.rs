@@ -35,6 +35,17 @@ fn run_driven(inst: &Instance, t0: f64, k0: usize, n: usize) -> Vec<Vec<u64>> {
 }
 
 #[test]
+fn the_drive_input_reaches_the_model() {
+    // Otherwise the replays below would prove less than they claim.
+    let fmu = Fmu::load();
+    let driven = initialized(&fmu, "driven");
+    let idle = initialized(&fmu, "idle");
+    let a = run_driven(&driven, 0.0, 0, 20);
+    let b = run(&idle, 0.0, H, 20);
+    assert_ne!(a.last(), b.last());
+}
+
+#[test]
 fn get_and_set_state_replays_bit_for_bit() {
     let fmu = Fmu::load();
     let inst = initialized(&fmu, "replay");
