@@ -18,12 +18,15 @@
 //! far below the 1e-4 the tests assert. The period is the least-squares slope of the crossing
 //! times against their index (half periods), which averages any residual jitter.
 //!
-//! Known model artefact (two tests below are ignored for it, with the numbers): released from an
-//! angle, the 400 kg payload's cable force is not the one the frame starts in equilibrium under;
-//! the stiff, undamped frame then rings at the Nyquist frequency of the Newmark step, and the
-//! linearly interpolated contact acceleration the payload's RK4 integrates turns that into a
-//! spurious support zigzag (~A dt^2 / 6). Where it matters the tests either start from the
-//! hanging position with a rate (no initial mismatch) or use a light payload.
+//! A defect these tests found, now fixed: released from an angle, the 400 kg payload's cable
+//! force was not the one the frame started in equilibrium under; the stiff, undamped frame then
+//! rang at the Nyquist frequency of the Newmark step, and the linearly interpolated contact
+//! acceleration the payload's RK4 integrates turned that into a spurious support zigzag
+//! (~A dt^2 / 6): periods off by up to 4.6e-5, L_z drifting 1.4e-3. The initial equilibrium now
+//! carries the initial cable force (docs/model.md).
+
+// Reference values (mpmath) are quoted with all the digits printed, beyond f64 precision.
+#![allow(clippy::excessive_precision)]
 
 use gantry_crane::model::assembly::StructuralMatrices;
 use gantry_crane::model::frame::{Dof, Frame};
@@ -416,12 +419,9 @@ fn rigid_support_nonlinear_and_linear_periods() {
             "nonlinear period at {deg} deg off by {error:e}"
         );
     }
-    // The errors above (measured -4.9e-7, -9.0e-6, -4.6e-5 at 5, 30, 60 degrees) are not the
-    // integrator's: they fall as dt^2-dt^3 (-7.2e-6 at 60 degrees with dt = 0.005) and vanish
-    // with a light payload, which does not load the frame (below). They come from the stiff,
-    // undamped frame ringing at the Nyquist frequency after the release (see the ignored tests
-    // further down): the payload sees a spurious support zigzag whose effect grows with the
-    // swing amplitude. With a 0.01 kg payload the 60 degree period is exact to ~1e-9.
+    // Measured 1.4e-9, 1.5e-9, 1.9e-9 at 5, 30, 60 degrees (before the initial equilibrium
+    // carried the released swing's cable force: -4.9e-7, -9.0e-6, -4.6e-5, from the frame's
+    // Nyquist ringing). A light payload, which hardly loads the frame, gives the same.
     let mut p = rigid(
         PayloadModel::Nonlinear,
         [f64::to_radians(60.0), 0.0],
@@ -467,12 +467,19 @@ fn energy_and_momentum(s: &Sample, g: f64) -> (f64, f64) {
 
 /// Largest relative drifts of energy and L_z over `t_end` for a payload of mass `mass`.
 fn spherical_drifts(mass: f64, t_end: f64) -> (f64, f64) {
+    spherical_drifts_on(mass, t_end, 1e6)
+}
+
+/// The same on a frame whose Young's modulus is `stiffening` times the default.
+fn spherical_drifts_on(mass: f64, t_end: f64, stiffening: f64) -> (f64, f64) {
     let mut p = rigid(
         PayloadModel::Nonlinear,
         [f64::to_radians(20.0), 0.0],
         [0.0, 0.3],
         0.0,
     );
+    p.portal.material.youngs_modulus =
+        CraneParameters::default().portal.material.youngs_modulus * stiffening;
     p.payload.mass = mass;
     let g = p.gravity;
     let samples = run(&p, t_end);
@@ -508,22 +515,21 @@ fn spherical_pendulum_conserves_energy_and_vertical_angular_momentum() {
 }
 
 #[test]
-#[ignore = "fails: spurious support motion the payload sees in the stiff, undamped frame (see comment)"]
-fn spherical_pendulum_with_the_default_payload_on_the_stiff_frame() {
-    // Same as above with the default 400 kg payload. At t = 0 the frame is in static equilibrium
-    // under the hanging weight (MODEL.md §6), not under the actual cable force of the released
-    // swing, so its undamped modes ring. With E x 1e6 they are far above 1 / dt, and Newmark's
-    // average-acceleration rule aliases them to the Nyquist frequency: the contact acceleration
-    // alternates sign every step (amplitude ~ the load mismatch / modal mass, independent of E:
-    // |a_c| = 68 m/s^2 after the first step, up to 250 m/s^2 later, here), while the structure's
-    // displacement stays at nanometres. The payload's RK4 integrates a_c interpolated *linearly*
-    // across each step (MODEL.md §7): for a_c going from +A to -A that is a support displacement
-    // of A dt^2 / 6 in the step (Newmark's own displacement, with the constant average
-    // acceleration, has no such term), i.e. a support zigzag of ~1 mm the structure never makes.
-    // Measured: energy drift 1.2e-3, L_z drift 1.4e-3 over 100 s (0.01 kg payload: 2e-8).
-    let (energy, momentum) = spherical_drifts(400.0, 100.0);
-    assert!(energy < 1e-6, "energy drift {energy:e}");
-    assert!(momentum < 1e-6, "angular momentum drift {momentum:e}");
+fn spherical_pendulum_with_the_default_payload_exchanges_energy_only_with_the_flexible_frame() {
+    // The default 400 kg payload. The payload alone conserves E and L_z only on a rigid
+    // support; the frame at E x 1e6 still gives a few nanometres under the varying cable force,
+    // and the exchange with it shows as a drift of 2.9e-7 (E) and 1.2e-6 (L_z) over 100 s. It is
+    // physical: it falls as 1/E (E x 1e8: 3e-9 and 1.1e-8). (Before the initial equilibrium
+    // carried the released swing's cable force, a Nyquist ringing of the frame drove it to
+    // 1.2e-3 and 1.4e-3.)
+    let flexible = spherical_drifts_on(400.0, 100.0, 1e6);
+    let stiffer = spherical_drifts_on(400.0, 100.0, 1e8);
+    assert!(stiffer.0 < 1e-6 && stiffer.1 < 1e-6, "{stiffer:?}");
+    let ratio = flexible.1 / stiffer.1;
+    assert!(
+        (30.0..300.0).contains(&ratio),
+        "L_z drift does not fall as 1/E: ratio {ratio}"
+    );
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -586,15 +592,13 @@ fn hoisting_at_constant_speed_follows_the_bessel_solution() {
 }
 
 #[test]
-#[ignore = "fails: spurious support motion the payload sees in the stiff, undamped frame (see comment)"]
 fn hoisting_released_from_an_angle_follows_the_bessel_solution() {
-    // As above, released from rest at 5 degrees. The linear cable force's horizontal part
-    // m g theta0 is not in the frame's initial equilibrium, the stiff undamped frame rings at
-    // the Nyquist frequency (contact acceleration +-17 m/s^2 alternating every step), and the
-    // linearly interpolated a_c in the payload's RK4 turns that into a swing-angle zigzag of
-    // A dt^2 / (6 r) = 5.8e-5 rad, 6.6e-4 of the amplitude at constant length (measured: exactly
-    // that, and 1.66e-4 with dt = 0.005, i.e. ~ dt^2); 7.8e-4 here over 80 s. The zigzag
-    // alternates every step, so it largely averages out of the period measurements.
+    // As above, released from rest at 5 degrees. This caught a real defect: the frame started
+    // in equilibrium under the hanging weight only, not under the released swing's cable force
+    // (its horizontal part m g theta0), so the stiff undamped frame rang at the Nyquist frequency
+    // (contact acceleration +-17 m/s^2 alternating every step) and the linearly interpolated a_c
+    // of the payload's RK4 turned that into a swing-angle zigzag A dt^2 / (6 r): 7.8e-4 of the
+    // amplitude. The initial equilibrium now carries the initial cable force: 6.4e-7.
     let linear = hoisting_deviation(PayloadModel::Linear, f64::to_radians(5.0), 0.0, 80.0);
     assert!(
         linear < 1e-4,

@@ -45,14 +45,31 @@ impl StructuralMatrices {
             .map(|e| frame.element_dofs(e))
             .collect();
 
-        let free_pairs = element_dofs.iter().flat_map(|dofs| {
-            let free: Vec<usize> = dofs.iter().filter_map(|&d| frame.free_index(d)).collect();
-            let pairs: Vec<(usize, usize)> = free
-                .iter()
-                .flat_map(|&r| free.iter().map(move |&c| (r, c)))
-                .collect();
-            pairs
-        });
+        // Only entries that some element makes nonzero in K or M: the portal's in-plane and
+        // out-of-plane DOFs couple through exact zeros, and leaving those out of the pattern
+        // shrinks the products and the factor's fill by about two thirds.
+        let element_matrices: Vec<_> = frame
+            .elements
+            .iter()
+            .map(|fe| (fe.element.global_stiffness(), fe.element.global_mass()))
+            .collect();
+        let free_pairs = element_dofs
+            .iter()
+            .zip(&element_matrices)
+            .flat_map(|(dofs, (k, m))| {
+                let mut pairs = Vec::new();
+                for i in 0..12 {
+                    for j in 0..12 {
+                        let nonzero = k[(i, j)] != 0.0 || m[(i, j)] != 0.0;
+                        if let (Some(r), Some(c), true) =
+                            (frame.free_index(dofs[i]), frame.free_index(dofs[j]), nonzero)
+                        {
+                            pairs.push((r, c));
+                        }
+                    }
+                }
+                pairs
+            });
         let pattern = Pattern::from_entries(n, free_pairs);
 
         let restrained = frame.restrained_dofs();
@@ -62,12 +79,13 @@ impl StructuralMatrices {
         let mut stiffness = vec![0.0; pattern.nnz()];
         let mut mass = vec![0.0; pattern.nnz()];
 
-        for (fe, dofs) in frame.elements.iter().zip(&element_dofs) {
-            let k = fe.element.global_stiffness();
-            let m = fe.element.global_mass();
+        for ((k, m), dofs) in element_matrices.iter().zip(&element_dofs) {
             for i in 0..12 {
                 for j in 0..12 {
                     let (gi, gj) = (dofs[i], dofs[j]);
+                    if k[(i, j)] == 0.0 && m[(i, j)] == 0.0 {
+                        continue;
+                    }
                     match (frame.free_index(gi), frame.free_index(gj)) {
                         (Some(r), Some(c)) => {
                             let p = pattern.position(r, c).expect("pattern holds element pairs");

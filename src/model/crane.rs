@@ -586,22 +586,22 @@ impl Structure {
 
     /// Static mid-span deflection with trolley and payload at mid-span (`static.midspanZ`).
     fn static_midspan_deflection(&self, params: &CraneParameters) -> Result<f64, ModelError> {
-        let q = self.static_deflection(params, 0.5 * self.line.length())?;
+        let weight = (params.trolley_mass + params.payload.mass) * params.gravity;
+        let q = self.static_deflection(0.5 * self.line.length(), &Vector3::new(0.0, 0.0, -weight))?;
         Ok(self.midspan[1].shape.interpolate(&q)[2])
     }
 
-    /// K q = N(s) f0 (+ self-weight): the trolley and payload weight at s.
+    /// K q = N(s) f (+ self-weight): the deflection under a contact force f at s.
     pub(super) fn static_deflection(
         &self,
-        params: &CraneParameters,
         s: f64,
+        force: &Vector3<f64>,
     ) -> Result<Vec<f64>, ModelError> {
         let mut load = self.self_weight.clone();
-        let weight = (params.trolley_mass + params.payload.mass) * params.gravity;
         self.line
             .contact_point(s, Travel::Forward)
             .shape
-            .distribute(&Vector3::new(0.0, 0.0, -weight), &mut load);
+            .distribute(force, &mut load);
         Ok(solve_static(&self.matrices, &load)?.q)
     }
 }
