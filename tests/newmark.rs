@@ -196,9 +196,7 @@ fn woodbury_point_inertia_equals_the_mass_assembled_into_m() {
         alpha_m: 0.0,
         beta_k: 1e-3,
     };
-    let mut augmented = (*matrices).clone();
-    add_point_inertia(&mut augmented, &cp.shape, &inertia);
-    let augmented = Arc::new(augmented);
+    let augmented = Arc::new(with_point_inertia(&matrices, &cp.shape, &inertia));
 
     let n = matrices.dim();
     let mut load = vec![0.0; n];
@@ -233,15 +231,48 @@ fn woodbury_point_inertia_equals_the_mass_assembled_into_m() {
     );
 }
 
-fn add_point_inertia(m: &mut StructuralMatrices, shape: &PointShape, inertia: &Matrix3<f64>) {
+/// K and M with N M_p N^T added to M, on a pattern widened by the point's DOF pairs (the
+/// structural pattern leaves out pairs no element couples, such as u_X with u_Z).
+fn with_point_inertia(
+    m: &StructuralMatrices,
+    shape: &PointShape,
+    inertia: &Matrix3<f64>,
+) -> StructuralMatrices {
+    let n = m.dim();
+    let (col_ptr, rows) = m.pattern.raw();
+    let stored = |c: usize| {
+        rows[col_ptr[c]..col_ptr[c + 1]]
+            .iter()
+            .map(move |&r| (r, c))
+    };
+    let mut entries: Vec<(usize, usize)> = (0..n).flat_map(stored).collect();
+    entries.extend(
+        shape
+            .entries()
+            .flat_map(|(i, _)| shape.entries().map(move |(j, _)| (i, j))),
+    );
+    let pattern = Pattern::from_entries(n, entries);
+    let (mut stiffness, mut mass) = (vec![0.0; pattern.nnz()], vec![0.0; pattern.nnz()]);
+    for c in 0..n {
+        for p in col_ptr[c]..col_ptr[c + 1] {
+            let q = pattern.position(rows[p], c).unwrap();
+            stiffness[q] = m.stiffness[p];
+            mass[q] = m.mass[p];
+        }
+    }
     for (i, ri) in shape.entries() {
         for (j, rj) in shape.entries() {
-            let p = m
-                .pattern
+            let p = pattern
                 .position(i, j)
-                .expect("element block is in the pattern");
-            m.mass[p] += (ri.transpose() * inertia * rj)[(0, 0)];
+                .expect("point pairs are in the pattern");
+            mass[p] += (ri.transpose() * inertia * rj)[(0, 0)];
         }
+    }
+    StructuralMatrices {
+        pattern,
+        stiffness,
+        mass,
+        supports: m.supports.clone(),
     }
 }
 
