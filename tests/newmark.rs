@@ -254,10 +254,14 @@ fn with_point_inertia(
     let pattern = Pattern::from_entries(n, entries);
     let (mut stiffness, mut mass) = (vec![0.0; pattern.nnz()], vec![0.0; pattern.nnz()]);
     for c in 0..n {
-        for p in col_ptr[c]..col_ptr[c + 1] {
-            let q = pattern.position(rows[p], c).unwrap();
-            stiffness[q] = m.stiffness[p];
-            mass[q] = m.mass[p];
+        let range = col_ptr[c]..col_ptr[c + 1];
+        let values = m.stiffness[range.clone()]
+            .iter()
+            .zip(&m.mass[range.clone()]);
+        for (&r, (&k, &mv)) in rows[range].iter().zip(values) {
+            let q = pattern.position(r, c).unwrap();
+            stiffness[q] = k;
+            mass[q] = mv;
         }
     }
     for (i, ri) in shape.entries() {
