@@ -61,9 +61,11 @@ impl StructuralMatrices {
                 for i in 0..12 {
                     for j in 0..12 {
                         let nonzero = k[(i, j)] != 0.0 || m[(i, j)] != 0.0;
-                        if let (Some(r), Some(c), true) =
-                            (frame.free_index(dofs[i]), frame.free_index(dofs[j]), nonzero)
-                        {
+                        if let (Some(r), Some(c), true) = (
+                            frame.free_index(dofs[i]),
+                            frame.free_index(dofs[j]),
+                            nonzero,
+                        ) {
                             pairs.push((r, c));
                         }
                     }

@@ -4,7 +4,7 @@
 
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::sparse::linalg::cholesky::{
-    factorize_symbolic_cholesky, LltRef, SymbolicCholesky, SymmetricOrdering,
+    factorize_symbolic_cholesky, LltRef, SymbolicCholesky, SymbolicCholeskyRaw, SymmetricOrdering,
 };
 use faer::{Conj, MatMut, Par, Side};
 
@@ -52,6 +52,8 @@ impl SymbolicFactor {
 pub struct CholeskyFactor {
     values: Vec<f64>,
     buffer: MemBuffer,
+    /// Permuted right-hand side of the simplicial solve.
+    permuted: Vec<f64>,
 }
 
 impl std::fmt::Debug for CholeskyFactor {
@@ -68,6 +70,7 @@ impl CholeskyFactor {
         Self {
             values: vec![0.0; symbolic.factor_len()],
             buffer: MemBuffer::new(symbolic.workspace),
+            permuted: vec![0.0; symbolic.symbolic.nrows()],
         }
     }
 
@@ -105,6 +108,15 @@ impl CholeskyFactor {
         let n = symbolic.symbolic.nrows();
         let ncols = rhs.len() / n;
         debug_assert!(ncols * n == rhs.len() && ncols <= MAX_RHS);
+        if let (SymbolicCholeskyRaw::Simplicial(l), Some(perm)) =
+            (symbolic.symbolic.raw(), symbolic.symbolic.perm())
+        {
+            let (forward, inverse) = perm.arrays();
+            for b in rhs.chunks_mut(n) {
+                self.solve_simplicial(l.col_ptr(), l.row_idx(), forward, inverse, b);
+            }
+            return;
+        }
         let stack = MemStack::new(&mut self.buffer);
         let rhs = MatMut::from_column_major_slice_mut(rhs, n, ncols);
         LltRef::new(&symbolic.symbolic, &self.values).solve_in_place_with_conj(
@@ -113,6 +125,46 @@ impl CholeskyFactor {
             Par::Seq,
             stack,
         );
+    }
+}
+
+impl CholeskyFactor {
+    /// P^T L^-T L^-1 P b for a simplicial factor (column-compressed L, diagonal first in each
+    /// column). The same arithmetic as faer's solve, in one tight loop per triangle: for the
+    /// small, narrow-banded systems of a time step faer's general path costs 25 instructions
+    /// per stored entry, this about 6.
+    fn solve_simplicial(
+        &mut self,
+        col_ptr: &[usize],
+        row_idx: &[usize],
+        forward: &[usize],
+        inverse: &[usize],
+        b: &mut [f64],
+    ) {
+        let x = &mut self.permuted;
+        let l = &self.values;
+        for (xi, &f) in x.iter_mut().zip(forward) {
+            *xi = b[f];
+        }
+        for j in 0..x.len() {
+            let (start, end) = (col_ptr[j], col_ptr[j + 1]);
+            let xj = x[j] / l[start];
+            x[j] = xj;
+            for (&r, &v) in row_idx[start + 1..end].iter().zip(&l[start + 1..end]) {
+                x[r] -= v * xj;
+            }
+        }
+        for j in (0..x.len()).rev() {
+            let (start, end) = (col_ptr[j], col_ptr[j + 1]);
+            let mut sum = x[j];
+            for (&r, &v) in row_idx[start + 1..end].iter().zip(&l[start + 1..end]) {
+                sum -= v * x[r];
+            }
+            x[j] = sum / l[start];
+        }
+        for (bi, &i) in b.iter_mut().zip(inverse) {
+            *bi = x[i];
+        }
     }
 }
 

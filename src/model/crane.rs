@@ -587,7 +587,8 @@ impl Structure {
     /// Static mid-span deflection with trolley and payload at mid-span (`static.midspanZ`).
     fn static_midspan_deflection(&self, params: &CraneParameters) -> Result<f64, ModelError> {
         let weight = (params.trolley_mass + params.payload.mass) * params.gravity;
-        let q = self.static_deflection(0.5 * self.line.length(), &Vector3::new(0.0, 0.0, -weight))?;
+        let q =
+            self.static_deflection(0.5 * self.line.length(), &Vector3::new(0.0, 0.0, -weight))?;
         Ok(self.midspan[1].shape.interpolate(&q)[2])
     }
 

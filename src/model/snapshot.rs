@@ -114,7 +114,8 @@ fn initial_contact_force(params: &CraneParameters, swing: &Swing) -> Vector3<f64
         rate: 0.0,
         acceleration: 0.0,
     };
-    payload.cable_force(swing, &cable, &Vector3::zeros()) + Vector3::new(0.0, 0.0, -params.trolley_mass * g)
+    payload.cable_force(swing, &cable, &Vector3::zeros())
+        + Vector3::new(0.0, 0.0, -params.trolley_mass * g)
 }
 
 /// FNV-1a over the parameters' full debug form: equal parameters, equal fingerprint.

@@ -9,6 +9,8 @@ pub struct Pattern {
     n: usize,
     col_ptr: Vec<usize>,
     row_idx: Vec<usize>,
+    /// Column of each stored entry (the coordinate form, for products in one flat loop).
+    col_idx: Vec<usize>,
 }
 
 impl Pattern {
@@ -27,10 +29,14 @@ impl Pattern {
             row_idx.extend_from_slice(&col);
             col_ptr.push(row_idx.len());
         }
+        let col_idx = (0..n)
+            .flat_map(|c| std::iter::repeat_n(c, col_ptr[c + 1] - col_ptr[c]))
+            .collect();
         Self {
             n,
             col_ptr,
             row_idx,
+            col_idx,
         }
     }
 
@@ -87,16 +93,13 @@ impl Pattern {
         }
     }
 
-    /// out += A x + B y for two matrices on this pattern (one pass over the indices).
+    /// out += A x + B y for two matrices on this pattern, in one flat pass over the entries
+    /// (columns hold about five entries each, too few for a loop per column to pay).
     pub fn mul_vec_add_pair(&self, a: &[f64], x: &[f64], b: &[f64], y: &[f64], out: &mut [f64]) {
         debug_assert!(a.len() == self.nnz() && b.len() == self.nnz());
-        for c in 0..self.n {
-            let (xc, yc) = (x[c], y[c]);
-            let range = self.col_ptr[c]..self.col_ptr[c + 1];
-            let rows = &self.row_idx[range.clone()];
-            for ((&r, &va), &vb) in rows.iter().zip(&a[range.clone()]).zip(&b[range]) {
-                out[r] += va * xc + vb * yc;
-            }
+        let entries = self.row_idx.iter().zip(&self.col_idx).zip(a.iter().zip(b));
+        for ((&r, &c), (&va, &vb)) in entries {
+            out[r] += va * x[c] + vb * y[c];
         }
     }
 
