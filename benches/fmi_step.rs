@@ -1,6 +1,10 @@
 //! The cost of the FMI layer: one fmi2DoStep of 0.01 s through the C ABI of the real cdylib
 //! against one in-process `Crane::do_step(0.01)`, both along the default run. Prints medians
 //! and the conditions. `cargo bench --bench fmi_step`
+//!
+//! Each round runs the same 1000 steps once through the FMU and once in-process, one after the
+//! other (interleaving single steps would make the two models evict each other's data from
+//! the cache); the figure is the median over all steps of all rounds.
 
 #[path = "../tests/common/mod.rs"]
 mod common;
@@ -11,43 +15,49 @@ use gantry_crane::model::{Crane, CraneParameters};
 
 const H: f64 = 0.01;
 const STEPS: usize = 1000;
+const ROUNDS: usize = 5;
 
 fn median(mut v: Vec<Duration>) -> Duration {
     v.sort_unstable();
     v[v.len() / 2]
 }
 
+type DoStep = unsafe extern "C" fn(*mut std::ffi::c_void, f64, f64, i32) -> i32;
+
 fn main() {
     let fmu = common::Fmu::load();
-    // Logging off, as masters run by default: errors would still be reported.
-    let inst = fmu
-        .instantiate_with("bench", gantry_crane::fmi::GUID, None, false)
-        .expect("instantiate");
-    inst.initialize();
     // Resolved once, as a master does: the cost measured is the call, not dlsym.
-    let do_step: libloading::Symbol<
-        unsafe extern "C" fn(*mut std::ffi::c_void, f64, f64, i32) -> i32,
-    > = unsafe { fmu.lib.get(b"fmi2DoStep\0") }.expect("fmi2DoStep");
+    let do_step: libloading::Symbol<DoStep> =
+        unsafe { fmu.lib.get(b"fmi2DoStep\0") }.expect("fmi2DoStep");
     let params = CraneParameters::default();
-    let mut crane = Crane::new(&params).expect("default crane");
-    let mut abi = Vec::with_capacity(STEPS);
-    let mut direct = Vec::with_capacity(STEPS);
-    // Interleaved, so that both see the same machine load and the same point of the run.
-    for k in 0..STEPS {
-        let t = k as f64 * H;
-        let start = Instant::now();
-        let status = unsafe { do_step(inst.c, t, H, 0) };
-        abi.push(start.elapsed());
-        assert_eq!(status, common::OK);
-        let start = Instant::now();
-        crane.do_step(H).expect("in-process step");
-        direct.push(start.elapsed());
+    let mut abi = Vec::with_capacity(STEPS * ROUNDS);
+    let mut direct = Vec::with_capacity(STEPS * ROUNDS);
+    for _ in 0..ROUNDS {
+        // Logging off, as masters run by default: errors would still be reported.
+        let inst = fmu
+            .instantiate_with("bench", gantry_crane::fmi::GUID, None, false)
+            .expect("instantiate");
+        inst.initialize();
+        for k in 0..STEPS {
+            let t = k as f64 * H;
+            let start = Instant::now();
+            let status = unsafe { do_step(inst.c, t, H, 0) };
+            abi.push(start.elapsed());
+            assert_eq!(status, common::OK);
+        }
+        drop(inst);
+        let mut crane = Crane::new(&params).expect("default crane");
+        for _ in 0..STEPS {
+            let start = Instant::now();
+            crane.do_step(H).expect("in-process step");
+            direct.push(start.elapsed());
+        }
     }
     let (a, d) = (median(abi), median(direct));
     let cores = std::thread::available_parallelism().map_or(0, |n| n.get());
     println!(
-        "fmi_step: {STEPS} steps of {H} s along the default run; mesh nTop = {}, nLeg = {}, \
-         solver.dt = {} s; {cores} cores",
+        "fmi_step: {ROUNDS} x {STEPS} steps of {H} s along the default run; mesh nTop = {}, \
+         nLeg = {}, solver.dt = {} s; {cores} cores",
         params.portal.top_elements, params.portal.leg_elements, params.solver.dt
     );
     println!("  median fmi2DoStep through the C ABI: {a:?}");
