@@ -270,6 +270,12 @@ fn invalid_parameters_are_reported_at_exit_naming_the_variable_and_can_be_correc
         assert_eq!(inst.enter(), OK);
         assert_eq!(inst.get_real(&[vr("frame.f1")]).0, ERROR, "{name}");
         inst.expect_error(&[name, "frame.f1"]);
+        assert_eq!(
+            inst.get_real(&[vr("midspan.z")]).0,
+            ERROR,
+            "{name}: again, from the cache"
+        );
+        inst.expect_error(&[name, "midspan.z"]);
         assert_eq!(inst.exit(), ERROR, "{name}");
         inst.expect_error(&["fmi2ExitInitializationMode", name]);
         let default = gantry_crane::fmi::VARIABLES

@@ -71,6 +71,9 @@ pub struct Instance {
     /// A model built on demand in initialization mode so that getters see consistent values;
     /// reused by fmi2ExitInitializationMode when the parameters have not changed since.
     provisional: Option<Crane>,
+    /// Why the model could not be built from these parameters, so that a master reading every
+    /// variable in initialization mode does not rebuild a failing model for each one.
+    build_failure: Option<(CraneParameters, String)>,
     /// FMU states handed out by fmi2GetFMUstate / fmi2DeSerializeFMUstate, keyed by address:
     /// looking a pointer up here means a stale or foreign pointer is refused, never read.
     states: HashMap<usize, Box<FmuState>>,
@@ -92,6 +95,7 @@ impl Instance {
             stop_time: None,
             crane: None,
             provisional: None,
+            build_failure: None,
             states: HashMap::new(),
         }
     }
@@ -135,6 +139,7 @@ impl Instance {
         self.stop_time = None;
         self.crane = None;
         self.provisional = None;
+        self.build_failure = None;
         Ok(Fmi2Status::Ok)
     }
 
@@ -224,13 +229,27 @@ impl Instance {
             .as_ref()
             .is_none_or(|c| *c.parameters() != self.params)
         {
-            let mut crane = Crane::new(&self.params).map_err(|e| {
+            let why = |e: &str| {
                 Failure::error(format!(
                     "{} cannot be computed in {}, the model cannot be built: {e}",
                     var.name,
                     self.phase.name()
                 ))
-            })?;
+            };
+            if let Some((params, error)) = &self.build_failure {
+                if *params == self.params {
+                    return Err(why(error));
+                }
+            }
+            let mut crane = match Crane::new(&self.params) {
+                Ok(crane) => crane,
+                Err(e) => {
+                    let error = e.to_string();
+                    let failure = why(&error);
+                    self.build_failure = Some((self.params, error));
+                    return Err(failure);
+                }
+            };
             crane
                 .set_inputs(self.inputs)
                 .map_err(|e| Failure::error(e.to_string()))?;
