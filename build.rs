@@ -11,6 +11,10 @@ use quick_xml::{Reader, XmlVersion};
 
 const SOURCE: &str = "modelDescription/modelDescription.xml";
 const GUID_PLACEHOLDER: &str = "@GUID@";
+/// What the binary is built from, besides the model description: their content is part of
+/// the guid, so that every different build has its own (masters cache unpacked FMUs by guid,
+/// and the model's opaque state bytes may change with any change of the code).
+const BUILD_INPUTS: [&str; 4] = ["src", "build.rs", "Cargo.toml", "Cargo.lock"];
 
 /// One `<ScalarVariable>` as read from the file.
 #[derive(Debug, Default)]
@@ -33,6 +37,9 @@ struct ScalarVariable {
 fn main() {
     println!("cargo:rerun-if-changed={SOURCE}");
     println!("cargo:rerun-if-changed=build.rs");
+    for path in BUILD_INPUTS {
+        println!("cargo:rerun-if-changed={path}");
+    }
     let text = std::fs::read_to_string(SOURCE).unwrap_or_else(|e| fail(&format!("{SOURCE}: {e}")));
     if let Err(message) = generate(&text) {
         fail(&message);
@@ -400,12 +407,46 @@ fn fnv1a(basis: u64, bytes: &[u8]) -> u64 {
     })
 }
 
-/// A guid from the file's text (which carries the placeholder, never a guid) and the crate
-/// version: any change of the variable list or the version gives another guid.
-pub fn guid(text: &str, version: &str) -> String {
-    let content = format!("{text}\0{version}");
-    let a = fnv1a(0xcbf2_9ce4_8422_2325, content.as_bytes());
-    let b = fnv1a(0x6c62_272e_07bb_0142, content.as_bytes());
+/// The paths and contents of every file of [`BUILD_INPUTS`] (directories walked), in path
+/// order: what the guid covers besides the model description and the version.
+pub fn build_inputs_digest() -> Vec<u8> {
+    fn walk(path: &Path, files: &mut Vec<std::path::PathBuf>) {
+        if path.is_dir() {
+            let mut entries: Vec<_> = std::fs::read_dir(path)
+                .unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())))
+                .map(|e| e.expect("directory entry").path())
+                .collect();
+            entries.sort();
+            for entry in entries {
+                walk(&entry, files);
+            }
+        } else if path.is_file() {
+            files.push(path.to_path_buf());
+        }
+    }
+    let mut files = Vec::new();
+    for input in BUILD_INPUTS {
+        walk(Path::new(input), &mut files);
+    }
+    let mut digest = Vec::new();
+    for file in files {
+        let content =
+            std::fs::read(&file).unwrap_or_else(|e| fail(&format!("{}: {e}", file.display())));
+        digest.extend_from_slice(file.to_string_lossy().as_bytes());
+        digest.push(0);
+        digest.extend_from_slice(&fnv1a(0xcbf2_9ce4_8422_2325, &content).to_le_bytes());
+    }
+    digest
+}
+
+/// A guid from the model description's text (which carries the placeholder, never a guid),
+/// the crate version and the digest of the other build inputs: any change of the variable
+/// list, the version or the code gives another guid; the same sources give the same one.
+pub fn guid(text: &str, version: &str, inputs: &[u8]) -> String {
+    let mut content = format!("{text}\0{version}\0").into_bytes();
+    content.extend_from_slice(inputs);
+    let a = fnv1a(0xcbf2_9ce4_8422_2325, &content);
+    let b = fnv1a(0x6c62_272e_07bb_0142, &content);
     format!(
         "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
         a >> 32,
@@ -432,7 +473,7 @@ fn generate(text: &str) -> Result<(), String> {
     let parsed = parse(text)?;
     check(&parsed)?;
     let version = std::env::var("CARGO_PKG_VERSION").expect("cargo sets CARGO_PKG_VERSION");
-    let guid = guid(text, &version);
+    let guid = guid(text, &version, &build_inputs_digest());
     let out_dir = std::env::var("OUT_DIR").expect("cargo sets OUT_DIR");
     let described = text.replacen(
         &format!("guid=\"{GUID_PLACEHOLDER}\""),

@@ -96,17 +96,20 @@ fn a_missing_capability_flag_is_rejected() {
 }
 
 #[test]
-fn the_guid_changes_with_the_content_and_the_version_only() {
-    let a = build_script::guid(XML, "0.1.0");
-    assert_eq!(a, build_script::guid(XML, "0.1.0"));
-    assert_ne!(a, build_script::guid(XML, "0.1.1"));
-    assert_ne!(
-        a,
-        build_script::guid(&edit("Trolley mass", "Trolley's mass"), "0.1.0")
-    );
+fn the_guid_changes_with_the_content_the_version_and_the_code() {
+    let code = build_script::build_inputs_digest();
+    let a = build_script::guid(XML, "0.1.0", &code);
+    assert_eq!(a, build_script::guid(XML, "0.1.0", &code));
+    assert_ne!(a, build_script::guid(XML, "0.1.1", &code));
+    let edited = edit("Trolley mass", "Trolley's mass");
+    assert_ne!(a, build_script::guid(&edited, "0.1.0", &code));
+    let mut other_code = code.clone();
+    other_code[0] ^= 1;
+    assert_ne!(a, build_script::guid(XML, "0.1.0", &other_code));
     assert_eq!(a.len(), 38);
     assert_eq!(
         gantry_crane::fmi::GUID,
-        build_script::guid(XML, env!("CARGO_PKG_VERSION"))
+        build_script::guid(XML, env!("CARGO_PKG_VERSION"), &code),
+        "the compiled guid is the one of these sources"
     );
 }
