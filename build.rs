@@ -1,6 +1,7 @@
 //! Reads `modelDescription/modelDescription.xml` (the one list of the FMU's variables), rejects
 //! an inconsistent file, and generates the Rust variable table, the guid and the model
-//! description with the guid filled in, into `$OUT_DIR`.
+//! description with the guid filled in, into `$OUT_DIR`. The guid covers the model description,
+//! the crate version and the code.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;
