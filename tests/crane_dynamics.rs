@@ -241,3 +241,30 @@ fn a_restored_snapshot_replays_bit_for_bit_also_through_bytes_and_in_another_cra
         .restore(&CraneSnapshot::from_bytes(&bytes).unwrap())
         .is_err());
 }
+
+#[test]
+fn a_step_too_coarse_for_the_swing_and_the_hoist_stop_are_logged_once() {
+    // Cable hoisted in from 1.2 m at 0.1 m/s to the 0.5 m minimum: the swing period
+    // 2 pi sqrt(r/g) falls from 2.2 s to 1.42 s, below 10 dt = 1.5 s for dt = 0.15 s.
+    let mut p = CraneParameters::default();
+    p.hoist.length0 = 1.2;
+    p.hoist.rate0 = -0.1;
+    p.solver.dt = 0.15;
+    let mut crane = Crane::new(&p).unwrap();
+    let mut events = crane.take_events();
+    for _ in 0..200 {
+        crane.do_step(0.15).unwrap();
+        events.extend(crane.take_events());
+    }
+    let coarse = events
+        .iter()
+        .filter(|e| e.message.contains("swing period"))
+        .count();
+    let stopped = events
+        .iter()
+        .filter(|e| e.message.contains("minimum length"))
+        .count();
+    assert_eq!((coarse, stopped), (1, 1), "{events:#?}");
+    assert!(crane.outputs().flag_min_length);
+    assert_eq!(crane.outputs().hoist_length, 0.5);
+}

@@ -82,6 +82,7 @@ impl Crane {
         } else {
             alarms.slack_reported = false;
         }
+        self.check_step_resolves_swing(cable);
         let min = self.parameters().hoist.min_length;
         let at_min = cable.length <= min && cable.rate == 0.0;
         let alarms = &mut self.state.alarms;
@@ -92,6 +93,32 @@ impl Crane {
                 EventLevel::Info,
                 format!("the cable reached its minimum length hoist.minLength = {min} m: the hoist stopped"),
             );
+        }
+    }
+
+    /// Warns once when solver.dt exceeds a tenth of the payload's swing period 2 pi sqrt(r/g),
+    /// which shortens as the cable is hoisted in.
+    fn check_step_resolves_swing(&mut self, cable: &Cable) {
+        let p = self.parameters();
+        if !self.load.payload.is_present() {
+            return;
+        }
+        let period = 2.0 * std::f64::consts::PI * (cable.length / p.gravity).sqrt();
+        let dt = p.solver.dt;
+        let coarse = dt > 0.1 * period;
+        if coarse && !self.state.alarms.coarse_step_reported {
+            self.state.alarms.coarse_step_reported = true;
+            self.push_event(
+                EventLevel::Warning,
+                format!(
+                    "solver.dt = {dt} s exceeds a tenth of the payload's swing period \
+                     2 pi sqrt(r/g) = {period:.3} s at cable length {:.3} m: the swing is \
+                     under-resolved, reduce solver.dt",
+                    cable.length
+                ),
+            );
+        } else if !coarse {
+            self.state.alarms.coarse_step_reported = false;
         }
     }
 

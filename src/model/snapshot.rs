@@ -51,6 +51,8 @@ pub struct Alarms {
     pub slack_reported: bool,
     pub not_converged_reported: bool,
     pub min_length_reported: bool,
+    /// solver.dt above a tenth of the payload's swing period was reported.
+    pub coarse_step_reported: bool,
 }
 
 impl Alarms {
@@ -235,6 +237,7 @@ impl CraneSnapshot {
             a.slack_reported,
             a.not_converged_reported,
             a.min_length_reported,
+            a.coarse_step_reported,
         ] {
             w.u64(b as u64);
         }
@@ -309,6 +312,7 @@ impl CraneSnapshot {
             slack_reported: flag()?,
             not_converged_reported: flag()?,
             min_length_reported: flag()?,
+            coarse_step_reported: flag()?,
         };
         if r.at != bytes.len() {
             return Err(r.malformed());
