@@ -574,3 +574,54 @@ fn a_nonzero_start_time_shifts_the_clock_not_the_model() {
     assert_eq!(output_bits(&shifted), output_bits(&plain));
     assert!((shifted.real_status(2).1 - 5.5).abs() < 1e-12);
 }
+
+#[test]
+fn model_events_reach_the_logger_once_as_warnings_or_events() {
+    let fmu = Fmu::load();
+    let inst = fmu.instantiate("events");
+    // An internal step longer than a tenth of the swing period: a guard-rail warning.
+    assert_eq!(inst.set_real(&[vr("solver.dt")], &[0.5]), OK);
+    // The hoist reaches its minimum length after 1 s: a note.
+    assert_eq!(
+        inst.set_real(&[vr("hoist.length0"), vr("hoist.rate0")], &[1.0, -0.5]),
+        OK
+    );
+    inst.initialize();
+    let mut t = 0.0;
+    for _ in 0..6 {
+        assert_eq!(inst.do_step(t, 0.5), OK, "a warning does not fail the step");
+        t += 0.5;
+    }
+    let log = inst.log.take();
+    let warnings: Vec<_> = log
+        .iter()
+        .filter(|m| m.category == "logStatusWarning")
+        .collect();
+    assert!(warnings.iter().all(|m| m.status == WARNING));
+    let texts: std::collections::HashSet<_> = warnings.iter().map(|m| &m.text).collect();
+    assert_eq!(
+        texts.len(),
+        warnings.len(),
+        "each once, not every step: {log:?}"
+    );
+    assert!(
+        warnings.iter().any(|m| m.text.contains("solver.dt")),
+        "{log:?}"
+    );
+    let events: Vec<_> = log.iter().filter(|m| m.category == "logEvents").collect();
+    assert_eq!(events.len(), 1, "{log:?}");
+    assert!(
+        events[0].text.contains("hoist.minLength"),
+        "{:?}",
+        events[0]
+    );
+
+    // With logging off, neither reaches the master.
+    let (quiet, _) =
+        fmu.instantiate_raw(Some("quiet"), 1, Some(gantry_crane::fmi::GUID), None, false);
+    let quiet = quiet.unwrap();
+    assert_eq!(quiet.set_real(&[vr("solver.dt")], &[0.5]), OK);
+    quiet.initialize();
+    assert_eq!(quiet.do_step(0.0, 0.5), OK);
+    assert!(quiet.log.take().is_empty());
+}
