@@ -21,6 +21,29 @@ fn all_34_functions_are_exported_unprefixed() {
 }
 
 #[test]
+fn the_library_exports_exactly_the_34_functions() {
+    // nm comes with the binutils the Rust linker needs; its absence is a failure, not a pass.
+    let out = std::process::Command::new("nm")
+        .args(["-D", "--defined-only"])
+        .arg(library_path())
+        .output()
+        .expect("nm (binutils) is needed to list the library's exported symbols");
+    assert!(out.status.success());
+    let mut exported: Vec<String> = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .filter_map(|l| {
+            let mut f = l.split_whitespace();
+            let (_, kind, name) = (f.next()?, f.next()?, f.next()?);
+            matches!(kind, "T" | "D" | "B" | "R" | "W" | "V").then(|| name.to_string())
+        })
+        .collect();
+    exported.sort();
+    let mut expected: Vec<String> = ALL_FUNCTIONS.iter().map(|s| s.to_string()).collect();
+    expected.sort();
+    assert_eq!(exported, expected);
+}
+
+#[test]
 fn instantiate_refuses_a_wrong_guid_model_exchange_and_a_null_name_with_a_message() {
     let fmu = Fmu::load();
     let (inst, log) = fmu.instantiate_raw(
