@@ -165,3 +165,13 @@ def test_fmpy_command_line_simulate_runs(fmu, tmp_path):
     lines = out.read_text().splitlines()
     assert lines[0].startswith('"time","midspan.x"')
     assert float(lines[-1].split(",")[0]) == 30.0
+
+
+def test_packaging_is_reproducible(fmu):
+    import hashlib
+
+    before = hashlib.sha256(pathlib.Path(fmu).read_bytes()).hexdigest()
+    done = subprocess.run(["cargo", "run", "--release", "-q", "-p", "packaging"], cwd=ROOT,
+                          check=True, stdout=subprocess.PIPE, text=True)
+    assert done.stdout.strip() == fmu
+    assert hashlib.sha256(pathlib.Path(fmu).read_bytes()).hexdigest() == before
