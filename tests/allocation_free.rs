@@ -1,5 +1,7 @@
 //! The time-step hot path allocates nothing: a counting global allocator watches one
-//! Newmark step with the Woodbury point inertia and the contact-point evaluation.
+//! Newmark step with the Woodbury point inertia and the contact-point evaluation. The same
+//! allocator fills new memory with garbage, so nothing may rely on fresh memory being zero
+//! (faer's factorisation once did, for a matrix given with both triangles).
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -22,8 +24,14 @@ thread_local! {
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
         ALLOCATIONS.with(|c| c.set(c.get() + 1));
-        // SAFETY: same contract as the caller's.
-        unsafe { System.alloc(layout) }
+        // SAFETY: same contract as the caller's; the block is ours to fill before returning it.
+        unsafe {
+            let p = System.alloc(layout);
+            if !p.is_null() {
+                std::ptr::write_bytes(p, 0x7f, layout.size());
+            }
+            p
+        }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
         // SAFETY: same contract as the caller's.
@@ -71,4 +79,29 @@ fn a_newmark_step_with_point_inertia_allocates_nothing() {
         newmark.finish(&mut state, &r.force);
     }
     assert_eq!(allocations() - before, 0, "the step loop allocated");
+}
+
+#[test]
+fn factorisations_do_not_read_uninitialised_memory() {
+    use gantry_crane::model::cholesky::FactorisedMatrix;
+    for planar in [false, true] {
+        let portal = PortalParameters {
+            planar,
+            ..Default::default()
+        }
+        .build()
+        .unwrap();
+        let m = StructuralMatrices::assemble(&portal.frame);
+        let n = m.dim();
+        let b: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).sin()).collect();
+        for values in [&m.stiffness, &m.mass] {
+            let mut f = FactorisedMatrix::new(&m.pattern, values).unwrap();
+            let x = f.solve(&b);
+            let mut r = b.clone();
+            m.pattern.mul_vec_add(values, -1.0, &x, &mut r);
+            let scale = b.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+            let residual = r.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+            assert!(residual < 1e-8 * scale, "residual {residual:e}");
+        }
+    }
 }
