@@ -271,7 +271,18 @@ def conclusion2(run, t0, mass_payload, mass_trolley, t1=None):
     m = avg["means"]
     th = avg["amplitude"]
     zs = run.calculated["static.midspanZ"]
+    a, b = avg["t0"], avg["t1"]
+    w = window(run, a, b)
+    t, theta, r = run.t[w], run["payload.thetaX"][w], run["hoist.length"][w]
+    mean_sq = float(np.trapezoid(theta**2, t) / (b - a))
+    # the model's own tension against the pendulum's m (g cos(theta) + r theta_dot^2) (trolley at
+    # rest, constant hoist rate: r_dd = 0, a_c only the beam's small vibration)
+    rate = np.gradient(run["payload.thetaX"], run.t)[w]
+    pend = mass_payload * (G * np.cos(theta) + r * rate**2)
+    resid = float(np.max(np.abs(run["cable.tension"][w] - pend)) / (mass_payload * G)) if mass_payload else 0.0
     return {
+        "theta_rms_deg": math.sqrt(mean_sq) * DEG, "T_theory_rms_rel": mean_sq / 2,
+        "T_identity_resid": resid,
         "window": (avg["t0"], avg["t1"]), "periods": avg["periods"], "amplitude_deg": th * DEG,
         "z_mean": m["midspan.z"], "z_static": zs, "z_mean_rel": m["midspan.z"] / zs - 1,
         "T_mean_rel": m["cable.tension"] / (mass_payload * G) - 1 if mass_payload else 0.0,

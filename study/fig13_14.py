@@ -43,6 +43,7 @@ def run(crane, out, reduced=False, stop=None):
         after = window(r, 14.0)
         summary["theta_cruise_deg"] = peak(th[moving]) * DEG
         summary["theta_after_stop_deg"] = peak(th[after]) * DEG
+        summary["theta_first_after_stop_deg"] = peak(th[window(r, 14.0, 19.0)]) * DEG
         early, late = window(r, 14.0, 24.0), window(r, stop - 10.0)
         a0, a1 = peak(th[early]), peak(th[late])
         r0 = float(np.mean(r["hoist.length"][early]))

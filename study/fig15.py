@@ -6,9 +6,11 @@ The linear-nonlinear difference is reported as the largest |theta_lin - theta_nl
 to the largest |theta|; `threshold.py` measures the same difference against amplitude.
 """
 
+import math
+
 import numpy as np
 
-from .common import DEG, LINEAR, NONLINEAR, PLANAR, figure, peak, save, trolley_profile, window, write_csv
+from .common import DEG, G, TABLE1, LINEAR, NONLINEAR, PLANAR, figure, peak, save, trolley_profile, window, write_csv
 
 NAME = "fig15"
 PROFILES = ["V1", "V2", "V3"]
@@ -34,7 +36,16 @@ def run(crane, out, reduced=False, stop=None):
         s = {"max_nl_deg": peak(rn["payload.thetaX"]) * DEG, "max_lin_deg": peak(rl["payload.thetaX"]) * DEG,
              "max_diff_deg": peak(d) * DEG, "rel_diff": peak(d) / peak(rn["payload.thetaX"])}
         ts = STOP_TIME[v]
+        accel, vmax = TABLE1[v]
+        ta = vmax / accel
+        omega = math.sqrt(G / float(np.interp(ta / 2, rn.t, rn["hoist.length"])))
+        # rigid support, constant length: an acceleration a held for t_a leaves a free swing of
+        # amplitude (a/g) 2 |sin(omega t_a / 2)|
+        s["after_accel_theory_deg"] = accel / G * 2 * abs(math.sin(omega * ta / 2)) * DEG
+        if ts - ta > 1.0 and stop > ts:
+            s["cruise_deg"] = peak(rn["payload.thetaX"][window(rn, ta, ts - ta)]) * DEG
         if stop > ts + 5:
+            s["first_after_stop_deg"] = peak(rn["payload.thetaX"][window(rn, ts, ts + 5.0)]) * DEG
             before = window(rn, 0.0, ts)
             s["max_before_stop_deg"] = peak(rn["payload.thetaX"][before]) * DEG
             s["diff_before_stop_deg"] = peak(d[before]) * DEG
