@@ -13,6 +13,7 @@ import math
 
 import numpy as np
 
+from .threshold import elliptic_ratio
 from .common import DEG, G, PLANAR, figure, peak, save, swing_periods, trolley_profile, window, write_csv
 
 NAME = "fig13_14"
@@ -53,6 +54,22 @@ def run(crane, out, reduced=False, stop=None):
         periods = swing_periods(r, 14.0)
         summary["periods"] = [(tm, T, Tp) for tm, T, Tp in periods]
         summary["period_ratio_max_dev"] = float(max(abs(T / Tp - 1) for _, T, Tp in periods))
+        # the two known lengthenings: amplitude (elliptic integral) and the frame's sway
+        # compliance in series with m g / r; k_x from the initial equilibrium with the trolley at
+        # rest at s = 12 m and a released swing (linear model: horizontal force m g A)
+        p = params()
+        p.update({"trolley.mode": 0, "trolley.s0": 12.0, "trolley.s1": 12.0, "payload.model": 1,
+                  "payload.theta0X": 0.05, "hoist.rate0": 0.0})
+        kx = 400.0 * G * 0.05 / abs(crane.initial(p, ("midspan.x",))["midspan.x"])
+        summary["k_sway_at_end"] = kx
+        pred = []
+        for tm, T, Tp in periods:
+            w = window(r, tm - T / 2, tm + T / 2)
+            amp = peak(th[w])
+            rr = float(np.interp(tm, r.t, r["hoist.length"]))
+            pred.append((tm, amp * DEG, T / Tp, elliptic_ratio(amp) * math.sqrt(1 + 400.0 * G / rr / kx)))
+        summary["period_prediction"] = pred
+        summary["period_pred_max_dev"] = float(max(abs(a / b - 1) for _, _, a, b in pred))
         summary["z_after_stop_span"] = float(z[after].max() - z[after].min())
         summary["z_after_stop_mean"] = float(z[after].mean())
         summary["z_initial"] = float(z[0])

@@ -25,11 +25,23 @@ def _plain(x):
     return x
 
 
+def publish(src, dst):
+    """A 256-colour copy of a figure (the line plots lose nothing visible; about a third of
+    the size), for the report in docs/."""
+    from PIL import Image
+
+    dst.parent.mkdir(parents=True, exist_ok=True)
+    with Image.open(src) as im:
+        im.convert("RGB").quantize(colors=256, method=Image.Quantize.MEDIANCUT).save(dst, optimize=True)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("fmu")
     ap.add_argument("out", nargs="?", default="out/study")
     ap.add_argument("--reduced", action="store_true", help="short runs (as in the tests)")
+    ap.add_argument("--publish", default=None, metavar="DIR",
+                    help="also write compact (256-colour) copies of the PNGs to DIR (docs/figures)")
     ap.add_argument("--only", nargs="*", default=None, help="figure modules to run")
     args = ap.parse_args(argv)
     out = pathlib.Path(args.out)
@@ -44,6 +56,8 @@ def main(argv=None):
         module = importlib.import_module(f"study.{name}")
         summary[name] = module.run(crane, out, reduced=args.reduced)
         print(f"  -> {out / (name + '.png')} ({time.monotonic() - t0:.1f} s)", flush=True)
+        if args.publish and not args.reduced:
+            publish(out / f"{name}.png", pathlib.Path(args.publish) / f"{name}.png")
     path = out / "summary.json"
     old = json.loads(path.read_text()) if path.exists() and args.only else {}
     old.update(_plain(summary))
