@@ -43,15 +43,18 @@ def run(crane, out, reduced=False, stop=None):
                       "final": float(z[-1]), "x_peak": float(np.max(np.abs(r["midspan.x"])))}
     write_csv(f"{out}/{NAME}.csv", runs, ["trolley.s", "trolley.v", "midspan.z", "quasiStatic.z", "midspan.x"])
 
-    fig, ax = figure(1, 1, height=4.2)
+    fig, ax = figure(2, 1, height=3.3, sharex=True)
     a = ax[0, 0]
     for i, (r, v) in enumerate(zip(runs, profiles)):
         a.plot(r.t, r["midspan.z"] * 1e3, f"C{i}", label=f"{v}")
         a.plot(r.t, r.data["quasiStatic.z"] * 1e3, f"C{i}", ls=":", lw=1.2, label=f"{v} quasi-static")
+        ax[1, 0].plot(r.t, (r["midspan.z"] - r.data["quasiStatic.z"]) * 1e6, f"C{i}", lw=1, label=v)
     a.axhline(summary["static"] * 1e3, color="k", ls=":", lw=1, label="static, mass at mid-span")
-    a.set_xlabel("time [s]")
     a.set_ylabel("mid-span $z_C$ [mm]")
     a.legend(ncol=2, fontsize=8)
     a.set_title("Fig. 9: 500 kg moving mass, Table 1 profiles over 0 -> 12 m (2D)")
+    ax[1, 0].set_ylabel(r"$z_C - z_{C,static}(s(t))$ [$\mu$m]")
+    ax[1, 0].set_xlabel("time [s]")
+    ax[1, 0].legend(fontsize=8)
     save(fig, f"{out}/{NAME}.png")
     return summary
