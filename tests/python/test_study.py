@@ -162,3 +162,22 @@ def test_fig17_damping3d_payload_masses(crane, out):
     assert d["inplane"]["alphaM"] == pytest.approx(2 * 0.03 * w1 * w2 / (w1 + w2), rel=1e-9)
     assert d["inplane"]["betaK"] == pytest.approx(2 * 0.03 / (w1 + w2), rel=1e-9)
     assert d["default"]["alphaM"] < d["inplane"]["alphaM"]
+
+
+def test_swinging_payload_leaves_the_mean_deflection_static(crane):
+    # The physics behind the report's answer to the paper's conclusion 2: a 500 kg payload
+    # swinging (about 11 deg) under the trolley stopped at mid-span (fig. 12 case, 20 s). The
+    # cable tension averages m g (1 + <theta^2>/2), but its vertical component averages the
+    # weight exactly, so z_C averages the static deflection; only its peaks exceed it, by about
+    # m_P theta0^2 / (m_P + m_T) (the 2-omega load oscillation).
+    r = crane.run("m500 nonlinear", fig12.params(500.0), 20.0)
+    c = common.conclusion2(r, 8.0, 500.0, 10.0)
+    assert c["periods"] >= 2 and 8 < c["amplitude_deg"] < 15
+    assert abs(c["fz_mean_rel"]) < 1e-4
+    assert abs(c["z_mean_rel"]) < 1e-4
+    assert c["T_mean_rel"] == pytest.approx(c["T_theory_rms_rel"], rel=0.05)
+    assert c["T_identity_resid"] < 5e-3  # tension = m (g cos(theta) + r theta_dot^2)
+    w = common.window(r, *c["window"])
+    excess = r["midspan.z"][w].min() / c["z_static"] - 1
+    theta0 = c["amplitude_deg"] / common.DEG
+    assert excess == pytest.approx(500.0 / 510.0 * theta0**2, rel=0.2)
