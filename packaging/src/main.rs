@@ -1,6 +1,7 @@
 //! `cargo run --release -p packaging`: builds the release cdylib and writes
 //! `target/fmu/GantryCrane.fmu` (modelDescription.xml with this build's guid,
 //! binaries/linux64/GantryCrane.so, documentation/index.html).
+//! `cargo run -p packaging -- --variable-table` prints the variable table for README.md.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -11,6 +12,11 @@ use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
 fn main() -> ExitCode {
+    // `--variable-table`: print the Markdown variable table (README.md holds a copy).
+    if std::env::args().any(|a| a == "--variable-table") {
+        print!("{}", gantry_crane::fmi::table::markdown_table());
+        return ExitCode::SUCCESS;
+    }
     match run() {
         Ok(path) => {
             println!("{}", path.display());
@@ -93,12 +99,9 @@ fn escape(s: &str) -> String {
 fn documentation() -> String {
     let mut rows = String::new();
     for v in &VARIABLES {
-        let start = match v.start {
-            Some(gantry_crane::fmi::table::Start::Real(x)) => format!("{x}"),
-            Some(gantry_crane::fmi::table::Start::Integer(n)) => format!("{n}"),
-            Some(gantry_crane::fmi::table::Start::Boolean(b)) => format!("{b}"),
-            None => String::new(),
-        };
+        let start = v
+            .start
+            .map_or(String::new(), gantry_crane::fmi::table::Start::text);
         rows.push_str(&format!(
             "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             escape(v.name),

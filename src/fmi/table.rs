@@ -67,3 +67,34 @@ impl Causality {
         }
     }
 }
+
+impl Start {
+    /// The start value as the model description writes it.
+    pub fn text(self) -> String {
+        match self {
+            Start::Real(x) => format!("{x}"),
+            Start::Integer(n) => format!("{n}"),
+            Start::Boolean(b) => format!("{b}"),
+        }
+    }
+}
+
+/// The variable table as Markdown (the README's copy; a test keeps the two equal).
+pub fn markdown_table() -> String {
+    let mut table = String::from(
+        "| name | causality | type | start | unit | description |\n|---|---|---|---|---|---|\n",
+    );
+    for v in &VARIABLES {
+        let start = v.start.map_or(String::new(), Start::text);
+        table.push_str(&format!(
+            "| `{}` | {} | {} | {} | {} | {} |\n",
+            v.name,
+            v.causality.name(),
+            v.ty.name(),
+            start,
+            v.unit.unwrap_or(""),
+            v.description.replace('|', "\\|")
+        ));
+    }
+    table
+}
