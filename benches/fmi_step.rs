@@ -3,7 +3,7 @@
 //! and the conditions. `cargo bench --bench fmi_step`
 //!
 //! Each round runs the same 1000 steps once through the FMU and once in-process, one after the
-//! other (interleaving single steps would make the two models evict each other's data from
+//! other, in alternating order (interleaving single steps would make the two models evict each other's data from
 //! the cache); the figure is the median over all steps of all rounds.
 
 #[path = "../tests/common/mod.rs"]
@@ -15,7 +15,7 @@ use gantry_crane::model::{Crane, CraneParameters};
 
 const H: f64 = 0.01;
 const STEPS: usize = 1000;
-const ROUNDS: usize = 5;
+const ROUNDS: usize = 6;
 
 fn median(mut v: Vec<Duration>) -> Duration {
     v.sort_unstable();
@@ -32,25 +32,30 @@ fn main() {
     let params = CraneParameters::default();
     let mut abi = Vec::with_capacity(STEPS * ROUNDS);
     let mut direct = Vec::with_capacity(STEPS * ROUNDS);
-    for _ in 0..ROUNDS {
-        // Logging off, as masters run by default: errors would still be reported.
-        let inst = fmu
-            .instantiate_with("bench", gantry_crane::fmi::GUID, None, false)
-            .expect("instantiate");
-        inst.initialize();
-        for k in 0..STEPS {
-            let t = k as f64 * H;
-            let start = Instant::now();
-            let status = unsafe { do_step(inst.c, t, H, 0) };
-            abi.push(start.elapsed());
-            assert_eq!(status, common::OK);
-        }
-        drop(inst);
-        let mut crane = Crane::new(&params).expect("default crane");
-        for _ in 0..STEPS {
-            let start = Instant::now();
-            crane.do_step(H).expect("in-process step");
-            direct.push(start.elapsed());
+    for round in 0..ROUNDS {
+        // Alternate which goes first, so that neither always runs on a warmer machine.
+        for fmu_turn in [round % 2 == 0, round % 2 == 1] {
+            if fmu_turn {
+                // Logging off, as masters run by default: errors would still be reported.
+                let inst = fmu
+                    .instantiate_with("bench", gantry_crane::fmi::GUID, None, false)
+                    .expect("instantiate");
+                inst.initialize();
+                for k in 0..STEPS {
+                    let t = k as f64 * H;
+                    let start = Instant::now();
+                    let status = unsafe { do_step(inst.c, t, H, 0) };
+                    abi.push(start.elapsed());
+                    assert_eq!(status, common::OK);
+                }
+            } else {
+                let mut crane = Crane::new(&params).expect("default crane");
+                for _ in 0..STEPS {
+                    let start = Instant::now();
+                    crane.do_step(H).expect("in-process step");
+                    direct.push(start.elapsed());
+                }
+            }
         }
     }
     let (a, d) = (median(abi), median(direct));
