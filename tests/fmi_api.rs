@@ -13,6 +13,7 @@ fn all_34_functions_are_exported_unprefixed() {
     for name in ALL_FUNCTIONS {
         let symbol = format!("{name}\0");
         let f: Result<libloading::Symbol<unsafe extern "C" fn()>, _> =
+            // SAFETY: the symbol is an fmi2 function exported with exactly this C signature.
             unsafe { fmu.lib.get(symbol.as_bytes()) };
         assert!(f.is_ok(), "{name} is not exported");
     }
@@ -415,8 +416,10 @@ fn unknown_and_mistyped_value_references_and_null_arrays_are_refused() {
     inst.expect_error(&["String"]);
     let f: libloading::Symbol<
         unsafe extern "C" fn(*mut std::ffi::c_void, *const u32, usize, *mut f64) -> i32,
+        // SAFETY: the symbol is an fmi2 function exported with exactly this C signature.
     > = unsafe { fmu.lib.get(b"fmi2GetReal\0") }.unwrap();
     assert_eq!(
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         unsafe { f(inst.c, std::ptr::null(), 1, std::ptr::null_mut()) },
         ERROR
     );

@@ -51,9 +51,11 @@ unsafe extern "C" fn logger(
         if p.is_null() {
             "<NULL>".to_string()
         } else {
+            // SAFETY: the FMU passes NUL-terminated strings that are valid during the call.
             unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
         }
     };
+    // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
     let log = unsafe { &*(env as *const Log) };
     log.messages.lock().unwrap().push(Message {
         environment: env as usize,
@@ -127,6 +129,7 @@ pub struct Fmu {
 
 macro_rules! sym {
     ($self:expr, $name:literal, $ty:ty) => {{
+        // SAFETY: the symbol is an fmi2 function exported with exactly this C signature.
         let f: libloading::Symbol<$ty> = unsafe { $self.lib.get(concat!($name, "\0").as_bytes()) }
             .unwrap_or_else(|e| panic!("{} missing: {e}", $name));
         *f
@@ -136,6 +139,7 @@ macro_rules! sym {
 impl Fmu {
     pub fn load() -> Fmu {
         let path = library_path();
+        // SAFETY: loading our own cdylib, which has no library initialisers.
         let lib = unsafe { Library::new(&path) }.unwrap_or_else(|e| {
             panic!("cannot load {}: {e} (cargo test builds it)", path.display())
         });
@@ -158,6 +162,7 @@ impl Fmu {
             "fmi2GetVersion",
             unsafe extern "C" fn() -> *const c_char
         );
+        // SAFETY: the FMU passes NUL-terminated strings that are valid during the call.
         unsafe { CStr::from_ptr(f()) }
             .to_string_lossy()
             .into_owned()
@@ -169,6 +174,7 @@ impl Fmu {
             "fmi2GetTypesPlatform",
             unsafe extern "C" fn() -> *const c_char
         );
+        // SAFETY: the FMU passes NUL-terminated strings that are valid during the call.
         unsafe { CStr::from_ptr(f()) }
             .to_string_lossy()
             .into_owned()
@@ -230,6 +236,7 @@ impl Fmu {
         let cs = |s: Option<&str>| s.map(|s| CString::new(s).unwrap());
         let (name, guid, resources) = (cs(name), cs(guid), cs(resources));
         let p = |s: &Option<CString>| s.as_ref().map_or(std::ptr::null(), |s| s.as_ptr());
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         let c = unsafe {
             f(
                 p(&name),
@@ -277,6 +284,7 @@ impl Fmu {
             ) -> Component
         );
         let guid = CString::new(gantry_crane::fmi::GUID).unwrap();
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         unsafe {
             f(
                 c"bare".as_ptr(),
@@ -292,6 +300,7 @@ impl Fmu {
 
     pub fn free_raw(&self, c: Component) {
         let f = sym!(self, "fmi2FreeInstance", unsafe extern "C" fn(Component));
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         unsafe { f(c) }
     }
 
@@ -301,6 +310,7 @@ impl Fmu {
             "fmi2DoStep",
             unsafe extern "C" fn(Component, f64, f64, c_int) -> Status
         );
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         unsafe { f(c, t, h, 0) }
     }
 
@@ -310,6 +320,7 @@ impl Fmu {
             "fmi2EnterInitializationMode",
             unsafe extern "C" fn(Component) -> Status
         );
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         unsafe { f(c) }
     }
 }
@@ -333,7 +344,9 @@ pub type State = *mut c_void;
 impl Instance<'_> {
     fn unary(&self, name: &[u8]) -> Status {
         let f: libloading::Symbol<unsafe extern "C" fn(Component) -> Status> =
+            // SAFETY: the symbol is an fmi2 function exported with exactly this C signature.
             unsafe { self.fmu.lib.get(name) }.unwrap();
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         unsafe { f(self.c) }
     }
     pub fn setup(&self, start: f64, stop: Option<f64>) -> Status {
@@ -342,6 +355,7 @@ impl Instance<'_> {
             "fmi2SetupExperiment",
             unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> Status
         );
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         unsafe {
             f(
                 self.c,
@@ -387,6 +401,7 @@ impl Instance<'_> {
             unsafe extern "C" fn(Component, *const Vr, usize, *mut f64) -> Status
         );
         let mut v = vec![f64::NAN; vrs.len()];
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         let s = unsafe { f(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
         (s, v)
     }
@@ -397,6 +412,7 @@ impl Instance<'_> {
             unsafe extern "C" fn(Component, *const Vr, usize, *mut c_int) -> Status
         );
         let mut v = vec![-999; vrs.len()];
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         let s = unsafe { f(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
         (s, v)
     }
@@ -407,6 +423,7 @@ impl Instance<'_> {
             unsafe extern "C" fn(Component, *const Vr, usize, *mut c_int) -> Status
         );
         let mut v = vec![-999; vrs.len()];
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         let s = unsafe { f(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
         (s, v)
     }
@@ -416,6 +433,7 @@ impl Instance<'_> {
             "fmi2SetReal",
             unsafe extern "C" fn(Component, *const Vr, usize, *const f64) -> Status
         );
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         unsafe { f(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
     }
     pub fn set_integer(&self, vrs: &[Vr], values: &[c_int]) -> Status {
@@ -424,6 +442,7 @@ impl Instance<'_> {
             "fmi2SetInteger",
             unsafe extern "C" fn(Component, *const Vr, usize, *const c_int) -> Status
         );
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         unsafe { f(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
     }
     pub fn set_boolean(&self, vrs: &[Vr], values: &[c_int]) -> Status {
@@ -432,6 +451,7 @@ impl Instance<'_> {
             "fmi2SetBoolean",
             unsafe extern "C" fn(Component, *const Vr, usize, *const c_int) -> Status
         );
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         unsafe { f(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
     }
     pub fn get_state(&self, state: &mut State) -> Status {
@@ -440,6 +460,7 @@ impl Instance<'_> {
             "fmi2GetFMUstate",
             unsafe extern "C" fn(Component, *mut State) -> Status
         );
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         unsafe { f(self.c, state) }
     }
     pub fn set_state(&self, state: State) -> Status {
@@ -448,6 +469,7 @@ impl Instance<'_> {
             "fmi2SetFMUstate",
             unsafe extern "C" fn(Component, State) -> Status
         );
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         unsafe { f(self.c, state) }
     }
     pub fn free_state(&self, state: &mut State) -> Status {
@@ -456,6 +478,7 @@ impl Instance<'_> {
             "fmi2FreeFMUstate",
             unsafe extern "C" fn(Component, *mut State) -> Status
         );
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         unsafe { f(self.c, state) }
     }
     pub fn serialize(&self, state: State) -> (Status, Vec<u8>) {
@@ -470,11 +493,13 @@ impl Instance<'_> {
             unsafe extern "C" fn(Component, State, *mut c_char, usize) -> Status
         );
         let mut n = 0usize;
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         let s = unsafe { size_of(self.c, state, &mut n) };
         if s != OK {
             return (s, Vec::new());
         }
         let mut bytes = vec![0u8; n];
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         let s = unsafe { write(self.c, state, bytes.as_mut_ptr().cast(), n) };
         (s, bytes)
     }
@@ -484,6 +509,7 @@ impl Instance<'_> {
             "fmi2DeSerializeFMUstate",
             unsafe extern "C" fn(Component, *const c_char, usize, *mut State) -> Status
         );
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         unsafe { f(self.c, bytes.as_ptr().cast(), bytes.len(), state) }
     }
     pub fn set_debug_logging(&self, on: bool, categories: &[&str]) -> Status {
@@ -497,6 +523,7 @@ impl Instance<'_> {
             .map(|c| CString::new(*c).unwrap())
             .collect();
         let ptrs: Vec<*const c_char> = owned.iter().map(|c| c.as_ptr()).collect();
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         unsafe { f(self.c, c_int::from(on), ptrs.len(), ptrs.as_ptr()) }
     }
     pub fn real_status(&self, kind: c_int) -> (Status, f64) {
@@ -506,6 +533,7 @@ impl Instance<'_> {
             unsafe extern "C" fn(Component, c_int, *mut f64) -> Status
         );
         let mut v = f64::NAN;
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         let s = unsafe { f(self.c, kind, &mut v) };
         (s, v)
     }
@@ -516,6 +544,7 @@ impl Instance<'_> {
             unsafe extern "C" fn(Component, c_int, *mut c_int) -> Status
         );
         let mut v = -1;
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         let s = unsafe { f(self.c, kind, &mut v) };
         (s, v)
     }
@@ -526,6 +555,7 @@ impl Instance<'_> {
             unsafe extern "C" fn(Component, c_int, *mut c_int) -> Status
         );
         let mut v = -1;
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         unsafe { f(self.c, kind, &mut v) }
     }
     pub fn integer_status(&self, kind: c_int) -> Status {
@@ -535,6 +565,7 @@ impl Instance<'_> {
             unsafe extern "C" fn(Component, c_int, *mut c_int) -> Status
         );
         let mut v = -1;
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         unsafe { f(self.c, kind, &mut v) }
     }
     pub fn string_status(&self, kind: c_int) -> Status {
@@ -544,6 +575,7 @@ impl Instance<'_> {
             unsafe extern "C" fn(Component, c_int, *mut *const c_char) -> Status
         );
         let mut v = std::ptr::null();
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         unsafe { f(self.c, kind, &mut v) }
     }
     pub fn get_string(&self, vrs: &[Vr]) -> Status {
@@ -553,6 +585,7 @@ impl Instance<'_> {
             unsafe extern "C" fn(Component, *const Vr, usize, *mut *const c_char) -> Status
         );
         let mut v = vec![std::ptr::null(); vrs.len()];
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         unsafe { f(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) }
     }
     pub fn set_string(&self, vrs: &[Vr]) -> Status {
@@ -562,6 +595,7 @@ impl Instance<'_> {
             unsafe extern "C" fn(Component, *const Vr, usize, *const *const c_char) -> Status
         );
         let v = vec![c"x".as_ptr(); vrs.len()];
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         unsafe { f(self.c, vrs.as_ptr(), vrs.len(), v.as_ptr()) }
     }
     pub fn directional_derivative(&self) -> Status {
@@ -581,6 +615,7 @@ impl Instance<'_> {
         let (u, k) = ([301u32], [201u32]);
         let dk = [1.0];
         let mut du = [0.0];
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         unsafe {
             f(
                 self.c,
@@ -599,6 +634,7 @@ impl Instance<'_> {
             "fmi2SetRealInputDerivatives",
             unsafe extern "C" fn(Component, *const Vr, usize, *const c_int, *const f64) -> Status
         );
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         unsafe { f(self.c, [201u32].as_ptr(), 1, [1].as_ptr(), [0.5].as_ptr()) }
     }
     pub fn get_output_derivatives(&self) -> Status {
@@ -608,6 +644,7 @@ impl Instance<'_> {
             unsafe extern "C" fn(Component, *const Vr, usize, *const c_int, *mut f64) -> Status
         );
         let mut v = [0.0];
+        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
         unsafe { f(self.c, [301u32].as_ptr(), 1, [1].as_ptr(), v.as_mut_ptr()) }
     }
 
