@@ -126,11 +126,7 @@ impl StructuralMatrices {
     /// along global axis `axis`: -(M_ff r_f + M_fr r_r) accel. With axis Z and accel g this is the
     /// consistent self-weight; with axis Y and the gantry acceleration, the d'Alembert load.
     pub fn rigid_body_inertia_load(&self, frame: &Frame, axis: usize, accel: f64) -> Vec<f64> {
-        let r_f: Vec<f64> = frame
-            .free_dofs()
-            .iter()
-            .map(|&d| if d % DOFS_PER_NODE == axis { 1.0 } else { 0.0 })
-            .collect();
+        let r_f = frame.translation_influence(axis);
         let mut load = vec![0.0; self.dim()];
         self.pattern
             .mul_vec_add(&self.mass, -accel, &r_f, &mut load);

@@ -558,11 +558,7 @@ impl Structure {
         } else {
             vec![0.0; matrices.dim()]
         };
-        let r_free: Vec<f64> = frame
-            .free_dofs()
-            .iter()
-            .map(|&d| if d % 6 == 1 { 1.0 } else { 0.0 })
-            .collect();
+        let r_free = frame.translation_influence(1);
         let r_restrained = matrices.supports.translation_influence(1);
         let structural_mass = structural_mass(frame);
         let half = 0.5 * line.length();

@@ -94,10 +94,11 @@ impl Frame {
         })
     }
 
-    /// Free-DOF vector of a rigid unit translation along global axis `axis` (0 X, 1 Y, 2 Z),
-    /// over all DOFs (restrained included): the influence vector r of MODEL.md §2.
+    /// Free-DOF vector of a rigid unit translation along global axis `axis` (0 X, 1 Y, 2 Z):
+    /// the free part r_f of the influence vector r of MODEL.md §2.
     pub fn translation_influence(&self, axis: usize) -> Vec<f64> {
-        (0..self.dof_count())
+        self.free_dofs
+            .iter()
             .map(|d| if d % DOFS_PER_NODE == axis { 1.0 } else { 0.0 })
             .collect()
     }

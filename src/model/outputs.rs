@@ -27,15 +27,6 @@ pub struct CraneInputs {
     pub hoist_acceleration: f64,
 }
 
-impl CraneInputs {
-    /// True when every input is a finite number.
-    pub fn is_finite(&self) -> bool {
-        self.trolley_acceleration.is_finite()
-            && self.gantry_acceleration.is_finite()
-            && self.hoist_acceleration.is_finite()
-    }
-}
-
 /// Outputs at the current time (SI units, Z up, angles in rad).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct CraneOutputs {

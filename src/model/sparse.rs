@@ -116,11 +116,4 @@ impl Pattern {
         }
         sum
     }
-
-    /// Diagonal entries.
-    pub fn diagonal(&self, values: &[f64]) -> Vec<f64> {
-        (0..self.n)
-            .map(|i| self.position(i, i).map_or(0.0, |p| values[p]))
-            .collect()
-    }
 }
