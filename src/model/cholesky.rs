@@ -54,6 +54,9 @@ pub struct CholeskyFactor {
     buffer: MemBuffer,
     /// Permuted right-hand side of the simplicial solve.
     permuted: Vec<f64>,
+    /// 1 / L_jj of a simplicial factor: a solve multiplies instead of dividing, which takes a
+    /// division's latency off the chain that runs through every column.
+    inverse_diagonal: Vec<f64>,
 }
 
 impl std::fmt::Debug for CholeskyFactor {
@@ -71,6 +74,7 @@ impl CholeskyFactor {
             values: vec![0.0; symbolic.factor_len()],
             buffer: MemBuffer::new(symbolic.workspace),
             permuted: vec![0.0; symbolic.symbolic.nrows()],
+            inverse_diagonal: vec![0.0; symbolic.symbolic.nrows()],
         }
     }
 
@@ -93,13 +97,19 @@ impl CholeskyFactor {
                 stack,
                 Default::default(),
             )
-            .map(|_| ())
             .map_err(|_| {
                 ModelError::Singular(
                     "the matrix is not positive definite (a mechanism, or a missing support)"
                         .into(),
                 )
-            })
+            })?;
+        if let SymbolicCholeskyRaw::Simplicial(l) = symbolic.symbolic.raw() {
+            let diagonal = l.col_ptr().iter().map(|&start| self.values[start]);
+            for (inverse, d) in self.inverse_diagonal.iter_mut().zip(diagonal) {
+                *inverse = 1.0 / d;
+            }
+        }
+        Ok(())
     }
 
     /// Solves A X = B in place for the columns of `rhs` (column-major, `n` rows each,
@@ -143,12 +153,13 @@ impl CholeskyFactor {
     ) {
         let x = &mut self.permuted;
         let l = &self.values;
+        let inverse_diagonal = &self.inverse_diagonal;
         for (xi, &f) in x.iter_mut().zip(forward) {
             *xi = b[f];
         }
         for j in 0..x.len() {
             let (start, end) = (col_ptr[j], col_ptr[j + 1]);
-            let xj = x[j] / l[start];
+            let xj = x[j] * inverse_diagonal[j];
             x[j] = xj;
             for (&r, &v) in row_idx[start + 1..end].iter().zip(&l[start + 1..end]) {
                 x[r] -= v * xj;
@@ -160,7 +171,7 @@ impl CholeskyFactor {
             for (&r, &v) in row_idx[start + 1..end].iter().zip(&l[start + 1..end]) {
                 sum -= v * x[r];
             }
-            x[j] = sum / l[start];
+            x[j] = sum * inverse_diagonal[j];
         }
         for (bi, &i) in b.iter_mut().zip(inverse) {
             *bi = x[i];
