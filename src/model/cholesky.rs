@@ -14,6 +14,10 @@ use super::sparse::Pattern;
 /// Most right-hand sides solved at once without reallocating the workspace.
 pub const MAX_RHS: usize = 4;
 
+/// Column widths of the padded simplicial solve; a factor with a wider column (much fill)
+/// is solved by faer's general path.
+const PADDED_WIDTHS: [usize; 3] = [4, 8, 16];
+
 /// The symbolic analysis of a pattern, shared by all numeric factors on it.
 #[derive(Debug)]
 pub struct SymbolicFactor {
@@ -57,6 +61,19 @@ pub struct CholeskyFactor {
     /// 1 / L_jj of a simplicial factor: a solve multiplies instead of dividing, which takes a
     /// division's latency off the chain that runs through every column.
     inverse_diagonal: Vec<f64>,
+    /// The entries of a simplicial L below its diagonal, each beside its row, in columns padded
+    /// to one width with zeros aimed at a sink row n: the solve's loops then run without
+    /// per-column bounds (the frame's columns hold 1 to 4 such entries).
+    below_diagonal: Vec<BelowDiagonal>,
+    /// Entries per padded column.
+    width: usize,
+}
+
+/// An entry L_ij, i > j, of a simplicial factor.
+#[derive(Clone, Copy, Debug, Default)]
+struct BelowDiagonal {
+    value: f64,
+    row: usize,
 }
 
 impl std::fmt::Debug for CholeskyFactor {
@@ -73,8 +90,10 @@ impl CholeskyFactor {
         Self {
             values: vec![0.0; symbolic.factor_len()],
             buffer: MemBuffer::new(symbolic.workspace),
-            permuted: vec![0.0; symbolic.symbolic.nrows()],
+            permuted: vec![0.0; symbolic.symbolic.nrows() + 1],
             inverse_diagonal: vec![0.0; symbolic.symbolic.nrows()],
+            below_diagonal: Vec::new(),
+            width: 0,
         }
     }
 
@@ -104,10 +123,7 @@ impl CholeskyFactor {
                 )
             })?;
         if let SymbolicCholeskyRaw::Simplicial(l) = symbolic.symbolic.raw() {
-            let diagonal = l.col_ptr().iter().map(|&start| self.values[start]);
-            for (inverse, d) in self.inverse_diagonal.iter_mut().zip(diagonal) {
-                *inverse = 1.0 / d;
-            }
+            self.keep_simplicial_layout(l.col_ptr(), l.row_idx());
         }
         Ok(())
     }
@@ -118,12 +134,18 @@ impl CholeskyFactor {
         let n = symbolic.symbolic.nrows();
         let ncols = rhs.len() / n;
         debug_assert!(ncols * n == rhs.len() && ncols <= MAX_RHS);
-        if let (SymbolicCholeskyRaw::Simplicial(l), Some(perm)) =
-            (symbolic.symbolic.raw(), symbolic.symbolic.perm())
-        {
+        if let (SymbolicCholeskyRaw::Simplicial(_), Some(perm), 1..) = (
+            symbolic.symbolic.raw(),
+            symbolic.symbolic.perm(),
+            self.width,
+        ) {
             let (forward, inverse) = perm.arrays();
             for b in rhs.chunks_mut(n) {
-                self.solve_simplicial(l.col_ptr(), l.row_idx(), forward, inverse, b);
+                match self.width {
+                    4 => self.solve_simplicial::<4>(forward, inverse, b),
+                    8 => self.solve_simplicial::<8>(forward, inverse, b),
+                    _ => self.solve_simplicial::<16>(forward, inverse, b),
+                }
             }
             return;
         }
@@ -139,39 +161,65 @@ impl CholeskyFactor {
 }
 
 impl CholeskyFactor {
+    /// Copies a simplicial L into the solve's layout: reciprocal diagonal, and the entries
+    /// below it beside their rows in padded columns. Allocates only on the first factorisation.
+    fn keep_simplicial_layout(&mut self, col_ptr: &[usize], row_idx: &[usize]) {
+        let n = col_ptr.len() - 1;
+        let columns = col_ptr.windows(2);
+        let widest = columns.clone().map(|r| r[1] - r[0] - 1).max().unwrap_or(0);
+        self.width = PADDED_WIDTHS
+            .into_iter()
+            .find(|&w| w >= widest)
+            .unwrap_or(0);
+        if self.width == 0 {
+            return;
+        }
+        let sink = BelowDiagonal { value: 0.0, row: n };
+        self.below_diagonal.clear();
+        self.below_diagonal.resize(n * self.width, sink);
+        for (j, range) in columns.enumerate() {
+            let (diagonal, below) = (range[0], range[0] + 1..range[1]);
+            self.inverse_diagonal[j] = 1.0 / self.values[diagonal];
+            let entries = row_idx[below.clone()].iter().zip(&self.values[below]);
+            let padded = &mut self.below_diagonal[j * self.width..];
+            for (slot, (&row, &value)) in padded.iter_mut().zip(entries) {
+                *slot = BelowDiagonal { value, row };
+            }
+        }
+    }
+
     /// P^T L^-T L^-1 P b for a simplicial factor (column-compressed L, diagonal first in each
-    /// column). The same arithmetic as faer's solve, in one tight loop per triangle: for the
-    /// small, narrow-banded systems of a time step faer's general path costs 25 instructions
-    /// per stored entry, this about 6.
-    fn solve_simplicial(
+    /// column), columns padded to `W` entries so the loops over them unroll: for the small,
+    /// narrow-banded systems of a time step faer's general path costs 25 instructions per
+    /// stored entry, this a few.
+    fn solve_simplicial<const W: usize>(
         &mut self,
-        col_ptr: &[usize],
-        row_idx: &[usize],
         forward: &[usize],
         inverse: &[usize],
         b: &mut [f64],
     ) {
         let x = &mut self.permuted;
-        let l = &self.values;
-        let inverse_diagonal = &self.inverse_diagonal;
+        let n = x.len() - 1;
+        let (padded, _) = self.below_diagonal.as_chunks::<W>();
+        let columns = || self.inverse_diagonal.iter().zip(padded).enumerate();
         for (xi, &f) in x.iter_mut().zip(forward) {
             *xi = b[f];
         }
-        for j in 0..x.len() {
-            let (start, end) = (col_ptr[j], col_ptr[j + 1]);
-            let xj = x[j] * inverse_diagonal[j];
+        for (j, (&inverse_diagonal, column)) in columns() {
+            let xj = x[j] * inverse_diagonal;
             x[j] = xj;
-            for (&r, &v) in row_idx[start + 1..end].iter().zip(&l[start + 1..end]) {
-                x[r] -= v * xj;
+            for e in column {
+                x[e.row] -= e.value * xj;
             }
         }
-        for j in (0..x.len()).rev() {
-            let (start, end) = (col_ptr[j], col_ptr[j + 1]);
+        // The sink row took the padding's products; it must read as zero going back.
+        x[n] = 0.0;
+        for (j, (&inverse_diagonal, column)) in columns().rev() {
             let mut sum = x[j];
-            for (&r, &v) in row_idx[start + 1..end].iter().zip(&l[start + 1..end]) {
-                sum -= v * x[r];
+            for e in column {
+                sum -= e.value * x[e.row];
             }
-            x[j] = sum * inverse_diagonal[j];
+            x[j] = sum * inverse_diagonal;
         }
         for (bi, &i) in b.iter_mut().zip(inverse) {
             *bi = x[i];

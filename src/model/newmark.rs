@@ -16,6 +16,7 @@ use super::cholesky::{CholeskyFactor, SymbolicFactor, MAX_RHS};
 use super::damping::Rayleigh;
 use super::error::ModelError;
 use super::point::PointShape;
+use super::sparse::PairedEntry;
 
 /// Newmark's parameters; the default is the average-acceleration rule (gamma 1/2, beta 1/4).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -291,7 +292,10 @@ pub struct Newmark {
     a_star: Vec<f64>,
     /// Velocity predictor V* = c1 q + c4 q_d + c5 q_dd, with q_d(n+1) = c1 q(n+1) - V*.
     v_star: Vec<f64>,
-    damping_scratch: Vec<f64>,
+    /// (M_ij, K_ij) side by side on the pattern, for the one product of a step.
+    mass_stiffness: Vec<PairedEntry>,
+    /// (A* + alpha_M V*, beta_K V*) per DOF, side by side: what M and K multiply.
+    inertia_damping: Vec<[f64; 2]>,
     /// Step lengths this close (relative) to it use its factor: master step jitter.
     nominal_dt: f64,
     b: Vec<f64>,
@@ -322,8 +326,10 @@ impl Newmark {
                 factor: CholeskyFactor::new(&symbolic),
             })
             .collect();
+        let mass_stiffness = matrices.pattern.pair(&matrices.mass, &matrices.stiffness);
         Ok(Self {
             effective: vec![0.0; matrices.pattern.nnz()],
+            mass_stiffness,
             matrices,
             damping,
             params,
@@ -335,7 +341,7 @@ impl Newmark {
             v_star: vec![0.0; n],
             b: vec![0.0; n],
             scratch: vec![0.0; n],
-            damping_scratch: vec![0.0; n],
+            inertia_damping: vec![[0.0; 2]; n],
             nominal_dt: f64::NAN,
             solve: LowRankSolve::new(n),
             influence: InfluenceColumns::new(n),
@@ -433,21 +439,20 @@ impl Newmark {
         let alpha_m = self.damping.alpha_m;
         // b = f + M (A* + alpha_M V*) + K (beta_K V*): the load, inertia and damping parts.
         let beta_k = self.damping.beta_k;
-        for i in 0..load.len() {
-            let (q, v, a) = (state.q[i], state.q_d[i], state.q_dd[i]);
-            let (a_star, v_star) = (c0 * q + c2 * v + c3 * a, c1 * q + c4 * v + c5 * a);
-            self.a_star[i] = a_star;
-            self.v_star[i] = v_star;
-            self.scratch[i] = a_star + alpha_m * v_star;
-            self.damping_scratch[i] = beta_k * v_star;
+        let predictors = self.a_star.iter_mut().zip(self.v_star.iter_mut());
+        let state_now = state.q.iter().zip(&state.q_d).zip(&state.q_dd);
+        for (((a_star, v_star), multiplied), ((&q, &v), &a)) in predictors
+            .zip(self.inertia_damping.iter_mut())
+            .zip(state_now)
+        {
+            *a_star = c0 * q + c2 * v + c3 * a;
+            *v_star = c1 * q + c4 * v + c5 * a;
+            *multiplied = [*a_star + alpha_m * *v_star, beta_k * *v_star];
         }
         self.b.copy_from_slice(load);
-        let m = &self.matrices;
-        m.pattern.mul_vec_add_pair(
-            &m.mass,
-            &self.scratch,
-            &m.stiffness,
-            &self.damping_scratch,
+        self.matrices.pattern.mul_vec_add_pair(
+            &self.mass_stiffness,
+            &self.inertia_damping,
             &mut self.b,
         );
 
@@ -553,12 +558,16 @@ impl Newmark {
         // New displacement into b (scratch), then a and v from the Newmark relations.
         self.solve
             .solution_into(point_force, &self.influence, &mut self.b);
-        for i in 0..self.b.len() {
-            let q_new = self.b[i];
-            let a_new = c0 * q_new - self.a_star[i];
-            state.q_d[i] += dt * ((1.0 - gamma) * state.q_dd[i] + gamma * a_new);
-            state.q_dd[i] = a_new;
-            state.q[i] = q_new;
+        let state_new = state
+            .q
+            .iter_mut()
+            .zip(state.q_d.iter_mut())
+            .zip(state.q_dd.iter_mut());
+        for (((q, v), a), (&q_new, &a_star)) in state_new.zip(self.b.iter().zip(&self.a_star)) {
+            let a_new = c0 * q_new - a_star;
+            *v += dt * ((1.0 - gamma) * *a + gamma * a_new);
+            *a = a_new;
+            *q = q_new;
         }
         self.dt = 0.0;
     }

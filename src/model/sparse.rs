@@ -9,8 +9,13 @@ pub struct Pattern {
     n: usize,
     col_ptr: Vec<usize>,
     row_idx: Vec<usize>,
-    /// Column of each stored entry (the coordinate form, for products in one flat loop).
-    col_idx: Vec<usize>,
+}
+
+/// Entry (row, column) of two matrices on one pattern, stored with its row.
+#[derive(Clone, Copy, Debug)]
+pub struct PairedEntry {
+    values: [f64; 2],
+    row: usize,
 }
 
 impl Pattern {
@@ -29,14 +34,10 @@ impl Pattern {
             row_idx.extend_from_slice(&col);
             col_ptr.push(row_idx.len());
         }
-        let col_idx = (0..n)
-            .flat_map(|c| std::iter::repeat_n(c, col_ptr[c + 1] - col_ptr[c]))
-            .collect();
         Self {
             n,
             col_ptr,
             row_idx,
-            col_idx,
         }
     }
 
@@ -93,13 +94,31 @@ impl Pattern {
         }
     }
 
-    /// out += A x + B y for two matrices on this pattern, in one flat pass over the entries
-    /// (columns hold about five entries each, too few for a loop per column to pay).
-    pub fn mul_vec_add_pair(&self, a: &[f64], x: &[f64], b: &[f64], y: &[f64], out: &mut [f64]) {
-        debug_assert!(a.len() == self.nnz() && b.len() == self.nnz());
-        let entries = self.row_idx.iter().zip(&self.col_idx).zip(a.iter().zip(b));
-        for ((&r, &c), (&va, &vb)) in entries {
-            out[r] += va * x[c] + vb * y[c];
+    /// The entries of two matrices on this pattern side by side with their rows, for
+    /// [`Pattern::mul_vec_add_pair`].
+    pub fn pair(&self, a: &[f64], b: &[f64]) -> Vec<PairedEntry> {
+        let entries = self.row_idx.iter().zip(a.iter().zip(b));
+        entries
+            .map(|(&row, (&a, &b))| PairedEntry {
+                values: [a, b],
+                row,
+            })
+            .collect()
+    }
+
+    /// out += A x + B y for two symmetric matrices paired on this pattern, with
+    /// `xy[i] = [x_i, y_i]`. By symmetry column c is row c, so each output entry is one
+    /// gathered dot product kept in registers.
+    pub fn mul_vec_add_pair(&self, pair: &[PairedEntry], xy: &[[f64; 2]], out: &mut [f64]) {
+        debug_assert!(pair.len() == self.nnz());
+        for (o, range) in out.iter_mut().zip(self.col_ptr.windows(2)) {
+            let mut sum = [0.0; 2];
+            for e in &pair[range[0]..range[1]] {
+                let p = xy[e.row];
+                sum[0] += e.values[0] * p[0];
+                sum[1] += e.values[1] * p[1];
+            }
+            *o += sum[0] + sum[1];
         }
     }
 

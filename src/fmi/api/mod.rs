@@ -35,7 +35,7 @@ pub use values::*;
 /// # Safety
 /// `c` is NULL or points to readable memory (FMI: a component from fmi2Instantiate).
 unsafe fn instance<'a>(c: Fmi2Component) -> Option<&'a mut Instance> {
-    if c.is_null() || (c as usize) % std::mem::align_of::<Instance>() != 0 {
+    if c.is_null() || !(c as usize).is_multiple_of(std::mem::align_of::<Instance>()) {
         return None;
     }
     // SAFETY: non-NULL and aligned, and by the caller's contract readable; `Instance` is
