@@ -105,3 +105,19 @@ fn factorisations_do_not_read_uninitialised_memory() {
         }
     }
 }
+
+#[test]
+fn a_communication_step_of_the_crane_allocates_nothing() {
+    use gantry_crane::model::{Crane, CraneParameters};
+    // The default scenario: trolley and gantry moving, payload swinging, steps cut at node
+    // crossings and drive breakpoints, the state backed up before every step.
+    let mut crane = Crane::new(&CraneParameters::default()).unwrap();
+    for _ in 0..50 {
+        crane.do_step(0.01).unwrap();
+    }
+    let before = allocations();
+    for _ in 0..1000 {
+        crane.do_step(0.01).unwrap();
+    }
+    assert_eq!(allocations() - before, 0, "a communication step allocated");
+}

@@ -69,6 +69,20 @@ pub struct CholeskyFactor {
     width: usize,
 }
 
+/// The padded column width for a simplicial L with these column pointers (0: too wide, solve
+/// by faer's general path).
+fn padded_width(col_ptr: &[usize]) -> usize {
+    let widest = col_ptr
+        .windows(2)
+        .map(|r| r[1] - r[0] - 1)
+        .max()
+        .unwrap_or(0);
+    PADDED_WIDTHS
+        .into_iter()
+        .find(|&w| w >= widest)
+        .unwrap_or(0)
+}
+
 /// An entry L_ij, i > j, of a simplicial factor.
 #[derive(Clone, Copy, Debug, Default)]
 struct BelowDiagonal {
@@ -87,13 +101,18 @@ impl std::fmt::Debug for CholeskyFactor {
 impl CholeskyFactor {
     /// Allocates an (unfactorised) factor for the given symbolic analysis.
     pub fn new(symbolic: &SymbolicFactor) -> Self {
+        let n = symbolic.symbolic.nrows();
+        let width = match symbolic.symbolic.raw() {
+            SymbolicCholeskyRaw::Simplicial(l) => padded_width(l.col_ptr()),
+            SymbolicCholeskyRaw::Supernodal(_) => 0,
+        };
         Self {
             values: vec![0.0; symbolic.factor_len()],
             buffer: MemBuffer::new(symbolic.workspace),
-            permuted: vec![0.0; symbolic.symbolic.nrows() + 1],
-            inverse_diagonal: vec![0.0; symbolic.symbolic.nrows()],
-            below_diagonal: Vec::new(),
-            width: 0,
+            permuted: vec![0.0; n + 1],
+            inverse_diagonal: vec![0.0; n],
+            below_diagonal: vec![BelowDiagonal::default(); n * width],
+            width,
         }
     }
 
@@ -164,25 +183,18 @@ impl CholeskyFactor {
     /// Copies a simplicial L into the solve's layout: reciprocal diagonal, and the entries
     /// below it beside their rows in padded columns. Allocates only on the first factorisation.
     fn keep_simplicial_layout(&mut self, col_ptr: &[usize], row_idx: &[usize]) {
-        let n = col_ptr.len() - 1;
-        let columns = col_ptr.windows(2);
-        let widest = columns.clone().map(|r| r[1] - r[0] - 1).max().unwrap_or(0);
-        self.width = PADDED_WIDTHS
-            .into_iter()
-            .find(|&w| w >= widest)
-            .unwrap_or(0);
         if self.width == 0 {
             return;
         }
+        let n = col_ptr.len() - 1;
         let sink = BelowDiagonal { value: 0.0, row: n };
-        self.below_diagonal.clear();
-        self.below_diagonal.resize(n * self.width, sink);
-        for (j, range) in columns.enumerate() {
+        self.below_diagonal.fill(sink);
+        let padded = self.below_diagonal.chunks_exact_mut(self.width);
+        for ((j, range), column) in col_ptr.windows(2).enumerate().zip(padded) {
             let (diagonal, below) = (range[0], range[0] + 1..range[1]);
             self.inverse_diagonal[j] = 1.0 / self.values[diagonal];
             let entries = row_idx[below.clone()].iter().zip(&self.values[below]);
-            let padded = &mut self.below_diagonal[j * self.width..];
-            for (slot, (&row, &value)) in padded.iter_mut().zip(entries) {
+            for (slot, (&row, &value)) in column.iter_mut().zip(entries) {
                 *slot = BelowDiagonal { value, row };
             }
         }

@@ -22,6 +22,7 @@ use super::frame::Frame;
 use super::modal::lowest_modes;
 use super::motion::Kinematics;
 use super::newmark::{Newmark, NewmarkParameters};
+use super::observe::ReactionWork;
 use super::outputs::{CalculatedParameters, CraneInputs, CraneOutputs, EventLevel, ModelEvent};
 use super::parameters::CraneParameters;
 use super::payload::{Cable, Payload};
@@ -61,6 +62,9 @@ pub struct Crane {
     newmark: Newmark,
     pub(super) load: ContactLoad,
     pub(super) state: CraneSnapshot,
+    /// The state before the communication step in progress, put back if the step fails.
+    backup: CraneSnapshot,
+    pub(super) reaction_work: ReactionWork,
     events: Vec<ModelEvent>,
     external: Vec<f64>,
     cuts: Vec<f64>,
@@ -144,10 +148,13 @@ impl Crane {
             structure,
             newmark,
             load,
+            backup: state.clone(),
+            reaction_work: ReactionWork::default(),
             state,
             events: Vec::new(),
             external: vec![0.0; n],
-            cuts: Vec::new(),
+            // Room for the grid, breakpoint and node-crossing cuts of usual steps.
+            cuts: Vec::with_capacity(64),
             statistics: SolverStatistics::default(),
         };
         let inside = 0.5 * params.solver.dt;
@@ -233,12 +240,12 @@ impl Crane {
                 ),
             ));
         }
-        let backup = self.state.clone();
+        self.backup.clone_from(&self.state);
         let events_before = self.events.len();
         match self.advance(h, steps as usize) {
             Ok(()) => Ok(()),
             Err(e) => {
-                self.state = backup;
+                std::mem::swap(&mut self.state, &mut self.backup);
                 self.events.truncate(events_before);
                 Err(e)
             }

@@ -46,18 +46,14 @@ impl Segment {
     }
 
     /// The times (ascending, possibly before `start`) at which the position equals `x`.
-    fn times_at(&self, x: f64) -> Vec<f64> {
+    fn times_at(&self, x: f64) -> impl Iterator<Item = f64> {
         let (a, v, d) = (0.5 * self.acceleration, self.velocity, self.position - x);
-        let taus: Vec<f64> = if a == 0.0 {
-            if v == 0.0 {
-                vec![]
-            } else {
-                vec![-d / v]
-            }
+        let taus = if a == 0.0 {
+            [(v != 0.0).then(|| -d / v), None]
         } else {
             let disc = v * v - 4.0 * a * d;
             if disc < 0.0 {
-                vec![]
+                [None, None]
             } else {
                 // Numerically stable roots of a tau^2 + v tau + d = 0.
                 let q = -0.5 * (v + if v >= 0.0 { 1.0 } else { -1.0 } * disc.sqrt());
@@ -67,22 +63,21 @@ impl Segment {
                 } else {
                     (q / a, d / q)
                 };
-                vec![r1.min(r2), r1.max(r2)]
+                [Some(r1.min(r2)), Some(r1.max(r2))]
             }
         };
-        taus.into_iter().map(|tau| self.start + tau).collect()
+        let start = self.start;
+        taus.into_iter().flatten().map(move |tau| start + tau)
     }
 
     /// Earliest time in (after, until) at which the position reaches `x`, if any.
     fn reaches(&self, x: f64, after: f64, until: f64) -> Option<f64> {
-        self.times_at(x)
-            .into_iter()
-            .find(|&t| t > after && t < until)
+        self.times_at(x).find(|&t| t > after && t < until)
     }
 }
 
 /// What a drive follows.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Debug, PartialEq)]
 enum Law {
     /// A fixed chain of segments covering all time (profiles, constant rate).
     Profile(Vec<Segment>),
@@ -91,7 +86,7 @@ enum Law {
 }
 
 /// One drive: its law, its travel limits and, in input mode, its state.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Debug, PartialEq)]
 pub struct Drive {
     law: Law,
     /// Travel limits (end stops); a motion that would pass one stops there.
@@ -99,6 +94,41 @@ pub struct Drive {
     upper: f64,
     /// Input mode: the segments of the current communication step.
     segments: Vec<Segment>,
+}
+
+// Clone by hand so that `clone_from` reuses the segment buffers: the crane backs its state up
+// at every communication step, and that must not allocate.
+impl Clone for Law {
+    fn clone(&self) -> Self {
+        match self {
+            Law::Profile(s) => Law::Profile(s.clone()),
+            Law::Input => Law::Input,
+        }
+    }
+
+    fn clone_from(&mut self, source: &Self) {
+        match (self, source) {
+            (Law::Profile(s), Law::Profile(from)) => s.clone_from(from),
+            (this, source) => *this = source.clone(),
+        }
+    }
+}
+
+impl Clone for Drive {
+    fn clone(&self) -> Self {
+        Self {
+            law: self.law.clone(),
+            lower: self.lower,
+            upper: self.upper,
+            segments: self.segments.clone(),
+        }
+    }
+
+    fn clone_from(&mut self, source: &Self) {
+        self.law.clone_from(&source.law);
+        (self.lower, self.upper) = (source.lower, source.upper);
+        self.segments.clone_from(&source.segments);
+    }
 }
 
 /// A drive reaching one of its limits within a step.
@@ -305,22 +335,18 @@ impl Drive {
                 continue;
             }
             // Range of positions over the interval (a quadratic may turn inside it).
-            let mut positions = vec![seg.at(begin).position, seg.at(end).position];
+            let (from, to) = (seg.at(begin).position, seg.at(end).position);
+            let (mut lo, mut hi) = (from.min(to), from.max(to));
             if seg.acceleration != 0.0 {
                 let turn = seg.start - seg.velocity / seg.acceleration;
                 if turn > begin && turn < end {
-                    positions.push(seg.at(turn).position);
+                    let p = seg.at(turn).position;
+                    (lo, hi) = (lo.min(p), hi.max(p));
                 }
             }
-            let lo = positions.iter().copied().fold(f64::INFINITY, f64::min);
-            let hi = positions.iter().copied().fold(f64::NEG_INFINITY, f64::max);
             let first = marks.partition_point(|&m| m < lo);
             for &m in marks[first..].iter().take_while(|&&m| m <= hi) {
-                out.extend(
-                    seg.times_at(m)
-                        .into_iter()
-                        .filter(|&t| t > begin && t < end),
-                );
+                out.extend(seg.times_at(m).filter(|&t| t > begin && t < end));
             }
         }
     }

@@ -35,11 +35,28 @@ impl Default for NewmarkParameters {
 }
 
 /// Displacements, velocities and accelerations of the free DOFs (relative to the base).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Debug, PartialEq)]
 pub struct StructuralState {
     pub q: Vec<f64>,
     pub q_d: Vec<f64>,
     pub q_dd: Vec<f64>,
+}
+
+// By hand so that `clone_from` copies into the existing buffers (a per-step backup).
+impl Clone for StructuralState {
+    fn clone(&self) -> Self {
+        Self {
+            q: self.q.clone(),
+            q_d: self.q_d.clone(),
+            q_dd: self.q_dd.clone(),
+        }
+    }
+
+    fn clone_from(&mut self, source: &Self) {
+        self.q.clone_from(&source.q);
+        self.q_d.clone_from(&source.q_d);
+        self.q_dd.clone_from(&source.q_dd);
+    }
 }
 
 impl StructuralState {

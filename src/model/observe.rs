@@ -139,6 +139,7 @@ impl Crane {
             self.state.alarms.not_converged_reported = false;
         }
         let mid = self.midspan();
+        let reactions = self.base_reactions();
         let s = &self.state;
         let f = s.forcing;
         let cable = cable_of(&f.hoist);
@@ -163,7 +164,6 @@ impl Crane {
             + st.structural_mass * f.gantry.acceleration
             + m_t * a_c.y
             - cable_force.y;
-        let reactions = self.base_reactions();
         let alarms = s.alarms;
         let maxima = s.maxima;
         let o = &mut self.state.outputs;
@@ -204,29 +204,39 @@ impl Crane {
     }
 
     /// Sum of both base reactions: restrained rows of K q + C q_d + M (q_dd + r_Y a_G).
-    fn base_reactions(&self) -> [f64; 3] {
+    fn base_reactions(&mut self) -> [f64; 3] {
         let st = &self.structure;
         let q = &self.state.structure;
         let a_g = self.state.forcing.gantry.acceleration;
-        let a_free: Vec<f64> = q
-            .q_dd
-            .iter()
-            .zip(&st.r_free)
-            .map(|(a, r)| a + r * a_g)
-            .collect();
-        let a_restrained: Vec<f64> = st.r_restrained.iter().map(|r| r * a_g).collect();
+        let damping = self.damping();
+        let work = &mut self.reaction_work;
+        let a_free = q.q_dd.iter().zip(&st.r_free).map(|(a, r)| a + r * a_g);
+        work.a_free.clear();
+        work.a_free.extend(a_free);
+        work.a_restrained.clear();
+        work.a_restrained
+            .extend(st.r_restrained.iter().map(|r| r * a_g));
         let supports = &st.matrices.supports;
-        let mut reactions = vec![0.0; supports.len()];
+        work.reactions.resize(supports.len(), 0.0);
         supports.reactions(
             &q.q,
             &q.q_d,
-            &a_free,
-            &a_restrained,
-            self.damping(),
-            &mut reactions,
+            &work.a_free,
+            &work.a_restrained,
+            damping,
+            &mut work.reactions,
         );
-        supports.resultant_force(&reactions)
+        supports.resultant_force(&work.reactions)
     }
+}
+
+/// Buffers of the support reactions, kept so that outputs are computed without allocating.
+#[derive(Clone, Debug, Default)]
+pub(super) struct ReactionWork {
+    /// Accelerations of the free and restrained DOFs in the inertial frame.
+    a_free: Vec<f64>,
+    a_restrained: Vec<f64>,
+    reactions: Vec<f64>,
 }
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {

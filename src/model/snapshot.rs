@@ -74,7 +74,7 @@ pub struct Maxima {
 }
 
 /// The complete dynamic state of a crane.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Debug, PartialEq)]
 pub struct CraneSnapshot {
     /// Fingerprint of the parameters the state belongs to.
     pub(super) fingerprint: u64,
@@ -93,6 +93,47 @@ pub struct CraneSnapshot {
     pub(super) alarms: Alarms,
     /// Derived from the rest; recomputed on restore.
     pub(super) outputs: CraneOutputs,
+}
+
+// By hand so that `clone_from` reuses every buffer: `Crane::do_step` backs the state up at each
+// communication step, and that must not allocate.
+impl Clone for CraneSnapshot {
+    fn clone(&self) -> Self {
+        Self {
+            structure: self.structure.clone(),
+            trolley: self.trolley.clone(),
+            gantry: self.gantry.clone(),
+            hoist: self.hoist.clone(),
+            ..*self
+        }
+    }
+
+    fn clone_from(&mut self, source: &Self) {
+        let Self {
+            fingerprint,
+            time,
+            inputs,
+            structure,
+            swing,
+            trolley,
+            gantry,
+            hoist,
+            contact_acceleration,
+            contact_force,
+            forcing,
+            maxima,
+            alarms,
+            outputs,
+        } = source;
+        self.structure.clone_from(structure);
+        self.trolley.clone_from(trolley);
+        self.gantry.clone_from(gantry);
+        self.hoist.clone_from(hoist);
+        (self.fingerprint, self.time, self.inputs) = (*fingerprint, *time, *inputs);
+        (self.swing, self.forcing) = (*swing, *forcing);
+        (self.contact_acceleration, self.contact_force) = (*contact_acceleration, *contact_force);
+        (self.maxima, self.alarms, self.outputs) = (*maxima, *alarms, *outputs);
+    }
 }
 
 /// The force the structure carries at t = 0 (MODEL.md §6): the trolley and payload weight
