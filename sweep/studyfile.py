@@ -6,7 +6,8 @@
     outputs = ["midspan.z"]            # FMU outputs recorded (time series kept if timeseries)
     summaries = ["peak_zC", "peak_swing", "residual_swing", "settle:midspan.z"]
     timeseries = false                 # also keep each case's recorded outputs (Parquet)
-    settle_window = 2.0                # [s] window at the end for settle:/settling_* summaries
+    settle_window = 2.0                # [s] window at the end for settle: summaries (default:
+                                       #   2 s, or stop_time if shorter)
 
     [base]                             # FMU parameters for every case (names from the
     "payload.mass" = 400.0             #   model description)
@@ -169,9 +170,9 @@ def coerce(key, name, value, variables):
         if isinstance(value, bool) or float(value) != int(value):
             raise StudyError(f"{key}: {name!r} is an Integer, got {value!r}")
         return int(value)
+    if kind is None:  # no model description to check against: the value as written
+        return value
     if isinstance(value, bool):
-        if kind is None:
-            return value
         raise StudyError(f"{key}: {name!r} is a Real, got the boolean {value!r}")
     if not math.isfinite(float(value)):
         raise StudyError(f"{key}: {name!r} must be finite, got {value!r}")
@@ -255,7 +256,7 @@ def parse(raw, variables=None, name="study", source=""):
     n = stop / step
     if abs(n - round(n)) > 1e-9 * n:
         raise StudyError(f"stop_time: {stop} s is not a whole number of steps of {step} s")
-    settle = _number("settle_window", raw.get("settle_window", 2.0), positive=True)
+    settle = _number("settle_window", raw.get("settle_window", min(2.0, stop)), positive=True)
     if settle > stop:
         raise StudyError(f"settle_window: {settle} s is longer than stop_time ({stop} s)")
     timeseries = raw.get("timeseries", False)
