@@ -4,9 +4,10 @@
   a grid: one cell per pair of values, annotated; over a Latin hypercube: the sample points
   coloured by value), one panel per combination of the other factors (their mean where those
   combinations are too many);
-- `tornado.png`: for each summary, how far each factor moves it: the mean of the summary at each
-  of the factor's values (quartile bins of a continuous factor), drawn as a bar from the lowest
-  to the highest mean, about the mean of all cases; widest bar on top;
+- `tornado.png`: for each summary, how far each factor moves it: the mean of the summary over
+  the cases at each of the factor's values (quartile bins of a continuous factor), as a bar from
+  the lowest to the highest of these means, in percent of the mean of all cases (the bar's ends
+  name the values); widest bar on top;
 - `linear-vs-nonlinear.png` (when payload.model is varied): each summary of the linear payload
   model against the nonlinear one, case by case (all other factors equal), with the 1:1 line.
 
@@ -89,7 +90,8 @@ def heatmaps(out, manifest, rows, plots):
     for s in manifest["summaries"]:
         ncol = min(len(combos), 4)
         nrow = math.ceil(len(combos) / ncol)
-        fig, axs = plt.subplots(nrow, ncol, figsize=(4.2 * ncol, 3.4 * nrow), squeeze=False)
+        fig, axs = plt.subplots(nrow, ncol, figsize=(3.6 * ncol + 1.2, 3.2 * nrow + 0.4),
+                                squeeze=False, layout="constrained")
         values = [r[s] for r in rows if r[s] is not None and math.isfinite(r[s])]
         if not values:
             plt.close(fig)
@@ -97,7 +99,7 @@ def heatmaps(out, manifest, rows, plots):
         vmin, vmax = min(values), max(values)
         for ax, combo in zip(axs.flat, combos):
             sub = [r for r in rows if all(r[o] == c for o, c in zip(others, combo))]
-            title = ", ".join(f"{o} = {_factor_label(o, c)}" for o, c in zip(others, combo))
+            title = ", ".join(_factor_label(o, c) for o, c in zip(others, combo))
             xl, yl = _levels(manifest, rows, x), _levels(manifest, rows, y)
             if xl is None or yl is None:
                 sc = ax.scatter([r[x] for r in sub], [r[y] for r in sub], c=[r[s] for r in sub],
@@ -114,19 +116,23 @@ def heatmaps(out, manifest, rows, plots):
                 ax.set_xticks(range(len(xl)), [_factor_label(x, v) for v in xl])
                 ax.set_yticks(range(len(yl)), [_factor_label(y, v) for v in yl])
                 ax.set_xlabel(x)
-                ax.set_ylabel(y)
+                if ax in axs[:, 0]:
+                    ax.set_ylabel(y)
                 mid = 0.5 * (vmin + vmax)
                 for i in range(len(yl)):
                     for j in range(len(xl)):
                         if math.isfinite(grid[i, j]):
                             ax.text(j, i, f"{grid[i, j]:.4g}", ha="center", va="center",
                                     fontsize=8, color="white" if grid[i, j] < mid else "black")
-            ax.set_title(title or ("mean over the other factors" if others == [] and
-                                   len(factors) > 2 else ""), fontsize=9)
+            if not title and len(factors) > 2:
+                title = ("each sample point (the other factors vary)" if xl is None or yl is None
+                         else "mean over the other factors")
+            ax.set_title(title, fontsize=9)
         for ax in list(axs.flat)[len(combos):]:
             ax.axis("off")
         fig.colorbar(sc, ax=axs.ravel().tolist(), label=_label(s), shrink=0.9)
-        fig.suptitle(f"{manifest['study']}: {s}")
+        panels = f" (panels: {', '.join(others)})" if others else ""
+        fig.suptitle(f"{manifest['study']}: {s}{panels}", fontsize=10)
         path = plots / f"heatmap-{s.replace(':', '_')}.png"
         fig.savefig(path, dpi=90)
         plt.close(fig)
@@ -169,23 +175,34 @@ def tornado(out, manifest, rows, plots):
     for ax, s in zip(axs.flat, sums):
         eff = effects(manifest, rows, s)
         eff.sort(key=lambda e: max(m for _, m in e[1]) - min(m for _, m in e[1]))
+        ends = []
         for i, (name, groups, allv) in enumerate(eff):
+            scale = 100.0 / abs(allv) if allv else 1.0
             lo = min(groups, key=lambda g: g[1])
             hi = max(groups, key=lambda g: g[1])
-            ax.barh(i, hi[1] - lo[1], left=lo[1], color="C0" if name != MODEL else "C3",
-                    height=0.6)
-            ax.text(lo[1], i, f"{lo[0]} ", ha="right", va="center", fontsize=7)
-            ax.text(hi[1], i, f" {hi[0]}", ha="left", va="center", fontsize=7)
+            a, b = (lo[1] - allv) * scale, (hi[1] - allv) * scale
+            ends += [a, b]
+            ax.barh(i, b - a, left=a, color="C0" if name != MODEL else "C3", height=0.6)
+            ax.text(a, i, f"{lo[0]} ", ha="right", va="center", fontsize=7)
+            ax.text(b, i, f" {hi[0]}", ha="left", va="center", fontsize=7)
         if eff:
-            ax.axvline(eff[0][2], color="k", lw=0.8)
+            ax.axvline(0.0, color="k", lw=0.8)
             ax.set_yticks(range(len(eff)), [e[0] for e in eff])
-            ax.margins(x=0.25)
-        ax.set_xlabel(f"mean {_label(s)}")
+            lo_x, hi_x = min(ends + [0.0]), max(ends + [0.0])
+            pad = 0.3 * max(hi_x - lo_x, 1e-9)
+            ax.set_xlim(lo_x - pad, hi_x + pad)
+            ax.set_ylim(-0.6, len(eff) - 0.4)
+            allv = eff[0][2]
+        else:
+            allv = math.nan
+        unit = summaries.UNITS.get(s, "")
+        ax.set_xlabel(f"change of the mean from {allv:.4g} {unit} [%]", fontsize=8)
         ax.grid(True, axis="x", alpha=0.4)
         ax.set_title(s, fontsize=10)
     for ax in list(axs.flat)[len(sums):]:
         ax.axis("off")
-    fig.suptitle(f"{manifest['study']}: sensitivity (mean of each summary at each factor value)")
+    fig.suptitle(f"{manifest['study']}: sensitivity: the mean of each summary at each factor's "
+                 f"lowest- and highest-giving value, against the mean of all cases")
     fig.tight_layout()
     path = plots / "tornado.png"
     fig.savefig(path, dpi=90)
