@@ -33,6 +33,9 @@ def main(argv=None):
     ap.add_argument("--fresh", action="store_true", help="discard earlier results in --out")
     ap.add_argument("--no-progress", action="store_true", help="no progress bar")
     ap.add_argument("--no-plots", action="store_true", help="skip the plots")
+    ap.add_argument("--publish", metavar="DIR",
+                    help="also write compact copies of the plots to DIR as "
+                         "sweep-<study>-<plot>.png (docs/figures)")
     ap.add_argument("--no-upload", action="store_true",
                     help="with --scheduler: do not upload this package to the workers")
     args = ap.parse_args(argv)
@@ -60,6 +63,13 @@ def main(argv=None):
         made = plots.plot_all(out)
         for p in made:
             print(f"  plot {p}")
+        if args.publish:
+            from study.run_all import publish
+
+            for p in made:
+                dst = pathlib.Path(args.publish) / f"sweep-{prep.study.name}-{p.name}"
+                publish(p, dst)
+                print(f"  published {dst}")
     return 0 if stats["error"] == 0 else 1
 
 
