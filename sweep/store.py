@@ -21,6 +21,7 @@ import os
 import pathlib
 import time
 import uuid
+import warnings
 
 import pyarrow as pa
 import pyarrow.csv as pacsv
@@ -98,8 +99,17 @@ class Store:
         files = []
         if (self.out / "results.parquet").is_file():
             files.append(self.out / "results.parquet")
-        files += sorted(self.parts.glob("part-*.parquet"), key=lambda p: p.stat().st_mtime_ns)
-        return files, [pq.read_table(f) for f in files]
+        files += sorted(self.parts.glob("part-*.parquet"), key=lambda p: p.name)
+        good, tables = [], []
+        for f in files:
+            try:
+                tables.append(pq.read_table(f))
+                good.append(f)
+            except (OSError, pa.ArrowException) as e:
+                # only a crash of the machine itself (not of the study) can leave a part
+                # unreadable: its cases are simply run again
+                warnings.warn(f"{f}: unreadable ({e}); its cases will be run again")
+        return good, tables
 
     def rows(self):
         """Every stored row, one per case id (its latest), as a list of dicts."""

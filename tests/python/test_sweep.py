@@ -362,3 +362,16 @@ def test_plots_of_the_small_study(fmu, tmp_path):
         assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     prep = driver.Prepared(SMALL, fmu, tmp_path)
     assert isinstance(prep.spec, RunSpec)
+
+
+def test_store_merges_parts_keeps_the_latest_row_and_skips_an_unreadable_part(tmp_path):
+    s = store.Store(tmp_path)
+    s.append([{"case_id": "a", "status": "error", "x": 1.0},
+              {"case_id": "b", "status": "ok", "x": 2.0}])
+    s.append([{"case_id": "a", "status": "ok", "x": 3.0}])
+    (s.parts / "part-zzzz-000001.parquet").write_bytes(b"not parquet")  # a torn write
+    with pytest.warns(UserWarning, match="unreadable"):
+        rows = {r["case_id"]: r for r in s.rows()}
+    assert rows["a"]["x"] == 3.0 and rows["b"]["x"] == 2.0
+    with pytest.warns(UserWarning):
+        assert s.done() == {"a", "b"}
