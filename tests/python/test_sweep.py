@@ -375,3 +375,22 @@ def test_store_merges_parts_keeps_the_latest_row_and_skips_an_unreadable_part(tm
     assert rows["a"]["x"] == 3.0 and rows["b"]["x"] == 2.0
     with pytest.warns(UserWarning):
         assert s.done() == {"a", "b"}
+
+
+def test_time_series_are_kept_per_case_when_asked(fmu, tmp_path):
+    import pyarrow.parquet as pq
+
+    study = write(tmp_path, """\
+        stop_time = 0.5
+        outputs = ["midspan.z", "payload.thetaX"]
+        timeseries = true
+        summaries = ["peak_zC", "final:midspan.z"]
+        [vary]
+        "payload.mass" = [100.0, 400.0]
+        """)
+    driver.run_study(study, fmu, tmp_path / "out", serial=True, progress=False)
+    for r in store.read(tmp_path / "out").to_pylist():
+        ts = pq.read_table(tmp_path / "out" / "timeseries" / f"{r['case_id']}.parquet")
+        assert ts.column_names == ["time", "midspan.z", "payload.thetaX"]
+        assert ts.num_rows == 51 and ts["time"][-1].as_py() == pytest.approx(0.5)
+        assert ts["midspan.z"][-1].as_py() == r["final:midspan.z"]
