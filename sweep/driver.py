@@ -268,7 +268,9 @@ def run_study(study_path, fmu_path, out, scheduler=None, workers=None, serial=Fa
         if serial:
             r.serial(pending)
         else:
+            t0 = time.perf_counter()
             client, cluster = connect(scheduler, workers, upload=upload, log=log)
+            log(f"  (connected in {time.perf_counter() - t0:.1f} s)")
             try:
                 r.dask(pending, client)
             finally:
@@ -279,7 +281,7 @@ def run_study(study_path, fmu_path, out, scheduler=None, workers=None, serial=Fa
     prep.store.compact(order=[c.id for c in prep.cases])
     stats = dict(r.stats, ran=len(pending), wall_s=wall, cases=total)
     (prep.out / "last_run.json").write_text(json.dumps(stats, indent=1))
-    log(f"ran {len(pending)} cases in {wall:.1f} s: {r.stats['ok']} ok, {r.stats['failed']} "
+    log(f"ran {len(pending)} cases in {wall:.1f} s (start-up included): {r.stats['ok']} ok, {r.stats['failed']} "
         f"failed (refused by the FMU), {r.stats['error']} errors after retries, "
         f"{r.stats['retried']} retries; table: {prep.out / 'results.parquet'}")
     return prep, stats
