@@ -209,7 +209,7 @@ class Runner:
                 bar.set_postfix(failed=self.stats["failed"], error=self.stats["error"])
         finally:
             bar.close()
-            for fut in list(ac.futures):
+            for fut in list(getattr(ac, "futures", ())):
                 fut.cancel()
 
 
