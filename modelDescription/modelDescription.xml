@@ -401,6 +401,9 @@
     <!-- 107 --><ScalarVariable name="flag.minLength" valueReference="339" causality="output" variability="discrete" description="Alarm: the cable reached hoist.minLength">
       <Boolean/>
     </ScalarVariable>
+    <!-- 108 --><ScalarVariable name="flag.coarseStep" valueReference="340" causality="output" variability="discrete" description="Alarm: solver.dt exceeds a tenth of the payload's swing period">
+      <Boolean/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -443,6 +446,7 @@
       <Unknown index="105"/>
       <Unknown index="106"/>
       <Unknown index="107"/>
+      <Unknown index="108"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="60"/>
@@ -490,6 +494,7 @@
       <Unknown index="105"/>
       <Unknown index="106"/>
       <Unknown index="107"/>
+      <Unknown index="108"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

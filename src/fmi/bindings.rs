@@ -148,6 +148,7 @@ pub fn binding(v: Var) -> Binding {
         Var::FlagEndStop => O(|o| OB(o.flag_end_stop)),
         Var::FlagNotConverged => O(|o| OB(o.flag_not_converged)),
         Var::FlagMinLength => O(|o| OB(o.flag_min_length)),
+        Var::FlagCoarseStep => O(|o| OB(o.flag_coarse_step)),
     }
 }
 

@@ -153,6 +153,7 @@ impl Crane {
         let inside = 0.5 * params.solver.dt;
         let start = crane.forcing(0.0, inside);
         crane.equilibrate(&start);
+        crane.check_step_resolves_swing();
         crane.update_outputs();
         Ok(crane)
     }
@@ -261,39 +262,44 @@ impl Crane {
         result?;
         self.state.time = t1;
         self.check_finite()?;
+        self.report_not_converged();
+        self.check_step_resolves_swing();
+        self.state.alarms.end_step();
         self.update_outputs();
         Ok(())
     }
 
-    /// Input-mode drives take their acceleration for [t0, t1]; end stops are reported.
+    /// Input-mode drives take their acceleration for [t0, t1]; end stops are reported once per
+    /// episode (the hoist's minimum length is reported by the internal step that reaches it).
     fn plan_inputs(&mut self, t0: f64, t1: f64) {
         let inputs = self.state.inputs;
         let s = &mut self.state;
-        if let Some(hit) = s.trolley.plan(t0, t1, inputs.trolley_acceleration) {
-            s.alarms.end_stop = true;
-            self.events.push(ModelEvent {
-                level: EventLevel::Warning,
-                time: hit.time,
-                message: format!(
-                    "the trolley reached its end stop at s = {} m and stopped there",
-                    hit.position
-                ),
-            });
-        }
-        if s.trolley.held_at_limit() {
-            s.alarms.end_stop = true;
-        }
+        let hit = s.trolley.plan(t0, t1, inputs.trolley_acceleration);
+        let held = s.trolley.held_at_limit();
         s.gantry.plan(t0, t1, inputs.gantry_acceleration);
-        if let Some(hit) = s.hoist.plan(t0, t1, inputs.hoist_acceleration) {
-            self.events.push(ModelEvent {
-                level: EventLevel::Info,
-                time: hit.time,
-                message: format!(
-                    "the hoist reached the minimum cable length {} m and stopped",
-                    hit.position
-                ),
-            });
+        s.hoist.plan(t0, t1, inputs.hoist_acceleration);
+        if hit.is_none() && !held {
+            return;
         }
+        s.alarms.end_stop = true;
+        if s.alarms.end_stop_reported {
+            return;
+        }
+        s.alarms.end_stop_reported = true;
+        let (time, position) = match hit {
+            Some(h) => (h.time, h.position),
+            None => (t0, s.trolley.kinematics(t0, t0).position),
+        };
+        let (lower, upper) = s.trolley.limits();
+        self.events.push(ModelEvent {
+            level: EventLevel::Warning,
+            time,
+            message: format!(
+                "the trolley reached its end stop at s = {position} m (travel limited to \
+                 {lower} m .. frame.L = {upper} m) and stopped there; it stays until the \
+                 trolley.accelerationIn points back"
+            ),
+        });
     }
 
     /// Internal step ends inside (t0, t1): the equal split, drive corners, node crossings.

@@ -30,6 +30,8 @@ pub mod structures;
 
 pub use crane::Crane;
 pub use error::ModelError;
-pub use outputs::{CalculatedParameters, CraneInputs, CraneOutputs, EventLevel, ModelEvent};
+pub use outputs::{
+    CalculatedParameters, CraneInputs, CraneOutputs, EventLevel, MechanicalEnergy, ModelEvent,
+};
 pub use parameters::CraneParameters;
 pub use snapshot::CraneSnapshot;

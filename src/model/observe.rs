@@ -4,7 +4,7 @@
 use nalgebra::Vector3;
 
 use super::crane::{cable_of, Crane};
-use super::outputs::EventLevel;
+use super::outputs::{EventLevel, MechanicalEnergy};
 use super::payload::Cable;
 
 /// Displacement and section forces at mid-span C_P.
@@ -56,7 +56,8 @@ impl Crane {
         }
     }
 
-    /// After an internal step: running maxima and the slack-cable and minimum-length alarms.
+    /// After an internal step: running maxima and the slack-cable and minimum-length alarms,
+    /// each logged once per episode (see [`Alarms`](super::snapshot::Alarms)).
     pub(super) fn track_extremes(&mut self, cable: &Cable) {
         let mid = self.midspan();
         let tension = self.tension(cable);
@@ -74,15 +75,13 @@ impl Crane {
                 self.push_event(
                     EventLevel::Warning,
                     format!(
-                        "the cable went slack (tension {tension:.1} N): the model does not \
-                         represent a slack cable, results are not physical until it is taut"
+                        "the cable went slack (cable.tension = {tension:.1} N < 0): the model \
+                         does not represent a slack cable, results are not physical until it is \
+                         taut again"
                     ),
                 );
             }
-        } else {
-            alarms.slack_reported = false;
         }
-        self.check_step_resolves_swing(cable);
         let min = self.parameters().hoist.min_length;
         let at_min = cable.length <= min && cable.rate == 0.0;
         let alarms = &mut self.state.alarms;
@@ -91,53 +90,64 @@ impl Crane {
             alarms.min_length_reported = true;
             self.push_event(
                 EventLevel::Info,
-                format!("the cable reached its minimum length hoist.minLength = {min} m: the hoist stopped"),
+                format!(
+                    "the cable reached its minimum length hoist.minLength = {min} m: the hoist \
+                     stopped"
+                ),
             );
         }
     }
 
-    /// Warns once when solver.dt exceeds a tenth of the payload's swing period 2 pi sqrt(r/g),
-    /// which shortens as the cable is hoisted in.
-    fn check_step_resolves_swing(&mut self, cable: &Cable) {
+    /// True when solver.dt exceeds a tenth of the payload's swing period 2 pi sqrt(r/g) at
+    /// cable length r (which shortens the period as the cable is hoisted in).
+    pub(super) fn step_too_coarse_for_swing(&self, cable: &Cable) -> bool {
         let p = self.parameters();
-        if !self.load.payload.is_present() {
-            return;
-        }
-        let period = 2.0 * std::f64::consts::PI * (cable.length / p.gravity).sqrt();
-        let dt = p.solver.dt;
-        let coarse = dt > 0.1 * period;
+        self.load.payload.is_present() && p.solver.dt > 0.1 * swing_period(cable, p.gravity)
+    }
+
+    /// Warns once per episode when solver.dt is too coarse for the swing at the cable length
+    /// now (after a communication step, and at t = 0).
+    pub(super) fn check_step_resolves_swing(&mut self) {
+        let cable = cable_of(&self.state.forcing.hoist);
+        let coarse = self.step_too_coarse_for_swing(&cable);
         if coarse && !self.state.alarms.coarse_step_reported {
             self.state.alarms.coarse_step_reported = true;
+            let p = self.parameters();
+            let period = swing_period(&cable, p.gravity);
+            let dt = p.solver.dt;
             self.push_event(
                 EventLevel::Warning,
                 format!(
                     "solver.dt = {dt} s exceeds a tenth of the payload's swing period \
                      2 pi sqrt(r/g) = {period:.3} s at cable length {:.3} m: the swing is \
-                     under-resolved, reduce solver.dt",
-                    cable.length
+                     under-resolved, reduce solver.dt below {:.4} s",
+                    cable.length,
+                    0.1 * period
                 ),
             );
-        } else if !coarse {
-            self.state.alarms.coarse_step_reported = false;
+        }
+        self.state.alarms.coarse_step_reported &= coarse;
+    }
+
+    /// Warns once per episode when the coupling did not converge in the last communication step.
+    pub(super) fn report_not_converged(&mut self) {
+        let alarms = self.state.alarms;
+        if alarms.not_converged && !alarms.not_converged_reported {
+            self.state.alarms.not_converged_reported = true;
+            let s = self.parameters().solver;
+            self.push_event(
+                EventLevel::Warning,
+                format!(
+                    "the structure–payload coupling did not converge to solver.tolerance = {} \
+                     within solver.maxIterations = {} in some internal step",
+                    s.tolerance, s.max_iterations
+                ),
+            );
         }
     }
 
     /// Recomputes every output from the state (at the end of a step, after a restore).
     pub(super) fn update_outputs(&mut self) {
-        let not_converged = self.state.alarms.not_converged;
-        if not_converged && !self.state.alarms.not_converged_reported {
-            self.state.alarms.not_converged_reported = true;
-            let it = self.parameters().solver.max_iterations;
-            self.push_event(
-                EventLevel::Warning,
-                format!(
-                    "the structure–payload coupling did not converge within solver.maxIterations \
-                     = {it} in some internal step"
-                ),
-            );
-        } else if !not_converged {
-            self.state.alarms.not_converged_reported = false;
-        }
         let mid = self.midspan();
         let s = &self.state;
         let f = s.forcing;
@@ -165,6 +175,7 @@ impl Crane {
             - cable_force.y;
         let reactions = self.base_reactions();
         let alarms = s.alarms;
+        let coarse = self.step_too_coarse_for_swing(&cable);
         let maxima = s.maxima;
         let o = &mut self.state.outputs;
         o.midspan_x = mid.displacement.x;
@@ -201,6 +212,34 @@ impl Crane {
         o.flag_end_stop = alarms.end_stop;
         o.flag_not_converged = alarms.not_converged;
         o.flag_min_length = alarms.min_length;
+        o.flag_coarse_step = coarse;
+    }
+
+    /// Mechanical energy now, in the gantry's frame: frame, trolley, payload, gravity.
+    pub fn energy(&self) -> MechanicalEnergy {
+        let s = &self.state;
+        let f = s.forcing;
+        let st = &self.structure;
+        let q = &s.structure;
+        let cp = st.line.contact_point_in(
+            f.element.min(st.line.element_count() - 1),
+            f.trolley.position,
+        );
+        let along = st.line.position(1.0) - st.line.position(0.0);
+        let speed = f.trolley.velocity;
+        let c = st.line.position(f.trolley.position) + cp.shape.interpolate(&q.q);
+        let c_d = cp.shape.interpolate(&q.q_d) + speed * (along + cp.slope.interpolate(&q.q));
+        let cable = cable_of(&f.hoist);
+        let payload = &self.load.payload;
+        let (m_t, m_p, g) = (self.load.trolley_mass, payload.mass, self.parameters().gravity);
+        let p = c + cable.length * s.swing.direction();
+        let p_d = c_d + s.swing.relative_velocity(&cable);
+        MechanicalEnergy {
+            structure: q.mechanical_energy(&st.matrices),
+            trolley_kinetic: 0.5 * m_t * c_d.norm_squared(),
+            payload_kinetic: 0.5 * m_p * p_d.norm_squared(),
+            potential: g * (m_t * c.z + m_p * p.z),
+        }
     }
 
     /// Sum of both base reactions: restrained rows of K q + C q_d + M (q_dd + r_Y a_G).
@@ -227,6 +266,11 @@ impl Crane {
         );
         supports.resultant_force(&reactions)
     }
+}
+
+/// The small-swing period 2 pi sqrt(r/g) of the payload on a cable of length r.
+fn swing_period(cable: &Cable, gravity: f64) -> f64 {
+    2.0 * std::f64::consts::PI * (cable.length / gravity).sqrt()
 }
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {

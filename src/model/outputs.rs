@@ -80,11 +80,33 @@ pub struct CraneOutputs {
     pub max_swing: f64,
     pub max_tension: f64,
     pub max_stress: f64,
-    /// Alarms (`flag.slackCable`, `.endStop`, `.notConverged`, `.minLength`).
+    /// Alarms (`flag.slackCable`, `.endStop`, `.notConverged`, `.minLength`, `.coarseStep`).
     pub flag_slack_cable: bool,
     pub flag_end_stop: bool,
     pub flag_not_converged: bool,
     pub flag_min_length: bool,
+    pub flag_coarse_step: bool,
+}
+
+/// Mechanical energy of the crane in the frame of the gantry (the ground frame when the gantry
+/// stands), with gravity potential measured from z = 0 (the column bases) [J].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MechanicalEnergy {
+    /// Kinetic plus strain energy of the frame, 1/2 q_d^T M q_d + 1/2 q^T K q.
+    pub structure: f64,
+    /// 1/2 m_T |c_d|^2 of the trolley riding the deformed beam.
+    pub trolley_kinetic: f64,
+    /// 1/2 m_P |p_d|^2 of the payload, p_d = c_d + r_d e + r e_d.
+    pub payload_kinetic: f64,
+    /// g (m_T c_z + m_P p_z), heights above the column bases.
+    pub potential: f64,
+}
+
+impl MechanicalEnergy {
+    /// The sum of all parts.
+    pub fn total(&self) -> f64 {
+        self.structure + self.trolley_kinetic + self.payload_kinetic + self.potential
+    }
 }
 
 /// Severity of a model event for the logger.

@@ -41,18 +41,27 @@ impl Forcing {
     }
 }
 
-/// Alarm conditions: during the last communication step, and whether each was reported.
+/// Alarm conditions of the last communication step, and whether each episode was reported.
+///
+/// An episode is a run of communication steps with the condition raised; its message is logged
+/// once, at its start. A `*_reported` latch is set by the message and cleared at the end of the
+/// first communication step without the condition, so the next episode is logged again.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Alarms {
+    /// The cable tension was negative at some internal step of the last communication step.
     pub slack: bool,
+    /// The trolley reached or stood at an end stop during the last communication step.
     pub end_stop: bool,
+    /// Some internal step of the last communication step did not converge.
     pub not_converged: bool,
+    /// The cable is at hoist.minLength with the hoist stopped (now).
     pub min_length: bool,
     pub slack_reported: bool,
     pub not_converged_reported: bool,
     pub min_length_reported: bool,
     /// solver.dt above a tenth of the payload's swing period was reported.
     pub coarse_step_reported: bool,
+    pub end_stop_reported: bool,
 }
 
 impl Alarms {
@@ -61,6 +70,16 @@ impl Alarms {
         self.slack = false;
         self.end_stop = false;
         self.not_converged = false;
+    }
+
+    /// After a communication step: an alarm that did not hold ends its episode, so that it is
+    /// reported again when it next holds. (The swing-resolution latch is handled with its
+    /// condition, which is a function of the state now.)
+    pub fn end_step(&mut self) {
+        self.slack_reported &= self.slack;
+        self.end_stop_reported &= self.end_stop;
+        self.not_converged_reported &= self.not_converged;
+        self.min_length_reported &= self.min_length;
     }
 }
 
@@ -238,6 +257,7 @@ impl CraneSnapshot {
             a.not_converged_reported,
             a.min_length_reported,
             a.coarse_step_reported,
+            a.end_stop_reported,
         ] {
             w.u64(b as u64);
         }
@@ -313,6 +333,7 @@ impl CraneSnapshot {
             not_converged_reported: flag()?,
             min_length_reported: flag()?,
             coarse_step_reported: flag()?,
+            end_stop_reported: flag()?,
         };
         if r.at != bytes.len() {
             return Err(r.malformed());

@@ -10,6 +10,9 @@ use super::section::{Material, Section};
 /// Most elements a single member may be divided into (bounds memory and setup time).
 pub const MAX_ELEMENTS_PER_MEMBER: usize = 10_000;
 
+/// Most elements of the whole portal, frame.nTop + 2 frame.nLeg (60 000 DOFs at most).
+pub const MAX_ELEMENTS: usize = 10_000;
+
 /// Parameters of the portal frame: geometry, mesh, material, sections, planar switch.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PortalParameters {
@@ -64,6 +67,18 @@ impl PortalParameters {
         check_positive("frame.H", self.height)?;
         check_count("frame.nTop", self.top_elements)?;
         check_count("frame.nLeg", self.leg_elements)?;
+        let total = self.top_elements + 2 * self.leg_elements;
+        if total > MAX_ELEMENTS {
+            return Err(ModelError::parameter(
+                "frame.nTop + 2 frame.nLeg",
+                total,
+                format!(
+                    "at most {MAX_ELEMENTS} elements in the whole frame (frame.nTop = {} on the \
+                     top beam, frame.nLeg = {} on each column)",
+                    self.top_elements, self.leg_elements
+                ),
+            ));
+        }
         self.material.validate("material")?;
         self.top_beam.validate([
             "topBeam.A",
