@@ -44,6 +44,7 @@ pub struct Report {
     pub bound_at_max: f64,
     /// Smallest margin bound - (E - E0) over the run [J].
     pub min_margin: f64,
+    pub min_margin_time: f64,
     /// E0 + W - E at the end: the energy damping took out (W the signed drive work) [J].
     pub dissipated: f64,
     /// Positive drive work over the run [J].
@@ -74,6 +75,8 @@ pub struct Report {
     pub equilibrium_base_rz: f64,
     pub equilibrium_base_rx: f64,
     pub equilibrium_moment: f64,
+    /// |base.Rz| difference of the last two steps, relative: the alternating-sign ringing.
+    pub ringing_base_rz: f64,
     /// Trolley position and cable length of that comparison.
     pub final_s: f64,
     pub final_length: f64,
@@ -362,6 +365,7 @@ pub fn run(
     let rest_steps = (REST / H).round() as usize;
     let total = random_steps + settle_steps + rest_steps;
     let mut theta_prev = crane.outputs().payload_theta_x;
+    let mut previous = *crane.outputs();
     let mut theta_rate = 0.0;
     for k in 0..total {
         let before = *crane.outputs();
@@ -374,6 +378,9 @@ pub fn run(
         crane.do_step(H).unwrap_or_else(|e| panic!("step {k}: {e}"));
         let o = *crane.outputs();
         observe(k, &inputs, &o);
+        if k + 1 < total {
+            previous = o;
+        }
         let t = (k + 1) as f64 * H;
         theta_rate = (o.payload_theta_x - theta_prev) / H;
         theta_prev = o.payload_theta_x;
@@ -435,6 +442,7 @@ pub fn run(
         let margin = positive_work - rise;
         if margin < report.min_margin {
             report.min_margin = margin;
+            report.min_margin_time = t;
         }
         if rise > report.max_energy_rise {
             report.max_energy_rise = rise;
@@ -481,10 +489,16 @@ pub fn run(
     report.final_s = o.trolley_s;
     report.final_length = o.hoist_length;
     report.equilibrium_midspan_z = rel(o.midspan_z, statics.midspan_z);
-    report.equilibrium_base_rz = rel(o.base_rz, statics.base_rz);
+    // The reactions contain accelerations, which carry the average-acceleration rule's
+    // undamped alternating-sign ringing of the stiffest modes (docs/model.md): compare the mean
+    // of the last two steps, which cancels it; displacements and moments carry none.
+    let mean = |a: f64, b: f64| 0.5 * (a + b);
+    report.equilibrium_base_rz = rel(mean(previous.base_rz, o.base_rz), statics.base_rz);
     report.equilibrium_moment = rel(o.midspan_moment, statics.midspan_moment);
     // base.Rx is zero at rest: relative to the vertical reaction.
-    report.equilibrium_base_rx = (o.base_rx - statics.base_rx).abs() / statics.base_rz.abs();
+    report.equilibrium_base_rx =
+        (mean(previous.base_rx, o.base_rx) - statics.base_rx).abs() / statics.base_rz.abs();
+    report.ringing_base_rz = (o.base_rz - previous.base_rz).abs() / statics.base_rz.abs();
     report
 }
 
@@ -499,10 +513,11 @@ impl Report {
         );
         println!(
             "energy               max rise {:.1} J over E(0); positive drive work then {:.1} J; \
-             smallest margin {:.1} J; drive work {:.1} J in all; dissipated {:.1} J",
+             smallest margin {:.2} J (t = {} s); drive work {:.1} J in all; dissipated {:.1} J",
             self.max_energy_rise,
             self.bound_at_max,
             self.min_margin,
+            self.min_margin_time,
             self.positive_work,
             self.dissipated
         );
@@ -532,11 +547,13 @@ impl Report {
         );
         println!(
             "equilibrium at end   s = {:.4} m, r = {:.4} m: relative error midspan.z {:.2e}, \
-             base.Rz {:.2e}, midspan.moment {:.2e}, base.Rx/Rz {:.2e}",
+             base.Rz {:.2e} (two-step mean; step-to-step ringing {:.2e}), midspan.moment \
+             {:.2e}, base.Rx/Rz {:.2e}",
             self.final_s,
             self.final_length,
             self.equilibrium_midspan_z,
             self.equilibrium_base_rz,
+            self.ringing_base_rz,
             self.equilibrium_moment,
             self.equilibrium_base_rx
         );
