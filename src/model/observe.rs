@@ -242,6 +242,24 @@ impl Crane {
         }
     }
 
+    /// Power the trolley drive and the hoist put in now, in the gantry's frame:
+    /// -s_d f.(e_X + N'^T q) (f the force on the beam, along the deformed beam) - F r_d (paying
+    /// cable out under tension F takes energy from the payload). With the gantry at rest this
+    /// is the rate of [`energy`](Self::energy) up to the damping's dissipation.
+    pub fn drive_power(&self) -> f64 {
+        let s = &self.state;
+        let f = s.forcing;
+        let st = &self.structure;
+        let cp = st.line.contact_point_in(
+            f.element.min(st.line.element_count() - 1),
+            f.trolley.position,
+        );
+        let along = st.line.position(1.0) - st.line.position(0.0);
+        let tangent = along + cp.slope.interpolate(&s.structure.q);
+        let cable = cable_of(&f.hoist);
+        -f.trolley.velocity * s.contact_force.dot(&tangent) - self.tension(&cable) * cable.rate
+    }
+
     /// Sum of both base reactions: restrained rows of K q + C q_d + M (q_dd + r_Y a_G).
     fn base_reactions(&self) -> [f64; 3] {
         let st = &self.structure;

@@ -330,12 +330,6 @@ fn all_finite(o: &CraneOutputs) -> bool {
     v.iter().all(|x| x.is_finite())
 }
 
-/// Power the drives put in now: trolley force times speed along the beam, and the hoist's
-/// -F r_d (paying cable out under tension F takes energy out of the payload).
-fn drive_power(o: &CraneOutputs) -> f64 {
-    o.drive_trolley_force * o.trolley_v - o.cable_tension * o.hoist_rate
-}
-
 /// Runs `duration` seconds of random drive, then the anti-sway stop and the rest; `observe` sees
 /// the inputs before and the outputs after every communication step (to run another copy in
 /// lockstep, say through the FMI).
@@ -369,6 +363,7 @@ pub fn run(
     let mut theta_rate = 0.0;
     for k in 0..total {
         let before = *crane.outputs();
+        let power_before = crane.drive_power();
         let inputs = if k < random_steps {
             signal.inputs(&before, theta_rate, p.gravity)
         } else {
@@ -434,9 +429,10 @@ pub fn run(
                 report.mismatches.push(format!("t = {t}: unexpected event {m}"));
             }
         }
-        // Energy: E - E0 <= positive work of the drives (trapezoid of the power's positive part).
-        let (p0, p1) = (drive_power(&before), drive_power(&o));
-        positive_work += 0.5 * H * (p0.max(0.0) + p1.max(0.0));
+        // Energy: E - E0 <= the work the drives put in, bounded above by the upper sum of the
+        // power's positive part (the larger end value of each step).
+        let (p0, p1) = (power_before, crane.drive_power());
+        positive_work += H * p0.max(p1).max(0.0);
         work += 0.5 * H * (p0 + p1);
         let rise = crane.energy().total() - e0;
         let margin = positive_work - rise;
