@@ -61,7 +61,11 @@ fn time(k: usize) -> f64 {
 }
 
 fn replay(inst: &Instance, inputs: &[[f64; 3]]) -> Vec<Vec<u64>> {
-    inputs.iter().enumerate().map(|(k, u)| step(inst, k, u)).collect()
+    inputs
+        .iter()
+        .enumerate()
+        .map(|(k, u)| step(inst, k, u))
+        .collect()
 }
 
 const STEPS: usize = 2000;
@@ -77,7 +81,11 @@ fn runs_instances_reset_and_threads_give_bit_identical_outputs() {
     assert_eq!(a.reset(), OK);
     configure(&a);
     a.initialize();
-    assert_eq!(replay(&a, &inputs), first, "the same instance after fmi2Reset");
+    assert_eq!(
+        replay(&a, &inputs),
+        first,
+        "the same instance after fmi2Reset"
+    );
     let threads: Vec<_> = std::thread::scope(|scope| {
         let handles: Vec<_> = (0..4)
             .map(|k| {
@@ -151,7 +159,11 @@ fn a_save_and_restore_at_every_seventh_step_replays_bit_for_bit() {
         assert_eq!(step(&inst, k, &inputs[k]), reference[k], "step {k}");
     }
     assert!(checked > 280, "{checked} restore points");
-    for (i, s) in [(&inst, &mut state), (&inst, &mut copy), (&other, &mut foreign)] {
+    for (i, s) in [
+        (&inst, &mut state),
+        (&inst, &mut copy),
+        (&other, &mut foreign),
+    ] {
         assert_eq!(i.free_state(s), OK);
     }
 }

@@ -73,8 +73,14 @@ fn the_end_stop_flag_holds_while_the_trolley_is_at_a_stop_and_logs_once_per_epis
         assert!(raised > 100, "held at the stop for most of the push");
         let m = messages(&inst, "end stop");
         assert_eq!(m.len(), 1, "episode {episode}: {m:?}");
-        assert_eq!((m[0].status, m[0].category.as_str()), (WARNING, "logStatusWarning"));
-        assert!(m[0].text.contains("s = 12 m") && m[0].text.contains("frame.L"), "{m:?}");
+        assert_eq!(
+            (m[0].status, m[0].category.as_str()),
+            (WARNING, "logStatusWarning")
+        );
+        assert!(
+            m[0].text.contains("s = 12 m") && m[0].text.contains("frame.L"),
+            "{m:?}"
+        );
         logged += m.len();
         // Pull back: the flag clears at once and no message comes.
         for _ in 0..100 {
@@ -102,7 +108,11 @@ fn a_slack_cable_raises_its_flag_and_logs_once_per_episode() {
         let (mut episodes, mut raised) = (0, false);
         for k in 0..300 {
             let rate = real(&inst, "hoist.rate");
-            let hoist = if k < 5 { 20.0 } else { (-rate / H).clamp(-2.0, 2.0) };
+            let hoist = if k < 5 {
+                20.0
+            } else {
+                (-rate / H).clamp(-2.0, 2.0)
+            };
             let flags = step(&inst, &mut t, H, 0.0, hoist);
             // One internal step per communication step: the flag is the end tension's sign.
             assert_eq!(flags[0], real(&inst, "cable.tension") < 0.0, "t = {t}");
@@ -112,8 +122,14 @@ fn a_slack_cable_raises_its_flag_and_logs_once_per_episode() {
         assert!(!raised, "taut again at rest");
         assert!(episodes >= 1, "kick {kick}");
         let m = messages(&inst, "slack");
-        assert_eq!(m.len(), episodes, "kick {kick}: one message per episode: {m:?}");
-        assert!(m.iter().all(|m| m.status == WARNING && m.text.contains("cable.tension")));
+        assert_eq!(
+            m.len(),
+            episodes,
+            "kick {kick}: one message per episode: {m:?}"
+        );
+        assert!(m
+            .iter()
+            .all(|m| m.status == WARNING && m.text.contains("cable.tension")));
     }
 }
 
@@ -140,7 +156,13 @@ fn the_minimum_length_flag_holds_while_the_hoist_is_stopped_there_and_logs_once_
             let r = real(&inst, "hoist.length");
             let rate = real(&inst, "hoist.rate");
             let target = if r < 1.0 { 0.25 } else { 0.0 };
-            let flags = step(&inst, &mut t, H, 0.0, ((target - rate) / H).clamp(-1.0, 1.0));
+            let flags = step(
+                &inst,
+                &mut t,
+                H,
+                0.0,
+                ((target - rate) / H).clamp(-1.0, 1.0),
+            );
             assert!(!flags[3], "t = {t}");
         }
         assert!(messages(&inst, "minimum length").is_empty());
@@ -166,7 +188,11 @@ fn a_step_too_coarse_for_the_swing_raises_its_flag_and_logs_once_per_episode() {
             }
             let m = messages(&inst, "swing period");
             let expected = usize::from(target < 1.0);
-            assert_eq!(m.len(), expected, "episode {episode}, target {target}: {m:?}");
+            assert_eq!(
+                m.len(),
+                expected,
+                "episode {episode}, target {target}: {m:?}"
+            );
             if let Some(m) = m.first() {
                 assert_eq!(m.status, WARNING);
                 assert!(m.text.contains("solver.dt = 0.2 s"), "{m:?}");
@@ -207,7 +233,10 @@ fn absurd_sizes_are_errors_naming_the_limit_and_the_instance_can_be_corrected() 
     let (top, leg) = (vr("frame.nTop"), vr("frame.nLeg"));
     assert_eq!(inst.set_integer(&[top, leg], &[9_000, 1_000]), OK);
     assert_eq!(inst.exit(), ERROR);
-    inst.expect_error(&["frame.nTop + 2 frame.nLeg = 11000", "at most 10000 elements"]);
+    inst.expect_error(&[
+        "frame.nTop + 2 frame.nLeg = 11000",
+        "at most 10000 elements",
+    ]);
     assert_eq!(inst.set_integer(&[top, leg], &[2_000_000_000, 20]), OK);
     assert_eq!(inst.exit(), ERROR);
     inst.expect_error(&["frame.nTop = 2000000000", "from 1 to 10000"]);

@@ -15,7 +15,10 @@ use support::long_run;
 fn model_bits(o: &CraneOutputs) -> Vec<u64> {
     let mut reals = Vec::new();
     let mut bools = Vec::new();
-    for v in VARIABLES.iter().filter(|v| v.causality == Causality::Output) {
+    for v in VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+    {
         let Binding::Output(f) = binding(v.var) else {
             unreachable!()
         };
@@ -68,6 +71,10 @@ fn ten_minutes_of_random_drive_keep_flags_energy_and_equilibrium_and_the_fmu_agr
     });
     report.print(start.elapsed());
     long_run::check(&report).unwrap();
-    let model_messages = report.end_stop_messages + report.slack_messages + report.min_length_messages;
-    assert_eq!(fmu_messages, model_messages, "the FMU logs what the model reports");
+    let model_messages =
+        report.end_stop_messages + report.slack_messages + report.min_length_messages;
+    assert_eq!(
+        fmu_messages, model_messages,
+        "the FMU logs what the model reports"
+    );
 }

@@ -47,7 +47,10 @@ const SMALL: usize = 64 * 1024;
 fn refused(p: CraneParameters) -> String {
     let (result, bytes) = allocated(|| Crane::new(&p).map(|_| ()));
     let e = result.expect_err("refused");
-    assert!(bytes < SMALL, "{bytes} bytes allocated before refusing: {e}");
+    assert!(
+        bytes < SMALL,
+        "{bytes} bytes allocated before refusing: {e}"
+    );
     assert!(matches!(e, ModelError::InvalidParameter { .. }), "{e:?}");
     e.to_string()
 }
@@ -96,12 +99,19 @@ fn a_step_needing_more_than_10_million_internal_steps_is_refused_before_stepping
     for h in [10_000.5, 1e9, 1e300] {
         let (result, bytes) = allocated(|| crane.do_step(h));
         let m = result.expect_err("refused").to_string();
-        assert!(bytes < SMALL, "{bytes} bytes allocated before refusing h = {h}");
+        assert!(
+            bytes < SMALL,
+            "{bytes} bytes allocated before refusing h = {h}"
+        );
         assert!(
             m.contains("at most 10000000 internal steps of solver.dt = 0.001 s"),
             "{m}"
         );
-        assert_eq!(crane.statistics().internal_steps, steps_before, "no step taken");
+        assert_eq!(
+            crane.statistics().internal_steps,
+            steps_before,
+            "no step taken"
+        );
         assert_eq!(crane.snapshot(), before, "state untouched");
     }
 }
@@ -118,5 +128,8 @@ fn the_largest_allowed_frame_is_built_within_bounded_memory() {
     let crane = crane.expect("the limit itself is allowed");
     assert_eq!(crane.calculated().n_dof, 6 * 10_000 - 6);
     assert!(bytes < 2_000_000_000, "{bytes} bytes");
-    eprintln!("10 000 elements: {} MB allocated while building", bytes / 1_000_000);
+    eprintln!(
+        "10 000 elements: {} MB allocated while building",
+        bytes / 1_000_000
+    );
 }

@@ -231,7 +231,11 @@ impl Crane {
         let c_d = cp.shape.interpolate(&q.q_d) + speed * (along + cp.slope.interpolate(&q.q));
         let cable = cable_of(&f.hoist);
         let payload = &self.load.payload;
-        let (m_t, m_p, g) = (self.load.trolley_mass, payload.mass, self.parameters().gravity);
+        let (m_t, m_p, g) = (
+            self.load.trolley_mass,
+            payload.mass,
+            self.parameters().gravity,
+        );
         let p = c + cable.length * s.swing.direction();
         let p_d = c_d + s.swing.relative_velocity(&cable);
         MechanicalEnergy {

@@ -227,8 +227,7 @@ impl Signal {
         let hoist = if self.kick > 0 {
             self.kick -= 1;
             KICK_ACCELERATION
-        } else if o.hoist_length < CABLE_MAX - 1.5 && o.hoist_rate.abs() < 0.5 && r.chance(2e-4)
-        {
+        } else if o.hoist_length < CABLE_MAX - 1.5 && o.hoist_rate.abs() < 0.5 && r.chance(2e-4) {
             self.kick = KICK_STEPS - 1;
             self.hoist = None;
             self.hoist_dwell = r.uniform(0.0, 4.0);
@@ -380,7 +379,9 @@ pub fn run(
         theta_rate = (o.payload_theta_x - theta_prev) / H;
         theta_prev = o.payload_theta_x;
         if !all_finite(&o) {
-            report.mismatches.push(format!("t = {t}: a non-finite output"));
+            report
+                .mismatches
+                .push(format!("t = {t}: a non-finite output"));
         }
         // Flags against their conditions, from the outputs alone.
         let at_end = o.trolley_s == 0.0 || o.trolley_s == span;
@@ -426,7 +427,9 @@ pub fn run(
             } else if m.contains("minimum length") {
                 report.min_length_messages += 1;
             } else {
-                report.mismatches.push(format!("t = {t}: unexpected event {m}"));
+                report
+                    .mismatches
+                    .push(format!("t = {t}: unexpected event {m}"));
             }
         }
         // Energy: E - E0 <= the work the drives put in, bounded above by the upper sum of the
@@ -501,7 +504,10 @@ pub fn run(
 impl Report {
     /// The figures, one per line.
     pub fn print(&self, wall: std::time::Duration) {
-        println!("simulated            {:.0} s in {} steps of {H} s", self.simulated, self.steps);
+        println!(
+            "simulated            {:.0} s in {} steps of {H} s",
+            self.simulated, self.steps
+        );
         println!(
             "wall time            {:.2} s ({:.0}x real time)",
             wall.as_secs_f64(),
@@ -568,18 +574,28 @@ pub const EQUILIBRIUM_TOLERANCE: f64 = 1e-6;
 pub fn check(r: &Report) -> Result<(), String> {
     let fail = |what: String| Err(what);
     if !r.mismatches.is_empty() {
-        return fail(format!("{} mismatches, first {}", r.mismatches.len(), r.mismatches[0]));
+        return fail(format!(
+            "{} mismatches, first {}",
+            r.mismatches.len(),
+            r.mismatches[0]
+        ));
     }
     for (name, episodes, messages) in [
         ("flag.endStop", r.end_stop_episodes, r.end_stop_messages),
         ("flag.slackCable", r.slack_episodes, r.slack_messages),
-        ("flag.minLength", r.min_length_episodes, r.min_length_messages),
+        (
+            "flag.minLength",
+            r.min_length_episodes,
+            r.min_length_messages,
+        ),
     ] {
         if episodes == 0 {
             return fail(format!("{name} was never raised"));
         }
         if messages != episodes {
-            return fail(format!("{name}: {episodes} episodes but {messages} messages"));
+            return fail(format!(
+                "{name}: {episodes} episodes but {messages} messages"
+            ));
         }
     }
     if r.not_converged_steps > 0 {
@@ -591,7 +607,7 @@ pub fn check(r: &Report) -> Result<(), String> {
         ("midspan.moment", r.equilibrium_moment),
         ("base.Rx", r.equilibrium_base_rx),
     ] {
-        if !(e <= EQUILIBRIUM_TOLERANCE) {
+        if e.is_nan() || e > EQUILIBRIUM_TOLERANCE {
             return fail(format!("{what} is {e:e} (relative) off its static value"));
         }
     }
