@@ -133,3 +133,21 @@ fn the_largest_allowed_frame_is_built_within_bounded_memory() {
         bytes / 1_000_000
     );
 }
+
+#[test]
+fn a_step_of_many_internal_steps_holds_no_vector_of_them() {
+    // 100 000 internal steps in one call: the step ends are generated as they are taken, so
+    // the call allocates what one communication step does (state backup, outputs), not
+    // 8 bytes per internal step.
+    let mut p = CraneParameters::default();
+    p.portal.top_elements = 4;
+    p.portal.leg_elements = 2;
+    p.solver.dt = 1e-6;
+    let mut crane = Crane::new(&p).unwrap();
+    crane.do_step(1e-3).unwrap();
+    let steps_before = crane.statistics().internal_steps;
+    let (result, bytes) = allocated(|| crane.do_step(0.1));
+    result.unwrap();
+    assert!(crane.statistics().internal_steps - steps_before >= 100_000);
+    assert!(bytes < 100_000, "{bytes} bytes for 100 000 internal steps");
+}

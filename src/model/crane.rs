@@ -250,10 +250,10 @@ impl Crane {
         let (t0, t1) = (self.state.time, self.state.time + h);
         self.state.alarms.begin_step();
         self.plan_inputs(t0, t1);
-        self.cut_points(t0, t1, steps);
+        self.cut_points(t0, t1);
         let cuts = std::mem::take(&mut self.cuts);
         let mut ta = t0;
-        let result = cuts.iter().chain(std::iter::once(&t1)).try_for_each(|&tb| {
+        let result = StepEnds::new(t0, t1, steps, &cuts).try_for_each(|tb| {
             let r = self.internal_step(ta, tb);
             ta = tb;
             r
@@ -302,12 +302,11 @@ impl Crane {
         });
     }
 
-    /// Internal step ends inside (t0, t1): the equal split, drive corners, node crossings.
-    fn cut_points(&mut self, t0: f64, t1: f64, steps: usize) {
-        let h = t1 - t0;
+    /// Where the forcing jumps inside (t0, t1), sorted: drive corners, node crossings (the
+    /// equal split is merged in by [`StepEnds`], so no step holds a vector of its internal steps).
+    fn cut_points(&mut self, t0: f64, t1: f64) {
         let cuts = &mut self.cuts;
         cuts.clear();
-        cuts.extend((1..steps).map(|k| t0 + h * k as f64 / steps as f64));
         let s = &self.state;
         for drive in [&s.trolley, &s.gantry, &s.hoist] {
             cuts.extend(drive.breakpoints(t0, t1));
@@ -315,16 +314,6 @@ impl Crane {
         s.trolley
             .crossings(t0, t1, &self.structure.interior_nodes, cuts);
         cuts.sort_by(f64::total_cmp);
-        // Points closer than this are one: no sliver steps from round-off.
-        let merge = 1e-9 * h / steps as f64;
-        let mut last = t0;
-        cuts.retain(|&t| {
-            let keep = t - last > merge && t1 - t > merge;
-            if keep {
-                last = t;
-            }
-            keep
-        });
     }
 
     /// Drive kinematics and contact element at time t on the segments in force at `inside`.
@@ -530,6 +519,73 @@ impl Crane {
             time: self.state.time,
             message,
         });
+    }
+}
+
+/// Ends of the internal steps of [t0, t1], t1 last: the equal split t0 + h k / n merged with the
+/// sorted cut points, dropping points closer than 1e-9 of a step to the last one kept or to t1
+/// (no sliver steps from round-off). Lazy: memory does not grow with the number of steps.
+struct StepEnds<'a> {
+    t0: f64,
+    t1: f64,
+    steps: usize,
+    /// Next index of the equal split (1..steps) and of the cut points.
+    k: usize,
+    j: usize,
+    cuts: &'a [f64],
+    last: f64,
+    merge: f64,
+    finished: bool,
+}
+
+impl<'a> StepEnds<'a> {
+    fn new(t0: f64, t1: f64, steps: usize, cuts: &'a [f64]) -> Self {
+        Self {
+            t0,
+            t1,
+            steps,
+            k: 1,
+            j: 0,
+            cuts,
+            last: t0,
+            merge: 1e-9 * (t1 - t0) / steps as f64,
+            finished: false,
+        }
+    }
+}
+
+impl Iterator for StepEnds<'_> {
+    type Item = f64;
+
+    fn next(&mut self) -> Option<f64> {
+        let h = self.t1 - self.t0;
+        loop {
+            let equal =
+                (self.k < self.steps).then(|| self.t0 + h * self.k as f64 / self.steps as f64);
+            let t = match (equal, self.cuts.get(self.j).copied()) {
+                (Some(e), Some(c)) if c.total_cmp(&e).is_lt() => {
+                    self.j += 1;
+                    c
+                }
+                (Some(e), _) => {
+                    self.k += 1;
+                    e
+                }
+                (None, Some(c)) => {
+                    self.j += 1;
+                    c
+                }
+                (None, None) if self.finished => return None,
+                (None, None) => {
+                    self.finished = true;
+                    return Some(self.t1);
+                }
+            };
+            if t - self.last > self.merge && self.t1 - t > self.merge {
+                self.last = t;
+                return Some(t);
+            }
+        }
     }
 }
 
