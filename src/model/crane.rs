@@ -160,6 +160,7 @@ impl Crane {
         let inside = 0.5 * params.solver.dt;
         let start = crane.forcing(0.0, inside);
         crane.equilibrate(&start);
+        crane.check_step_resolves_swing();
         crane.update_outputs();
         Ok(crane)
     }
@@ -256,10 +257,10 @@ impl Crane {
         let (t0, t1) = (self.state.time, self.state.time + h);
         self.state.alarms.begin_step();
         self.plan_inputs(t0, t1);
-        self.cut_points(t0, t1, steps);
+        self.cut_points(t0, t1);
         let cuts = std::mem::take(&mut self.cuts);
         let mut ta = t0;
-        let result = cuts.iter().chain(std::iter::once(&t1)).try_for_each(|&tb| {
+        let result = StepEnds::new(t0, t1, steps, &cuts).try_for_each(|tb| {
             let r = self.internal_step(ta, tb);
             ta = tb;
             r
@@ -268,47 +269,51 @@ impl Crane {
         result?;
         self.state.time = t1;
         self.check_finite()?;
+        self.report_not_converged();
+        self.check_step_resolves_swing();
+        self.state.alarms.end_step();
         self.update_outputs();
         Ok(())
     }
 
-    /// Input-mode drives take their acceleration for [t0, t1]; end stops are reported.
+    /// Input-mode drives take their acceleration for [t0, t1]; end stops are reported once per
+    /// episode (the hoist's minimum length is reported by the internal step that reaches it).
     fn plan_inputs(&mut self, t0: f64, t1: f64) {
         let inputs = self.state.inputs;
         let s = &mut self.state;
-        if let Some(hit) = s.trolley.plan(t0, t1, inputs.trolley_acceleration) {
-            s.alarms.end_stop = true;
-            self.events.push(ModelEvent {
-                level: EventLevel::Warning,
-                time: hit.time,
-                message: format!(
-                    "the trolley reached its end stop at s = {} m and stopped there",
-                    hit.position
-                ),
-            });
-        }
-        if s.trolley.held_at_limit() {
-            s.alarms.end_stop = true;
-        }
+        let hit = s.trolley.plan(t0, t1, inputs.trolley_acceleration);
+        let held = s.trolley.held_at_limit();
         s.gantry.plan(t0, t1, inputs.gantry_acceleration);
-        if let Some(hit) = s.hoist.plan(t0, t1, inputs.hoist_acceleration) {
-            self.events.push(ModelEvent {
-                level: EventLevel::Info,
-                time: hit.time,
-                message: format!(
-                    "the hoist reached the minimum cable length {} m and stopped",
-                    hit.position
-                ),
-            });
+        s.hoist.plan(t0, t1, inputs.hoist_acceleration);
+        if hit.is_none() && !held {
+            return;
         }
+        s.alarms.end_stop = true;
+        if s.alarms.end_stop_reported {
+            return;
+        }
+        s.alarms.end_stop_reported = true;
+        let (time, position) = match hit {
+            Some(h) => (h.time, h.position),
+            None => (t0, s.trolley.kinematics(t0, t0).position),
+        };
+        let (lower, upper) = s.trolley.limits();
+        self.events.push(ModelEvent {
+            level: EventLevel::Warning,
+            time,
+            message: format!(
+                "the trolley reached its end stop at s = {position} m (travel limited to \
+                 {lower} m .. frame.L = {upper} m) and stopped there; it stays until the \
+                 trolley.accelerationIn points back"
+            ),
+        });
     }
 
-    /// Internal step ends inside (t0, t1): the equal split, drive corners, node crossings.
-    fn cut_points(&mut self, t0: f64, t1: f64, steps: usize) {
-        let h = t1 - t0;
+    /// Where the forcing jumps inside (t0, t1), sorted: drive corners, node crossings (the
+    /// equal split is merged in by [`StepEnds`], so no step holds a vector of its internal steps).
+    fn cut_points(&mut self, t0: f64, t1: f64) {
         let cuts = &mut self.cuts;
         cuts.clear();
-        cuts.extend((1..steps).map(|k| t0 + h * k as f64 / steps as f64));
         let s = &self.state;
         for drive in [&s.trolley, &s.gantry, &s.hoist] {
             cuts.extend(drive.breakpoints(t0, t1));
@@ -316,16 +321,6 @@ impl Crane {
         s.trolley
             .crossings(t0, t1, &self.structure.interior_nodes, cuts);
         cuts.sort_by(f64::total_cmp);
-        // Points closer than this are one: no sliver steps from round-off.
-        let merge = 1e-9 * h / steps as f64;
-        let mut last = t0;
-        cuts.retain(|&t| {
-            let keep = t - last > merge && t1 - t > merge;
-            if keep {
-                last = t;
-            }
-            keep
-        });
     }
 
     /// Drive kinematics and contact element at time t on the segments in force at `inside`.
@@ -531,6 +526,73 @@ impl Crane {
             time: self.state.time,
             message,
         });
+    }
+}
+
+/// Ends of the internal steps of [t0, t1], t1 last: the equal split t0 + h k / n merged with the
+/// sorted cut points, dropping points closer than 1e-9 of a step to the last one kept or to t1
+/// (no sliver steps from round-off). Lazy: memory does not grow with the number of steps.
+struct StepEnds<'a> {
+    t0: f64,
+    t1: f64,
+    steps: usize,
+    /// Next index of the equal split (1..steps) and of the cut points.
+    k: usize,
+    j: usize,
+    cuts: &'a [f64],
+    last: f64,
+    merge: f64,
+    finished: bool,
+}
+
+impl<'a> StepEnds<'a> {
+    fn new(t0: f64, t1: f64, steps: usize, cuts: &'a [f64]) -> Self {
+        Self {
+            t0,
+            t1,
+            steps,
+            k: 1,
+            j: 0,
+            cuts,
+            last: t0,
+            merge: 1e-9 * (t1 - t0) / steps as f64,
+            finished: false,
+        }
+    }
+}
+
+impl Iterator for StepEnds<'_> {
+    type Item = f64;
+
+    fn next(&mut self) -> Option<f64> {
+        let h = self.t1 - self.t0;
+        loop {
+            let equal =
+                (self.k < self.steps).then(|| self.t0 + h * self.k as f64 / self.steps as f64);
+            let t = match (equal, self.cuts.get(self.j).copied()) {
+                (Some(e), Some(c)) if c.total_cmp(&e).is_lt() => {
+                    self.j += 1;
+                    c
+                }
+                (Some(e), _) => {
+                    self.k += 1;
+                    e
+                }
+                (None, Some(c)) => {
+                    self.j += 1;
+                    c
+                }
+                (None, None) if self.finished => return None,
+                (None, None) => {
+                    self.finished = true;
+                    return Some(self.t1);
+                }
+            };
+            if t - self.last > self.merge && self.t1 - t > self.merge {
+                self.last = t;
+                return Some(t);
+            }
+        }
     }
 }
 
