@@ -15,7 +15,7 @@ const GUID_PLACEHOLDER: &str = "@GUID@";
 /// What the binary is built from, besides the model description: their content is part of
 /// the guid, so that every different build has its own (masters cache unpacked FMUs by guid,
 /// and the model's opaque state bytes may change with any change of the code).
-const BUILD_INPUTS: [&str; 4] = ["src", "build.rs", "Cargo.toml", "Cargo.lock"];
+const BUILD_INPUTS: [&str; 5] = ["src", "fmi2/src", "build.rs", "Cargo.toml", "Cargo.lock"];
 
 /// One `<ScalarVariable>` as read from the file.
 #[derive(Debug, Default)]

@@ -1,6 +1,8 @@
-//! `cargo run --release -p packaging`: builds the release cdylib and writes
+//! `cargo run --release -p packaging`: builds the release cdylibs and writes
 //! `target/fmu/GantryCrane.fmu` (modelDescription.xml with this build's guid,
-//! binaries/linux64/GantryCrane.so, documentation/index.html).
+//! binaries/linux64/GantryCrane.so, documentation/index.html) and, beside it,
+//! `target/fmu/CraneDriveController.fmu` (the drive controller, same layout). Only the crane's
+//! path is printed on stdout (scripts rely on it); the controller's goes to stderr.
 //! `cargo run -p packaging -- --variable-table` prints the variable table for README.md.
 
 use std::io::Write;
@@ -10,6 +12,8 @@ use std::process::{Command, ExitCode};
 use gantry_crane::fmi::{Causality, VarType, GUID, MODEL_DESCRIPTION, VARIABLES};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
+
+mod controller;
 
 fn main() -> ExitCode {
     // `--variable-table`: print the Markdown variable table (README.md holds a copy).
@@ -41,7 +45,15 @@ fn run() -> Result<PathBuf, String> {
     eprintln!("packaging: building the release cdylib");
     let status = Command::new(cargo)
         .current_dir(&root)
-        .args(["build", "--release", "-p", "gantry-crane", "--lib"])
+        .args([
+            "build",
+            "--release",
+            "-p",
+            "gantry-crane",
+            "-p",
+            "crane-drive-controller-fmu",
+            "--lib",
+        ])
         .status()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
     if !status.success() {
@@ -61,14 +73,53 @@ fn run() -> Result<PathBuf, String> {
     let out_dir = target.join("fmu");
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let fmu = out_dir.join("GantryCrane.fmu");
-    let partial = out_dir.join("GantryCrane.fmu.partial");
-    write_archive(&partial, &binary).map_err(|e| format!("{}: {e}", partial.display()))?;
-    std::fs::rename(&partial, &fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
+    let crane = Archive {
+        identifier: "GantryCrane",
+        model_description: MODEL_DESCRIPTION.to_string(),
+        documentation: documentation(),
+    };
+    write_fmu(&crane, &binary, &fmu)?;
     eprintln!("packaging: wrote {} (guid {GUID})", fmu.display());
+
+    let library = target.join("release").join("libcrane_drive_controller_fmu.so");
+    let binary = std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
+    let guid = crane_drive_controller::GUID;
+    if !binary.windows(guid.len()).any(|w| w == guid.as_bytes()) {
+        return Err(format!(
+            "{} does not contain guid {guid}: rebuild",
+            library.display()
+        ));
+    }
+    let controller = Archive {
+        identifier: "CraneDriveController",
+        model_description: crane_drive_controller::model_description(),
+        documentation: controller::documentation(),
+    };
+    let path = out_dir.join("CraneDriveController.fmu");
+    write_fmu(&controller, &binary, &path)?;
+    eprintln!("packaging: wrote {} (guid {guid})", path.display());
     Ok(fmu)
 }
 
-fn write_archive(path: &Path, binary: &[u8]) -> Result<(), Box<dyn std::error::Error>> {
+/// What goes into one FMU archive besides its binary.
+struct Archive {
+    identifier: &'static str,
+    model_description: String,
+    documentation: String,
+}
+
+/// Writes the archive next to `fmu` and moves it into place.
+fn write_fmu(archive: &Archive, binary: &[u8], fmu: &Path) -> Result<(), String> {
+    let partial = fmu.with_extension("fmu.partial");
+    write_archive(&partial, archive, binary).map_err(|e| format!("{}: {e}", partial.display()))?;
+    std::fs::rename(&partial, fmu).map_err(|e| format!("{}: {e}", fmu.display()))
+}
+
+fn write_archive(
+    path: &Path,
+    archive: &Archive,
+    binary: &[u8],
+) -> Result<(), Box<dyn std::error::Error>> {
     let file = std::fs::File::create(path)?;
     let mut zip = ZipWriter::new(file);
     // A fixed timestamp: the same sources give the same archive.
@@ -77,14 +128,14 @@ fn write_archive(path: &Path, binary: &[u8]) -> Result<(), Box<dyn std::error::E
         .last_modified_time(DateTime::default())
         .unix_permissions(0o644);
     zip.start_file("modelDescription.xml", options)?;
-    zip.write_all(MODEL_DESCRIPTION.as_bytes())?;
+    zip.write_all(archive.model_description.as_bytes())?;
     zip.start_file(
-        "binaries/linux64/GantryCrane.so",
+        format!("binaries/linux64/{}.so", archive.identifier),
         options.unix_permissions(0o755),
     )?;
     zip.write_all(binary)?;
     zip.start_file("documentation/index.html", options)?;
-    zip.write_all(documentation().as_bytes())?;
+    zip.write_all(archive.documentation.as_bytes())?;
     zip.finish()?;
     Ok(())
 }

@@ -5,6 +5,8 @@
 //! - [`states`]: the state machine as data (allowed states per function).
 //! - [`instance`]: one instance in safe Rust; [`snapshot`]: FMU states and their bytes.
 //! - [`logger`], [`uri`]: the master's logger; `resourceLocation` parsing.
+//! - [`types`], [`states`], [`logger`] and [`uri`] are generic and live in the workspace's
+//!   `fmi2` crate, shared with the drive controller FMU; they are re-exported here.
 //! - [`api`]: the 34 exported C functions, thin shells over [`instance`].
 //!
 //! Behaviour a master can rely on (also in the FMU's documentation/index.html):
@@ -29,11 +31,17 @@
 pub mod api;
 pub mod bindings;
 pub mod instance;
-pub mod logger;
 pub mod snapshot;
-pub mod states;
 pub mod table;
-pub mod types;
-pub mod uri;
+
+pub use fmi2::{logger, states, types, uri};
 
 pub use table::{Causality, VarType, Variable, GUID, MODEL_DESCRIPTION, VARIABLES};
+
+#[cfg(test)]
+mod shared_plumbing_tests {
+    #[test]
+    fn the_shared_logger_knows_the_categories_of_the_model_description() {
+        assert_eq!(super::table::LOG_CATEGORIES, fmi2::logger::LOG_CATEGORIES);
+    }
+}

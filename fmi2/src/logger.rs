@@ -4,8 +4,16 @@
 
 use std::ffi::CString;
 
-use super::table::LOG_CATEGORIES;
-use super::types::{Fmi2CallbackLogger, Fmi2ComponentEnvironment, Fmi2Status};
+use crate::types::{Fmi2CallbackLogger, Fmi2ComponentEnvironment, Fmi2Status};
+
+/// The log categories every FMU of the workspace declares, in this order.
+pub const LOG_CATEGORIES: [&str; 5] = [
+    "logStatusWarning",
+    "logStatusError",
+    "logEvents",
+    "logCalls",
+    "logAll",
+];
 
 /// A log category of the model description.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

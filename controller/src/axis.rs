@@ -1,0 +1,287 @@
+//! One drive axis (trolley along the beam, or gantry along the rails): a trapezoidal move
+//! profile, shaped by an input shaper, followed by a PI speed controller with acceleration
+//! feed-forward and load compensation, through a first-order drive lag with a force limit.
+//!
+//! Equations (t from the start of the experiment, one axis):
+//!
+//! - Profile: move `distance` from rest at `t_start` with `|a| <= amax`, `|v| <= vmax`
+//!   (trapezoid, or triangle when the move is too short to reach vmax): `v_p(t)`, `a_p(t)`,
+//!   `s_p(t)`.
+//! - Shaped reference: `v_r(t) = sum_i A_i v_p(t - t_i)` (same for `a_r`, `s_r`).
+//! - Speed controller: `e = v_r - v_meas`,
+//!   `F_dem = m (a_r + kp e + ki z) + F_load`, `dz/dt = e` (not while the limit pushes the
+//!   same way: anti-windup), with `F_load = F_meas - m a_meas` the force the rest of the
+//!   system (cable, frame) puts on the driven mass `m`, taken from the crane's outputs.
+//! - Drive: `tau dF/dt = clamp(F_dem, -F_max, F_max) - F`, exact over each internal step.
+//! - Command to the crane: `a_cmd = (F - F_load) / m`, the acceleration the drive force gives
+//!   the driven mass against that load. The crane then reports `F_meas = m a_cmd + F_load`,
+//!   i.e. the drive force, one communication step later.
+
+/// A move profile: trapezoid (or triangle) in speed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Profile {
+    pub distance: f64,
+    pub vmax: f64,
+    pub amax: f64,
+    pub t_start: f64,
+}
+
+impl Profile {
+    /// Acceleration time, cruise time and peak speed (all for |distance|).
+    fn phases(&self) -> (f64, f64, f64) {
+        let d = self.distance.abs();
+        if d * self.amax >= self.vmax * self.vmax {
+            let ta = self.vmax / self.amax;
+            (ta, d / self.vmax - ta, self.vmax)
+        } else {
+            let ta = (d / self.amax).sqrt();
+            (ta, 0.0, self.amax * ta)
+        }
+    }
+
+    /// The move's duration (0 for no move).
+    pub fn duration(&self) -> f64 {
+        if self.distance == 0.0 {
+            return 0.0;
+        }
+        let (ta, tc, _) = self.phases();
+        2.0 * ta + tc
+    }
+
+    /// Position (from the start), speed and acceleration at time `t`.
+    pub fn at(&self, t: f64) -> (f64, f64, f64) {
+        if self.distance == 0.0 {
+            return (0.0, 0.0, 0.0);
+        }
+        let sign = self.distance.signum();
+        let (ta, tc, vp) = self.phases();
+        let a = self.amax;
+        let tau = t - self.t_start;
+        let (s, v, acc) = if tau <= 0.0 {
+            (0.0, 0.0, 0.0)
+        } else if tau < ta {
+            (0.5 * a * tau * tau, a * tau, a)
+        } else if tau < ta + tc {
+            (0.5 * a * ta * ta + vp * (tau - ta), vp, 0.0)
+        } else if tau < 2.0 * ta + tc {
+            let r = 2.0 * ta + tc - tau;
+            (self.distance.abs() - 0.5 * a * r * r, a * r, -a)
+        } else {
+            (self.distance.abs(), 0.0, 0.0)
+        };
+        (sign * s, sign * v, sign * acc)
+    }
+}
+
+/// The parameters of one axis.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AxisParameters {
+    pub profile: Profile,
+    /// The mass the drive moves rigidly [kg] (the trolley's own mass for the trolley axis).
+    pub mass: f64,
+    /// Proportional gain of the speed controller [1/s] (acceleration per speed error).
+    pub kp: f64,
+    /// Integral gain [1/s^2].
+    pub ki: f64,
+    /// Drive (current loop and motor) time constant [s]; 0 for none.
+    pub tau: f64,
+    /// The drive's force limit [N].
+    pub force_max: f64,
+}
+
+/// What the crane reports about this axis (inputs, held over a communication step).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Measured {
+    pub position: f64,
+    pub speed: f64,
+    pub acceleration: f64,
+    pub force: f64,
+}
+
+/// The state of one axis controller.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct AxisState {
+    /// Integral of the speed error [m].
+    pub integral: f64,
+    /// The drive force [N].
+    pub force: f64,
+    /// The force demanded before the limit [N].
+    pub demand: f64,
+    /// The load force used over the last step [N].
+    pub load: f64,
+    /// Where the axis started [m] (the reference position is relative to it).
+    pub origin: f64,
+}
+
+impl AxisParameters {
+    /// The reference (position, speed, acceleration) at `t`, through the impulses.
+    pub fn reference(&self, impulses: &[(f64, f64)], origin: f64, t: f64) -> (f64, f64, f64) {
+        let (mut s, mut v, mut a) = (origin, 0.0, 0.0);
+        for &(amp, delay) in impulses {
+            let (ds, dv, da) = self.profile.at(t - delay);
+            s += amp * ds;
+            v += amp * dv;
+            a += amp * da;
+        }
+        (s, v, a)
+    }
+
+    /// Whether the force limit binds for this demand.
+    pub fn limited(&self, demand: f64) -> bool {
+        demand.abs() > self.force_max
+    }
+
+    /// Advances the controller from `t` by `dt` with the measurements held.
+    pub fn step(
+        &self,
+        state: &mut AxisState,
+        impulses: &[(f64, f64)],
+        measured: &Measured,
+        t: f64,
+        dt: f64,
+    ) {
+        let load = measured.force - self.mass * measured.acceleration;
+        state.load = load;
+        let (_, v_r, a_r) = self.reference(impulses, state.origin, t + dt);
+        let e = v_r - measured.speed;
+        let demand = self.mass * (a_r + self.kp * e + self.ki * state.integral) + load;
+        let limited = demand.clamp(-self.force_max, self.force_max);
+        // Anti-windup: do not integrate an error that pushes further into the limit.
+        if limited == demand || e * (demand - limited) < 0.0 {
+            state.integral += e * dt;
+        }
+        state.demand = demand;
+        state.force = if self.tau > 0.0 {
+            limited + (state.force - limited) * (-dt / self.tau).exp()
+        } else {
+            limited
+        };
+    }
+
+    /// The acceleration command to the crane: the drive force against the load.
+    pub fn acceleration_command(&self, state: &AxisState) -> f64 {
+        (state.force - state.load) / self.mass
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn profile() -> Profile {
+        Profile {
+            distance: 12.0,
+            vmax: 1.0,
+            amax: 0.5,
+            t_start: 1.0,
+        }
+    }
+
+    #[test]
+    fn the_trapezoid_covers_the_distance_within_its_limits() {
+        let p = profile();
+        assert!((p.duration() - 14.0).abs() < 1e-12);
+        assert_eq!(p.at(15.0 + 1e-9), (12.0, 0.0, 0.0));
+        // Position is the integral of the speed.
+        let n = 150_000;
+        let dt = 15.0 / n as f64;
+        let mut s = 0.0;
+        for k in 0..n {
+            let (_, v, a) = p.at((k as f64 + 0.5) * dt);
+            assert!(v.abs() <= 1.0 && a.abs() <= 0.5);
+            s += v * dt;
+        }
+        assert!((s - 12.0).abs() < 1e-6, "{s}");
+        let short = Profile {
+            distance: -1.0,
+            ..p
+        };
+        let (_, v, _) = short.at(1.0 + short.duration() / 2.0);
+        assert!((v + (0.5_f64).sqrt()).abs() < 1e-12, "triangle peak {v}");
+        assert_eq!(short.at(100.0).0, -1.0);
+    }
+
+    fn rigid_mass(
+        p: &AxisParameters,
+        impulses: &[(f64, f64)],
+        t_end: f64,
+    ) -> Vec<(f64, f64, f64, f64)> {
+        // The axis driving a rigid mass with no load: the plant integrates the command.
+        let mut state = AxisState::default();
+        let mut m = Measured::default();
+        let dt = 1e-3;
+        let mut out = Vec::new();
+        let n = (t_end / dt).round() as usize;
+        for k in 0..n {
+            let t = k as f64 * dt;
+            p.step(&mut state, impulses, &m, t, dt);
+            let a = p.acceleration_command(&state);
+            m.position += m.speed * dt + 0.5 * a * dt * dt;
+            m.speed += a * dt;
+            m.acceleration = a;
+            m.force = p.mass * a;
+            out.push((t + dt, m.position, m.speed, state.force));
+        }
+        out
+    }
+
+    fn axis(force_max: f64) -> AxisParameters {
+        AxisParameters {
+            profile: profile(),
+            mass: 200.0,
+            kp: 4.0,
+            ki: 4.0,
+            tau: 0.05,
+            force_max,
+        }
+    }
+
+    #[test]
+    fn pi_and_lag_follow_the_profile_and_stop_on_target() {
+        let p = axis(1e6);
+        let run = rigid_mass(&p, &[(1.0, 0.0)], 25.0);
+        let (_, s, v, f) = *run.last().unwrap();
+        assert!((s - 12.0).abs() < 1e-3, "final position {s}");
+        assert!(v.abs() < 1e-4 && f.abs() < 1e-2, "{v} {f}");
+        // Tracking: speed within a few percent of vmax of the reference all the way.
+        for &(t, _, v, _) in &run {
+            let (_, v_r, _) = p.reference(&[(1.0, 0.0)], 0.0, t);
+            assert!((v - v_r).abs() < 0.03, "t = {t}: {v} vs {v_r}");
+        }
+    }
+
+    #[test]
+    fn the_drive_force_lags_its_demand_by_the_time_constant() {
+        // A step of the reference acceleration at t_start: the force demand jumps to m amax
+        // and the force follows 1 - exp(-t / tau) (the speed loop adds only a little in tau).
+        let p = AxisParameters {
+            kp: 0.0,
+            ki: 0.0,
+            ..axis(1e6)
+        };
+        let run = rigid_mass(&p, &[(1.0, 0.0)], 1.0 + p.tau);
+        let (_, _, _, f) = *run.last().unwrap();
+        let want = 200.0 * 0.5 * (1.0 - (-1.0_f64).exp());
+        assert!((f - want).abs() < 0.2, "{f} vs {want}");
+    }
+
+    #[test]
+    fn a_binding_force_limit_caps_the_force_and_the_acceleration() {
+        let p = axis(50.0); // m amax = 100 N would be needed
+        let run = rigid_mass(&p, &[(1.0, 0.0)], 8.0);
+        let max_force = run.iter().map(|r| r.3.abs()).fold(0.0, f64::max);
+        assert!(max_force <= 50.0 + 1e-9, "{max_force}");
+        // After the lag has settled the mass accelerates at F_max / m = 0.25 m/s^2.
+        let at = |t: f64| run[(t / 1e-3).round() as usize - 1];
+        let a = (at(3.0).2 - at(2.0).2) / 1.0;
+        assert!((a - 0.25).abs() < 1e-3, "{a}");
+        assert!(p.limited(p.mass * 0.5 + 1.0));
+        // It still arrives, later, without overshooting far.
+        let run = rigid_mass(&p, &[(1.0, 0.0)], 60.0);
+        let s_max = run.iter().map(|r| r.1).fold(0.0, f64::max);
+        assert!(
+            (run.last().unwrap().1 - 12.0).abs() < 1e-2 && s_max < 12.5,
+            "{s_max}"
+        );
+    }
+}

@@ -1,0 +1,413 @@
+//! FMI 2.0 Co-Simulation plumbing shared by the workspace's FMUs (GantryCrane and
+//! CraneDriveController).
+//!
+//! - [`types`]: the C types of the FMI 2.0 headers.
+//! - [`logger`]: messages to the master's logger (pre-formatted, categories switched).
+//! - [`uri`]: `resourceLocation` as masters really send it.
+//! - [`states`]: the state machine as data (allowed states per function).
+//! - [`shell`] and [`export_fmi2!`]: a generic instance and the 34 C functions for a small
+//!   model described by the [`shell::Model`] trait (the Reference-FMUs split: the model
+//!   supplies variables, get/set and a step; the plumbing is the same for every model).
+//!
+//! No `#[no_mangle]` function lives in this library: two FMUs linking it would export the
+//! same symbols. An FMU crate gets its exports by invoking [`export_fmi2!`] once.
+
+#![deny(unsafe_op_in_unsafe_fn)]
+
+pub mod logger;
+pub mod shell;
+pub mod states;
+pub mod types;
+pub mod uri;
+mod xml;
+
+pub use xml::model_description;
+
+/// Exports the 34 FMI 2.0 Co-Simulation functions of the [`shell::Model`] `$model` from the
+/// invoking cdylib (invoke it once, in the FMU crate, never in a library others link).
+#[macro_export]
+macro_rules! export_fmi2 {
+    ($model:ty) => {
+        #[allow(non_snake_case, clippy::missing_safety_doc)]
+        mod fmi2_exports {
+            use super::*;
+            use std::ffi::c_int;
+            use $crate::shell::{self, Kind, NO_FMU_STATE};
+            use $crate::states::Function;
+            use $crate::types::*;
+
+            type M = $model;
+
+            #[no_mangle]
+            pub extern "C" fn fmi2GetTypesPlatform() -> Fmi2String {
+                c"default".as_ptr()
+            }
+
+            #[no_mangle]
+            pub extern "C" fn fmi2GetVersion() -> Fmi2String {
+                c"2.0".as_ptr()
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: Fmi2Component,
+                loggingOn: Fmi2Boolean,
+                nCategories: usize,
+                categories: *const Fmi2String,
+            ) -> Fmi2Status {
+                // SAFETY: forwarded FMI contract.
+                unsafe { shell::set_debug_logging::<M>(c, loggingOn, nCategories, categories) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Instantiate(
+                instanceName: Fmi2String,
+                fmuType: c_int,
+                fmuGUID: Fmi2String,
+                fmuResourceLocation: Fmi2String,
+                functions: *const Fmi2CallbackFunctions,
+                _visible: Fmi2Boolean,
+                loggingOn: Fmi2Boolean,
+            ) -> Fmi2Component {
+                // SAFETY: forwarded FMI contract.
+                unsafe {
+                    shell::instantiate::<M>(
+                        instanceName,
+                        fmuType,
+                        fmuGUID,
+                        fmuResourceLocation,
+                        functions,
+                        loggingOn,
+                    )
+                }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
+                // SAFETY: forwarded FMI contract.
+                unsafe { shell::free_instance::<M>(c) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetupExperiment(
+                c: Fmi2Component,
+                _toleranceDefined: Fmi2Boolean,
+                _tolerance: Fmi2Real,
+                startTime: Fmi2Real,
+                stopTimeDefined: Fmi2Boolean,
+                stopTime: Fmi2Real,
+            ) -> Fmi2Status {
+                // SAFETY: forwarded FMI contract.
+                unsafe { shell::setup_experiment::<M>(c, startTime, stopTimeDefined, stopTime) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
+                // SAFETY: forwarded FMI contract.
+                unsafe { shell::enter_initialization_mode::<M>(c) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
+                // SAFETY: forwarded FMI contract.
+                unsafe { shell::exit_initialization_mode::<M>(c) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
+                // SAFETY: forwarded FMI contract.
+                unsafe { shell::terminate::<M>(c) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
+                // SAFETY: forwarded FMI contract.
+                unsafe { shell::reset::<M>(c) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                nvr: usize,
+                value: *mut Fmi2Real,
+            ) -> Fmi2Status {
+                // SAFETY: forwarded FMI contract.
+                unsafe {
+                    shell::get::<M, _>(c, Function::GetReal, Kind::Real, vr, nvr, value, shell::real_of)
+                }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                nvr: usize,
+                value: *mut Fmi2Integer,
+            ) -> Fmi2Status {
+                // SAFETY: forwarded FMI contract.
+                unsafe {
+                    shell::get::<M, _>(
+                        c,
+                        Function::GetInteger,
+                        Kind::Integer,
+                        vr,
+                        nvr,
+                        value,
+                        shell::integer_of,
+                    )
+                }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                nvr: usize,
+                value: *mut Fmi2Boolean,
+            ) -> Fmi2Status {
+                // SAFETY: forwarded FMI contract.
+                unsafe {
+                    shell::get::<M, _>(
+                        c,
+                        Function::GetBoolean,
+                        Kind::Boolean,
+                        vr,
+                        nvr,
+                        value,
+                        shell::boolean_of,
+                    )
+                }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetString(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                nvr: usize,
+                _value: *mut Fmi2String,
+            ) -> Fmi2Status {
+                // SAFETY: forwarded FMI contract.
+                unsafe { shell::no_strings::<M>(c, Function::GetString, vr, nvr) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                nvr: usize,
+                value: *const Fmi2Real,
+            ) -> Fmi2Status {
+                // SAFETY: forwarded FMI contract.
+                unsafe {
+                    shell::set::<M, _>(c, Function::SetReal, vr, nvr, value, shell::Value::Real)
+                }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                nvr: usize,
+                value: *const Fmi2Integer,
+            ) -> Fmi2Status {
+                // SAFETY: forwarded FMI contract.
+                unsafe {
+                    shell::set::<M, _>(c, Function::SetInteger, vr, nvr, value, shell::Value::Integer)
+                }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                nvr: usize,
+                value: *const Fmi2Boolean,
+            ) -> Fmi2Status {
+                // SAFETY: forwarded FMI contract.
+                unsafe {
+                    shell::set::<M, _>(c, Function::SetBoolean, vr, nvr, value, shell::boolean_value)
+                }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetString(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                nvr: usize,
+                _value: *const Fmi2String,
+            ) -> Fmi2Status {
+                // SAFETY: forwarded FMI contract.
+                unsafe { shell::no_strings::<M>(c, Function::SetString, vr, nvr) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetFMUstate(
+                c: Fmi2Component,
+                _FMUstate: *mut Fmi2FmuState,
+            ) -> Fmi2Status {
+                shell::unsupported::<M>(c, Function::GetFMUstate, NO_FMU_STATE)
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetFMUstate(
+                c: Fmi2Component,
+                _FMUstate: Fmi2FmuState,
+            ) -> Fmi2Status {
+                shell::unsupported::<M>(c, Function::SetFMUstate, NO_FMU_STATE)
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2FreeFMUstate(
+                c: Fmi2Component,
+                _FMUstate: *mut Fmi2FmuState,
+            ) -> Fmi2Status {
+                shell::unsupported::<M>(c, Function::FreeFMUstate, NO_FMU_STATE)
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: Fmi2Component,
+                _FMUstate: Fmi2FmuState,
+                _size: *mut usize,
+            ) -> Fmi2Status {
+                shell::unsupported::<M>(c, Function::SerializedFMUstateSize, NO_FMU_STATE)
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: Fmi2Component,
+                _FMUstate: Fmi2FmuState,
+                _serializedState: *mut Fmi2Byte,
+                _size: usize,
+            ) -> Fmi2Status {
+                shell::unsupported::<M>(c, Function::SerializeFMUstate, NO_FMU_STATE)
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: Fmi2Component,
+                _serializedState: *const Fmi2Byte,
+                _size: usize,
+                _FMUstate: *mut Fmi2FmuState,
+            ) -> Fmi2Status {
+                shell::unsupported::<M>(c, Function::DeSerializeFMUstate, NO_FMU_STATE)
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+                c: Fmi2Component,
+                _vUnknown_ref: *const Fmi2ValueReference,
+                _nUnknown: usize,
+                _vKnown_ref: *const Fmi2ValueReference,
+                _nKnown: usize,
+                _dvKnown: *const Fmi2Real,
+                _dvUnknown: *mut Fmi2Real,
+            ) -> Fmi2Status {
+                shell::unsupported::<M>(
+                    c,
+                    Function::GetDirectionalDerivative,
+                    "directional derivatives are not provided (providesDirectionalDerivative=\"false\")",
+                )
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+                c: Fmi2Component,
+                _vr: *const Fmi2ValueReference,
+                _nvr: usize,
+                _order: *const Fmi2Integer,
+                _value: *const Fmi2Real,
+            ) -> Fmi2Status {
+                shell::unsupported::<M>(
+                    c,
+                    Function::SetRealInputDerivatives,
+                    "input derivatives are not supported (canInterpolateInputs=\"false\"): inputs \
+                     are held constant over each communication step",
+                )
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+                c: Fmi2Component,
+                _vr: *const Fmi2ValueReference,
+                _nvr: usize,
+                _order: *const Fmi2Integer,
+                _value: *mut Fmi2Real,
+            ) -> Fmi2Status {
+                shell::unsupported::<M>(
+                    c,
+                    Function::GetRealOutputDerivatives,
+                    "output derivatives are not provided (maxOutputDerivativeOrder=\"0\")",
+                )
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2DoStep(
+                c: Fmi2Component,
+                currentCommunicationPoint: Fmi2Real,
+                communicationStepSize: Fmi2Real,
+                _noSetFMUStatePriorToCurrentPoint: Fmi2Boolean,
+            ) -> Fmi2Status {
+                // SAFETY: forwarded FMI contract.
+                unsafe { shell::do_step::<M>(c, currentCommunicationPoint, communicationStepSize) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
+                // SAFETY: forwarded FMI contract.
+                unsafe { shell::cancel_step::<M>(c) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: Fmi2Component,
+                s: c_int,
+                _value: *mut c_int,
+            ) -> Fmi2Status {
+                // SAFETY: forwarded FMI contract.
+                unsafe { shell::get_status::<M>(c, Function::GetStatus, s) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: Fmi2Component,
+                s: c_int,
+                value: *mut Fmi2Real,
+            ) -> Fmi2Status {
+                // SAFETY: forwarded FMI contract.
+                unsafe { shell::get_real_status::<M>(c, s, value) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: Fmi2Component,
+                s: c_int,
+                _value: *mut Fmi2Integer,
+            ) -> Fmi2Status {
+                // SAFETY: forwarded FMI contract.
+                unsafe { shell::get_status::<M>(c, Function::GetIntegerStatus, s) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: Fmi2Component,
+                s: c_int,
+                value: *mut Fmi2Boolean,
+            ) -> Fmi2Status {
+                // SAFETY: forwarded FMI contract.
+                unsafe { shell::get_boolean_status::<M>(c, s, value) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: Fmi2Component,
+                s: c_int,
+                _value: *mut Fmi2String,
+            ) -> Fmi2Status {
+                // SAFETY: forwarded FMI contract.
+                unsafe { shell::get_status::<M>(c, Function::GetStringStatus, s) }
+            }
+        }
+    };
+}

@@ -1,0 +1,66 @@
+//! documentation/index.html of CraneDriveController.fmu.
+
+use crane_drive_controller::variables::VARIABLES;
+use crane_drive_controller::GUID;
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+/// What the controller is, its equations, and every variable.
+pub fn documentation() -> String {
+    let mut rows = String::new();
+    for v in &VARIABLES {
+        let num = |x: Option<f64>| x.map_or(String::new(), |x| format!("{x}"));
+        rows.push_str(&format!(
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            escape(v.name),
+            v.vr,
+            v.kind.name(),
+            v.causality.name(),
+            num(v.start),
+            format!("{} … {}", num(v.min), num(v.max)),
+            escape(v.unit.unwrap_or("")),
+            escape(v.description)
+        ));
+    }
+    format!(
+        r#"<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>CraneDriveController FMU</title>
+<style>body{{font-family:sans-serif;max-width:70em;margin:auto}}table{{border-collapse:collapse}}
+td,th{{border:1px solid #ccc;padding:2px 6px;text-align:left}}</style></head><body>
+<h1>CraneDriveController</h1>
+<p>FMI 2.0 Co-Simulation FMU of a gantry crane's trolley and gantry drives, for the loop with
+GantryCrane.fmu (<code>trolley.mode = 3</code>, <code>gantry.mode = 3</code>). guid
+<code>{GUID}</code>.</p>
+<h2>Per axis</h2>
+<ul>
+<li>Profile: a trapezoidal move of <code>distance</code> from rest at <code>tStart</code> with
+<code>vmax</code>, <code>amax</code> (a triangle if vmax is not reached).</li>
+<li>Input shaper (<code>shaper.type</code>: 0 none, 1 ZV, 2 ZVD) on the pendulum frequency
+omega = sqrt(g / r), r = <code>hoist.length</code> at fmi2ExitInitializationMode:
+v_r(t) = sum A_i v_p(t - t_i).</li>
+<li>PI speed control with feed-forward and load compensation:
+F_dem = m (a_r + kp (v_r - v) + ki z) + F_load, dz/dt = v_r - v (held while the limit pushes the
+same way), F_load = forceMeasured - m aMeasured.</li>
+<li>Drive: tau dF/dt = clamp(F_dem, ±forceMax) - F.</li>
+<li>Output: accelerationCmd = (F - F_load) / m.</li>
+</ul>
+<h2>As an FMU</h2>
+<ul>
+<li>Parameters are fixed (set before fmi2ExitInitializationMode); a value outside a
+variable's range is refused with fmi2Error naming the variable and the range.</li>
+<li>Calls out of order, unknown value references, wrong types, NULL arrays, non-finite values,
+a wrong communication point: fmi2Error with a logged reason; nothing changes.</li>
+<li>Any positive communication step, split into internal steps of at most
+<code>controller.dt</code>. Inputs are held over a step. FMU states are not provided.</li>
+</ul>
+<h2>Variables</h2>
+<table><tr><th>name</th><th>value reference</th><th>type</th><th>causality</th><th>start</th><th>range</th><th>unit</th><th>description</th></tr>
+{rows}</table>
+</body></html>
+"#
+    )
+}
