@@ -10,12 +10,15 @@
 //! - Shaped reference: `v_r(t) = sum_i A_i v_p(t - t_i)` (same for `a_r`, `s_r`).
 //! - Speed controller: `e = v_r - v_meas`,
 //!   `F_dem = m (a_r + kp e + ki z) + F_load`, `dz/dt = e` (not while the limit pushes the
-//!   same way: anti-windup), with `F_load = F_meas - m a_meas` the force the rest of the
-//!   system (cable, frame) puts on the driven mass `m`, taken from the crane's outputs.
+//!   same way: anti-windup), with `F_load` the cable's pull on the driven mass `m` against
+//!   the direction of travel (`-F e_X` for the trolley, from the crane's cable tension and
+//!   swing angles).
 //! - Drive: `tau dF/dt = clamp(F_dem, -F_max, F_max) - F`, exact over each internal step.
 //! - Command to the crane: `a_cmd = (F - F_load) / m`, the acceleration the drive force gives
-//!   the driven mass against that load. The crane then reports `F_meas = m a_cmd + F_load`,
-//!   i.e. the drive force, one communication step later.
+//!   the driven mass against that load (Newton for the trolley: `m s'' = F + T_X`). The crane
+//!   then reports the drive force `m a_cX - T_X = F` (plus `m` times the frame's own
+//!   acceleration at the trolley, which this drive model neglects, and the change of the
+//!   cable force over one communication step).
 
 /// A move profile: trapezoid (or triangle) in speed.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -94,8 +97,8 @@ pub struct AxisParameters {
 pub struct Measured {
     pub position: f64,
     pub speed: f64,
-    pub acceleration: f64,
-    pub force: f64,
+    /// The cable's pull on the driven mass against the direction of travel [N].
+    pub load: f64,
 }
 
 /// The state of one axis controller.
@@ -140,7 +143,7 @@ impl AxisParameters {
         t: f64,
         dt: f64,
     ) {
-        let load = measured.force - self.mass * measured.acceleration;
+        let load = measured.load;
         state.load = load;
         let (_, v_r, a_r) = self.reference(impulses, state.origin, t + dt);
         let e = v_r - measured.speed;
@@ -218,8 +221,6 @@ mod tests {
             let a = p.acceleration_command(&state);
             m.position += m.speed * dt + 0.5 * a * dt * dt;
             m.speed += a * dt;
-            m.acceleration = a;
-            m.force = p.mass * a;
             out.push((t + dt, m.position, m.speed, state.force));
         }
         out

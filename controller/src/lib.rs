@@ -40,6 +40,9 @@ pub struct Controller {
     measured: [Measured; 2],
     states: [AxisState; 2],
     hoist_length: f64,
+    /// Cable tension and swing angles (inputs).
+    tension: f64,
+    theta: [f64; 2],
     /// The shaper designed at fmi2ExitInitializationMode (before: at the current inputs).
     shaper: Option<Shaper>,
     time: f64,
@@ -100,6 +103,15 @@ impl Controller {
         shaper.impulses().collect()
     }
 
+    /// The cable's pull on the trolley against +X and on the gantry against +Y: `-F e`, with
+    /// the cable direction e from the reported swing angles
+    /// (`theta_X = atan2(e_X, -e_Z)`, `theta_Y = atan2(e_Y, -e_Z)`).
+    pub fn cable_loads(&self) -> [f64; 2] {
+        let (tx, ty) = (self.theta[0].tan(), self.theta[1].tan());
+        let norm = (1.0 + tx * tx + ty * ty).sqrt();
+        [-self.tension * tx / norm, -self.tension * ty / norm]
+    }
+
     /// Axis index and field of an axis variable's name.
     fn axis_field(name: &str) -> Option<(usize, &str)> {
         let (axis, field) = name.split_once('.')?;
@@ -152,6 +164,10 @@ impl Model for Controller {
             name: "1/s2",
             base: "s=\"-2\"",
         },
+        Unit {
+            name: "rad",
+            base: "rad=\"1\"",
+        },
     ];
 
     fn new() -> Self {
@@ -164,6 +180,8 @@ impl Model for Controller {
             measured: [Measured::default(); 2],
             states: [AxisState::default(); 2],
             hoist_length: Self::start("hoist.length"),
+            tension: Self::start("cable.tension"),
+            theta: [Self::start("payload.thetaX"), Self::start("payload.thetaY")],
             shaper: None,
             time: 0.0,
         }
@@ -177,6 +195,9 @@ impl Model for Controller {
             "shaper.damping" => return real(self.shaper_damping),
             "controller.dt" => return real(self.dt),
             "hoist.length" => return real(self.hoist_length),
+            "cable.tension" => return real(self.tension),
+            "payload.thetaX" => return real(self.theta[0]),
+            "payload.thetaY" => return real(self.theta[1]),
             "shaper.period" => {
                 let omega_d = (self.g / self.hoist_length).sqrt()
                     * (1.0 - self.shaper_damping * self.shaper_damping).sqrt();
@@ -200,8 +221,6 @@ impl Model for Controller {
             "forceMax" => real(p.force_max),
             "sMeasured" => real(m.position),
             "vMeasured" => real(m.speed),
-            "aMeasured" => real(m.acceleration),
-            "forceMeasured" => real(m.force),
             "accelerationCmd" => real(p.acceleration_command(s)),
             "driveForce" => real(s.force),
             "loadForce" => real(s.load),
@@ -222,6 +241,9 @@ impl Model for Controller {
             "shaper.damping" => self.shaper_damping = x,
             "controller.dt" => self.dt = x,
             "hoist.length" => self.hoist_length = x,
+            "cable.tension" => self.tension = x,
+            "payload.thetaX" => self.theta[0] = x,
+            "payload.thetaY" => self.theta[1] = x,
             name => {
                 let (k, field) =
                     Self::axis_field(name).ok_or_else(|| format!("{name} cannot be set"))?;
@@ -238,8 +260,6 @@ impl Model for Controller {
                     "forceMax" => &mut p.force_max,
                     "sMeasured" => &mut m.position,
                     "vMeasured" => &mut m.speed,
-                    "aMeasured" => &mut m.acceleration,
-                    "forceMeasured" => &mut m.force,
                     _ => return Err(format!("{name} cannot be set")),
                 };
                 *slot = x;
@@ -276,6 +296,10 @@ impl Model for Controller {
         }
         let n = n as usize;
         let dt = h / n as f64;
+        let loads = self.cable_loads();
+        for (m, load) in self.measured.iter_mut().zip(loads) {
+            m.load = load;
+        }
         let t0 = self.time;
         for i in 0..n {
             let t = t0 + i as f64 * dt;

@@ -31,7 +31,7 @@ use Causality::{Input, Output, Parameter};
 use Kind::{Boolean, Integer, Real};
 
 /// Every variable, in value-reference order.
-pub const VARIABLES: [Variable; 49] = [
+pub const VARIABLES: [Variable; 48] = [
     var(
         "g",
         1,
@@ -129,7 +129,7 @@ pub const VARIABLES: [Variable; 49] = [
         Some(0.1),
         Some(10000000.0),
         Some("kg"),
-        "Mass the drive moves rigidly (the crane's trolley.mass for the trolley; the frame for the gantry); everything else acts through the measured load force",
+        "Mass the drive moves rigidly: the crane's trolley.mass for the trolley; frame + trolley for the gantry. The payload acts through the cable (loadForce)",
     ),
     var(
         "trolley.kp",
@@ -198,28 +198,6 @@ pub const VARIABLES: [Variable; 49] = [
         "Measured speed (connect the crane's trolley.v)",
     ),
     var(
-        "trolley.aMeasured",
-        22,
-        Real,
-        Input,
-        Some(0.0),
-        None,
-        None,
-        Some("m/s2"),
-        "Acceleration the crane applied over the last step (connect the crane's trolley.a)",
-    ),
-    var(
-        "trolley.forceMeasured",
-        23,
-        Real,
-        Input,
-        Some(0.0),
-        None,
-        None,
-        Some("N"),
-        "Force the crane says the drive delivers (connect the crane's drive.trolleyForce)",
-    ),
-    var(
         "trolley.accelerationCmd",
         30,
         Real,
@@ -250,7 +228,7 @@ pub const VARIABLES: [Variable; 49] = [
         None,
         None,
         Some("N"),
-        "Load on the drive from the rest of the system: forceMeasured - mass aMeasured",
+        "Load on the drive over the last step: -F e_X, the cable's pull on the trolley against +X",
     ),
     var(
         "trolley.forceDemand",
@@ -360,7 +338,7 @@ pub const VARIABLES: [Variable; 49] = [
         Some(0.1),
         Some(10000000.0),
         Some("kg"),
-        "Mass the drive moves rigidly (the crane's trolley.mass for the trolley; the frame for the gantry); everything else acts through the measured load force",
+        "Mass the drive moves rigidly: the crane's trolley.mass for the trolley; frame + trolley for the gantry. The payload acts through the cable (loadForce)",
     ),
     var(
         "gantry.kp",
@@ -429,28 +407,6 @@ pub const VARIABLES: [Variable; 49] = [
         "Measured speed (connect the crane's gantry.v)",
     ),
     var(
-        "gantry.aMeasured",
-        62,
-        Real,
-        Input,
-        Some(0.0),
-        None,
-        None,
-        Some("m/s2"),
-        "Acceleration the crane applied over the last step (connect the crane's gantry.a)",
-    ),
-    var(
-        "gantry.forceMeasured",
-        63,
-        Real,
-        Input,
-        Some(0.0),
-        None,
-        None,
-        Some("N"),
-        "Force the crane says the drive delivers (connect the crane's drive.gantryForce)",
-    ),
-    var(
         "gantry.accelerationCmd",
         70,
         Real,
@@ -481,7 +437,7 @@ pub const VARIABLES: [Variable; 49] = [
         None,
         None,
         Some("N"),
-        "Load on the drive from the rest of the system: forceMeasured - mass aMeasured",
+        "Load on the drive over the last step: -F e_Y, the cable's pull on the gantry against +Y",
     ),
     var(
         "gantry.forceDemand",
@@ -570,5 +526,38 @@ pub const VARIABLES: [Variable; 49] = [
         None,
         Some("s"),
         "Delay the shaper adds to each move (its last impulse's time)",
+    ),
+    var(
+        "cable.tension",
+        93,
+        Real,
+        Input,
+        Some(0.0),
+        None,
+        None,
+        Some("N"),
+        "Cable tension F (connect the crane's cable.tension); with the swing angles it gives the cable's pull on the trolley, the load the drives work against",
+    ),
+    var(
+        "payload.thetaX",
+        94,
+        Real,
+        Input,
+        Some(0.0),
+        None,
+        None,
+        Some("rad"),
+        "Swing angle towards +X (connect the crane's payload.thetaX)",
+    ),
+    var(
+        "payload.thetaY",
+        95,
+        Real,
+        Input,
+        Some(0.0),
+        None,
+        None,
+        Some("rad"),
+        "Swing angle towards +Y (connect the crane's payload.thetaY)",
     ),
 ];

@@ -1,0 +1,282 @@
+"""The crane drive system of OspSystemStructure.xml, run by two masters:
+
+- `run_fmpy`: a plain fmpy master (FMU2Slave), stepping both FMUs with the same fixed
+  communication step. `algorithm="jacobi"` is what libcosim's fixed-step algorithm does: every
+  FMU steps from t_k with the inputs it got at t_k, then all outputs are passed on; with
+  `"gauss-seidel"` the crane steps first and the drives see its outputs at t_(k+1) before
+  they step (an O(h) smaller coupling delay, used to show the coupling error).
+- `run_libcosim`: libcosim through libcosimpy, loading the OSP system structure.
+
+Both read the simulators, initial values and connections from the same OspSystemStructure.xml,
+so they run the same system. `metrics` turns a run into the numbers of docs/drive-system.md.
+"""
+
+from __future__ import annotations
+
+import math
+import pathlib
+import shutil
+import tempfile
+import xml.etree.ElementTree as ET
+
+import numpy as np
+
+HERE = pathlib.Path(__file__).resolve().parent
+OSP = HERE / "OspSystemStructure.xml"
+NS = {"osp": "http://opensimulationplatform.com/MSMI/OSPSystemStructure"}
+
+# What a run records: (simulator, variable) -> column name.
+RECORD = [
+    ("crane", "trolley.s"), ("crane", "trolley.v"), ("crane", "trolley.a"),
+    ("crane", "drive.trolleyForce"), ("crane", "payload.thetaX"), ("crane", "payload.thetaY"),
+    ("crane", "payload.x"), ("crane", "midspan.z"), ("crane", "cable.tension"),
+    ("crane", "gantry.y"), ("crane", "hoist.length"), ("crane", "flag.endStop"),
+    ("drives", "trolley.accelerationCmd"), ("drives", "trolley.driveForce"),
+    ("drives", "trolley.loadForce"), ("drives", "trolley.forceDemand"),
+    ("drives", "trolley.vReference"), ("drives", "trolley.sReference"),
+    ("drives", "trolley.vProfile"), ("drives", "trolley.limited"),
+    ("drives", "shaper.period"), ("drives", "shaper.duration"),
+]
+
+
+def column(sim, name):
+    return f"{sim}.{name}"
+
+
+def read_structure(path=OSP):
+    """Simulators {name: (source path, {variable: (type, value)})}, connections
+    [(out sim, out var, in sim, in var)], base step."""
+    root = ET.parse(path).getroot()
+    sims = {}
+    for s in root.find("osp:Simulators", NS):
+        values = {}
+        iv = s.find("osp:InitialValues", NS)
+        for v in (iv if iv is not None else []):
+            (typed,) = list(v)
+            kind = typed.tag.split("}")[1]
+            text = typed.get("value")
+            value = {"Real": float, "Integer": int, "Boolean": lambda t: t in ("true", "1")}[kind](text)
+            values[v.get("variable")] = (kind, value)
+        sims[s.get("name")] = ((pathlib.Path(path).parent / s.get("source")).resolve(), values)
+    conns = []
+    for c in root.find("osp:Connections", NS):
+        a, b = c.findall("osp:Variable", NS)
+        conns.append((a.get("simulator"), a.get("name"), b.get("simulator"), b.get("name")))
+    step = float(root.find("osp:BaseStepSize", NS).text)
+    return sims, conns, step
+
+
+def with_overrides(sims, overrides, fmu_dir=None):
+    """A copy of `sims` with initial values overridden ({(sim, var): (type, value)}) and the
+    sources taken from `fmu_dir` if given."""
+    out = {}
+    for name, (source, values) in sims.items():
+        values = dict(values)
+        for (s, var), tv in (overrides or {}).items():
+            if s == name:
+                values[var] = tv
+        if fmu_dir is not None:
+            source = pathlib.Path(fmu_dir) / source.name
+        out[name] = (source, values)
+    return out
+
+
+# ---------------------------------------------------------------------------------------
+# fmpy master
+
+
+def run_fmpy(stop_time=30.0, step=None, overrides=None, fmu_dir=None, algorithm="jacobi",
+             structure=OSP):
+    """Steps the system with fmpy; returns {column: np.array} with "time"."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    sims, conns, base = read_structure(structure)
+    sims = with_overrides(sims, overrides, fmu_dir)
+    h = step or base
+    slaves, refs, dirs = {}, {}, []
+    for name, (source, values) in sims.items():
+        md = read_model_description(str(source))
+        d = extract(str(source))
+        dirs.append(d)
+        fmu = FMU2Slave(guid=md.guid, unzipDirectory=d,
+                        modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+        fmu.instantiate(loggingOn=False)
+        fmu.setupExperiment(startTime=0.0)
+        refs[name] = {v.name: (v.valueReference, v.type) for v in md.modelVariables}
+        for var, (kind, value) in values.items():
+            vr = refs[name][var][0]
+            {"Real": fmu.setReal, "Integer": fmu.setInteger, "Boolean": fmu.setBoolean}[kind]([vr], [value])
+        fmu.enterInitializationMode()
+        slaves[name] = fmu
+
+    def get(sim, var):
+        vr, kind = refs[sim][var]
+        f = slaves[sim]
+        if kind == "Real":
+            return f.getReal([vr])[0]
+        if kind == "Integer":
+            return float(f.getInteger([vr])[0])
+        return float(f.getBoolean([vr])[0])
+
+    def transfer(only_to=None):
+        values = [(c, get(c[0], c[1])) for c in conns if only_to is None or c[2] == only_to]
+        for (_, _, sim, var), x in values:
+            slaves[sim].setReal([refs[sim][var][0]], [x])
+
+    # Initialization as libcosim does it: pass every connection once in initialization mode.
+    transfer()
+    for f in slaves.values():
+        f.exitInitializationMode()
+
+    n = int(round(stop_time / h))
+    rows = np.empty((n + 1, len(RECORD) + 1))
+    # Time points as libcosim makes them: integer nanoseconds, as doubles (count / 1e9).
+    h_ns = int(round(h * 1e9))
+
+    def record(k, t):
+        rows[k, 0] = t
+        rows[k, 1:] = [get(s, v) for s, v in RECORD]
+
+    record(0, 0.0)
+    for k in range(n):
+        t, t_next = k * h_ns / 1e9, (k + 1) * h_ns / 1e9
+        if algorithm == "jacobi":
+            for f in slaves.values():
+                f.doStep(currentCommunicationPoint=t, communicationStepSize=t_next - t)
+            transfer()
+        elif algorithm == "gauss-seidel":
+            slaves["crane"].doStep(currentCommunicationPoint=t, communicationStepSize=t_next - t)
+            transfer(only_to="drives")
+            slaves["drives"].doStep(currentCommunicationPoint=t, communicationStepSize=t_next - t)
+            transfer(only_to="crane")
+        else:
+            raise ValueError(f"unknown algorithm {algorithm!r}")
+        record(k + 1, t_next)
+    for f in slaves.values():
+        f.terminate()
+        f.freeInstance()
+    for d in dirs:
+        shutil.rmtree(d, ignore_errors=True)
+    return to_columns(rows)
+
+
+def to_columns(rows):
+    out = {"time": rows[:, 0]}
+    for j, (s, v) in enumerate(RECORD):
+        out[column(s, v)] = rows[:, j + 1]
+    return out
+
+
+# ---------------------------------------------------------------------------------------
+# libcosim
+
+
+def write_structure(sims, conns, step, path):
+    """An OspSystemStructure.xml for `sims` (absolute sources) and `conns` at `path`."""
+    ET.register_namespace("", NS["osp"])
+    q = lambda tag: f"{{{NS['osp']}}}{tag}"
+    root = ET.Element(q("OspSystemStructure"), version="0.1")
+    ET.SubElement(root, q("StartTime")).text = "0.0"
+    ET.SubElement(root, q("BaseStepSize")).text = repr(step)
+    ET.SubElement(root, q("Algorithm")).text = "fixedStep"
+    ss = ET.SubElement(root, q("Simulators"))
+    for name, (source, values) in sims.items():
+        s = ET.SubElement(ss, q("Simulator"), name=name, source=str(source))
+        iv = ET.SubElement(s, q("InitialValues"))
+        for var, (kind, value) in values.items():
+            v = ET.SubElement(iv, q("InitialValue"), variable=var)
+            text = ("true" if value else "false") if kind == "Boolean" else repr(value)
+            ET.SubElement(v, q(kind), value=text)
+    cs = ET.SubElement(root, q("Connections"))
+    for a_sim, a_var, b_sim, b_var in conns:
+        c = ET.SubElement(cs, q("VariableConnection"))
+        ET.SubElement(c, q("Variable"), simulator=a_sim, name=a_var)
+        ET.SubElement(c, q("Variable"), simulator=b_sim, name=b_var)
+    ET.ElementTree(root).write(path, encoding="utf-8", xml_declaration=True)
+
+
+def run_libcosim(stop_time=30.0, step=None, overrides=None, fmu_dir=None, structure=OSP):
+    """Runs the system in libcosim (libcosimpy) from an OSP system structure; returns
+    {column: np.array} with "time". Overrides and another step size are written into a
+    temporary copy of the structure file (libcosim reads it, as cosim-cli would)."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+
+    log_output_level(CosimLogLevel.WARNING)
+    sims, conns, base = read_structure(structure)
+    sims = with_overrides(sims, overrides, fmu_dir)
+    h = step or base
+    with tempfile.TemporaryDirectory() as tmp:
+        path = pathlib.Path(tmp) / "OspSystemStructure.xml"
+        write_structure(sims, conns, h, path)
+        execution = CosimExecution.from_osp_config_file(osp_path=str(path))
+        observer = CosimObserver.create_last_value()
+        execution.add_observer(observer=observer)
+        index = {s: execution.slave_index_from_instance_name(s) for s in sims}
+        variables = {s: {v.name.decode(): (v.reference, v.type)
+                         for v in execution.slave_variables(slave_index=index[s])} for s in sims}
+        n = int(round(stop_time / h))
+        rows = np.empty((n + 1, len(RECORD) + 1))
+
+        def record(k):
+            rows[k, 0] = k * h
+            for j, (s, var) in enumerate(RECORD):
+                vr, kind = variables[s][var]
+                if kind == 0:  # real
+                    x = observer.last_real_values(slave_index=index[s], variable_references=[vr])[0]
+                elif kind == 1:  # integer
+                    x = observer.last_integer_values(slave_index=index[s], variable_references=[vr])[0]
+                else:
+                    x = observer.last_boolean_values(slave_index=index[s], variable_references=[vr])[0]
+                rows[k, j + 1] = float(x)
+
+        assert execution.step(step_count=1), "libcosim failed the first step"
+        # The last-value observer holds the values after a step: the first row is read after
+        # step 1, so row 0 (t = 0) is taken from the initial values below.
+        record(1)
+        for k in range(2, n + 1):
+            assert execution.step(step_count=1), f"libcosim failed step {k}"
+            record(k)
+        rows[0, 0] = 0.0
+        rows[0, 1:] = np.nan
+        return to_columns(rows)
+
+
+# ---------------------------------------------------------------------------------------
+# Numbers
+
+
+def metrics(run, distance=12.0):
+    """Residual swing after the move, peak drive force, move times."""
+    t = run["time"]
+    v_ref = run["drives.trolley.vReference"]
+    moving = np.nonzero(np.abs(v_ref) > 0.0)[0]
+    t_start, t_ref_end = t[moving[0] - 1], t[moving[-1] + 1]
+    s = run["crane.trolley.s"]
+    s0 = s[1] if np.isnan(s[0]) else s[0]
+    target = s0 + distance
+    outside = np.nonzero((np.abs(s - target) > 0.01) | (np.abs(run["crane.trolley.v"]) > 0.01))[0]
+    t_settled = t[outside[-1] + 1] if outside[-1] + 1 < len(t) else math.inf
+    after = t >= t_ref_end + 1.0
+    theta = run["crane.payload.thetaX"]
+    return {
+        "move_start": float(t_start),
+        "reference_end": float(t_ref_end),
+        "reference_time": float(t_ref_end - t_start),
+        "settled_time": float(t_settled - t_start),
+        "residual_swing_rad": float(np.nanmax(np.abs(theta[after]))),
+        "peak_swing_rad": float(np.nanmax(np.abs(theta))),
+        "peak_drive_force_N": float(np.nanmax(np.abs(run["drives.trolley.driveForce"]))),
+        "peak_crane_trolley_force_N": float(np.nanmax(np.abs(run["crane.drive.trolleyForce"]))),
+        "final_position_m": float(s[-1]),
+        "max_midspan_deflection_m": float(np.nanmax(np.abs(run["crane.midspan.z"]))),
+        "end_stop": bool(np.nanmax(run["crane.flag.endStop"]) > 0),
+    }
+
+
+def write_csv(run, path):
+    names = list(run)
+    data = np.column_stack([run[n] for n in names])
+    np.savetxt(path, data, delimiter=",", header=",".join(names), comments="", fmt="%.10g")
