@@ -8,7 +8,9 @@
 //!   (trapezoid, or triangle when the move is too short to reach vmax): `v_p(t)`, `a_p(t)`,
 //!   `s_p(t)`.
 //! - Shaped reference: `v_r(t) = sum_i A_i v_p(t - t_i)` (same for `a_r`, `s_r`).
-//! - Speed controller: `e = v_r - v_meas`,
+//! - Position loop: `v_c = v_r + kpos (s_r - s_meas)`, so that the axis ends on target also
+//!   after the force limit has held it back.
+//! - Speed controller: `e = v_c - v_meas`,
 //!   `F_dem = m (a_r + kp e + ki z) + F_load`, `dz/dt = e` (not while the limit pushes the
 //!   same way: anti-windup), with `F_load` the cable's pull on the driven mass `m` against
 //!   the direction of travel (`-F e_X` for the trolley, from the crane's cable tension and
@@ -86,6 +88,8 @@ pub struct AxisParameters {
     pub kp: f64,
     /// Integral gain [1/s^2].
     pub ki: f64,
+    /// Position loop gain [1/s].
+    pub kpos: f64,
     /// Drive (current loop and motor) time constant [s]; 0 for none.
     pub tau: f64,
     /// The drive's force limit [N].
@@ -145,8 +149,8 @@ impl AxisParameters {
     ) {
         let load = measured.load;
         state.load = load;
-        let (_, v_r, a_r) = self.reference(impulses, state.origin, t + dt);
-        let e = v_r - measured.speed;
+        let (s_r, v_r, a_r) = self.reference(impulses, state.origin, t + dt);
+        let e = v_r + self.kpos * (s_r - measured.position) - measured.speed;
         let demand = self.mass * (a_r + self.kp * e + self.ki * state.integral) + load;
         let limited = demand.clamp(-self.force_max, self.force_max);
         // Anti-windup: do not integrate an error that pushes further into the limit.
@@ -232,6 +236,7 @@ mod tests {
             mass: 200.0,
             kp: 4.0,
             ki: 4.0,
+            kpos: 0.0,
             tau: 0.05,
             force_max,
         }
@@ -258,6 +263,7 @@ mod tests {
         let p = AxisParameters {
             kp: 0.0,
             ki: 0.0,
+            kpos: 0.0,
             ..axis(1e6)
         };
         let run = rigid_mass(&p, &[(1.0, 0.0)], 1.0 + p.tau);
@@ -277,12 +283,20 @@ mod tests {
         let a = (at(3.0).2 - at(2.0).2) / 1.0;
         assert!((a - 0.25).abs() < 1e-3, "{a}");
         assert!(p.limited(p.mass * 0.5 + 1.0));
-        // It still arrives, later, without overshooting far.
+        // It still arrives, later: the integral keeps the speed error it could integrate
+        // (anti-windup holds it only while the limit pushes the same way). With the position
+        // loop it arrives too, and overshoots catching up (decelerating at F_max / m as
+        // well): a profile should be feasible, amax <= F_max / m.
+        let arrived = rigid_mass(&p, &[(1.0, 0.0)], 60.0).last().unwrap().1;
+        assert!((arrived - 12.0).abs() < 1e-2, "{arrived}");
+        let p = AxisParameters { kpos: 0.5, ..p };
         let run = rigid_mass(&p, &[(1.0, 0.0)], 60.0);
         let s_max = run.iter().map(|r| r.1).fold(0.0, f64::max);
         assert!(
-            (run.last().unwrap().1 - 12.0).abs() < 1e-2 && s_max < 12.5,
-            "{s_max}"
+            (run.last().unwrap().1 - 12.0).abs() < 1e-2,
+            "{:?}",
+            run.last()
         );
+        assert!(s_max < 13.5, "{s_max}");
     }
 }

@@ -45,6 +45,9 @@ pub struct Controller {
     theta: [f64; 2],
     /// The shaper designed at fmi2ExitInitializationMode (before: at the current inputs).
     shaper: Option<Shaper>,
+    /// Whether the axes' start positions have been taken from the inputs (at the first step,
+    /// when every master has set them).
+    started: bool,
     time: f64,
 }
 
@@ -70,6 +73,7 @@ impl Controller {
             mass: s("mass"),
             kp: s("kp"),
             ki: s("ki"),
+            kpos: s("kpos"),
             tau: s("tau"),
             force_max: s("forceMax"),
         }
@@ -183,6 +187,7 @@ impl Model for Controller {
             tension: Self::start("cable.tension"),
             theta: [Self::start("payload.thetaX"), Self::start("payload.thetaY")],
             shaper: None,
+            started: false,
             time: 0.0,
         }
     }
@@ -208,7 +213,8 @@ impl Model for Controller {
         }
         let (k, field) = Self::axis_field(v.name).expect("every variable is bound");
         let (p, m, s) = (&self.axes[k], &self.measured[k], &self.states[k]);
-        let reference = || p.reference(&Self::impulses(&self.shaper_now()), s.origin, self.time);
+        let origin = if self.started { s.origin } else { m.position };
+        let reference = || p.reference(&Self::impulses(&self.shaper_now()), origin, self.time);
         match field {
             "distance" => real(p.profile.distance),
             "vmax" => real(p.profile.vmax),
@@ -217,6 +223,7 @@ impl Model for Controller {
             "mass" => real(p.mass),
             "kp" => real(p.kp),
             "ki" => real(p.ki),
+            "kpos" => real(p.kpos),
             "tau" => real(p.tau),
             "forceMax" => real(p.force_max),
             "sMeasured" => real(m.position),
@@ -256,6 +263,7 @@ impl Model for Controller {
                     "mass" => &mut p.mass,
                     "kp" => &mut p.kp,
                     "ki" => &mut p.ki,
+                    "kpos" => &mut p.kpos,
                     "tau" => &mut p.tau,
                     "forceMax" => &mut p.force_max,
                     "sMeasured" => &mut m.position,
@@ -272,12 +280,8 @@ impl Model for Controller {
     fn initialize(&mut self) -> Result<(), String> {
         // Ranges of single variables are checked at the set; what is left is the design.
         let shaper = self.design_shaper()?;
-        for (state, measured) in self.states.iter_mut().zip(&self.measured) {
-            *state = AxisState {
-                origin: measured.position,
-                ..AxisState::default()
-            };
-        }
+        self.states = [AxisState::default(); 2];
+        self.started = false;
         self.shaper = Some(shaper);
         self.time = 0.0;
         Ok(())
@@ -296,6 +300,12 @@ impl Model for Controller {
         }
         let n = n as usize;
         let dt = h / n as f64;
+        if !self.started {
+            for (state, measured) in self.states.iter_mut().zip(&self.measured) {
+                state.origin = measured.position;
+            }
+            self.started = true;
+        }
         let loads = self.cable_loads();
         for (m, load) in self.measured.iter_mut().zip(loads) {
             m.load = load;

@@ -31,7 +31,7 @@ use Causality::{Input, Output, Parameter};
 use Kind::{Boolean, Integer, Real};
 
 /// Every variable, in value-reference order.
-pub const VARIABLES: [Variable; 48] = [
+pub const VARIABLES: [Variable; 50] = [
     var(
         "g",
         1,
@@ -141,6 +141,17 @@ pub const VARIABLES: [Variable; 48] = [
         Some(1000.0),
         Some("1/s"),
         "Proportional gain of the speed controller (acceleration per unit speed error)",
+    ),
+    var(
+        "trolley.kpos",
+        19,
+        Real,
+        Parameter,
+        Some(0.0),
+        Some(0.0),
+        Some(100.0),
+        Some("1/s"),
+        "Gain of the outer position loop (speed reference correction per unit position error against the shaped position reference; 0 = pure speed control)",
     ),
     var(
         "trolley.ki",
@@ -350,6 +361,17 @@ pub const VARIABLES: [Variable; 48] = [
         Some(1000.0),
         Some("1/s"),
         "Proportional gain of the speed controller (acceleration per unit speed error)",
+    ),
+    var(
+        "gantry.kpos",
+        59,
+        Real,
+        Parameter,
+        Some(0.0),
+        Some(0.0),
+        Some(100.0),
+        Some("1/s"),
+        "Gain of the outer position loop (speed reference correction per unit position error against the shaped position reference; 0 = pure speed control)",
     ),
     var(
         "gantry.ki",

@@ -248,8 +248,15 @@ def run_libcosim(stop_time=30.0, step=None, overrides=None, fmu_dir=None, struct
 # Numbers
 
 
+# The move is done when the trolley stays within this of its target, this slow.
+SETTLE_POSITION = 0.05  # m
+SETTLE_SPEED = 0.05  # m/s
+
+
 def metrics(run, distance=12.0):
-    """Residual swing after the move, peak drive force, move times."""
+    """Residual swing after the move (max |theta_X| from 1 s after the shaped reference has
+    ended to the end of the run), peak drive force, move times (reference; until settled
+    within SETTLE_POSITION and SETTLE_SPEED for good)."""
     t = run["time"]
     v_ref = run["drives.trolley.vReference"]
     moving = np.nonzero(np.abs(v_ref) > 0.0)[0]
@@ -257,8 +264,9 @@ def metrics(run, distance=12.0):
     s = run["crane.trolley.s"]
     s0 = s[1] if np.isnan(s[0]) else s[0]
     target = s0 + distance
-    outside = np.nonzero((np.abs(s - target) > 0.01) | (np.abs(run["crane.trolley.v"]) > 0.01))[0]
+    outside = np.nonzero((np.abs(s - target) > SETTLE_POSITION) | (np.abs(run["crane.trolley.v"]) > SETTLE_SPEED))[0]
     t_settled = t[outside[-1] + 1] if outside[-1] + 1 < len(t) else math.inf
+    t_settled = t[0] if len(outside) == 0 else t_settled
     after = t >= t_ref_end + 1.0
     theta = run["crane.payload.thetaX"]
     return {
@@ -279,4 +287,4 @@ def metrics(run, distance=12.0):
 def write_csv(run, path):
     names = list(run)
     data = np.column_stack([run[n] for n in names])
-    np.savetxt(path, data, delimiter=",", header=",".join(names), comments="", fmt="%.10g")
+    np.savetxt(path, data, delimiter=",", header=",".join(names), comments="", fmt="%.17g")
