@@ -1,0 +1,170 @@
+"""The crane drive system (systems/drive): GantryCrane.fmu in the loop with
+CraneDriveController.fmu, run by libcosim from the OSP system structure and by the fmpy
+master, and the physics the closed loop must show."""
+
+import math
+import pathlib
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from fmpy import read_model_description
+from fmpy.validation import validate_fmu
+
+from conftest import ROOT, Slave
+
+sys.path.insert(0, str(ROOT / "systems" / "drive"))
+import system  # noqa: E402
+
+M_TROLLEY, M_PAYLOAD = 200.0, 400.0  # as in OspSystemStructure.xml
+AMAX = 0.5
+LIMIT = 150.0  # N, half of (m_T + m_P) amax
+
+
+@pytest.fixture(scope="session")
+def fmu_dir(fmu):
+    d = pathlib.Path(fmu).parent
+    assert (d / "CraneDriveController.fmu").is_file(), "packaging writes both FMUs"
+    return str(d)
+
+
+@pytest.fixture(scope="session")
+def controller(fmu_dir):
+    return str(pathlib.Path(fmu_dir) / "CraneDriveController.fmu")
+
+
+def libcosim(fmu_dir, tmp, name, *args):
+    """A libcosim run of the OSP system in a subprocess (libcosimpy ends the process on an
+    FMU error in initialization)."""
+    csv = pathlib.Path(tmp) / f"{name}.csv"
+    subprocess.run([sys.executable, str(ROOT / "systems" / "drive" / "run_libcosim.py"),
+                    "--fmu-dir", fmu_dir, "--csv", str(csv), *args],
+                   check=True, stdout=subprocess.DEVNULL)
+    data = np.genfromtxt(csv, delimiter=",", names=True, deletechars="")
+    return {n: data[n] for n in data.dtype.names}
+
+
+@pytest.fixture(scope="session")
+def runs(fmu_dir, tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("drive")
+    out = {name: libcosim(fmu_dir, tmp, name, "--shaper", str(code))
+           for code, name in ((0, "unshaped"), (1, "ZV"), (2, "ZVD"))}
+    out["limited"] = libcosim(fmu_dir, tmp, "limited", "--shaper", "0",
+                              "--set", f"drives.trolley.forceMax={LIMIT}")
+    out["ZV-h0.005"] = libcosim(fmu_dir, tmp, "ZV-h0.005", "--shaper", "1", "--step", "0.005")
+    return out
+
+
+def test_the_controller_fmu_passes_fmpys_validation_and_has_its_binary(controller):
+    assert validate_fmu(controller) == []
+    md = read_model_description(controller)
+    assert md.coSimulation.modelIdentifier == "CraneDriveController"
+    import zipfile
+    names = zipfile.ZipFile(controller).namelist()
+    assert "binaries/linux64/CraneDriveController.so" in names
+    assert "documentation/index.html" in names
+    names = {v.name for v in md.modelVariables}
+    for needed in ("trolley.accelerationCmd", "trolley.vMeasured", "shaper.type", "trolley.forceMax"):
+        assert needed in names
+
+
+def test_the_controller_refuses_a_bad_parameter_naming_it_and_its_range(controller, tmp_path):
+    from fmpy import extract
+    md = read_model_description(controller)
+    d = extract(controller, unzipdir=str(tmp_path))
+    s = Slave(md, d, name="drives")
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    from fmpy.fmi1 import FMICallException
+    with pytest.raises(FMICallException):
+        s.fmu.setReal([vr["trolley.mass"]], [-5.0])
+    (msg,) = s.errors()
+    assert "trolley.mass" in msg and "-5" in msg and "range" in msg
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.enterInitializationMode()
+    s.fmu.exitInitializationMode()
+    with pytest.raises(FMICallException):
+        s.fmu.setInteger([vr["shaper.type"]], [1])  # a fixed parameter after initialization
+    (msg,) = s.errors()
+    assert "shaper.type" in msg and "fmi2ExitInitializationMode" in msg
+    with pytest.raises(FMICallException):
+        s.fmu.exitInitializationMode()  # out of order
+    assert "not allowed in state step complete" in s.errors()[0]
+    s.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.01)
+    s.free()
+
+
+def test_libcosim_and_the_fmpy_master_step_the_same_system_identically(runs, fmu_dir):
+    """Same algorithm (Jacobi: both FMUs step from t_k on the inputs of t_k), same time
+    points (integer nanoseconds): the same result to the last bits."""
+    cosim = runs["ZV"]
+    fmpy = system.run_fmpy(overrides={("drives", "shaper.type"): ("Integer", 1)}, fmu_dir=fmu_dir)
+    for key in ("crane.trolley.s", "crane.payload.thetaX", "crane.drive.trolleyForce",
+                "drives.trolley.accelerationCmd", "crane.midspan.z"):
+        assert np.array_equal(cosim[key][1:], fmpy[key][1:]), key
+
+
+def test_the_coupling_error_is_first_order_in_the_communication_step(runs, fmu_dir):
+    """Jacobi and Gauss-Seidel differ by one communication step of delay on the drives'
+    inputs: their difference is O(h), and small against the signals at h = 0.01 s."""
+    ov = {("drives", "shaper.type"): ("Integer", 1)}
+    diffs = []
+    for h, cosim in ((0.01, runs["ZV"]), (0.005, runs["ZV-h0.005"])):
+        gs = system.run_fmpy(step=h, overrides=ov, fmu_dir=fmu_dir, algorithm="gauss-seidel")
+        diffs.append({k: np.nanmax(np.abs(cosim[k][1:] - gs[k][1:]))
+                      for k in ("crane.trolley.s", "crane.payload.thetaX")})
+    for k in diffs[0]:
+        ratio = diffs[1][k] / diffs[0][k]
+        assert 0.4 < ratio < 0.6, (k, diffs)
+    peak = np.nanmax(np.abs(runs["ZV"]["crane.payload.thetaX"]))
+    assert diffs[0]["crane.payload.thetaX"] < 0.02 * peak
+    assert diffs[0]["crane.trolley.s"] < 0.02  # m, on a 12 m move
+
+
+def test_the_shaped_move_leaves_at_least_five_times_less_residual_swing(runs):
+    m = {name: system.metrics(runs[name]) for name in ("unshaped", "ZV", "ZVD")}
+    for name in m:
+        assert abs(m[name]["final_position_m"] - 13.0) < 0.1, (name, m[name])
+        assert not m[name]["end_stop"]
+    unshaped = m["unshaped"]["residual_swing_rad"]
+    assert unshaped > 0.05, "the unshaped move must leave a real swing to cut"
+    assert unshaped >= 5 * m["ZV"]["residual_swing_rad"], m
+    assert m["ZV"]["residual_swing_rad"] >= m["ZVD"]["residual_swing_rad"]
+    assert unshaped >= 5 * m["ZVD"]["residual_swing_rad"], m
+    # The shaper's price: the move takes half a swing period (ZV) or one (ZVD) longer.
+    period = runs["ZV"]["drives.shaper.period"][-1]
+    assert abs(period - 2 * math.pi * math.sqrt(5.0 / 9.81)) < 1e-12
+    assert abs(m["ZV"]["reference_time"] - m["unshaped"]["reference_time"] - period / 2) < 0.02
+
+
+def test_a_binding_force_limit_is_what_the_crane_feels_and_caps_the_acceleration(runs):
+    r = runs["limited"]
+    t = r["time"]
+    limited = r["drives.trolley.limited"] > 0
+    idx = np.nonzero(limited)[0]
+    assert len(idx) > 100, "the limit must bind"
+    first = np.split(idx, np.nonzero(np.diff(idx) > 1)[0] + 1)[0]
+    a, b = first[0] + 10, first[-1]  # past the drive lag's rise
+    assert t[b] - t[a] > 1.5
+    assert np.nanmax(np.abs(r["drives.trolley.driveForce"])) <= LIMIT * (1 + 1e-12)
+    # The crane's trolley drive force (m_T a_cX - T_X) equals the limit: on average to 1 %,
+    # at every step within the change of the cable's pull over the coupling delay and the
+    # frame's own acceleration at the trolley (neglected by the drive model).
+    force = r["crane.drive.trolleyForce"][a:b]
+    assert abs(force.mean() - LIMIT) < 0.01 * LIMIT, force.mean()
+    assert np.max(np.abs(force - LIMIT)) < 0.1 * LIMIT
+    # Newton for trolley + payload: their momentum grows at the limit force, so the system
+    # accelerates at limit / (m_T + m_P), half the profile's amax.
+    v_payload = np.gradient(r["crane.payload.x"], t)
+    momentum = M_TROLLEY * r["crane.trolley.v"] + M_PAYLOAD * v_payload
+    rate = np.polyfit(t[a:b], momentum[a:b], 1)[0]
+    assert abs(rate - LIMIT) < 0.03 * LIMIT, rate
+    achieved = rate / (M_TROLLEY + M_PAYLOAD)
+    assert abs(achieved - LIMIT / (M_TROLLEY + M_PAYLOAD)) < 0.01
+    assert achieved < 0.6 * AMAX
+    # Unlimited, the same move accelerates the system at the profile's amax.
+    u = runs["unshaped"]
+    v_payload = np.gradient(u["crane.payload.x"], t)
+    momentum = M_TROLLEY * u["crane.trolley.v"] + M_PAYLOAD * v_payload
+    window = (t > 1.2) & (t < 2.9)
+    assert abs(np.polyfit(t[window], momentum[window], 1)[0] / (M_TROLLEY + M_PAYLOAD) - AMAX) < 0.05
