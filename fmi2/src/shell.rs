@@ -274,7 +274,13 @@ impl<M: Model> Instance<M> {
                     ))
                 }
                 (Causality::Input, _) => {}
-                (c, _) => return error(format!("{} is a {}: it cannot be set", v.name, c.name())),
+                (c, _) => {
+                    return error(format!(
+                        "{} has causality {}: it cannot be set",
+                        v.name,
+                        c.name()
+                    ))
+                }
             }
             let x = value.number();
             if !x.is_finite() {
