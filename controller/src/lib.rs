@@ -87,7 +87,7 @@ impl Controller {
                 self.shaper_code
             )
         })?;
-        if !(self.hoist_length > 0.0) {
+        if self.hoist_length.is_nan() || self.hoist_length <= 0.0 {
             return Err(format!(
                 "hoist.length = {} must be positive (the pendulum length)",
                 self.hoist_length

@@ -3,6 +3,7 @@
 
 use fmi2::shell::{Causality, Kind, Variable};
 
+#[allow(clippy::too_many_arguments)] // One row of the table, in its column order.
 const fn var(
     name: &'static str,
     vr: u32,

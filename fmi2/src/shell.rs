@@ -305,7 +305,7 @@ impl<M: Model> Instance<M> {
 
     fn do_step(&mut self, t: f64, h: f64) -> Outcome {
         let now = self.time();
-        if !(t - now).abs().le(&(TIME_TOL + TIME_TOL * now.abs())) {
+        if (t - now).abs().is_nan() || (t - now).abs() > TIME_TOL + TIME_TOL * now.abs() {
             return error(format!(
                 "currentCommunicationPoint = {t} is not the FMU's time {now}"
             ));
@@ -571,7 +571,7 @@ pub unsafe fn setup_experiment<M: Model>(
             return error(format!("startTime = {start_time} is not finite"));
         }
         if let Some(stop) = stop {
-            if !(stop >= start_time) {
+            if stop.is_nan() || stop < start_time {
                 return error(format!(
                     "stopTime = {stop} is not at or after startTime = {start_time}"
                 ));

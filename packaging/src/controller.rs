@@ -14,6 +14,7 @@ pub fn documentation() -> String {
     let mut rows = String::new();
     for v in &VARIABLES {
         let num = |x: Option<f64>| x.map_or(String::new(), |x| format!("{x}"));
+        let range = format!("{} … {}", num(v.min), num(v.max));
         rows.push_str(&format!(
             "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             escape(v.name),
@@ -21,7 +22,7 @@ pub fn documentation() -> String {
             v.kind.name(),
             v.causality.name(),
             num(v.start),
-            format!("{} … {}", num(v.min), num(v.max)),
+            range,
             escape(v.unit.unwrap_or("")),
             escape(v.description)
         ));

@@ -81,7 +81,9 @@ fn run() -> Result<PathBuf, String> {
     write_fmu(&crane, &binary, &fmu)?;
     eprintln!("packaging: wrote {} (guid {GUID})", fmu.display());
 
-    let library = target.join("release").join("libcrane_drive_controller_fmu.so");
+    let library = target
+        .join("release")
+        .join("libcrane_drive_controller_fmu.so");
     let binary = std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
     let guid = crane_drive_controller::GUID;
     if !binary.windows(guid.len()).any(|w| w == guid.as_bytes()) {
