@@ -1,13 +1,16 @@
-//! The controller's guid: FNV-1a of its sources, its manifest, the shared FMI plumbing and the
-//! workspace's lock file, formatted as a UUID. Any change of the variable table (in
-//! src/variables.rs) or of the code gives a new guid (masters cache unpacked FMUs by guid).
+//! The controller's guid: FNV-1a of its sources and manifest, the cdylib crate's (fmu/), the
+//! shared FMI plumbing and the workspace's lock file, formatted as a UUID. Any change of the
+//! variable table (src/variables.rs) or of the code gives a new guid (masters cache unpacked
+//! FMUs by guid).
 
 use std::path::{Path, PathBuf};
 
-const INPUTS: [&str; 5] = [
+const INPUTS: [&str; 7] = [
     "src",
     "build.rs",
     "Cargo.toml",
+    "fmu/src",
+    "fmu/Cargo.toml",
     "../fmi2/src",
     "../Cargo.lock",
 ];
