@@ -118,6 +118,40 @@ impl InfluenceColumns {
                 .all(|(d, _)| self.dofs[..self.len].contains(&d))
     }
 
+    /// Makes the columns those of `key`'s factor for the shape's DOFs, solving for them on a
+    /// miss. Always this path (never three direct solves) so that a result depends only on its
+    /// inputs, not on what was cached before: restoring a state replays bit for bit.
+    fn refresh(
+        &mut self,
+        key: (usize, u64),
+        shape: &PointShape,
+        factor: &mut CholeskyFactor,
+        symbolic: &SymbolicFactor,
+    ) -> Coupling {
+        if self.covers(key, shape) {
+            return Coupling::Cached;
+        }
+        let mut dofs = [0; 12];
+        let mut len = 0;
+        for (d, _) in shape.entries() {
+            dofs[len] = d;
+            len += 1;
+        }
+        let n = self.columns.len() / 12;
+        for (j, &d) in dofs[..len].iter().enumerate() {
+            let g = &mut self.columns[j * n..(j + 1) * n];
+            g.iter_mut().for_each(|v| *v = 0.0);
+            g[d] = 1.0;
+        }
+        for chunk in self.columns[..len * n].chunks_mut(MAX_RHS * n) {
+            factor.solve_in_place(symbolic, chunk);
+        }
+        self.key = Some(key);
+        self.dofs = dofs;
+        self.len = len;
+        Coupling::Cached
+    }
+
     /// Position of DOF d among the columns.
     fn index(&self, d: usize) -> usize {
         self.dofs[..self.len]
@@ -127,13 +161,14 @@ impl InfluenceColumns {
     }
 }
 
+/// The cache key of M's factor among the influence columns' owners (K_eff slots are 0, 1, 2).
+const MASS_FACTOR_KEY: (usize, u64) = (usize::MAX, 0);
+
 /// How the point's coupling columns `Z = A^-1 N` are available for the prepared solve.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Coupling {
     /// No point: x = x0.
     None,
-    /// Z solved directly as three extra right-hand sides.
-    Direct,
     /// Z from the cached influence columns.
     Cached,
 }
@@ -163,10 +198,11 @@ impl PointFunctional {
     }
 }
 
-/// Solution of `(A + N W N^T) x = b + N h` by Woodbury, from `x0 = A^-1 b` and `Z = A^-1 N`.
+/// Solution of `(A + N W N^T) x = b + N h` by Woodbury, from `x0 = A^-1 b` and `Z = A^-1 N`
+/// (Z from the cached influence columns of the point's DOFs).
 #[derive(Clone, Debug)]
 struct LowRankSolve {
-    /// Columns: x0, then (direct coupling) Z's three columns, n each.
+    /// x0.
     columns: Vec<f64>,
     shape: PointShape,
     /// N^T x0.
@@ -180,7 +216,7 @@ struct LowRankSolve {
 impl LowRankSolve {
     fn new(n: usize) -> Self {
         Self {
-            columns: vec![0.0; 4 * n],
+            columns: vec![0.0; n],
             shape: PointShape::default(),
             n_x0: Vector3::zeros(),
             s: Matrix3::zeros(),
@@ -189,10 +225,9 @@ impl LowRankSolve {
         }
     }
 
-    /// Loads b (and, for direct coupling, the columns of N) as right-hand sides.
+    /// Loads b as the right-hand side.
     fn load(&mut self, b: &[f64], shape: Option<&PointShape>, coupling: Coupling) {
-        let n = self.n;
-        self.columns[..n].copy_from_slice(b);
+        self.columns.copy_from_slice(b);
         self.coupling = if shape.is_some() {
             coupling
         } else {
@@ -200,23 +235,12 @@ impl LowRankSolve {
         };
         if let Some(shape) = shape {
             self.shape = *shape;
-            if coupling == Coupling::Direct {
-                for axis in 0..3 {
-                    let col = &mut self.columns[(axis + 1) * n..(axis + 2) * n];
-                    shape.column_into(axis, col);
-                }
-            }
         }
     }
 
-    /// Right-hand-side block to solve in place (1 or 4 columns).
+    /// Right-hand side to solve in place.
     fn rhs_mut(&mut self) -> &mut [f64] {
-        let cols = if self.coupling == Coupling::Direct {
-            4
-        } else {
-            1
-        };
-        &mut self.columns[..cols * self.n]
+        &mut self.columns
     }
 
     /// After the solve: N^T x0 and S = N^T Z.
@@ -225,11 +249,6 @@ impl LowRankSolve {
         self.n_x0 = self.shape.interpolate(&self.columns[..n]);
         let s = match self.coupling {
             Coupling::None => return,
-            Coupling::Direct => {
-                let c = &self.columns;
-                self.shape
-                    .project_columns([&c[n..2 * n], &c[2 * n..3 * n], &c[3 * n..4 * n]])
-            }
             Coupling::Cached => {
                 let mut s = Matrix3::zeros();
                 for (dj, nj) in self.shape.entries() {
@@ -260,12 +279,6 @@ impl LowRankSolve {
         x.copy_from_slice(&self.columns[..n]);
         match self.coupling {
             Coupling::None => {}
-            Coupling::Direct => {
-                for axis in 0..3 {
-                    let z = &self.columns[(axis + 1) * n..(axis + 2) * n];
-                    x.iter_mut().zip(z).for_each(|(xi, zi)| *xi += f[axis] * zi);
-                }
-            }
             Coupling::Cached => {
                 for (d, row) in self.shape.entries() {
                     let c = row.dot(f);
@@ -316,9 +329,10 @@ pub struct Newmark {
     /// Step lengths this close (relative) to it use its factor: master step jitter.
     nominal_dt: f64,
     b: Vec<f64>,
-    scratch: Vec<f64>,
     solve: LowRankSolve,
     influence: InfluenceColumns,
+    /// The same columns under M's factor, for the consistent accelerations at forcing jumps.
+    mass_influence: InfluenceColumns,
     /// Step length of the prepared step (0 when none is prepared).
     dt: f64,
     factorisations: usize,
@@ -357,11 +371,11 @@ impl Newmark {
             a_star: vec![0.0; n],
             v_star: vec![0.0; n],
             b: vec![0.0; n],
-            scratch: vec![0.0; n],
             inertia_damping: vec![[0.0; 2]; n],
             nominal_dt: f64::NAN,
             solve: LowRankSolve::new(n),
             influence: InfluenceColumns::new(n),
+            mass_influence: InfluenceColumns::new(n),
             dt: 0.0,
             factorisations: 0,
         })
@@ -486,34 +500,10 @@ impl Newmark {
     }
 
     /// Influence columns for the point's DOFs under the factor in `slot`, built on a miss.
-    /// Always this path (never three direct solves) so that a step's result depends only on
-    /// its inputs, not on what was cached before: restoring a state replays bit for bit.
     fn coupling_for(&mut self, slot: usize, shape: &PointShape) -> Coupling {
         let key = (slot, self.factors[slot].generation);
-        if self.influence.covers(key, shape) {
-            return Coupling::Cached;
-        }
-        let mut dofs = [0; 12];
-        let mut len = 0;
-        for (d, _) in shape.entries() {
-            dofs[len] = d;
-            len += 1;
-        }
-        let n = self.matrices.dim();
-        let columns = &mut self.influence.columns;
-        for (j, &d) in dofs[..len].iter().enumerate() {
-            let g = &mut columns[j * n..(j + 1) * n];
-            g.iter_mut().for_each(|v| *v = 0.0);
-            g[d] = 1.0;
-        }
         let factor = &mut self.factors[slot].factor;
-        for chunk in columns[..len * n].chunks_mut(MAX_RHS * n) {
-            factor.solve_in_place(&self.symbolic, chunk);
-        }
-        self.influence.key = Some(key);
-        self.influence.dofs = dofs;
-        self.influence.len = len;
-        Coupling::Cached
+        self.influence.refresh(key, shape, factor, &self.symbolic)
     }
 
     /// Stage 2: the point's motion at t_{n+1} if it carries inertia `inertia` (M_p, symmetric
@@ -540,10 +530,6 @@ impl Newmark {
         let value = shape.interpolate(&self.solve.columns[..n]);
         let gain = match self.solve.coupling {
             Coupling::None => Matrix3::zeros(),
-            Coupling::Direct => {
-                let z = |axis: usize| &self.solve.columns[(axis + 1) * n..(axis + 2) * n];
-                shape.project_columns([z(0), z(1), z(2)])
-            }
             Coupling::Cached => {
                 // shape^T Z = sum over the point's DOFs d of (shape^T g_d) (row of N at d)^T.
                 let mut gain = Matrix3::zeros();
@@ -610,25 +596,35 @@ impl Newmark {
         load: &[f64],
         point: Option<(&PointShape, &Matrix3<f64>, &Vector3<f64>)>,
     ) -> PointResponse {
-        let m = &self.matrices;
         let Rayleigh { alpha_m, beta_k } = self.damping;
-        self.b.copy_from_slice(load);
-        for (w, (q, v)) in self.scratch.iter_mut().zip(state.q.iter().zip(&state.q_d)) {
-            *w = q + beta_k * v;
+        // b = load - M (alpha_M q_d) - K (q + beta_K q_d), in one product over (M, K) pairs.
+        for (w, (&q, &v)) in self
+            .inertia_damping
+            .iter_mut()
+            .zip(state.q.iter().zip(&state.q_d))
+        {
+            *w = [-alpha_m * v, -(q + beta_k * v)];
         }
-        m.pattern
-            .mul_vec_add(&m.stiffness, -1.0, &self.scratch, &mut self.b);
-        m.pattern
-            .mul_vec_add(&m.mass, -alpha_m, &state.q_d, &mut self.b);
-        self.solve
-            .load(&self.b, point.map(|p| p.0), Coupling::Direct);
+        self.b.copy_from_slice(load);
+        self.matrices.pattern.mul_vec_add_pair(
+            &self.mass_stiffness,
+            &self.inertia_damping,
+            &mut self.b,
+        );
+        // M's factor never changes: its influence columns stay valid while the point stays in
+        // one element, so a forcing jump costs one solve (input mode has one every step).
+        let coupling = point.map_or(Coupling::None, |p| {
+            self.mass_influence
+                .refresh(MASS_FACTOR_KEY, p.0, &mut self.mass_factor, &self.symbolic)
+        });
+        self.solve.load(&self.b, point.map(|p| p.0), coupling);
         self.mass_factor
             .solve_in_place(&self.symbolic, self.solve.rhs_mut());
-        self.solve.finish_solve(&self.influence);
+        self.solve.finish_solve(&self.mass_influence);
         let (inertia, force) = point.map_or((Matrix3::zeros(), Vector3::zeros()), |p| (*p.1, *p.2));
         let (acceleration, total_force) = self.solve.point(&inertia, &force);
         self.solve
-            .solution_into(&total_force, &self.influence, &mut state.q_dd);
+            .solution_into(&total_force, &self.mass_influence, &mut state.q_dd);
         PointResponse {
             displacement: point.map_or(Vector3::zeros(), |p| p.0.interpolate(&state.q)),
             acceleration,

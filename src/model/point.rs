@@ -2,7 +2,7 @@
 //! free DOFs to the point's three global displacement components, and `N f` distributes a point
 //! force onto them (the same functions both ways, so virtual work is consistent).
 
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 
 /// At most the 12 DOFs of one element contribute.
 const MAX_ENTRIES: usize = 12;
@@ -55,18 +55,5 @@ impl PointShape {
         for (d, row) in self.entries() {
             out[d] += row.dot(force);
         }
-    }
-
-    /// Writes column `axis` of N into a dense free-DOF vector (zeroed first).
-    pub fn column_into(&self, axis: usize, out: &mut [f64]) {
-        out.iter_mut().for_each(|v| *v = 0.0);
-        for (d, row) in self.entries() {
-            out[d] += row[axis];
-        }
-    }
-
-    /// N^T X for three dense free-DOF columns X (a 3 x 3 matrix, column j = N^T x_j).
-    pub fn project_columns(&self, columns: [&[f64]; 3]) -> Matrix3<f64> {
-        Matrix3::from_columns(&columns.map(|x| self.interpolate(x)))
     }
 }
