@@ -1,6 +1,7 @@
 """Fixtures for the tests of the packaged FMU with real importers (fmpy, libcosimpy)."""
 
 import ctypes
+import os
 import struct
 import pathlib
 import subprocess
@@ -22,7 +23,10 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 @pytest.fixture(scope="session")
 def fmu():
     """Builds the FMU exactly as a user does, once per test session; packaging prints the
-    path it wrote (target/fmu/GantryCrane.fmu, under CARGO_TARGET_DIR if that is set)."""
+    path it wrote (target/fmu/GantryCrane.fmu, under CARGO_TARGET_DIR if that is set).
+    GANTRY_CRANE_FMU names another build of it instead (scripts/asan: the ASan binary)."""
+    if os.environ.get("GANTRY_CRANE_FMU"):
+        return os.environ["GANTRY_CRANE_FMU"]
     done = subprocess.run(
         ["cargo", "run", "--release", "-q", "-p", "packaging"],
         cwd=ROOT, check=True, stdout=subprocess.PIPE, text=True,

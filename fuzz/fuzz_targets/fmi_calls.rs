@@ -1,0 +1,8 @@
+//! libFuzzer target: call sequences on the exported fmi2 functions (see `fuzz/harness.rs`).
+
+#![no_main]
+
+#[path = "../harness.rs"]
+mod harness;
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| harness::run(data));
