@@ -7,7 +7,7 @@
 //! Each cycle: fmi2Instantiate with a logger, set parameters and an input, set up, enter and
 //! exit initialization mode, ten communication steps, FMU states got, serialized,
 //! deserialized and set (one left for fmi2FreeInstance to release), a refused call,
-//! fmi2Reset, fmi2Terminate, fmi2FreeInstance. Resident memory (VmRSS) is sampled 40 times;
+//! fmi2Terminate, fmi2Reset, fmi2FreeInstance. Resident memory (VmRSS) is sampled 40 times;
 //! after the first tenth of the cycles (the warm-up: allocator pools, lazily built tables) it
 //! may grow by at most `--max-growth-kib` (default 2048), or the program fails.
 
@@ -126,8 +126,8 @@ fn cycle(k: usize, guid: &CString) -> (f64, u64) {
         ok(fmi2FreeFMUstate(c, &mut kept), "free kept");
         // A refused call logs an error message; `loose` is left for fmi2FreeInstance.
         assert_eq!(fmi2DoStep(c, 99.0, 0.01, FMI2_TRUE), Fmi2Status::Error);
-        ok(fmi2Reset(c), "fmi2Reset");
         ok(fmi2Terminate(c), "fmi2Terminate");
+        ok(fmi2Reset(c), "fmi2Reset");
         fmi2FreeInstance(c);
     }
     (midspan, messages)

@@ -743,7 +743,7 @@ impl Run<'_> {
             7 => self.debug_logging(c),
             8 | 9 => self.set_values(c),
             10 => self.get_values(c),
-            11 | 12 | 13 => self.do_step(c),
+            11..=13 => self.do_step(c),
             14 => self.get_state(k, c),
             15 => self.set_state(k, c),
             16 => self.free_state(k, c),
