@@ -395,6 +395,15 @@ fn instantiate_ok(name: &CStr, callbacks: &Callbacks) -> Fmi2Component {
     }
 }
 
+/// Sets a small mesh (4 elements on the top beam, 2 per column): most instances use it, so
+/// that building the model costs little; the others keep the default mesh.
+fn small_mesh(c: Fmi2Component) {
+    let vrs = [vr_named("frame.nTop"), vr_named("frame.nLeg")];
+    // SAFETY: `c` is a live, freshly instantiated or reset instance; two elements each.
+    let s = unsafe { fmi2SetInteger(c, vrs.as_ptr(), 2, [4, 2].as_ptr()) };
+    assert_eq!(s, Fmi2Status::Ok, "setting the mesh of a fresh instance");
+}
+
 /// A clean run from a freshly reset instance: a small mesh, a few steps, every variable read
 /// after each. Err names the call that failed.
 fn clean_run(c: Fmi2Component) -> Result<Vec<u64>, String> {
@@ -408,11 +417,7 @@ fn clean_run(c: Fmi2Component) -> Result<Vec<u64>, String> {
     // SAFETY (every call below): `c` is live; arrays hold as many elements as their counts.
     unsafe {
         ok(fmi2Reset(c), "fmi2Reset")?;
-        let vrs = [vr_named("frame.nTop"), vr_named("frame.nLeg")];
-        ok(
-            fmi2SetInteger(c, vrs.as_ptr(), 2, [4, 2].as_ptr()),
-            "fmi2SetInteger",
-        )?;
+        small_mesh(c);
         ok(
             fmi2SetupExperiment(c, FMI2_FALSE, 0.0, 0.0, FMI2_TRUE, 0.04),
             "fmi2SetupExperiment",
@@ -536,7 +541,9 @@ impl Run<'_> {
                 if self.slots[k].is_none() {
                     self.instantiate(k);
                 }
-                self.call(k, op);
+                if self.slots[k].is_some() {
+                    self.call(k, op);
+                }
             }
         }
     }
@@ -580,6 +587,7 @@ impl Run<'_> {
         let visible = i.u8() as c_int - 128;
         let logging = i.u8() as c_int % 3;
         let observed = i.flag();
+        let small = i.u8() < 224;
         let table = callbacks
             .as_deref()
             .map_or(std::ptr::null(), |cb| (cb as *const Callbacks).cast());
@@ -608,6 +616,9 @@ impl Run<'_> {
             "fmi2Instantiate(name {name:?}, type {fmu_type}, guid {guid:?}) gave {c:?}"
         );
         if !c.is_null() {
+            if small {
+                small_mesh(c);
+            }
             self.slots[k] = Some(Slot {
                 c,
                 env,
@@ -738,6 +749,9 @@ impl Run<'_> {
                 // SAFETY: `c` is live.
                 let s = unsafe { fmi2Reset(c) };
                 assert_eq!(s, Fmi2Status::Ok, "fmi2Reset");
+                if self.input.u8() < 224 {
+                    small_mesh(c);
+                }
                 (s, "fmi2Reset")
             }
             7 => self.debug_logging(c),

@@ -3,6 +3,7 @@
 #![no_main]
 
 #[path = "../harness.rs"]
+#[allow(dead_code)] // `seeds` is for the replay test
 mod harness;
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| harness::run(data));
