@@ -249,7 +249,7 @@ unsafe extern "C" fn logger(
     category: Fmi2String,
     message: Fmi2String,
 ) {
-    if env.is_null() || (env as usize) % std::mem::align_of::<Env>() != 0 {
+    if env.is_null() || !(env as usize).is_multiple_of(std::mem::align_of::<Env>()) {
         panic!("the logger got componentEnvironment {env:?}, not ours");
     }
     // SAFETY: non-NULL and aligned; every instance with this logger got a live `Env` as its
@@ -1102,7 +1102,7 @@ impl Run<'_> {
             }
             4 | 5 => {
                 // A field's value: an entry's 8 value bytes, or any 8 bytes of the model's.
-                let at = if i.u8() % 2 == 0 && entries > 0 {
+                let at = if i.u8().is_multiple_of(2) && entries > 0 {
                     first_entry() + 13 * i.below(entries.min(255)) + 5
                 } else {
                     i.below(b.len())
