@@ -324,7 +324,8 @@ pub struct Newmark {
     v_star: Vec<f64>,
     /// (M_ij, K_ij) side by side on the pattern, for the one product of a step.
     mass_stiffness: Vec<PairedEntry>,
-    /// (A* + alpha_M V*, beta_K V*) per DOF, side by side: what M and K multiply.
+    /// What M and K multiply, per DOF side by side: (A* + alpha_M V*, beta_K V*) in a step,
+    /// (-alpha_M q_d, -(q + beta_K q_d)) in the equilibrium residual at a forcing jump.
     inertia_damping: Vec<[f64; 2]>,
     /// Step lengths this close (relative) to it use its factor: master step jitter.
     nominal_dt: f64,
