@@ -95,7 +95,7 @@ fn factorisations_do_not_read_uninitialised_memory() {
         let n = m.dim();
         let b: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).sin()).collect();
         for values in [&m.stiffness, &m.mass] {
-            let mut f = FactorisedMatrix::new(&m.pattern, values).unwrap();
+            let mut f = FactorisedMatrix::new(&m.pattern, &m.dofs, values).unwrap();
             let x = f.solve(&b);
             let mut r = b.clone();
             m.pattern.mul_vec_add(values, -1.0, &x, &mut r);

@@ -68,6 +68,7 @@ fn oscillator(mass: f64, stiffness: f64) -> Arc<StructuralMatrices> {
         stiffness: vec![stiffness],
         mass: vec![mass],
         supports: Default::default(),
+        dofs: Vec::new(),
     })
 }
 
@@ -277,6 +278,7 @@ fn with_point_inertia(
         stiffness,
         mass,
         supports: m.supports.clone(),
+        dofs: m.dofs.clone(),
     }
 }
 

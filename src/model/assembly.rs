@@ -19,6 +19,9 @@ pub struct StructuralMatrices {
     pub mass: Vec<f64>,
     /// Rows of K and M that belong to restrained DOFs.
     pub supports: SupportRows,
+    /// Global DOF (node · 6 + direction) of each free DOF; empty when the matrices do not
+    /// come from a [`Frame`]. The factorisations use it to recognise a planar block chain.
+    pub dofs: Vec<usize>,
 }
 
 /// The restrained rows of K and M, for reactions and base-motion loads.
@@ -114,6 +117,7 @@ impl StructuralMatrices {
             stiffness,
             mass,
             supports,
+            dofs: frame.free_dofs().to_vec(),
         }
     }
 

@@ -8,6 +8,7 @@ use faer::sparse::linalg::cholesky::{
 };
 use faer::{Conj, MatMut, Par, Side};
 
+use super::block_chain::{BlockChainFactor, BlockChainLayout};
 use super::error::ModelError;
 use super::sparse::Pattern;
 
@@ -18,17 +19,39 @@ pub const MAX_RHS: usize = 4;
 /// is solved by faer's general path.
 const PADDED_WIDTHS: [usize; 3] = [4, 8, 16];
 
-/// The symbolic analysis of a pattern, shared by all numeric factors on it.
+/// The analysis of a pattern, shared by all numeric factors on it: the block chain of a
+/// planar frame numbered along its members when the pattern is one, else faer's sparse
+/// analysis.
 #[derive(Debug)]
 pub struct SymbolicFactor {
-    symbolic: SymbolicCholesky<usize>,
-    /// Workspace big enough for a numeric factorisation or a solve with `MAX_RHS` columns.
-    workspace: StackReq,
+    analysis: Analysis,
+}
+
+#[derive(Debug)]
+enum Analysis {
+    Chain(BlockChainLayout),
+    Sparse {
+        symbolic: SymbolicCholesky<usize>,
+        /// Workspace big enough for a numeric factorisation or a solve with `MAX_RHS` columns.
+        workspace: StackReq,
+    },
 }
 
 impl SymbolicFactor {
-    /// Orders (AMD) and analyses the pattern.
-    pub fn analyse(pattern: &Pattern) -> Result<Self, ModelError> {
+    /// Analyses the pattern whose rows are the free DOFs `dofs` (global numbers, node · 6 +
+    /// direction; empty if unknown): a block chain if it is one, else AMD ordering and faer's
+    /// symbolic factorisation.
+    pub fn analyse(pattern: &Pattern, dofs: &[usize]) -> Result<Self, ModelError> {
+        if let Some(layout) = BlockChainLayout::detect(pattern, dofs) {
+            return Ok(Self {
+                analysis: Analysis::Chain(layout),
+            });
+        }
+        Self::analyse_sparse(pattern)
+    }
+
+    /// Always faer's general sparse analysis (AMD ordering).
+    pub fn analyse_sparse(pattern: &Pattern) -> Result<Self, ModelError> {
         let symbolic = factorize_symbolic_cholesky(
             pattern.symbolic(),
             Side::Lower,
@@ -41,19 +64,84 @@ impl SymbolicFactor {
             symbolic.solve_in_place_scratch::<f64>(MAX_RHS, Par::Seq),
         ]);
         Ok(Self {
-            symbolic,
-            workspace,
+            analysis: Analysis::Sparse {
+                symbolic,
+                workspace,
+            },
         })
     }
 
-    /// Number of stored values of the factor L.
-    pub fn factor_len(&self) -> usize {
-        self.symbolic.len_val()
+    /// The block chain the factorisation runs over, if the pattern is one.
+    pub fn block_chain(&self) -> Option<&BlockChainLayout> {
+        match &self.analysis {
+            Analysis::Chain(layout) => Some(layout),
+            Analysis::Sparse { .. } => None,
+        }
     }
 }
 
 /// A numeric factor L L^T of one matrix, with its own workspace.
+#[derive(Debug)]
 pub struct CholeskyFactor {
+    numeric: Numeric,
+}
+
+#[derive(Debug)]
+enum Numeric {
+    Chain(BlockChainFactor),
+    Sparse(SparseFactor),
+}
+
+impl CholeskyFactor {
+    /// Allocates an (unfactorised) factor for the given analysis.
+    pub fn new(symbolic: &SymbolicFactor) -> Self {
+        let numeric = match &symbolic.analysis {
+            Analysis::Chain(layout) => Numeric::Chain(BlockChainFactor::new(layout)),
+            Analysis::Sparse {
+                symbolic,
+                workspace,
+            } => Numeric::Sparse(SparseFactor::new(symbolic, *workspace)),
+        };
+        Self { numeric }
+    }
+
+    /// Factorises the matrix with `values` on `pattern` in place; fails if it is not positive definite.
+    pub fn factorize(
+        &mut self,
+        symbolic: &SymbolicFactor,
+        pattern: &Pattern,
+        values: &[f64],
+    ) -> Result<(), ModelError> {
+        match (&mut self.numeric, &symbolic.analysis) {
+            (Numeric::Chain(f), Analysis::Chain(layout)) => f.factorize(layout, values),
+            (Numeric::Sparse(f), Analysis::Sparse { symbolic, .. }) => {
+                f.factorize(symbolic, pattern, values)
+            }
+            _ => unreachable!("a factor is made for its own analysis"),
+        }
+    }
+
+    /// Solves A X = B in place for the columns of `rhs` (column-major, `n` rows each,
+    /// at most `MAX_RHS` columns).
+    pub fn solve_in_place(&mut self, symbolic: &SymbolicFactor, rhs: &mut [f64]) {
+        match (&mut self.numeric, &symbolic.analysis) {
+            (Numeric::Chain(f), Analysis::Chain(layout)) => {
+                let n = layout.dim();
+                for b in rhs.chunks_exact_mut(n) {
+                    f.solve_in_place(layout, b);
+                }
+            }
+            (Numeric::Sparse(f), Analysis::Sparse { symbolic, .. }) => {
+                f.solve_in_place(symbolic, rhs)
+            }
+            _ => unreachable!("a factor is made for its own analysis"),
+        }
+    }
+}
+
+/// faer's numeric factor of a general sparse pattern, with the solve's own layout of a
+/// simplicial L.
+struct SparseFactor {
     values: Vec<f64>,
     buffer: MemBuffer,
     /// Permuted right-hand side of the simplicial solve.
@@ -90,25 +178,24 @@ struct BelowDiagonal {
     row: usize,
 }
 
-impl std::fmt::Debug for CholeskyFactor {
+impl std::fmt::Debug for SparseFactor {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("CholeskyFactor")
+        f.debug_struct("SparseFactor")
             .field("factor_len", &self.values.len())
             .finish_non_exhaustive()
     }
 }
 
-impl CholeskyFactor {
-    /// Allocates an (unfactorised) factor for the given symbolic analysis.
-    pub fn new(symbolic: &SymbolicFactor) -> Self {
-        let n = symbolic.symbolic.nrows();
-        let width = match symbolic.symbolic.raw() {
+impl SparseFactor {
+    fn new(symbolic: &SymbolicCholesky<usize>, workspace: StackReq) -> Self {
+        let n = symbolic.nrows();
+        let width = match symbolic.raw() {
             SymbolicCholeskyRaw::Simplicial(l) => padded_width(l.col_ptr()),
             SymbolicCholeskyRaw::Supernodal(_) => 0,
         };
         Self {
-            values: vec![0.0; symbolic.factor_len()],
-            buffer: MemBuffer::new(symbolic.workspace),
+            values: vec![0.0; symbolic.len_val()],
+            buffer: MemBuffer::new(workspace),
             permuted: vec![0.0; n + 1],
             inverse_diagonal: vec![0.0; n],
             below_diagonal: vec![BelowDiagonal::default(); n * width],
@@ -116,16 +203,14 @@ impl CholeskyFactor {
         }
     }
 
-    /// Factorises the matrix with `values` on `pattern` in place; fails if it is not positive definite.
-    pub fn factorize(
+    fn factorize(
         &mut self,
-        symbolic: &SymbolicFactor,
+        symbolic: &SymbolicCholesky<usize>,
         pattern: &Pattern,
         values: &[f64],
     ) -> Result<(), ModelError> {
         let stack = MemStack::new(&mut self.buffer);
         symbolic
-            .symbolic
             .factorize_numeric_llt(
                 &mut self.values,
                 pattern.view(values),
@@ -141,23 +226,19 @@ impl CholeskyFactor {
                         .into(),
                 )
             })?;
-        if let SymbolicCholeskyRaw::Simplicial(l) = symbolic.symbolic.raw() {
+        if let SymbolicCholeskyRaw::Simplicial(l) = symbolic.raw() {
             self.keep_simplicial_layout(l.col_ptr(), l.row_idx());
         }
         Ok(())
     }
 
-    /// Solves A X = B in place for the columns of `rhs` (column-major, `n` rows each,
-    /// at most `MAX_RHS` columns).
-    pub fn solve_in_place(&mut self, symbolic: &SymbolicFactor, rhs: &mut [f64]) {
-        let n = symbolic.symbolic.nrows();
+    fn solve_in_place(&mut self, symbolic: &SymbolicCholesky<usize>, rhs: &mut [f64]) {
+        let n = symbolic.nrows();
         let ncols = rhs.len() / n;
         debug_assert!(ncols * n == rhs.len() && ncols <= MAX_RHS);
-        if let (SymbolicCholeskyRaw::Simplicial(_), Some(perm), 1..) = (
-            symbolic.symbolic.raw(),
-            symbolic.symbolic.perm(),
-            self.width,
-        ) {
+        if let (SymbolicCholeskyRaw::Simplicial(_), Some(perm), 1..) =
+            (symbolic.raw(), symbolic.perm(), self.width)
+        {
             let (forward, inverse) = perm.arrays();
             for b in rhs.chunks_mut(n) {
                 match self.width {
@@ -170,7 +251,7 @@ impl CholeskyFactor {
         }
         let stack = MemStack::new(&mut self.buffer);
         let rhs = MatMut::from_column_major_slice_mut(rhs, n, ncols);
-        LltRef::new(&symbolic.symbolic, &self.values).solve_in_place_with_conj(
+        LltRef::new(symbolic, &self.values).solve_in_place_with_conj(
             Conj::No,
             rhs,
             Par::Seq,
@@ -179,7 +260,7 @@ impl CholeskyFactor {
     }
 }
 
-impl CholeskyFactor {
+impl SparseFactor {
     /// Copies a simplicial L into the solve's layout: reciprocal diagonal, and the entries
     /// below it beside their rows in padded columns. Allocates only on the first factorisation.
     fn keep_simplicial_layout(&mut self, col_ptr: &[usize], row_idx: &[usize]) {
@@ -248,9 +329,10 @@ pub struct FactorisedMatrix {
 }
 
 impl FactorisedMatrix {
-    /// Analyses and factorises a symmetric positive definite matrix.
-    pub fn new(pattern: &Pattern, values: &[f64]) -> Result<Self, ModelError> {
-        let symbolic = SymbolicFactor::analyse(pattern)?;
+    /// Analyses and factorises a symmetric positive definite matrix on the free DOFs `dofs`
+    /// (see [`SymbolicFactor::analyse`]).
+    pub fn new(pattern: &Pattern, dofs: &[usize], values: &[f64]) -> Result<Self, ModelError> {
+        let symbolic = SymbolicFactor::analyse(pattern, dofs)?;
         let mut factor = CholeskyFactor::new(&symbolic);
         factor.factorize(&symbolic, pattern, values)?;
         Ok(Self {

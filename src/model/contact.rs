@@ -4,7 +4,9 @@
 //! In each element's local axes: axial u linear (1 - xi, xi); lateral v and vertical w Hermite
 //! cubics H1..H4 on the end displacements and slopes, with dv/dx = +theta_z and dw/dx = -theta_y.
 
-use nalgebra::{Matrix3, SMatrix, Vector3};
+#[cfg(test)]
+use nalgebra::SMatrix;
+use nalgebra::{Matrix3, Vector3};
 
 use super::error::ModelError;
 use super::frame::Frame;
@@ -38,6 +40,22 @@ struct LineElement {
     rotation: Matrix3<f64>,
     /// Free index of each of the 12 element DOFs.
     free: [Option<usize>; 12],
+    /// The global blocks of N for unit shape-function values, from the local axes r_0 (axial),
+    /// r_1, r_2 (the rows of the rotation): a node's translations carry the axial function
+    /// times r_0 r_0^T and the bending function times r_1 r_1^T + r_2 r_2^T, its rotations
+    /// the slope function times r_2 r_1^T - r_1 r_2^T (dv/dx = theta_z, dw/dx = -theta_y).
+    projections: [Matrix3<f64>; 3],
+}
+
+/// The three projections of [`LineElement::projections`] for local axes `rotation`.
+fn projections(rotation: &Matrix3<f64>) -> [Matrix3<f64>; 3] {
+    let r = |i: usize| rotation.row(i).transpose();
+    let outer = |i: usize, j: usize| r(i) * r(j).transpose();
+    [
+        outer(0, 0),
+        outer(1, 1) + outer(2, 2),
+        outer(2, 1) - outer(1, 2),
+    ]
 }
 
 /// A chain of collinear elements along which a point travels (the crane's top beam).
@@ -105,6 +123,7 @@ impl BeamLine {
                 length: fe.element.length,
                 rotation: fe.element.rotation,
                 free,
+                projections: projections(&fe.element.rotation),
             });
             start += fe.element.length;
         }
@@ -164,13 +183,20 @@ impl BeamLine {
     pub fn contact_point_in(&self, index: usize, s: f64) -> ContactPoint {
         let e = &self.elements[index];
         let xi = ((s - e.start) / e.length).clamp(0.0, 1.0);
-        let [n0, n1, n2] = local_shape_functions(xi, e.length);
-        // N_global = T^T N_local R, one 3 x 3 block per node translation or rotation triple.
-        let global = |n_local: &SMatrix<f64, 12, 3>| {
+        let (bending, axial) = hermite_values(xi, e.length);
+        let [along, across, turning] = &e.projections;
+        // N_global = T^T N_local R, one 3 x 3 block per node translation or rotation triple:
+        // R^T N_block R = sum of N_block(i, j) r_i r_j^T, the projections scaled.
+        let global = |derivative: usize| {
+            let (h, a) = (bending[derivative], axial[derivative]);
+            let blocks = [
+                along * a[0] + across * h[0],
+                turning * h[1],
+                along * a[1] + across * h[2],
+                turning * h[3],
+            ];
             let mut shape = PointShape::default();
-            for block in 0..4 {
-                let n_block: Matrix3<f64> =
-                    e.rotation.transpose() * n_local.fixed_view::<3, 3>(3 * block, 0) * e.rotation;
+            for (block, n_block) in blocks.iter().enumerate() {
                 for component in 0..3 {
                     let row = n_block.row(component).transpose();
                     if let Some(dof) = e.free[3 * block + component] {
@@ -185,19 +211,19 @@ impl BeamLine {
         ContactPoint {
             element: index,
             xi,
-            shape: global(&n0),
-            slope: global(&n1),
-            curvature: global(&n2),
+            shape: global(0),
+            slope: global(1),
+            curvature: global(2),
             rotation: e.rotation,
         }
     }
 }
 
-/// N, N' and N'' in local axes: row = local DOF (u v w thx thy thz per node), column = local
-/// displacement component (axial, v, w); derivatives along the element axis.
-fn local_shape_functions(xi: f64, l: f64) -> [SMatrix<f64, 12, 3>; 3] {
+/// The Hermite cubics H1..H4 on (w_a, slope_a, w_b, slope_b) and the linear axial functions
+/// on (u_a, u_b), with their first and second derivatives along the element (x = xi l):
+/// `[value, d/dx, d2/dx2]` of each.
+fn hermite_values(xi: f64, l: f64) -> ([[f64; 4]; 3], [[f64; 2]; 3]) {
     let (x2, x3) = (xi * xi, xi * xi * xi);
-    // Hermite cubics and their d/dx, d2/dx2 (x = xi l).
     let h = [
         1.0 - 3.0 * x2 + 2.0 * x3,
         l * (xi - 2.0 * x2 + x3),
@@ -217,8 +243,16 @@ fn local_shape_functions(xi: f64, l: f64) -> [SMatrix<f64, 12, 3>; 3] {
         (-2.0 + 6.0 * xi) / l,
     ];
     let axial = [[1.0 - xi, xi], [-1.0 / l, 1.0 / l], [0.0, 0.0]];
+    ([h, h1, h2], axial)
+}
+
+/// N, N' and N'' in local axes: row = local DOF (u v w thx thy thz per node), column = local
+/// displacement component (axial, v, w); derivatives along the element axis.
+#[cfg(test)]
+fn local_shape_functions(xi: f64, l: f64) -> [SMatrix<f64, 12, 3>; 3] {
+    let (bending, axial) = hermite_values(xi, l);
     let mut out = [SMatrix::<f64, 12, 3>::zeros(); 3];
-    for (k, hk) in [h, h1, h2].iter().enumerate() {
+    for (k, hk) in bending.iter().enumerate() {
         let n = &mut out[k];
         n[(0, 0)] = axial[k][0];
         n[(6, 0)] = axial[k][1];
@@ -251,6 +285,32 @@ mod tests {
         assert!((n0[(8, 2)] - 1.0).abs() < 1e-15);
         assert!((n1[(10, 2)] + 1.0).abs() < 1e-15);
         assert!(n0[(2, 2)].abs() < 1e-15);
+    }
+
+    #[test]
+    fn projections_give_the_rotated_local_blocks() {
+        // R^T N_block R for a skew element (any orientation) against the projections scaled
+        // by the shape-function values, for every block and derivative.
+        let rotation = *nalgebra::Rotation3::from_euler_angles(0.3, -0.7, 1.1).matrix();
+        let [along, across, turning] = projections(&rotation);
+        let (l, xi) = (0.6, 0.37);
+        let (bending, axial) = hermite_values(xi, l);
+        for (k, n) in local_shape_functions(xi, l).iter().enumerate() {
+            let (h, a) = (bending[k], axial[k]);
+            let expected = [
+                along * a[0] + across * h[0],
+                turning * h[1],
+                along * a[1] + across * h[2],
+                turning * h[3],
+            ];
+            for (block, projected) in expected.iter().enumerate() {
+                let direct = rotation.transpose() * n.fixed_view::<3, 3>(3 * block, 0) * rotation;
+                assert!(
+                    (direct - projected).abs().max() < 1e-14,
+                    "block {block}, N^({k})"
+                );
+            }
+        }
     }
 
     #[test]

@@ -479,8 +479,7 @@ impl Crane {
     fn check_finite(&self) -> Result<(), ModelError> {
         let s = &self.state;
         let q = &s.structure;
-        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
-        if !(finite(&q.q) && finite(&q.q_d) && finite(&q.q_dd)) {
+        if !(all_finite(&q.q) && all_finite(&q.q_d) && all_finite(&q.q_dd)) {
             return Err(ModelError::NonFinite("structural displacement".into()));
         }
         if !(s.contact_acceleration.iter().all(|x| x.is_finite()) && s.swing.is_finite()) {
@@ -679,4 +678,39 @@ fn structural_mass(frame: &Frame) -> f64 {
         .iter()
         .map(|e| e.element.material.density * e.element.section.area * e.element.length)
         .sum()
+}
+
+/// True when no value is NaN or infinite: x * 0 is zero exactly when x is finite, and the
+/// products summed in four independent lanes vectorise (a short-circuiting search does not).
+fn all_finite(values: &[f64]) -> bool {
+    let (chunks, rest) = values.as_chunks::<4>();
+    let mut lanes = [0.0; 4];
+    for chunk in chunks {
+        for (lane, x) in lanes.iter_mut().zip(chunk) {
+            *lane += x * 0.0;
+        }
+    }
+    lanes.iter().chain(rest).all(|x| x.is_finite())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::all_finite;
+
+    #[test]
+    fn all_finite_finds_every_non_finite_value_wherever_it_is() {
+        // In the four-lane chunks and in the remainder, and next to huge finite values
+        // (whose products with zero must not overflow into a false alarm).
+        let mut v = vec![f64::MAX; 11];
+        assert!(all_finite(&v));
+        for i in 0..v.len() {
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                let keep = v[i];
+                v[i] = bad;
+                assert!(!all_finite(&v), "{bad} at {i}");
+                v[i] = keep;
+            }
+        }
+        assert!(all_finite(&[]));
+    }
 }

@@ -1,11 +1,13 @@
 //! The physics of the crane, free of FMI: plain structs, SI units, `Result` errors.
 //!
 //! Structure (finite elements): [`section`], [`element`], [`frame`], [`assembly`],
-//! [`structures`]; linear algebra: [`sparse`], [`cholesky`]; dynamics: [`modal`], [`damping`],
+//! [`structures`]; linear algebra: [`sparse`], [`cholesky`],
+//! [`block_chain`]; dynamics: [`modal`], [`damping`],
 //! [`newmark`]; the moving contact: [`point`], [`contact`]; statics: [`statics`];
 //! the coupled crane: [`parameters`], [`crane`], [`outputs`].
 
 pub mod assembly;
+pub mod block_chain;
 pub mod cholesky;
 pub mod contact;
 pub mod coupling;

@@ -57,7 +57,8 @@ pub fn lowest_modes(matrices: &StructuralMatrices, count: usize) -> Result<Modes
             format!("1 to the number of free DOFs ({n})"),
         ));
     }
-    let mut stiffness = FactorisedMatrix::new(&matrices.pattern, &matrices.stiffness)?;
+    let mut stiffness =
+        FactorisedMatrix::new(&matrices.pattern, &matrices.dofs, &matrices.stiffness)?;
     let q = n.min((2 * count).max(count + 8));
     let mut x = starting_subspace(n, q);
     let mut y = Mat::<f64>::zeros(n, q);

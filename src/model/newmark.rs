@@ -12,11 +12,12 @@ use std::sync::Arc;
 use nalgebra::{Matrix3, Vector3};
 
 use super::assembly::StructuralMatrices;
+use super::block_chain::{BlockChainLayout, BlockChainPair};
 use super::cholesky::{CholeskyFactor, SymbolicFactor, MAX_RHS};
 use super::damping::Rayleigh;
 use super::error::ModelError;
 use super::point::PointShape;
-use super::sparse::PairedEntry;
+use super::sparse::{PairedEntry, Pattern};
 
 /// Newmark's parameters; the default is the average-acceleration rule (gamma 1/2, beta 1/4).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -290,6 +291,40 @@ impl LowRankSolve {
     }
 }
 
+/// M and K side by side for the one product of a step, `out += M x + K y`: as 3 × 3 blocks
+/// when the structure is a planar block chain, else as paired entries of the sparse pattern.
+#[derive(Debug)]
+enum MassStiffness {
+    Sparse(Vec<PairedEntry>),
+    Chain(BlockChainPair),
+}
+
+impl MassStiffness {
+    fn new(matrices: &StructuralMatrices, chain: Option<&BlockChainLayout>) -> Self {
+        let (m, k) = (&matrices.mass, &matrices.stiffness);
+        match chain {
+            Some(layout) => Self::Chain(BlockChainPair::new(layout, m, k)),
+            None => Self::Sparse(matrices.pattern.pair(m, k)),
+        }
+    }
+
+    /// out += M x + K y.
+    fn mul_vec_add(
+        &mut self,
+        pattern: &Pattern,
+        chain: Option<&BlockChainLayout>,
+        x: &[f64],
+        y: &[f64],
+        out: &mut [f64],
+    ) {
+        match (self, chain) {
+            (Self::Chain(pair), Some(layout)) => pair.mul_vec_add(layout, x, y, out),
+            (Self::Sparse(pair), _) => pattern.mul_vec_add_pair(pair, x, y, out),
+            (Self::Chain(_), None) => unreachable!("a block product has its chain"),
+        }
+    }
+}
+
 /// A factor of K_eff for one step length, remembered for reuse.
 #[derive(Debug)]
 struct CachedFactor {
@@ -322,11 +357,13 @@ pub struct Newmark {
     a_star: Vec<f64>,
     /// Velocity predictor V* = c1 q + c4 q_d + c5 q_dd, with q_d(n+1) = c1 q(n+1) - V*.
     v_star: Vec<f64>,
-    /// (M_ij, K_ij) side by side on the pattern, for the one product of a step.
-    mass_stiffness: Vec<PairedEntry>,
-    /// What M and K multiply, per DOF side by side: (A* + alpha_M V*, beta_K V*) in a step,
-    /// (-alpha_M q_d, -(q + beta_K q_d)) in the equilibrium residual at a forcing jump.
-    inertia_damping: Vec<[f64; 2]>,
+    /// M and K side by side, for the one product of a step.
+    mass_stiffness: MassStiffness,
+    /// What M multiplies: A* + alpha_M V* in a step, -alpha_M q_d in the equilibrium residual
+    /// at a forcing jump.
+    mass_multiplicand: Vec<f64>,
+    /// What K multiplies: beta_K V* in a step, -(q + beta_K q_d) in the equilibrium residual.
+    stiffness_multiplicand: Vec<f64>,
     /// Step lengths this close (relative) to it use its factor: master step jitter.
     nominal_dt: f64,
     b: Vec<f64>,
@@ -347,7 +384,7 @@ impl Newmark {
         params: NewmarkParameters,
     ) -> Result<Self, ModelError> {
         let n = matrices.dim();
-        let symbolic = SymbolicFactor::analyse(&matrices.pattern)?;
+        let symbolic = SymbolicFactor::analyse(&matrices.pattern, &matrices.dofs)?;
         let mut mass_factor = CholeskyFactor::new(&symbolic);
         mass_factor.factorize(&symbolic, &matrices.pattern, &matrices.mass)?;
         let factors = (0..FACTOR_CACHE)
@@ -358,7 +395,7 @@ impl Newmark {
                 factor: CholeskyFactor::new(&symbolic),
             })
             .collect();
-        let mass_stiffness = matrices.pattern.pair(&matrices.mass, &matrices.stiffness);
+        let mass_stiffness = MassStiffness::new(&matrices, symbolic.block_chain());
         Ok(Self {
             effective: vec![0.0; matrices.pattern.nnz()],
             mass_stiffness,
@@ -372,7 +409,8 @@ impl Newmark {
             a_star: vec![0.0; n],
             v_star: vec![0.0; n],
             b: vec![0.0; n],
-            inertia_damping: vec![[0.0; 2]; n],
+            mass_multiplicand: vec![0.0; n],
+            stiffness_multiplicand: vec![0.0; n],
             nominal_dt: f64::NAN,
             solve: LowRankSolve::new(n),
             influence: InfluenceColumns::new(n),
@@ -472,21 +510,21 @@ impl Newmark {
         // b = f + M (A* + alpha_M V*) + K (beta_K V*): the load, inertia and damping parts.
         let beta_k = self.damping.beta_k;
         let predictors = self.a_star.iter_mut().zip(self.v_star.iter_mut());
+        let multiplicands = self
+            .mass_multiplicand
+            .iter_mut()
+            .zip(self.stiffness_multiplicand.iter_mut());
         let state_now = state.q.iter().zip(&state.q_d).zip(&state.q_dd);
-        for (((a_star, v_star), multiplied), ((&q, &v), &a)) in predictors
-            .zip(self.inertia_damping.iter_mut())
-            .zip(state_now)
+        for (((a_star, v_star), (m_x, k_x)), ((&q, &v), &a)) in
+            predictors.zip(multiplicands).zip(state_now)
         {
             *a_star = c0 * q + c2 * v + c3 * a;
             *v_star = c1 * q + c4 * v + c5 * a;
-            *multiplied = [*a_star + alpha_m * *v_star, beta_k * *v_star];
+            *m_x = *a_star + alpha_m * *v_star;
+            *k_x = beta_k * *v_star;
         }
         self.b.copy_from_slice(load);
-        self.matrices.pattern.mul_vec_add_pair(
-            &self.mass_stiffness,
-            &self.inertia_damping,
-            &mut self.b,
-        );
+        self.add_mass_stiffness_product();
 
         let coupling = match point {
             Some(shape) => self.coupling_for(slot, shape),
@@ -498,6 +536,17 @@ impl Newmark {
         self.solve.finish_solve(&self.influence);
         self.dt = dt;
         Ok(())
+    }
+
+    /// b += M x_M + K x_K with the multiplicands in place.
+    fn add_mass_stiffness_product(&mut self) {
+        self.mass_stiffness.mul_vec_add(
+            &self.matrices.pattern,
+            self.symbolic.block_chain(),
+            &self.mass_multiplicand,
+            &self.stiffness_multiplicand,
+            &mut self.b,
+        );
     }
 
     /// Influence columns for the point's DOFs under the factor in `slot`, built on a miss.
@@ -599,19 +648,16 @@ impl Newmark {
     ) -> PointResponse {
         let Rayleigh { alpha_m, beta_k } = self.damping;
         // b = load - M (alpha_M q_d) - K (q + beta_K q_d), in one product over (M, K) pairs.
-        for (w, (&q, &v)) in self
-            .inertia_damping
+        let multiplicands = self
+            .mass_multiplicand
             .iter_mut()
-            .zip(state.q.iter().zip(&state.q_d))
-        {
-            *w = [-alpha_m * v, -(q + beta_k * v)];
+            .zip(self.stiffness_multiplicand.iter_mut());
+        for ((m_x, k_x), (&q, &v)) in multiplicands.zip(state.q.iter().zip(&state.q_d)) {
+            *m_x = -alpha_m * v;
+            *k_x = -(q + beta_k * v);
         }
         self.b.copy_from_slice(load);
-        self.matrices.pattern.mul_vec_add_pair(
-            &self.mass_stiffness,
-            &self.inertia_damping,
-            &mut self.b,
-        );
+        self.add_mass_stiffness_product();
         // M's factor never changes: its influence columns stay valid while the point stays in
         // one element, so a forcing jump costs one solve (input mode has one every step).
         let coupling = point.map_or(Coupling::None, |p| {

@@ -106,17 +106,15 @@ impl Pattern {
             .collect()
     }
 
-    /// out += A x + B y for two symmetric matrices paired on this pattern, with
-    /// `xy[i] = [x_i, y_i]`. By symmetry column c is row c, so each output entry is one
-    /// gathered dot product kept in registers.
-    pub fn mul_vec_add_pair(&self, pair: &[PairedEntry], xy: &[[f64; 2]], out: &mut [f64]) {
+    /// out += A x + B y for two symmetric matrices paired on this pattern. By symmetry
+    /// column c is row c, so each output entry is one gathered dot product kept in registers.
+    pub fn mul_vec_add_pair(&self, pair: &[PairedEntry], x: &[f64], y: &[f64], out: &mut [f64]) {
         debug_assert!(pair.len() == self.nnz());
         for (o, range) in out.iter_mut().zip(self.col_ptr.windows(2)) {
             let mut sum = [0.0; 2];
             for e in &pair[range[0]..range[1]] {
-                let p = xy[e.row];
-                sum[0] += e.values[0] * p[0];
-                sum[1] += e.values[1] * p[1];
+                sum[0] += e.values[0] * x[e.row];
+                sum[1] += e.values[1] * y[e.row];
             }
             *o += sum[0] + sum[1];
         }

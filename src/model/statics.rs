@@ -19,7 +19,8 @@ pub fn solve_static(
     matrices: &StructuralMatrices,
     load: &[f64],
 ) -> Result<StaticSolution, ModelError> {
-    let mut stiffness = FactorisedMatrix::new(&matrices.pattern, &matrices.stiffness)?;
+    let mut stiffness =
+        FactorisedMatrix::new(&matrices.pattern, &matrices.dofs, &matrices.stiffness)?;
     let mut q = stiffness.solve(load);
     // Iterative refinement: stiff members (large EA/l next to small EI/l^3) make K ill
     // conditioned; two residual corrections recover the digits the factorisation lost.
