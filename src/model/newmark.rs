@@ -226,9 +226,9 @@ impl LowRankSolve {
         }
     }
 
-    /// Loads b as the right-hand side.
-    fn load(&mut self, b: &[f64], shape: Option<&PointShape>, coupling: Coupling) {
-        self.columns.copy_from_slice(b);
+    /// Takes b as the right-hand side, leaving the old one in its place as scratch.
+    fn load(&mut self, b: &mut Vec<f64>, shape: Option<&PointShape>, coupling: Coupling) {
+        std::mem::swap(&mut self.columns, b);
         self.coupling = if shape.is_some() {
             coupling
         } else {
@@ -274,20 +274,41 @@ impl LowRankSolve {
         (p, h - w * p)
     }
 
-    /// x = x0 + Z f.
+    /// x = x0 + Z f: the influence columns of the point's DOFs added four at a time, in the
+    /// shape's order (each x_i sums its terms in the same order as one column after another).
     fn solution_into(&self, f: &Vector3<f64>, influence: &InfluenceColumns, x: &mut [f64]) {
         let n = self.n;
         x.copy_from_slice(&self.columns[..n]);
-        match self.coupling {
-            Coupling::None => {}
-            Coupling::Cached => {
-                for (d, row) in self.shape.entries() {
-                    let c = row.dot(f);
-                    let g = &influence.columns[influence.index(d) * n..][..n];
-                    x.iter_mut().zip(g).for_each(|(xi, gi)| *xi += c * gi);
-                }
+        if self.coupling == Coupling::None {
+            return;
+        }
+        let mut terms = self.shape.entries().map(|(d, row)| {
+            (
+                row.dot(f),
+                &influence.columns[influence.index(d) * n..][..n],
+            )
+        });
+        loop {
+            match [terms.next(), terms.next(), terms.next(), terms.next()] {
+                [Some(a), Some(b), Some(c), Some(d)] => add_columns(x, [a, b, c, d]),
+                [Some(a), Some(b), Some(c), None] => return add_columns(x, [a, b, c]),
+                [Some(a), Some(b), None, _] => return add_columns(x, [a, b]),
+                [Some(a), None, ..] => return add_columns(x, [a]),
+                _ => return,
             }
         }
+    }
+}
+
+/// x += c_1 g_1 + ... + c_K g_K, added in that order, in one pass over x.
+fn add_columns<const K: usize>(x: &mut [f64], terms: [(f64, &[f64]); K]) {
+    assert!(terms.iter().all(|(_, g)| g.len() == x.len()));
+    for (i, xi) in x.iter_mut().enumerate() {
+        let mut sum = *xi;
+        for (c, g) in &terms {
+            sum += c * g[i];
+        }
+        *xi = sum;
     }
 }
 
@@ -530,7 +551,7 @@ impl Newmark {
             Some(shape) => self.coupling_for(slot, shape),
             None => Coupling::None,
         };
-        self.solve.load(&self.b, point, coupling);
+        self.solve.load(&mut self.b, point, coupling);
         let factor = &mut self.factors[slot].factor;
         factor.solve_in_place(&self.symbolic, self.solve.rhs_mut());
         self.solve.finish_solve(&self.influence);
@@ -664,7 +685,7 @@ impl Newmark {
             self.mass_influence
                 .refresh(MASS_FACTOR_KEY, p.0, &mut self.mass_factor, &self.symbolic)
         });
-        self.solve.load(&self.b, point.map(|p| p.0), coupling);
+        self.solve.load(&mut self.b, point.map(|p| p.0), coupling);
         self.mass_factor
             .solve_in_place(&self.symbolic, self.solve.rhs_mut());
         self.solve.finish_solve(&self.mass_influence);

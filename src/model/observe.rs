@@ -264,39 +264,42 @@ impl Crane {
         -f.trolley.velocity * s.contact_force.dot(&tangent) - self.tension(&cable) * cable.rate
     }
 
-    /// Sum of both base reactions: restrained rows of K q + C q_d + M (q_dd + r_Y a_G).
+    /// Sum of both base reactions: restrained rows of K q + C q_d + M (q_dd + r_Y a_G), the
+    /// gantry's part a_G (M_rf r_f + M_rr r_r) from the reactions per unit gantry acceleration.
     fn base_reactions(&mut self) -> [f64; 3] {
         let st = &self.structure;
         let q = &self.state.structure;
         let a_g = self.state.forcing.gantry.acceleration;
         let damping = self.damping();
-        let work = &mut self.reaction_work;
-        let a_free = q.q_dd.iter().zip(&st.r_free).map(|(a, r)| a + r * a_g);
-        work.a_free.clear();
-        work.a_free.extend(a_free);
-        work.a_restrained.clear();
-        work.a_restrained
-            .extend(st.r_restrained.iter().map(|r| r * a_g));
         let supports = &st.matrices.supports;
-        work.reactions.resize(supports.len(), 0.0);
-        supports.reactions(
-            &q.q,
-            &q.q_d,
-            &work.a_free,
-            &work.a_restrained,
-            damping,
-            &mut work.reactions,
-        );
+        let work = &mut self.reaction_work;
+        if work.per_gantry_acceleration.len() != supports.len() {
+            let still = vec![0.0; q.q.len()];
+            work.restrained_at_rest = vec![0.0; supports.len()];
+            work.per_gantry_acceleration = vec![0.0; supports.len()];
+            work.reactions = vec![0.0; supports.len()];
+            let (a_f, a_r) = (&st.r_free, &st.r_restrained);
+            let unit = &mut work.per_gantry_acceleration;
+            supports.reactions(&still, &still, a_f, a_r, damping, unit);
+        }
+        let at_rest = &work.restrained_at_rest;
+        supports.reactions(&q.q, &q.q_d, &q.q_dd, at_rest, damping, &mut work.reactions);
+        let unit = &work.per_gantry_acceleration;
+        for (r, u) in work.reactions.iter_mut().zip(unit) {
+            *r += a_g * u;
+        }
         supports.resultant_force(&work.reactions)
     }
 }
 
-/// Buffers of the support reactions, kept so that outputs are computed without allocating.
+/// Buffers of the support reactions, kept so that outputs are computed without allocating
+/// (sized at the first evaluation).
 #[derive(Clone, Debug, Default)]
 pub(super) struct ReactionWork {
-    /// Accelerations of the free and restrained DOFs in the inertial frame.
-    a_free: Vec<f64>,
-    a_restrained: Vec<f64>,
+    /// Zero accelerations of the restrained DOFs relative to the base.
+    restrained_at_rest: Vec<f64>,
+    /// Reactions per unit gantry acceleration of the undeformed frame, M_rf r_f + M_rr r_r.
+    per_gantry_acceleration: Vec<f64>,
     reactions: Vec<f64>,
 }
 
@@ -305,6 +308,16 @@ fn swing_period(cable: &Cable, gravity: f64) -> f64 {
     2.0 * std::f64::consts::PI * (cable.length / gravity).sqrt()
 }
 
+/// a . b, summed in four independent lanes: a single running sum is one chain of dependent
+/// additions, four of them vectorise.
 fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
+    let ((a4, a_rest), (b4, b_rest)) = (a.as_chunks::<4>(), b.as_chunks::<4>());
+    let mut lanes = [0.0; 4];
+    for (x, y) in a4.iter().zip(b4) {
+        for (lane, (x, y)) in lanes.iter_mut().zip(x.iter().zip(y)) {
+            *lane += x * y;
+        }
+    }
+    let rest: f64 = a_rest.iter().zip(b_rest).map(|(x, y)| x * y).sum();
+    (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]) + rest
 }
