@@ -84,6 +84,31 @@ pub struct ContactPoint {
     pub rotation: Matrix3<f64>,
 }
 
+/// The last contact point evaluated, kept while the point stays where it is: the end of a
+/// step and the outputs after it ask for the same one. A pure function of its key, so it
+/// needs no part in the saved state.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct LastContact {
+    /// Element index and the bits of s.
+    key: Option<(usize, u64)>,
+    point: Option<ContactPoint>,
+}
+
+impl LastContact {
+    /// [`BeamLine::contact_point_in`], evaluated only when element or position changed.
+    pub fn at(&mut self, line: &BeamLine, index: usize, s: f64) -> ContactPoint {
+        let key = Some((index, s.to_bits()));
+        match self.point {
+            Some(point) if self.key == key => point,
+            _ => {
+                let point = line.contact_point_in(index, s);
+                (self.key, self.point) = (key, Some(point));
+                point
+            }
+        }
+    }
+}
+
 impl BeamLine {
     /// The line through the given elements, which must be consecutive and collinear
     /// (each starting where the previous one ends).

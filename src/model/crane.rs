@@ -14,7 +14,7 @@ use std::sync::Arc;
 use nalgebra::Vector3;
 
 use super::assembly::StructuralMatrices;
-use super::contact::{BeamLine, ContactPoint, Travel};
+use super::contact::{BeamLine, ContactPoint, LastContact, Travel};
 use super::coupling::{CarriageMotion, ContactDeformation, ContactLoad};
 use super::damping::Rayleigh;
 use super::error::ModelError;
@@ -65,6 +65,7 @@ pub struct Crane {
     /// The state before the communication step in progress, put back if the step fails.
     backup: CraneSnapshot,
     pub(super) reaction_work: ReactionWork,
+    pub(super) last_contact: LastContact,
     events: Vec<ModelEvent>,
     external: Vec<f64>,
     cuts: Vec<f64>,
@@ -150,6 +151,7 @@ impl Crane {
             load,
             backup: state.clone(),
             reaction_work: ReactionWork::default(),
+            last_contact: LastContact::default(),
             state,
             events: Vec::new(),
             external: vec![0.0; n],
@@ -405,9 +407,8 @@ impl Crane {
         }
         let end = self.forcing(tb, mid);
         let cp = self
-            .structure
-            .line
-            .contact_point_in(start.element, end.trolley.position);
+            .last_contact
+            .at(&self.structure.line, start.element, end.trolley.position);
         self.free_load(end.gantry.acceleration);
         self.newmark
             .prepare(&self.state.structure, dt, &self.external, Some(&cp.shape))?;

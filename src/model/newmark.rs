@@ -113,10 +113,13 @@ impl InfluenceColumns {
 
     /// True when the columns are for this factor and cover every DOF of the shape.
     fn covers(&self, key: (usize, u64), shape: &PointShape) -> bool {
-        self.key == Some(key)
-            && shape
-                .entries()
-                .all(|(d, _)| self.dofs[..self.len].contains(&d))
+        if self.key != Some(key) {
+            return false;
+        }
+        let cached = &self.dofs[..self.len];
+        // Usually the same DOFs in the same order (the same element); else any subset.
+        shape.entries().map(|(d, _)| d).eq(cached.iter().copied())
+            || shape.entries().all(|(d, _)| cached.contains(&d))
     }
 
     /// Makes the columns those of `key`'s factor for the shape's DOFs, solving for them on a
@@ -251,12 +254,11 @@ impl LowRankSolve {
         let s = match self.coupling {
             Coupling::None => return,
             Coupling::Cached => {
+                // S = sum over the point's DOFs j of (N^T g_j) n_j^T.
                 let mut s = Matrix3::zeros();
                 for (dj, nj) in self.shape.entries() {
                     let g = &influence.columns[influence.index(dj) * n..][..n];
-                    for (di, ni) in self.shape.entries() {
-                        s += ni * nj.transpose() * g[di];
-                    }
+                    s += self.shape.interpolate(g) * nj.transpose();
                 }
                 s
             }

@@ -160,10 +160,8 @@ impl Crane {
         let m_t = self.load.trolley_mass;
         let st = &self.structure;
         let q = &s.structure;
-        let cp = st.line.contact_point_in(
-            f.element.min(st.line.element_count() - 1),
-            f.trolley.position,
-        );
+        let element = f.element.min(st.line.element_count() - 1);
+        let cp = self.last_contact.at(&st.line, element, f.trolley.position);
         let u_c = cp.shape.interpolate(&q.q);
         let base = Vector3::new(0.0, f.gantry.position, 0.0);
         let contact = st.line.position(f.trolley.position) + base + u_c;
