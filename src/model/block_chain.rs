@@ -199,21 +199,42 @@ impl BlockChainLayout {
     }
 }
 
-/// The numeric factor L of a block-tridiagonal matrix on a [`BlockChainLayout`]:
-/// `L_bb` (lower triangular, its diagonal stored as reciprocals) and `L_(b+1)b`.
+/// The numeric factor L of a block-tridiagonal matrix on a [`BlockChainLayout`], kept in the
+/// form its solve runs fastest in: per node, L_bb^-1 and the couplings to the neighbours
+/// premultiplied by it, so that the chain through the nodes carries one 3 × 3 product per
+/// node each way (the substitutions inside a node are off that chain).
 #[derive(Clone, Debug)]
 pub struct BlockChainFactor {
+    nodes: Vec<FactorNode>,
+    /// Factorisation scratch: A_bb and A_(b+1)b, then L_bb and L_(b+1)b.
     diagonal: Vec<Block>,
     below: Vec<Block>,
     /// The right-hand side in slot order, for layouts that are not the identity.
     work: Vec<NodeVector>,
 }
 
+/// One node of a [`BlockChainFactor`].
+#[derive(Clone, Copy, Debug)]
+struct FactorNode {
+    /// L_bb^-1 (lower triangular).
+    inverse: Block,
+    /// E_b = L_bb^-1 L_b(b-1): forward, y_b = L_bb^-1 x_b - E_b y_(b-1).
+    from_previous: Block,
+    /// F_b = L_bb^-T L_(b+1)b^T: backward, x_b = L_bb^-T y_b - F_b x_(b+1).
+    from_next: Block,
+}
+
 impl BlockChainFactor {
     /// Storage for a factor on `layout`.
     pub fn new(layout: &BlockChainLayout) -> Self {
         let b = layout.blocks;
+        let node = FactorNode {
+            inverse: ZERO_BLOCK,
+            from_previous: ZERO_BLOCK,
+            from_next: ZERO_BLOCK,
+        };
         Self {
+            nodes: vec![node; b],
             diagonal: vec![ZERO_BLOCK; b],
             below: vec![ZERO_BLOCK; b],
             work: vec![[ZERO; 3]; b],
@@ -242,29 +263,38 @@ impl BlockChainFactor {
             *c = right_solve_transposed(c, d);
             coupling = *c;
         }
+        let previous = std::iter::once(&ZERO_BLOCK).chain(&self.below);
+        let factor = self.diagonal.iter().zip(&self.below).zip(previous);
+        for (node, ((l, c), c_previous)) in self.nodes.iter_mut().zip(factor) {
+            let inverse = inverse_lower(l);
+            *node = FactorNode {
+                inverse,
+                from_previous: mul_blocks(&inverse, c_previous),
+                from_next: mul_blocks(&transpose(&inverse), &transpose(c)),
+            };
+        }
         Ok(())
     }
 
     /// Solves A x = b in place for one right-hand side in free-DOF order.
     pub fn solve_in_place(&mut self, layout: &BlockChainLayout, rhs: &mut [f64]) {
-        let (diagonal, below) = (&self.diagonal, &self.below);
-        layout.update(rhs, &mut self.work, |x| solve_nodes(diagonal, below, x));
+        let nodes = &self.nodes;
+        layout.update(rhs, &mut self.work, |x| solve_nodes(nodes, x));
     }
 }
 
 /// L^-T L^-1 x for x in slot order, node by node: forward through the chain, then back.
-fn solve_nodes(diagonal: &[Block], below: &[Block], x: &mut [NodeVector]) {
+fn solve_nodes(nodes: &[FactorNode], x: &mut [NodeVector]) {
     let mut previous = [ZERO; 3];
-    let couplings = std::iter::once(&ZERO_BLOCK).chain(below);
-    for ((xb, l), c) in x.iter_mut().zip(diagonal).zip(couplings) {
-        let r = sub(xb, &mul_block(c, &previous));
-        previous = forward_3x3(l, &r);
+    for (xb, node) in x.iter_mut().zip(nodes) {
+        let own = mul_block(&node.inverse, xb);
+        previous = sub(&own, &mul_block(&node.from_previous, &previous));
         *xb = previous;
     }
     let mut next = [ZERO; 3];
-    for ((xb, l), c) in x.iter_mut().zip(diagonal).zip(below).rev() {
-        let r = sub(xb, &mul_block_transposed(c, &next));
-        next = backward_3x3(l, &r);
+    for (xb, node) in x.iter_mut().zip(nodes).rev() {
+        let own = mul_block_transposed(&node.inverse, xb);
+        next = sub(&own, &mul_block(&node.from_next, &next));
         *xb = next;
     }
 }
@@ -439,26 +469,29 @@ fn right_solve_transposed(b: &Block, l: &Block) -> Block {
     x
 }
 
-/// y with L y = r (L lower, reciprocal diagonal).
-fn forward_3x3(l: &Block, r: &NodeVector) -> NodeVector {
-    let y0 = mul(r[0], l[0][0]);
-    let y1 = mul(minus_product(r[1], l[1][0], y0), l[1][1]);
-    let y2 = mul(
-        minus_product(minus_product(r[2], l[2][0], y0), l[2][1], y1),
-        l[2][2],
-    );
-    [y0, y1, y2]
+/// L^-1 of a lower triangular block with reciprocal diagonal d: row by row,
+/// (L^-1)_ij = -d_i sum_{j <= k < i} L_ik (L^-1)_kj.
+fn inverse_lower(l: &Block) -> Block {
+    let mut inverse = ZERO_BLOCK;
+    for i in 0..3 {
+        inverse[i][i] = l[i][i];
+        for j in 0..i {
+            let column: [Lanes; 3] = std::array::from_fn(|k| inverse[k][j]);
+            let sum = dot_from(ZERO, &l[i][j..i], &column[j..i]);
+            inverse[i][j] = mul(sum, l[i][i]);
+        }
+    }
+    inverse
 }
 
-/// x with L^T x = r (L lower, reciprocal diagonal).
-fn backward_3x3(l: &Block, r: &NodeVector) -> NodeVector {
-    let x2 = mul(r[2], l[2][2]);
-    let x1 = mul(minus_product(r[1], l[2][1], x2), l[1][1]);
-    let x0 = mul(
-        minus_product(minus_product(r[0], l[1][0], x1), l[2][0], x2),
-        l[0][0],
-    );
-    [x0, x1, x2]
+/// A B.
+fn mul_blocks(a: &Block, b: &Block) -> Block {
+    let bt = transpose(b);
+    std::array::from_fn(|i| std::array::from_fn(|j| minus(ZERO, dot_from(ZERO, &a[i], &bt[j]))))
+}
+
+fn transpose(a: &Block) -> Block {
+    std::array::from_fn(|i| std::array::from_fn(|j| a[j][i]))
 }
 
 #[cfg(test)]
