@@ -1,6 +1,9 @@
-//! One drive axis (trolley along the beam, or gantry along the rails): a trapezoidal move
-//! profile, shaped by an input shaper, followed by a PI speed controller with acceleration
-//! feed-forward and load compensation, through a first-order drive lag with a force limit.
+//! One drive axis (trolley along the beam, gantry along the rails, or hoist along the cable):
+//! a trapezoidal move profile, shaped by an input shaper (trolley and gantry), followed by a
+//! PI speed controller with acceleration feed-forward and load compensation, through a
+//! first-order drive lag with a force limit. For the hoist the position is the cable length
+//! r (+ lowering), the driven mass the payload and the load `-W`, the payload's pull along
+//! the cable (filtered: `load_tau`), so that the command is `r'' = (W - F_rope) / m_P`.
 //!
 //! Equations (t from the start of the experiment, one axis):
 //!
@@ -21,6 +24,8 @@
 //!   then reports the drive force `m a_cX - T_X = F` (plus `m` times the frame's own
 //!   acceleration at the trolley, which this drive model neglects, and the change of the
 //!   cable force over one communication step).
+
+use crate::shaper::Tap;
 
 /// A move profile: trapezoid (or triangle) in speed.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -94,6 +99,10 @@ pub struct AxisParameters {
     pub tau: f64,
     /// The drive's force limit [N].
     pub force_max: f64,
+    /// Time constant of a first-order filter on the measured load [s]; 0 for none (the
+    /// hoist's load carries the frame's vertical acceleration at the trolley, which answers
+    /// the hoist's command within a communication step: unfiltered, that loop can diverge).
+    pub load_tau: f64,
 }
 
 /// What the crane reports about this axis (inputs, held over a communication step).
@@ -114,21 +123,23 @@ pub struct AxisState {
     pub force: f64,
     /// The force demanded before the limit [N].
     pub demand: f64,
-    /// The load force used over the last step [N].
+    /// The load force used over the last step [N] (after the filter, if any).
     pub load: f64,
     /// Where the axis started [m] (the reference position is relative to it).
     pub origin: f64,
 }
 
 impl AxisParameters {
-    /// The reference (position, speed, acceleration) at `t`, through the impulses.
-    pub fn reference(&self, impulses: &[(f64, f64)], origin: f64, t: f64) -> (f64, f64, f64) {
+    /// The reference (position, speed, acceleration) through the shaper's taps (seen at the
+    /// time the reference is wanted for): `s_r = origin + sum A s_p(u)`,
+    /// `v_r = sum A v_p(u) u'`, `a_r = sum A (a_p(u) u'^2 + v_p(u) u'')`.
+    pub fn reference(&self, taps: &[Tap], origin: f64) -> (f64, f64, f64) {
         let (mut s, mut v, mut a) = (origin, 0.0, 0.0);
-        for &(amp, delay) in impulses {
-            let (ds, dv, da) = self.profile.at(t - delay);
-            s += amp * ds;
-            v += amp * dv;
-            a += amp * da;
+        for tap in taps {
+            let (ds, dv, da) = self.profile.at(tap.time);
+            s += tap.amplitude * ds;
+            v += tap.amplitude * dv * tap.rate;
+            a += tap.amplitude * (da * tap.rate * tap.rate + dv * tap.curvature);
         }
         (s, v, a)
     }
@@ -138,18 +149,16 @@ impl AxisParameters {
         demand.abs() > self.force_max
     }
 
-    /// Advances the controller from `t` by `dt` with the measurements held.
-    pub fn step(
-        &self,
-        state: &mut AxisState,
-        impulses: &[(f64, f64)],
-        measured: &Measured,
-        t: f64,
-        dt: f64,
-    ) {
-        let load = measured.load;
+    /// Advances the controller by `dt` with the measurements held; `taps` are the shaper's
+    /// taps seen at the end of the step.
+    pub fn step(&self, state: &mut AxisState, taps: &[Tap], measured: &Measured, dt: f64) {
+        let load = if self.load_tau > 0.0 {
+            state.load + (measured.load - state.load) * -(-dt / self.load_tau).exp_m1()
+        } else {
+            measured.load
+        };
         state.load = load;
-        let (s_r, v_r, a_r) = self.reference(impulses, state.origin, t + dt);
+        let (s_r, v_r, a_r) = self.reference(taps, state.origin);
         let e = v_r + self.kpos * (s_r - measured.position) - measured.speed;
         let demand = self.mass * (a_r + self.kp * e + self.ki * state.integral) + load;
         let limited = demand.clamp(-self.force_max, self.force_max);
@@ -208,6 +217,13 @@ mod tests {
         assert_eq!(short.at(100.0).0, -1.0);
     }
 
+    fn taps(impulses: &[(f64, f64)], t: f64) -> Vec<Tap> {
+        impulses
+            .iter()
+            .map(|&(a, delay)| Tap::delayed(a, delay, t))
+            .collect()
+    }
+
     fn rigid_mass(
         p: &AxisParameters,
         impulses: &[(f64, f64)],
@@ -221,7 +237,7 @@ mod tests {
         let n = (t_end / dt).round() as usize;
         for k in 0..n {
             let t = k as f64 * dt;
-            p.step(&mut state, impulses, &m, t, dt);
+            p.step(&mut state, &taps(impulses, t + dt), &m, dt);
             let a = p.acceleration_command(&state);
             m.position += m.speed * dt + 0.5 * a * dt * dt;
             m.speed += a * dt;
@@ -239,6 +255,7 @@ mod tests {
             kpos: 0.0,
             tau: 0.05,
             force_max,
+            load_tau: 0.0,
         }
     }
 
@@ -251,7 +268,7 @@ mod tests {
         assert!(v.abs() < 1e-4 && f.abs() < 1e-2, "{v} {f}");
         // Tracking: speed within a few percent of vmax of the reference all the way.
         for &(t, _, v, _) in &run {
-            let (_, v_r, _) = p.reference(&[(1.0, 0.0)], 0.0, t);
+            let (_, v_r, _) = p.reference(&taps(&[(1.0, 0.0)], t), 0.0);
             assert!((v - v_r).abs() < 0.03, "t = {t}: {v} vs {v_r}");
         }
     }

@@ -33,19 +33,24 @@ pub fn documentation() -> String {
 <style>body{{font-family:sans-serif;max-width:70em;margin:auto}}table{{border-collapse:collapse}}
 td,th{{border:1px solid #ccc;padding:2px 6px;text-align:left}}</style></head><body>
 <h1>CraneDriveController</h1>
-<p>FMI 2.0 Co-Simulation FMU of a gantry crane's trolley and gantry drives, for the loop with
-GantryCrane.fmu (<code>trolley.mode = 3</code>, <code>gantry.mode = 3</code>). guid
-<code>{GUID}</code>.</p>
+<p>FMI 2.0 Co-Simulation FMU of a gantry crane's trolley, gantry and hoist drives, for the
+loop with GantryCrane.fmu (<code>trolley.mode = 3</code>, <code>gantry.mode = 3</code>,
+<code>hoist.mode = 1</code>). guid <code>{GUID}</code>.</p>
 <h2>Per axis</h2>
 <ul>
 <li>Profile: a trapezoidal move of <code>distance</code> from rest at <code>tStart</code> with
 <code>vmax</code>, <code>amax</code> (a triangle if vmax is not reached).</li>
-<li>Input shaper (<code>shaper.type</code>: 0 none, 1 ZV, 2 ZVD) on the pendulum frequency
-omega = sqrt(g / r), r = <code>hoist.length</code> at fmi2ExitInitializationMode:
-v_r(t) = sum A_i v_p(t - t_i).</li>
+<li>Input shaper for trolley and gantry (<code>shaper.type</code>: 0 none, 1 ZV, 2 ZVD) on
+the pendulum frequency omega = sqrt(g / r), r = <code>hoist.length</code> at
+fmi2ExitInitializationMode: v_r(t) = sum A_i v_p(t - t_i). With <code>shaper.tracking = 1</code>
+and a hoist move, the impulses are placed in the pendulum's phase along the hoist's reference
+length: u_i(t) = Phi^-1(Phi(t) - i pi), Phi = integral of omega_d(r(t)), s_r = sum A_i s_p(u_i).</li>
 <li>PI speed control with feed-forward and load compensation:
-F_dem = m (a_r + kp (v_r - v) + ki z) + F_load, dz/dt = v_r - v (held while the limit pushes the
-same way), F_load = forceMeasured - m aMeasured.</li>
+F_dem = m (a_r + kp (v_r + kpos (s_r - s) - v) + ki z) + F_load, dz/dt = the speed error (held
+while the limit pushes the same way). F_load: the cable's pull -F e_X (trolley), -F e_Y
+(gantry); for the hoist -W, W = cable.tension + mass hoist.aMeasured (the payload's pull along
+the cable), filtered with <code>hoist.tauLoad</code>. The hoist's forces are reported as rope
+forces (positive holding the payload).</li>
 <li>Drive: tau dF/dt = clamp(F_dem, ±forceMax) - F.</li>
 <li>Output: accelerationCmd = (F - F_load) / m.</li>
 </ul>

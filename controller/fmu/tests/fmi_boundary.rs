@@ -361,3 +361,89 @@ fn the_closed_loop_on_a_rigid_mass_arrives_through_the_c_abi() {
     assert_eq!(fmu.call("fmi2Terminate", c), OK);
     fmu.free(c);
 }
+
+#[test]
+fn bad_hoist_values_are_refused_naming_the_variable() {
+    let fmu = Fmu::new();
+    let c = fmu.instantiate();
+    let (force_max, distance) = (vr("hoist.forceMax"), vr("hoist.distance"));
+    assert_eq!(fmu.set_real(c, &[force_max], &[0.0]), ERROR);
+    let msg = &fmu.errors()[0];
+    assert!(
+        msg.contains("hoist.forceMax = 0 is outside its range [0.001, "),
+        "{msg}"
+    );
+    assert_eq!(fmu.set_real(c, &[vr("hoist.vmax")], &[-1.0]), ERROR);
+    assert!(fmu.errors()[0].contains("hoist.vmax = -1 is outside its range [0.001, 100]"));
+    assert_eq!(fmu.set_real(c, &[distance], &[1001.0]), ERROR);
+    assert!(fmu.errors()[0].contains("hoist.distance = 1001 is outside its range [-1000, 1000]"));
+    let si = sym!(
+        fmu.lib,
+        "fmi2SetInteger",
+        unsafe extern "C" fn(*mut c_void, *const c_uint, usize, *const c_int) -> c_int
+    );
+    // SAFETY: one value reference, one value.
+    assert_eq!(unsafe { si(c, &vr("shaper.tracking"), 1, &2) }, ERROR);
+    assert!(fmu.errors()[0].contains("shaper.tracking = 2 is outside its range [0, 1]"));
+    assert_eq!(
+        fmu.set_real(c, &[vr("hoist.aMeasured")], &[f64::INFINITY]),
+        ERROR
+    );
+    assert!(fmu.errors()[0].contains("hoist.aMeasured = inf is not a finite number"));
+    // A move that would take the cable below its minimum: refused when the design is made.
+    assert_eq!(
+        fmu.set_real(c, &[distance, vr("hoist.length")], &[-4.0, 3.0]),
+        OK
+    );
+    fmu.setup(c);
+    assert_eq!(fmu.call("fmi2EnterInitializationMode", c), OK);
+    assert_eq!(fmu.call("fmi2ExitInitializationMode", c), ERROR);
+    let msg = &fmu.errors()[0];
+    assert!(
+        msg.contains("hoist.distance = -4 would take the cable from hoist.length = 3 m to -1 m")
+            && msg.contains("hoist.distance in [-2.99, 1000]"),
+        "{msg}"
+    );
+    fmu.free(c);
+}
+
+#[test]
+fn the_hoist_loop_lowers_the_payload_through_the_c_abi_and_holds_its_weight() {
+    // The crane's hoist with the payload hanging still: tension m_P (g - r''), r'' the
+    // command held over the step.
+    let fmu = Fmu::new();
+    let c = fmu.instantiate();
+    fmu.setup(c);
+    fmu.call("fmi2EnterInitializationMode", c);
+    let [r_in, v_in, a_in, f_in, cmd, force] = [
+        "hoist.length",
+        "hoist.vMeasured",
+        "hoist.aMeasured",
+        "cable.tension",
+        "hoist.accelerationCmd",
+        "hoist.driveForce",
+    ]
+    .map(vr);
+    let (m_p, g) = (400.0, 9.81);
+    assert_eq!(fmu.set_real(c, &[vr("hoist.distance")], &[2.0]), OK);
+    assert_eq!(fmu.set_real(c, &[f_in], &[m_p * g]), OK);
+    assert_eq!(fmu.call("fmi2ExitInitializationMode", c), OK);
+    let (mut r, mut v, h) = (5.0, 0.0, 0.01);
+    for k in 0..2000 {
+        let (_, a) = fmu.get_real(c, &[cmd]);
+        assert_eq!(fmu.do_step(c, k as f64 * h, h), OK);
+        r += v * h + 0.5 * a[0] * h * h;
+        v += a[0] * h;
+        let tension = m_p * (g - a[0]);
+        assert_eq!(
+            fmu.set_real(c, &[r_in, v_in, a_in, f_in], &[r, v, a[0], tension]),
+            OK
+        );
+    }
+    assert!((r - 7.0).abs() < 1e-3 && v.abs() < 1e-3, "{r} {v}");
+    let (_, f) = fmu.get_real(c, &[force, vr("hoist.sReference")]);
+    assert!((f[0] - m_p * g).abs() < 0.1, "{f:?}");
+    assert!((f[1] - 7.0).abs() < 1e-12, "{f:?}");
+    assert_eq!(fmu.call("fmi2Terminate", c), OK);
+    fmu.free(c);
+}
