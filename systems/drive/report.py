@@ -2,7 +2,10 @@
 """Runs the drive system for docs/drive-system.md: the 12 m move unshaped, ZV- and
 ZVD-shaped, and with a binding force limit, in libcosim (the OSP system structure); the same
 system stepped by the fmpy master (Jacobi and Gauss-Seidel, two communication steps) for the
-agreement. Writes CSVs and summary.json to OUT, figures to FIGURES, prints the numbers.
+agreement; the combined move (the 12 m trolley move while the hoist lowers the payload by
+2 m) unshaped, ZV and ZVD with the shaper following the cable length and with it fixed at the
+initial length; a 2 m hoisting move with and without a binding hoist force limit. Writes CSVs
+and summary.json to OUT, figures to FIGURES, prints the numbers.
 
     python systems/drive/report.py [--fmu-dir DIR] [--out out/drive] [--figures docs/figures]
 """
@@ -23,6 +26,16 @@ import system  # noqa: E402
 
 SHAPERS = {0: "unshaped", 1: "ZV", 2: "ZVD"}
 LIMIT = 150.0  # N: half of what (m_T + m_P) amax needs
+# The combined move: lowering 2 m (5 -> 7 m) at 0.2 m/s, 0.2 m/s^2 from t = 1 s (the file's
+# hoist.vmax, amax, tStart) while the trolley moves 12 m; 40 s so that at least 1.7 swing
+# periods (5.3 s at 7 m) follow the ZVD move.
+COMBINED = ["--set", "drives.hoist.distance=2", "--stop", "40"]
+M_PAYLOAD, G = 400.0, 9.81
+# Hoisting up 2 m at 0.5 m/s^2 with the trolley still: m_P (g + 0.5) = 4124 N needed, the
+# limit leaves 100 N above the weight: (limit - m_P g) / m_P = 0.25 m/s^2 upwards.
+HOIST_LIMIT = M_PAYLOAD * G + 100.0
+HOISTING = ["--shaper", "0", "--set", "drives.trolley.distance=0", "--set", "drives.hoist.distance=-2",
+            "--set", "drives.hoist.vmax=0.5", "--set", "drives.hoist.amax=0.5", "--stop", "15"]
 
 
 def libcosim(out, name, args):
@@ -63,6 +76,22 @@ def main():
                                ["--shaper", "0", "--set", f"drives.trolley.forceMax={LIMIT}", *extra])
     summary["limited"] = system.metrics(runs["limited"])
     summary["limited"].update(force_limit_check(runs["limited"]))
+
+    # The combined trolley and lowering move; the shaper following the cable length
+    # (shaper.tracking = 1, the default) and fixed at the initial 5 m (0).
+    for code, name in SHAPERS.items():
+        for tracking in ((1, 0) if code else (1,)):
+            key = f"combined-{name}" + ("" if tracking else "-fixed")
+            runs[key] = libcosim(out, f"libcosim-{key}", ["--shaper", str(code), *COMBINED,
+                                 "--set", f"drives.shaper.tracking={tracking}", *extra])
+            summary[key] = system.metrics(runs[key])
+    runs["hoisting"] = libcosim(out, "libcosim-hoisting", [*HOISTING, *extra])
+    summary["hoisting"] = system.metrics(runs["hoisting"])
+    summary["hoisting"].update(hoist_acceleration(runs["hoisting"], 1.2, 1.9))
+    runs["hoist-limited"] = libcosim(out, "libcosim-hoist-limited",
+                                     [*HOISTING, "--set", f"drives.hoist.forceMax={HOIST_LIMIT}", *extra])
+    summary["hoist-limited"] = system.metrics(runs["hoist-limited"])
+    summary["hoist-limited"].update(hoist_limit_check(runs["hoist-limited"]))
 
     # Agreement: the fmpy master with libcosim's algorithm (Jacobi) and time points, and the
     # coupling error (Jacobi against Gauss-Seidel) at two communication steps.
@@ -107,6 +136,33 @@ def force_limit_check(run):
     }
 
 
+def hoist_acceleration(run, t0, t1):
+    """The cable's mean acceleration over [t0, t1] (slope of the crane's hoist.rate)."""
+    t = run["time"]
+    w = (t >= t0) & (t <= t1)
+    return {"hoist_acceleration": float(np.polyfit(t[w], run["crane.hoist.rate"][w], 1)[0]),
+            "hoist_acceleration_window": [t0, t1]}
+
+
+def hoist_limit_check(run):
+    """While the hoist's limit binds (first stretch, past the lag's rise): the crane's hoist
+    drive force (the cable tension) against the limit, the cable's acceleration against
+    (m_P g - limit) / m_P."""
+    t = run["time"]
+    idx = np.nonzero(run["drives.hoist.limited"] > 0)[0]
+    first = np.split(idx, np.nonzero(np.diff(idx) > 1)[0] + 1)[0]
+    a, b = first[0] + 10, first[-1]
+    force = run["crane.drive.hoistForce"][a:b]
+    out = {
+        "limited_from": float(t[a]), "limited_to": float(t[b]),
+        "crane_hoist_force_mean_N": float(force.mean()),
+        "crane_hoist_force_max_dev_N": float(np.max(np.abs(force - HOIST_LIMIT))),
+        "expected_acceleration": (M_PAYLOAD * G - HOIST_LIMIT) / M_PAYLOAD,
+    }
+    out.update(hoist_acceleration(run, float(t[a]), float(t[b])))
+    return out
+
+
 def print_numbers(s):
     print("\n12 m trolley move, 400 kg payload on 5 m, 200 kg trolley, vmax 1 m/s, amax 0.5 m/s2 (libcosim, h = 0.01 s)")
     print(f"{'':10} {'residual swing':>16} {'peak swing':>12} {'peak drive F':>13} {'reference':>10} {'settled':>9}")
@@ -123,6 +179,27 @@ def print_numbers(s):
           f"mean {lim['crane_force_mean_N']:.1f} N (max deviation {lim['crane_force_max_dev_N']:.1f} N); "
           f"momentum rate {lim['momentum_rate_N']:.1f} N -> system acceleration {lim['system_acceleration']:.3f} m/s2 "
           f"(limit / mass {lim['limit_over_mass']:.3f}; profile 0.5)")
+    print("\ncombined: the 12 m trolley move while lowering 2 m (5 -> 7 m, 0.2 m/s, 0.2 m/s2), 40 s")
+    print(f"{'':20} {'residual swing':>16} {'peak swing':>12} {'reference':>10} {'final s':>9} {'final r':>9}")
+    for name in ("combined-unshaped", "combined-ZV", "combined-ZVD", "combined-ZV-fixed", "combined-ZVD-fixed"):
+        m = s[name]
+        print(f"{name:20} {math.degrees(m['residual_swing_rad']):13.3f} deg {math.degrees(m['peak_swing_rad']):8.2f} deg "
+              f"{m['reference_time']:8.2f} s {m['final_position_m']:8.4f} {m['hoist_final_length_m']:9.5f}")
+    u = s["combined-unshaped"]["residual_swing_rad"]
+    print("residual swing ratio: " + ", ".join(
+        f"unshaped / {n[9:]} = {u / s[n]['residual_swing_rad']:.1f}"
+        for n in ("combined-ZV", "combined-ZVD", "combined-ZV-fixed", "combined-ZVD-fixed")))
+    m = s["combined-ZVD"]
+    print(f"hoist (combined ZVD): final length {m['hoist_final_length_m']:.6f} m (target {m['hoist_reference_final_m']:.1f}), "
+          f"max |r - r_ref| {m['hoist_max_length_error_m'] * 1e3:.2f} mm, max |r' - v_ref| {m['hoist_max_speed_error']:.4f} m/s, "
+          f"drive.hoistForce {m['hoist_force_min_N']:.0f}..{m['hoist_force_max_N']:.0f} N, at the end {m['hoist_force_final_N']:.2f} N "
+          f"(m_P g = {M_PAYLOAD * G:.1f} N)")
+    h, hl = s["hoisting"], s["hoist-limited"]
+    print(f"hoisting up 2 m at 0.5 m/s2: acceleration {h['hoist_acceleration']:.3f} m/s2 over 1.2-1.9 s, final length "
+          f"{h['hoist_final_length_m']:.4f} m; with hoist.forceMax = {HOIST_LIMIT:.0f} N binding "
+          f"{hl['limited_from']:.2f}-{hl['limited_to']:.2f} s: crane drive.hoistForce mean {hl['crane_hoist_force_mean_N']:.1f} N "
+          f"(max deviation {hl['crane_hoist_force_max_dev_N']:.1f} N), acceleration {hl['hoist_acceleration']:.4f} m/s2 "
+          f"(expected {hl['expected_acceleration']:.3f}), final length {hl['hoist_final_length_m']:.3f} m")
     for h, d in s["agreement"].items():
         j, g = d["libcosim_vs_fmpy_jacobi"], d["jacobi_vs_gauss_seidel"]
         print(f"h = {h} s: libcosim - fmpy Jacobi max |ds| {j['crane.trolley.s']:.1e} m, |dtheta| {j['crane.payload.thetaX']:.1e} rad; "
@@ -185,6 +262,54 @@ def plot(runs, figures, summary):
     ax2.set_title("Unshaped move with a binding force limit")
     fig.tight_layout()
     fig.savefig(figures / "drive-force.png", dpi=110)
+    plt.close(fig)
+
+    fig, axes = plt.subplots(4, 1, figsize=(8, 10), sharex=True)
+    styles = {"combined-unshaped": ("tab:red", "-"), "combined-ZV": ("tab:blue", "-"),
+              "combined-ZVD": ("tab:green", "-"), "combined-ZV-fixed": ("tab:blue", ":"),
+              "combined-ZVD-fixed": ("tab:green", ":")}
+    for name, (color, ls) in styles.items():
+        r = runs[name]
+        res = math.degrees(summary[name]["residual_swing_rad"])
+        label = name[9:].replace("-fixed", " fixed at 5 m") + f" (residual {res:.2f}°)"
+        axes[0].plot(r["time"], np.degrees(r["crane.payload.thetaX"]), color=color, ls=ls, label=label)
+    r = runs["combined-ZVD"]
+    axes[1].plot(r["time"], r["crane.hoist.length"], color="k", label="crane hoist.length")
+    axes[1].plot(r["time"], r["drives.hoist.sReference"], color="tab:orange", ls="--", lw=0.8, label="reference")
+    axes[2].plot(r["time"], r["crane.hoist.rate"], color="k", label="crane hoist.rate")
+    axes[2].plot(r["time"], r["drives.hoist.vReference"], color="tab:orange", ls="--", lw=0.8, label="reference")
+    axes[3].plot(r["time"], r["crane.drive.hoistForce"], color="k", label="crane drive.hoistForce (cable tension)")
+    axes[3].plot(r["time"], r["drives.hoist.driveForce"], color="tab:orange", ls="--", lw=0.8, label="drive's rope force")
+    axes[3].axhline(M_PAYLOAD * G, color="gray", ls=":", lw=0.8, label="m_P g")
+    axes[0].set_ylabel("swing θX [deg]")
+    axes[0].set_ylim(-3.5, 3.5)
+    axes[0].set_title("12 m trolley move while lowering 2 m (unshaped off scale: ±11.8°)")
+    axes[1].set_ylabel("cable length r [m]")
+    axes[2].set_ylabel("hoist speed r' [m/s]")
+    axes[3].set_ylabel("hoist force [N]")
+    axes[3].set_xlabel("time [s]")
+    for ax in axes:
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(figures / "drive-hoist.png", dpi=110)
+    plt.close(fig)
+
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(8, 5), sharex=True)
+    for name, color in (("hoisting", "tab:blue"), ("hoist-limited", "tab:purple")):
+        r = runs[name]
+        ax1.plot(r["time"], r["crane.hoist.rate"], color=color, label=f"{name}: crane hoist.rate")
+        ax2.plot(r["time"], r["crane.drive.hoistForce"], color=color, label=f"{name}: crane drive.hoistForce")
+    ax2.plot(runs["hoist-limited"]["time"], runs["hoist-limited"]["drives.hoist.forceDemand"], color="gray", lw=0.8,
+             label="limited: speed controller's demand")
+    ax2.axhline(HOIST_LIMIT, color="k", ls=":", lw=0.8, label=f"hoist.forceMax = {HOIST_LIMIT:.0f} N")
+    ax1.set_ylabel("hoist speed r' [m/s]")
+    ax2.set_ylabel("hoist force [N]")
+    ax2.set_xlabel("time [s]")
+    ax1.set_title("Hoisting up 2 m at 0.5 m/s², with and without a binding hoist force limit")
+    ax1.legend(fontsize=8)
+    ax2.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(figures / "drive-hoist-limit.png", dpi=110)
     plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(8, 3.5))

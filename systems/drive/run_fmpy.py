@@ -30,7 +30,7 @@ def parse_set(items, structure):
         kind = "Real"
         if var in sims.get(sim, (None, {}))[1]:
             kind = sims[sim][1][var][0]
-        elif var.endswith((".mode", ".type", "nTop", "nLeg")):
+        elif var.endswith((".mode", ".type", ".tracking", "nTop", "nLeg")):
             kind = "Integer"
         overrides[(sim, var)] = (kind, {"Real": float, "Integer": int}.get(kind, lambda v: v == "true")(value))
     return overrides

@@ -36,6 +36,11 @@ RECORD = [
     ("drives", "trolley.vReference"), ("drives", "trolley.sReference"),
     ("drives", "trolley.vProfile"), ("drives", "trolley.limited"),
     ("drives", "shaper.period"), ("drives", "shaper.duration"),
+    ("crane", "hoist.rate"), ("crane", "hoist.acceleration"), ("crane", "drive.hoistForce"),
+    ("crane", "flag.minLength"),
+    ("drives", "hoist.accelerationCmd"), ("drives", "hoist.driveForce"),
+    ("drives", "hoist.loadForce"), ("drives", "hoist.forceDemand"),
+    ("drives", "hoist.sReference"), ("drives", "hoist.vReference"), ("drives", "hoist.limited"),
 ]
 
 
@@ -256,10 +261,13 @@ SETTLE_SPEED = 0.05  # m/s
 def metrics(run, distance=12.0):
     """Residual swing after the move (max |theta_X| from 1 s after the shaped reference has
     ended to the end of the run), peak drive force, move times (reference; until settled
-    within SETTLE_POSITION and SETTLE_SPEED for good)."""
+    within SETTLE_POSITION and SETTLE_SPEED for good); the hoist's numbers (`hoist_metrics`).
+    A run without a trolley move gives only the hoist's."""
     t = run["time"]
     v_ref = run["drives.trolley.vReference"]
     moving = np.nonzero(np.abs(v_ref) > 0.0)[0]
+    if len(moving) == 0:
+        return hoist_metrics(run)
     t_start, t_ref_end = t[moving[0] - 1], t[moving[-1] + 1]
     s = run["crane.trolley.s"]
     s0 = s[1] if np.isnan(s[0]) else s[0]
@@ -281,6 +289,26 @@ def metrics(run, distance=12.0):
         "final_position_m": float(s[-1]),
         "max_midspan_deflection_m": float(np.nanmax(np.abs(run["crane.midspan.z"]))),
         "end_stop": bool(np.nanmax(run["crane.flag.endStop"]) > 0),
+        **hoist_metrics(run),
+    }
+
+
+def hoist_metrics(run):
+    """The hoist: start and final cable length, the largest deviation from the length
+    reference and of the speed from its reference, the range of the crane's hoist drive force
+    (the cable tension), whether the cable reached the crane's minimum length."""
+    r = run["crane.hoist.length"]
+    first = 1 if np.isnan(r[0]) else 0
+    return {
+        "hoist_start_length_m": float(r[first]),
+        "hoist_final_length_m": float(r[-1]),
+        "hoist_reference_final_m": float(run["drives.hoist.sReference"][-1]),
+        "hoist_max_length_error_m": float(np.nanmax(np.abs(r - run["drives.hoist.sReference"]))),
+        "hoist_max_speed_error": float(np.nanmax(np.abs(run["crane.hoist.rate"] - run["drives.hoist.vReference"]))),
+        "hoist_force_min_N": float(np.nanmin(run["crane.drive.hoistForce"])),
+        "hoist_force_max_N": float(np.nanmax(run["crane.drive.hoistForce"])),
+        "hoist_force_final_N": float(run["crane.drive.hoistForce"][-1]),
+        "min_length_reached": bool(np.nanmax(run["crane.flag.minLength"]) > 0),
     }
 
 

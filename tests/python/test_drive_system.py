@@ -20,6 +20,16 @@ import system  # noqa: E402
 M_TROLLEY, M_PAYLOAD = 200.0, 400.0  # as in OspSystemStructure.xml
 AMAX = 0.5
 LIMIT = 150.0  # N, half of (m_T + m_P) amax
+G = 9.81
+# The combined move: the 12 m trolley move while the hoist lowers 2 m (5 -> 7 m) at the
+# file's 0.2 m/s and 0.2 m/s^2 from t = 1 s.
+COMBINED = ("--set", "drives.hoist.distance=2", "--stop", "40")
+# Hoisting up 2 m at 0.5 m/s^2 with the trolley still; the limit leaves 100 N above the
+# payload's weight (m_P (g + amax) = 4124 N would be needed).
+HOISTING = ("--shaper", "0", "--set", "drives.trolley.distance=0", "--set", "drives.hoist.distance=-2",
+            "--set", "drives.hoist.vmax=0.5", "--set", "drives.hoist.amax=0.5", "--stop", "15")
+HOIST_AMAX = 0.5
+HOIST_LIMIT = M_PAYLOAD * G + 100.0
 
 
 @pytest.fixture(scope="session")
@@ -53,6 +63,14 @@ def runs(fmu_dir, tmp_path_factory):
     out["limited"] = libcosim(fmu_dir, tmp, "limited", "--shaper", "0",
                               "--set", f"drives.trolley.forceMax={LIMIT}")
     out["ZV-h0.005"] = libcosim(fmu_dir, tmp, "ZV-h0.005", "--shaper", "1", "--step", "0.005")
+    for code, name in ((0, "unshaped"), (1, "ZV"), (2, "ZVD")):
+        out[f"combined-{name}"] = libcosim(fmu_dir, tmp, f"combined-{name}", "--shaper", str(code), *COMBINED)
+    for code, name in ((1, "ZV"), (2, "ZVD")):
+        out[f"combined-{name}-fixed"] = libcosim(fmu_dir, tmp, f"combined-{name}-fixed", "--shaper", str(code),
+                                                 *COMBINED, "--set", "drives.shaper.tracking=0")
+    out["hoisting"] = libcosim(fmu_dir, tmp, "hoisting", *HOISTING)
+    out["hoist-limited"] = libcosim(fmu_dir, tmp, "hoist-limited", *HOISTING,
+                                    "--set", f"drives.hoist.forceMax={HOIST_LIMIT}")
     return out
 
 
@@ -65,7 +83,9 @@ def test_the_controller_fmu_passes_fmpys_validation_and_has_its_binary(controlle
     assert "binaries/linux64/CraneDriveController.so" in names
     assert "documentation/index.html" in names
     names = {v.name for v in md.modelVariables}
-    for needed in ("trolley.accelerationCmd", "trolley.vMeasured", "shaper.type", "trolley.forceMax"):
+    for needed in ("trolley.accelerationCmd", "trolley.vMeasured", "shaper.type", "trolley.forceMax",
+                   "hoist.accelerationCmd", "hoist.vMeasured", "hoist.aMeasured", "hoist.distance",
+                   "hoist.forceMax", "shaper.tracking"):
         assert needed in names
 
 
@@ -80,6 +100,10 @@ def test_the_controller_refuses_a_bad_parameter_naming_it_and_its_range(controll
         s.fmu.setReal([vr["trolley.mass"]], [-5.0])
     (msg,) = s.errors()
     assert "trolley.mass" in msg and "-5" in msg and "range" in msg
+    with pytest.raises(FMICallException):
+        s.fmu.setReal([vr["hoist.forceMax"]], [0.0])
+    (msg,) = s.errors()
+    assert "hoist.forceMax = 0 is outside its range [0.001, " in msg
     s.fmu.setupExperiment(startTime=0.0)
     s.fmu.enterInitializationMode()
     s.fmu.exitInitializationMode()
@@ -100,7 +124,8 @@ def test_libcosim_and_the_fmpy_master_step_the_same_system_identically(runs, fmu
     cosim = runs["ZV"]
     fmpy = system.run_fmpy(overrides={("drives", "shaper.type"): ("Integer", 1)}, fmu_dir=fmu_dir)
     for key in ("crane.trolley.s", "crane.payload.thetaX", "crane.drive.trolleyForce",
-                "drives.trolley.accelerationCmd", "crane.midspan.z"):
+                "drives.trolley.accelerationCmd", "crane.midspan.z", "crane.hoist.length",
+                "crane.drive.hoistForce", "drives.hoist.accelerationCmd"):
         assert np.array_equal(cosim[key][1:], fmpy[key][1:]), key
 
 
@@ -168,3 +193,94 @@ def test_a_binding_force_limit_is_what_the_crane_feels_and_caps_the_acceleration
     momentum = M_TROLLEY * u["crane.trolley.v"] + M_PAYLOAD * v_payload
     window = (t > 1.2) & (t < 2.9)
     assert abs(np.polyfit(t[window], momentum[window], 1)[0] / (M_TROLLEY + M_PAYLOAD) - AMAX) < 0.05
+
+
+def test_the_hoist_follows_its_profile_while_the_trolley_moves(runs):
+    """Lowering 2 m during the 12 m trolley move: the cable length follows the reference,
+    the speed tracks it within the drive lag's amax tau = 0.01 m/s plus the PI's overshoot
+    catching up, and the hoist stops on its target."""
+    for name in ("combined-unshaped", "combined-ZV", "combined-ZVD"):
+        r = runs[name]
+        m = system.metrics(r)
+        assert abs(m["hoist_reference_final_m"] - 7.0) < 1e-12
+        assert m["hoist_max_length_error_m"] < 5e-3, (name, m)
+        assert m["hoist_max_speed_error"] < 0.015, (name, m)
+        assert not m["min_length_reached"]
+        # Shaped, the payload comes to rest and the length with it: within 1 mm. Unshaped,
+        # the 12 degree swing pulls on the cable (m_P r theta'^2, m_P g (1 - cos theta):
+        # +-160 N) and the speed loop gives a few mm.
+        tolerance = 1e-2 if name == "combined-unshaped" else 1e-3
+        assert abs(m["hoist_final_length_m"] - 7.0) < tolerance, (name, m)
+        assert abs(m["final_position_m"] - 13.0) < 0.1, (name, m)
+    # The default example's hoist holds its 5 m within the swing's pull.
+    for name in ("ZV", "ZVD"):
+        r = runs[name]["crane.hoist.length"][1:]
+        assert np.max(np.abs(r - 5.0)) < 1e-3, name
+
+
+def test_the_hoist_force_balances_the_payloads_weight_at_rest(runs):
+    """The crane's drive.hoistForce is the cable tension; with the payload hanging still and
+    the frame at rest it is m_P g. After the hoisting move and at the end of the ZVD move
+    the payload is (nearly) still: the tolerance, 1 N of 3924 N, covers the frame's residual
+    vertical vibration at the trolley (m_P a_cZ) and the ZVD's 0.02 degree of swing."""
+    weight = M_PAYLOAD * G
+    for name in ("hoisting", "ZVD", "combined-ZVD"):
+        r = runs[name]
+        force = r["crane.drive.hoistForce"]
+        assert abs(force[-1] - weight) < 1.0, (name, force[-1])
+        # The drive holds the weight from the first step: the cable does not drop.
+        assert abs(force[1] - weight) < 1.0, (name, force[1])
+        assert abs(r["drives.hoist.driveForce"][-1] - weight) < 1.0
+    # During the unlimited hoisting move the tension is m_P (g - r''): 0.5 m/s^2 up adds
+    # m_P amax = 200 N, plus the speed loop's catching up after the drive lag.
+    f = runs["hoisting"]["crane.drive.hoistForce"]
+    assert weight + 0.9 * M_PAYLOAD * HOIST_AMAX < np.nanmax(f) < weight + 1.3 * M_PAYLOAD * HOIST_AMAX
+
+
+def test_a_binding_hoist_force_limit_caps_the_hoisting_acceleration(runs):
+    """Hoisting up with the rope force limited to m_P g + 100 N: while the limit binds the
+    crane's tension is the limit and the payload rises at (limit - m_P g) / m_P = 0.25 m/s^2,
+    half the profile's 0.5 m/s^2 (Newton along the cable, m_P r'' = m_P g - F)."""
+    r = runs["hoist-limited"]
+    t = r["time"]
+    idx = np.nonzero(r["drives.hoist.limited"] > 0)[0]
+    assert len(idx) > 100, "the limit must bind"
+    first = np.split(idx, np.nonzero(np.diff(idx) > 1)[0] + 1)[0]
+    a, b = first[0] + 10, first[-1]  # past the drive lag's rise
+    assert t[b] - t[a] > 1.0
+    assert np.nanmax(r["drives.hoist.driveForce"]) <= HOIST_LIMIT * (1 + 1e-12)
+    force = r["crane.drive.hoistForce"][a:b]
+    assert abs(force.mean() - HOIST_LIMIT) < 0.01 * 100.0, force.mean()  # 1 N
+    assert np.max(np.abs(force - HOIST_LIMIT)) < 0.01 * HOIST_LIMIT
+    achieved = np.polyfit(t[a:b], r["crane.hoist.rate"][a:b], 1)[0]
+    expected = (M_PAYLOAD * G - HOIST_LIMIT) / M_PAYLOAD
+    assert abs(achieved - expected) < 0.01, achieved
+    assert abs(achieved) < 0.6 * HOIST_AMAX
+    # Unlimited, the same move accelerates the payload at the profile's amax.
+    u = runs["hoisting"]
+    w = (t > 1.2) & (t < 1.9)
+    unlimited = np.polyfit(t[w], u["crane.hoist.rate"][w], 1)[0]
+    assert abs(unlimited + HOIST_AMAX) < 0.05, unlimited
+    assert np.nanmax(u["drives.hoist.limited"]) == 0
+    # Pure speed control does not make up the length lost at the limit (anti-windup):
+    # it stops short of 3 m, below where it started; unlimited it arrives.
+    assert 3.05 < r["crane.hoist.length"][-1] < 5.0
+    assert abs(u["crane.hoist.length"][-1] - 3.0) < 1e-3
+
+
+def test_the_shaped_combined_move_leaves_at_least_five_times_less_swing(runs):
+    """Trolley move while lowering 5 -> 7 m: the pendulum's frequency falls by 15 %. The
+    shaper that follows the cable length (impulses in the pendulum's phase) cuts the residual
+    swing at least 5x, and by more than the shaper fixed at the initial 5 m."""
+    m = {name: system.metrics(runs[f"combined-{name}"])
+         for name in ("unshaped", "ZV", "ZVD", "ZV-fixed", "ZVD-fixed")}
+    unshaped = m["unshaped"]["residual_swing_rad"]
+    assert unshaped > 0.05
+    for name in ("ZV", "ZVD"):
+        assert unshaped >= 5 * m[name]["residual_swing_rad"], m
+        assert m[name]["residual_swing_rad"] < 0.5 * m[f"{name}-fixed"]["residual_swing_rad"], m
+    # Fixed at 5 m, the ZV shaper is off by the lengthening and leaves much more.
+    assert m["ZV-fixed"]["residual_swing_rad"] > 2 * m["ZV"]["residual_swing_rad"]
+    # The shaper now works with the final length's period.
+    period = runs["combined-ZV"]["drives.shaper.period"][-1]
+    assert abs(period - 2 * math.pi * math.sqrt(7.0 / G)) < 1e-9
