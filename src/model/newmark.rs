@@ -314,24 +314,24 @@ fn add_columns<const K: usize>(x: &mut [f64], terms: [(f64, &[f64]); K]) {
     }
 }
 
-/// M and K side by side for the one product of a step, `out += M x + K y`: as 3 × 3 blocks
-/// when the structure is a planar block chain, else as paired entries of the sparse pattern.
+/// Two matrices on the structure's pattern side by side, for `out += A x + B y` in one pass:
+/// as 3 × 3 blocks when the structure is a planar block chain, else as paired entries of the
+/// sparse pattern.
 #[derive(Debug)]
-enum MassStiffness {
+enum PairedProduct {
     Sparse(Vec<PairedEntry>),
     Chain(BlockChainPair),
 }
 
-impl MassStiffness {
-    fn new(matrices: &StructuralMatrices, chain: Option<&BlockChainLayout>) -> Self {
-        let (m, k) = (&matrices.mass, &matrices.stiffness);
+impl PairedProduct {
+    fn new(pattern: &Pattern, chain: Option<&BlockChainLayout>, a: &[f64], b: &[f64]) -> Self {
         match chain {
-            Some(layout) => Self::Chain(BlockChainPair::new(layout, m, k)),
-            None => Self::Sparse(matrices.pattern.pair(m, k)),
+            Some(layout) => Self::Chain(BlockChainPair::new(layout, a, b)),
+            None => Self::Sparse(pattern.pair(a, b)),
         }
     }
 
-    /// out += M x + K y.
+    /// out += A x + B y.
     fn mul_vec_add(
         &mut self,
         pattern: &Pattern,
@@ -380,13 +380,11 @@ pub struct Newmark {
     a_star: Vec<f64>,
     /// Velocity predictor V* = c1 q + c4 q_d + c5 q_dd, with q_d(n+1) = c1 q(n+1) - V*.
     v_star: Vec<f64>,
-    /// M and K side by side, for the one product of a step.
-    mass_stiffness: MassStiffness,
-    /// What M multiplies: A* + alpha_M V* in a step, -alpha_M q_d in the equilibrium residual
-    /// at a forcing jump.
-    mass_multiplicand: Vec<f64>,
-    /// What K multiplies: beta_K V* in a step, -(q + beta_K q_d) in the equilibrium residual.
-    stiffness_multiplicand: Vec<f64>,
+    /// M and C = alpha_M M + beta_K K side by side: a step's inertia and damping load is
+    /// M A* + C V*, one product.
+    mass_damping: PairedProduct,
+    /// -K and -C: the equilibrium residual at a forcing jump is load - K q - C q_d.
+    restoring: PairedProduct,
     /// Step lengths this close (relative) to it use its factor: master step jitter.
     nominal_dt: f64,
     b: Vec<f64>,
@@ -418,10 +416,22 @@ impl Newmark {
                 factor: CholeskyFactor::new(&symbolic),
             })
             .collect();
-        let mass_stiffness = MassStiffness::new(&matrices, symbolic.block_chain());
+        let (pattern, chain) = (&matrices.pattern, symbolic.block_chain());
+        let damping_values: Vec<f64> = (matrices.mass.iter().zip(&matrices.stiffness))
+            .map(|(m, k)| damping.alpha_m * m + damping.beta_k * k)
+            .collect();
+        let minus = |v: &[f64]| v.iter().map(|x| -x).collect::<Vec<f64>>();
+        let mass_damping = PairedProduct::new(pattern, chain, &matrices.mass, &damping_values);
+        let restoring = PairedProduct::new(
+            pattern,
+            chain,
+            &minus(&matrices.stiffness),
+            &minus(&damping_values),
+        );
         Ok(Self {
             effective: vec![0.0; matrices.pattern.nnz()],
-            mass_stiffness,
+            mass_damping,
+            restoring,
             matrices,
             damping,
             params,
@@ -432,8 +442,6 @@ impl Newmark {
             a_star: vec![0.0; n],
             v_star: vec![0.0; n],
             b: vec![0.0; n],
-            mass_multiplicand: vec![0.0; n],
-            stiffness_multiplicand: vec![0.0; n],
             nominal_dt: f64::NAN,
             solve: LowRankSolve::new(n),
             influence: InfluenceColumns::new(n),
@@ -529,25 +537,21 @@ impl Newmark {
         let (c0, c1) = (1.0 / (beta * dt * dt), gamma / (beta * dt));
         let (c2, c3) = (1.0 / (beta * dt), 0.5 / beta - 1.0);
         let (c4, c5) = (gamma / beta - 1.0, dt * (0.5 * gamma / beta - 1.0));
-        let alpha_m = self.damping.alpha_m;
-        // b = f + M (A* + alpha_M V*) + K (beta_K V*): the load, inertia and damping parts.
-        let beta_k = self.damping.beta_k;
+        // b = f + M A* + C V*: the load, inertia and damping parts.
         let predictors = self.a_star.iter_mut().zip(self.v_star.iter_mut());
-        let multiplicands = self
-            .mass_multiplicand
-            .iter_mut()
-            .zip(self.stiffness_multiplicand.iter_mut());
         let state_now = state.q.iter().zip(&state.q_d).zip(&state.q_dd);
-        for (((a_star, v_star), (m_x, k_x)), ((&q, &v), &a)) in
-            predictors.zip(multiplicands).zip(state_now)
-        {
+        for ((a_star, v_star), ((&q, &v), &a)) in predictors.zip(state_now) {
             *a_star = c0 * q + c2 * v + c3 * a;
             *v_star = c1 * q + c4 * v + c5 * a;
-            *m_x = *a_star + alpha_m * *v_star;
-            *k_x = beta_k * *v_star;
         }
         self.b.copy_from_slice(load);
-        self.add_mass_stiffness_product();
+        self.mass_damping.mul_vec_add(
+            &self.matrices.pattern,
+            self.symbolic.block_chain(),
+            &self.a_star,
+            &self.v_star,
+            &mut self.b,
+        );
 
         let coupling = match point {
             Some(shape) => self.coupling_for(slot, shape),
@@ -559,17 +563,6 @@ impl Newmark {
         self.solve.finish_solve(&self.influence);
         self.dt = dt;
         Ok(())
-    }
-
-    /// b += M x_M + K x_K with the multiplicands in place.
-    fn add_mass_stiffness_product(&mut self) {
-        self.mass_stiffness.mul_vec_add(
-            &self.matrices.pattern,
-            self.symbolic.block_chain(),
-            &self.mass_multiplicand,
-            &self.stiffness_multiplicand,
-            &mut self.b,
-        );
     }
 
     /// Influence columns for the point's DOFs under the factor in `slot`, built on a miss.
@@ -669,18 +662,15 @@ impl Newmark {
         load: &[f64],
         point: Option<(&PointShape, &Matrix3<f64>, &Vector3<f64>)>,
     ) -> PointResponse {
-        let Rayleigh { alpha_m, beta_k } = self.damping;
-        // b = load - M (alpha_M q_d) - K (q + beta_K q_d), in one product over (M, K) pairs.
-        let multiplicands = self
-            .mass_multiplicand
-            .iter_mut()
-            .zip(self.stiffness_multiplicand.iter_mut());
-        for ((m_x, k_x), (&q, &v)) in multiplicands.zip(state.q.iter().zip(&state.q_d)) {
-            *m_x = -alpha_m * v;
-            *k_x = -(q + beta_k * v);
-        }
+        // b = load - K q - C q_d, in one product.
         self.b.copy_from_slice(load);
-        self.add_mass_stiffness_product();
+        self.restoring.mul_vec_add(
+            &self.matrices.pattern,
+            self.symbolic.block_chain(),
+            &state.q,
+            &state.q_d,
+            &mut self.b,
+        );
         // M's factor never changes: its influence columns stay valid while the point stays in
         // one element, so a forcing jump costs one solve (input mode has one every step).
         let coupling = point.map_or(Coupling::None, |p| {
