@@ -208,18 +208,9 @@ impl BeamLine {
     pub fn contact_point_in(&self, index: usize, s: f64) -> ContactPoint {
         let e = &self.elements[index];
         let xi = ((s - e.start) / e.length).clamp(0.0, 1.0);
-        let (bending, axial) = hermite_values(xi, e.length);
-        let [along, across, turning] = &e.projections;
-        // N_global = T^T N_local R, one 3 x 3 block per node translation or rotation triple:
-        // R^T N_block R = sum of N_block(i, j) r_i r_j^T, the projections scaled.
+        let values = hermite_values(xi, e.length);
         let global = |derivative: usize| {
-            let (h, a) = (bending[derivative], axial[derivative]);
-            let blocks = [
-                along * a[0] + across * h[0],
-                turning * h[1],
-                along * a[1] + across * h[2],
-                turning * h[3],
-            ];
+            let blocks = global_blocks(&e.projections, &values, derivative);
             let mut shape = PointShape::default();
             for (block, n_block) in blocks.iter().enumerate() {
                 for component in 0..3 {
@@ -242,6 +233,23 @@ impl BeamLine {
             rotation: e.rotation,
         }
     }
+}
+
+/// N_global = T^T N_local R of one derivative of the shape functions, one 3 x 3 block per
+/// node translation or rotation triple (a, rotations a, b, rotations b): R^T N_block R is the
+/// sum of N_block(i, j) r_i r_j^T, the element's projections scaled by the function values.
+fn global_blocks(
+    [along, across, turning]: &[Matrix3<f64>; 3],
+    (bending, axial): &([[f64; 4]; 3], [[f64; 2]; 3]),
+    derivative: usize,
+) -> [Matrix3<f64>; 4] {
+    let (h, a) = (bending[derivative], axial[derivative]);
+    [
+        along * a[0] + across * h[0],
+        turning * h[1],
+        along * a[1] + across * h[2],
+        turning * h[3],
+    ]
 }
 
 /// The Hermite cubics H1..H4 on (w_a, slope_a, w_b, slope_b) and the linear axial functions
@@ -317,17 +325,11 @@ mod tests {
         // R^T N_block R for a skew element (any orientation) against the projections scaled
         // by the shape-function values, for every block and derivative.
         let rotation = *nalgebra::Rotation3::from_euler_angles(0.3, -0.7, 1.1).matrix();
-        let [along, across, turning] = projections(&rotation);
+        let projections = projections(&rotation);
         let (l, xi) = (0.6, 0.37);
-        let (bending, axial) = hermite_values(xi, l);
+        let values = hermite_values(xi, l);
         for (k, n) in local_shape_functions(xi, l).iter().enumerate() {
-            let (h, a) = (bending[k], axial[k]);
-            let expected = [
-                along * a[0] + across * h[0],
-                turning * h[1],
-                along * a[1] + across * h[2],
-                turning * h[3],
-            ];
+            let expected = global_blocks(&projections, &values, k);
             for (block, projected) in expected.iter().enumerate() {
                 let direct = rotation.transpose() * n.fixed_view::<3, 3>(3 * block, 0) * rotation;
                 assert!(
