@@ -8,7 +8,7 @@
 //! 3 × 3 blocks with the same shape, one per plane. Their Cholesky factors are block
 //! bidiagonal, without fill (Golub & Van Loan, §4.5.3). Both planes are factorised and solved
 //! side by side, one in each lane of a pair of doubles: the loops carry no indices and compile
-//! to packed arithmetic, and each node costs a few dozen instructions per solve.
+//! to packed arithmetic (about a hundred instructions per node and solve, both planes).
 //!
 //! A DOF's slot is `6 chain_position + direction`: with its lane `direction % 2` (0 in-plane,
 //! 1 out-of-plane) and its place in its plane's block `direction / 2` (u_X, u_Z, θ_Y and u_Y,
