@@ -1,6 +1,7 @@
 """The packaged FMU through fmpy: validation, the default experiment against the in-process
 Rust model and against fmpy's low-level API, FMU states, reset, threads."""
 
+import os
 import pathlib
 import subprocess
 import threading
@@ -42,7 +43,7 @@ def test_default_experiment_equals_the_in_process_model_and_the_low_level_api(fm
     # The in-process Rust model, the same step sequence, as exact bit patterns.
     reference = subprocess.run(
         ["cargo", "run", "--release", "-q", "--example", "reference_run", "--", str(stop), str(H)],
-        cwd=ROOT, check=True, capture_output=True, text=True,
+        cwd=ROOT, check=True, capture_output=True, text=True, env=without_sanitizer(),
     ).stdout.splitlines()
     header = reference[0].split(",")
     assert header[1:] == names
@@ -62,6 +63,16 @@ def test_default_experiment_equals_the_in_process_model_and_the_low_level_api(fm
     slave.free()
     for k in range(n):
         assert low[k] == [bits(result[name][k + 1]) for name in names]
+
+
+def without_sanitizer():
+    """This environment less the ASan runtime scripts/asan preloads: cargo and rustc are not
+    instrumented, and rustc (its own jemalloc, whose start-up the preloaded runtime intercepts)
+    deadlocks with it."""
+    env = dict(os.environ)
+    env.pop("LD_PRELOAD", None)
+    env.pop("ASAN_OPTIONS", None)
+    return env
 
 
 def started(md, unzipdir, name="crane", input_mode=True):
