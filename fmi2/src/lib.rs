@@ -5,9 +5,10 @@
 //! - [`logger`]: messages to the master's logger (pre-formatted, categories switched).
 //! - [`uri`]: `resourceLocation` as masters really send it.
 //! - [`states`]: the state machine as data (allowed states per function).
-//! - [`shell`] and [`export_fmi2!`]: a generic instance and the 34 C functions for a small
-//!   model described by the [`shell::Model`] trait (the Reference-FMUs split: the model
-//!   supplies variables, get/set and a step; the plumbing is the same for every model).
+//! - [`shell`] and [`export_fmi2!`]: the 34 C functions over any instance that implements
+//!   [`shell::Fmu`] (GantryCrane's, with FMU states), and such an instance for a small model
+//!   described by the [`shell::Model`] trait (the Reference-FMUs split: the model supplies
+//!   variables, get/set and a step; the plumbing is the same for every model).
 //!
 //! No `#[no_mangle]` function lives in this library: two FMUs linking it would export the
 //! same symbols. An FMU crate gets its exports by invoking [`export_fmi2!`] once.
@@ -23,20 +24,22 @@ mod xml;
 
 pub use xml::model_description;
 
-/// Exports the 34 FMI 2.0 Co-Simulation functions of the [`shell::Model`] `$model` from the
-/// invoking cdylib (invoke it once, in the FMU crate, never in a library others link).
+/// Exports the 34 FMI 2.0 Co-Simulation functions from the invoking cdylib, in a module
+/// `fmi2_exports` (invoke it once, in the FMU crate, never in a library others link):
+/// `export_fmi2!(fmu T)` over the [`shell::Fmu`] `T`, `export_fmi2!(M)` over the instance
+/// of the small [`shell::Model`] `M`.
 #[macro_export]
 macro_rules! export_fmi2 {
-    ($model:ty) => {
+    (fmu $fmu:ty) => {
         #[allow(non_snake_case, clippy::missing_safety_doc)]
-        mod fmi2_exports {
+        pub mod fmi2_exports {
             use super::*;
             use std::ffi::c_int;
-            use $crate::shell::{self, Kind, NO_FMU_STATE};
+            use $crate::shell::{self, Kind};
             use $crate::states::Function;
             use $crate::types::*;
 
-            type M = $model;
+            type F = $fmu;
 
             #[no_mangle]
             pub extern "C" fn fmi2GetTypesPlatform() -> Fmi2String {
@@ -56,7 +59,7 @@ macro_rules! export_fmi2 {
                 categories: *const Fmi2String,
             ) -> Fmi2Status {
                 // SAFETY: forwarded FMI contract.
-                unsafe { shell::set_debug_logging::<M>(c, loggingOn, nCategories, categories) }
+                unsafe { shell::set_debug_logging::<F>(c, loggingOn, nCategories, categories) }
             }
 
             #[no_mangle]
@@ -71,7 +74,7 @@ macro_rules! export_fmi2 {
             ) -> Fmi2Component {
                 // SAFETY: forwarded FMI contract.
                 unsafe {
-                    shell::instantiate::<M>(
+                    shell::instantiate::<F>(
                         instanceName,
                         fmuType,
                         fmuGUID,
@@ -85,7 +88,7 @@ macro_rules! export_fmi2 {
             #[no_mangle]
             pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
                 // SAFETY: forwarded FMI contract.
-                unsafe { shell::free_instance::<M>(c) }
+                unsafe { shell::free_instance::<F>(c) }
             }
 
             #[no_mangle]
@@ -98,31 +101,31 @@ macro_rules! export_fmi2 {
                 stopTime: Fmi2Real,
             ) -> Fmi2Status {
                 // SAFETY: forwarded FMI contract.
-                unsafe { shell::setup_experiment::<M>(c, startTime, stopTimeDefined, stopTime) }
+                unsafe { shell::setup_experiment::<F>(c, startTime, stopTimeDefined, stopTime) }
             }
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
                 // SAFETY: forwarded FMI contract.
-                unsafe { shell::enter_initialization_mode::<M>(c) }
+                unsafe { shell::enter_initialization_mode::<F>(c) }
             }
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
                 // SAFETY: forwarded FMI contract.
-                unsafe { shell::exit_initialization_mode::<M>(c) }
+                unsafe { shell::exit_initialization_mode::<F>(c) }
             }
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
                 // SAFETY: forwarded FMI contract.
-                unsafe { shell::terminate::<M>(c) }
+                unsafe { shell::terminate::<F>(c) }
             }
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
                 // SAFETY: forwarded FMI contract.
-                unsafe { shell::reset::<M>(c) }
+                unsafe { shell::reset::<F>(c) }
             }
 
             #[no_mangle]
@@ -134,7 +137,7 @@ macro_rules! export_fmi2 {
             ) -> Fmi2Status {
                 // SAFETY: forwarded FMI contract.
                 unsafe {
-                    shell::get::<M, _>(c, Function::GetReal, Kind::Real, vr, nvr, value, shell::real_of)
+                    shell::get::<F, _>(c, Function::GetReal, Kind::Real, vr, nvr, value, shell::real_of)
                 }
             }
 
@@ -147,7 +150,7 @@ macro_rules! export_fmi2 {
             ) -> Fmi2Status {
                 // SAFETY: forwarded FMI contract.
                 unsafe {
-                    shell::get::<M, _>(
+                    shell::get::<F, _>(
                         c,
                         Function::GetInteger,
                         Kind::Integer,
@@ -168,7 +171,7 @@ macro_rules! export_fmi2 {
             ) -> Fmi2Status {
                 // SAFETY: forwarded FMI contract.
                 unsafe {
-                    shell::get::<M, _>(
+                    shell::get::<F, _>(
                         c,
                         Function::GetBoolean,
                         Kind::Boolean,
@@ -188,7 +191,7 @@ macro_rules! export_fmi2 {
                 _value: *mut Fmi2String,
             ) -> Fmi2Status {
                 // SAFETY: forwarded FMI contract.
-                unsafe { shell::no_strings::<M>(c, Function::GetString, vr, nvr) }
+                unsafe { shell::no_strings::<F>(c, Function::GetString, vr, nvr) }
             }
 
             #[no_mangle]
@@ -200,7 +203,7 @@ macro_rules! export_fmi2 {
             ) -> Fmi2Status {
                 // SAFETY: forwarded FMI contract.
                 unsafe {
-                    shell::set::<M, _>(c, Function::SetReal, vr, nvr, value, shell::Value::Real)
+                    shell::set::<F, _>(c, Function::SetReal, vr, nvr, value, shell::Value::Real)
                 }
             }
 
@@ -213,7 +216,7 @@ macro_rules! export_fmi2 {
             ) -> Fmi2Status {
                 // SAFETY: forwarded FMI contract.
                 unsafe {
-                    shell::set::<M, _>(c, Function::SetInteger, vr, nvr, value, shell::Value::Integer)
+                    shell::set::<F, _>(c, Function::SetInteger, vr, nvr, value, shell::Value::Integer)
                 }
             }
 
@@ -226,7 +229,7 @@ macro_rules! export_fmi2 {
             ) -> Fmi2Status {
                 // SAFETY: forwarded FMI contract.
                 unsafe {
-                    shell::set::<M, _>(c, Function::SetBoolean, vr, nvr, value, shell::boolean_value)
+                    shell::set::<F, _>(c, Function::SetBoolean, vr, nvr, value, shell::boolean_value)
                 }
             }
 
@@ -238,60 +241,66 @@ macro_rules! export_fmi2 {
                 _value: *const Fmi2String,
             ) -> Fmi2Status {
                 // SAFETY: forwarded FMI contract.
-                unsafe { shell::no_strings::<M>(c, Function::SetString, vr, nvr) }
+                unsafe { shell::no_strings::<F>(c, Function::SetString, vr, nvr) }
             }
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetFMUstate(
                 c: Fmi2Component,
-                _FMUstate: *mut Fmi2FmuState,
+                FMUstate: *mut Fmi2FmuState,
             ) -> Fmi2Status {
-                shell::unsupported::<M>(c, Function::GetFMUstate, NO_FMU_STATE)
+                // SAFETY: forwarded FMI contract.
+                unsafe { shell::get_fmu_state::<F>(c, FMUstate) }
             }
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetFMUstate(
                 c: Fmi2Component,
-                _FMUstate: Fmi2FmuState,
+                FMUstate: Fmi2FmuState,
             ) -> Fmi2Status {
-                shell::unsupported::<M>(c, Function::SetFMUstate, NO_FMU_STATE)
+                // SAFETY: forwarded FMI contract.
+                unsafe { shell::set_fmu_state::<F>(c, FMUstate) }
             }
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2FreeFMUstate(
                 c: Fmi2Component,
-                _FMUstate: *mut Fmi2FmuState,
+                FMUstate: *mut Fmi2FmuState,
             ) -> Fmi2Status {
-                shell::unsupported::<M>(c, Function::FreeFMUstate, NO_FMU_STATE)
+                // SAFETY: forwarded FMI contract.
+                unsafe { shell::free_fmu_state::<F>(c, FMUstate) }
             }
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
                 c: Fmi2Component,
-                _FMUstate: Fmi2FmuState,
-                _size: *mut usize,
+                FMUstate: Fmi2FmuState,
+                size: *mut usize,
             ) -> Fmi2Status {
-                shell::unsupported::<M>(c, Function::SerializedFMUstateSize, NO_FMU_STATE)
+                // SAFETY: forwarded FMI contract.
+                unsafe { shell::serialized_fmu_state_size::<F>(c, FMUstate, size) }
             }
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SerializeFMUstate(
                 c: Fmi2Component,
-                _FMUstate: Fmi2FmuState,
-                _serializedState: *mut Fmi2Byte,
-                _size: usize,
+                FMUstate: Fmi2FmuState,
+                serializedState: *mut Fmi2Byte,
+                size: usize,
             ) -> Fmi2Status {
-                shell::unsupported::<M>(c, Function::SerializeFMUstate, NO_FMU_STATE)
+                // SAFETY: forwarded FMI contract.
+                unsafe { shell::serialize_fmu_state::<F>(c, FMUstate, serializedState, size) }
             }
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
                 c: Fmi2Component,
-                _serializedState: *const Fmi2Byte,
-                _size: usize,
-                _FMUstate: *mut Fmi2FmuState,
+                serializedState: *const Fmi2Byte,
+                size: usize,
+                FMUstate: *mut Fmi2FmuState,
             ) -> Fmi2Status {
-                shell::unsupported::<M>(c, Function::DeSerializeFMUstate, NO_FMU_STATE)
+                // SAFETY: forwarded FMI contract.
+                unsafe { shell::deserialize_fmu_state::<F>(c, serializedState, size, FMUstate) }
             }
 
             #[no_mangle]
@@ -304,11 +313,14 @@ macro_rules! export_fmi2 {
                 _dvKnown: *const Fmi2Real,
                 _dvUnknown: *mut Fmi2Real,
             ) -> Fmi2Status {
-                shell::unsupported::<M>(
-                    c,
-                    Function::GetDirectionalDerivative,
-                    "directional derivatives are not provided (providesDirectionalDerivative=\"false\")",
-                )
+                // SAFETY: forwarded FMI contract.
+                unsafe {
+                    shell::unsupported::<F>(
+                        c,
+                        Function::GetDirectionalDerivative,
+                        "directional derivatives are not provided (providesDirectionalDerivative=\"false\")",
+                    )
+                }
             }
 
             #[no_mangle]
@@ -319,12 +331,15 @@ macro_rules! export_fmi2 {
                 _order: *const Fmi2Integer,
                 _value: *const Fmi2Real,
             ) -> Fmi2Status {
-                shell::unsupported::<M>(
-                    c,
-                    Function::SetRealInputDerivatives,
-                    "input derivatives are not supported (canInterpolateInputs=\"false\"): inputs \
-                     are held constant over each communication step",
-                )
+                // SAFETY: forwarded FMI contract.
+                unsafe {
+                    shell::unsupported::<F>(
+                        c,
+                        Function::SetRealInputDerivatives,
+                        "input derivatives are not supported (canInterpolateInputs=\"false\"): \
+                         inputs are held constant over each communication step",
+                    )
+                }
             }
 
             #[no_mangle]
@@ -335,11 +350,14 @@ macro_rules! export_fmi2 {
                 _order: *const Fmi2Integer,
                 _value: *mut Fmi2Real,
             ) -> Fmi2Status {
-                shell::unsupported::<M>(
-                    c,
-                    Function::GetRealOutputDerivatives,
-                    "output derivatives are not provided (maxOutputDerivativeOrder=\"0\")",
-                )
+                // SAFETY: forwarded FMI contract.
+                unsafe {
+                    shell::unsupported::<F>(
+                        c,
+                        Function::GetRealOutputDerivatives,
+                        "output derivatives are not provided (maxOutputDerivativeOrder=\"0\")",
+                    )
+                }
             }
 
             #[no_mangle]
@@ -350,13 +368,13 @@ macro_rules! export_fmi2 {
                 _noSetFMUStatePriorToCurrentPoint: Fmi2Boolean,
             ) -> Fmi2Status {
                 // SAFETY: forwarded FMI contract.
-                unsafe { shell::do_step::<M>(c, currentCommunicationPoint, communicationStepSize) }
+                unsafe { shell::do_step::<F>(c, currentCommunicationPoint, communicationStepSize) }
             }
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
                 // SAFETY: forwarded FMI contract.
-                unsafe { shell::cancel_step::<M>(c) }
+                unsafe { shell::cancel_step::<F>(c) }
             }
 
             #[no_mangle]
@@ -366,7 +384,7 @@ macro_rules! export_fmi2 {
                 _value: *mut c_int,
             ) -> Fmi2Status {
                 // SAFETY: forwarded FMI contract.
-                unsafe { shell::get_status::<M>(c, Function::GetStatus, s) }
+                unsafe { shell::get_status::<F>(c, Function::GetStatus, s) }
             }
 
             #[no_mangle]
@@ -376,7 +394,7 @@ macro_rules! export_fmi2 {
                 value: *mut Fmi2Real,
             ) -> Fmi2Status {
                 // SAFETY: forwarded FMI contract.
-                unsafe { shell::get_real_status::<M>(c, s, value) }
+                unsafe { shell::get_real_status::<F>(c, s, value) }
             }
 
             #[no_mangle]
@@ -386,7 +404,7 @@ macro_rules! export_fmi2 {
                 _value: *mut Fmi2Integer,
             ) -> Fmi2Status {
                 // SAFETY: forwarded FMI contract.
-                unsafe { shell::get_status::<M>(c, Function::GetIntegerStatus, s) }
+                unsafe { shell::get_integer_status::<F>(c, s) }
             }
 
             #[no_mangle]
@@ -396,7 +414,7 @@ macro_rules! export_fmi2 {
                 value: *mut Fmi2Boolean,
             ) -> Fmi2Status {
                 // SAFETY: forwarded FMI contract.
-                unsafe { shell::get_boolean_status::<M>(c, s, value) }
+                unsafe { shell::get_boolean_status::<F>(c, s, value) }
             }
 
             #[no_mangle]
@@ -406,8 +424,11 @@ macro_rules! export_fmi2 {
                 _value: *mut Fmi2String,
             ) -> Fmi2Status {
                 // SAFETY: forwarded FMI contract.
-                unsafe { shell::get_status::<M>(c, Function::GetStringStatus, s) }
+                unsafe { shell::get_status::<F>(c, Function::GetStringStatus, s) }
             }
         }
+    };
+    ($model:ty) => {
+        $crate::export_fmi2!(fmu $crate::shell::Instance<$model>);
     };
 }

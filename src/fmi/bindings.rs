@@ -9,13 +9,8 @@ use crate::model::{CalculatedParameters, CraneInputs, CraneOutputs, CraneParamet
 
 use super::table::{Var, VarType, Variable};
 
-/// A value of one of the FMI base types.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Value {
-    Real(f64),
-    Integer(i32),
-    Boolean(bool),
-}
+/// A value of one of the FMI base types (the shared shell's).
+pub use fmi2::shell::Value;
 
 /// A mutable view of one parameter field.
 pub enum Slot<'a> {
@@ -167,11 +162,7 @@ impl Slot<'_> {
 
     /// The FMI type the field is exposed as.
     pub fn var_type(&self) -> VarType {
-        match self.value() {
-            Value::Real(_) => VarType::Real,
-            Value::Integer(_) => VarType::Integer,
-            Value::Boolean(_) => VarType::Boolean,
-        }
+        self.value().kind()
     }
 
     /// Stores `value`; a value the field cannot hold (a negative count, an unknown mode code)
@@ -207,11 +198,7 @@ impl Slot<'_> {
 
 /// The FMI type of a value.
 pub fn value_type(value: Value) -> VarType {
-    match value {
-        Value::Real(_) => VarType::Real,
-        Value::Integer(_) => VarType::Integer,
-        Value::Boolean(_) => VarType::Boolean,
-    }
+    value.kind()
 }
 
 /// Reads parameter `var` from `params`, or `None` if `var` is not a parameter.

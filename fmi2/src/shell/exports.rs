@@ -1,37 +1,40 @@
-//! The bodies of the 34 exported functions, in the standard's order, over [`Instance`];
+//! The bodies of the 34 exported functions, in the standard's order, over any [`Fmu`];
 //! [`crate::export_fmi2!`] wraps each in its `#[no_mangle] extern "C"` shell.
 
 #![allow(clippy::missing_safety_doc)] // The contract is the FMI standard's: see the parent module.
 
-use super::*;
+use std::ffi::c_int;
+use std::panic::catch_unwind;
 
-pub unsafe fn set_debug_logging<M: Model>(
+use super::fmu::{call, null, slice, slice_mut, text, Component};
+use super::*;
+use crate::logger::{Category, Logger};
+use crate::uri::resource_path;
+
+pub unsafe fn set_debug_logging<F: Fmu>(
     c: Fmi2Component,
     logging_on: Fmi2Boolean,
     n: usize,
     categories: *const Fmi2String,
 ) -> Fmi2Status {
-    call::<M>(c, Function::SetDebugLogging, |inst| {
+    call::<F>(c, Function::SetDebugLogging, |inst| {
         // SAFETY: FMI contract: `categories` holds `n` strings.
-        let Some(list) = (unsafe { slice(categories, n) }) else {
-            return null("categories");
-        };
+        let list = unsafe { slice(categories, n) }.ok_or_else(|| null("categories"))?;
         let mut names = Vec::with_capacity(list.len());
         for &s in list {
-            // SAFETY: each entry is NULL or NUL-terminated (FMI contract).
-            match unsafe { text(s) } {
-                Some(name) => names.push(name),
-                None => return null("categories[i]"),
-            }
+            // SAFETY: each entry is NULL or a NUL-terminated string (FMI contract).
+            names.push(unsafe { text(s) }.ok_or_else(|| null("categories[i]"))?);
         }
-        inst.logger
+        inst.fmu
+            .base()
+            .logger
             .set_debug_logging(logging_on != FMI2_FALSE, &names)
-            .map_err(|m| (Fmi2Status::Error, m))?;
+            .map_err(Failure::error)?;
         Ok(Fmi2Status::Ok)
     })
 }
 
-pub unsafe fn instantiate<M: Model>(
+pub unsafe fn instantiate<F: Fmu>(
     instance_name: Fmi2String,
     fmu_type: c_int,
     guid: Fmi2String,
@@ -62,113 +65,103 @@ pub unsafe fn instantiate<M: Model>(
             );
             std::ptr::null_mut()
         };
-        if name.is_none() {
+        let Some(name) = name else {
             return refuse("instanceName is NULL".into());
-        }
+        };
         if fmu_type != FMI2_CO_SIMULATION {
             return refuse(format!(
                 "fmuType = {fmu_type} is not supported: {} is a Co-Simulation FMU \
                  (fmi2CoSimulation = {FMI2_CO_SIMULATION})",
-                M::INFO.model_identifier
+                F::MODEL_IDENTIFIER
             ));
         }
-        if guid.as_deref() != Some(M::INFO.guid) {
+        if guid.as_deref() != Some(F::GUID) {
             let other = guid.map_or("NULL".to_string(), |g| format!("{g:?}"));
             return refuse(format!(
                 "fmuGUID {other} does not match this binary's guid {}: the model description \
                  and the binary come from different builds",
-                M::INFO.guid
+                F::GUID
             ));
         }
-        // The model reads no resources: a location that is not a file URI is only a warning.
-        if let Some(uri) = location.as_deref().filter(|u| !u.is_empty()) {
-            if let Err(message) = resource_path(uri) {
-                logger.log(
-                    Fmi2Status::Warning,
-                    Category::StatusWarning,
-                    &format!("fmi2Instantiate: {message}; resources are not used"),
-                );
-            }
-        }
-        let inst = Instance::<M>::new(logger, on);
-        inst.log_call(|| format!("fmi2Instantiate(guid {})", M::INFO.guid));
-        Box::into_raw(Box::new(inst)) as Fmi2Component
+        // Resources are optional: a location that cannot be read is only a warning.
+        let resources = match location.as_deref() {
+            None | Some("") => None,
+            Some(uri) => match resource_path(uri) {
+                Ok(path) => Some(path),
+                Err(message) => {
+                    logger.log(
+                        Fmi2Status::Warning,
+                        Category::StatusWarning,
+                        &format!("fmi2Instantiate: {message}; resources are not used"),
+                    );
+                    None
+                }
+            },
+        };
+        let base = Base::new(logger, on);
+        base.log_call(|| {
+            format!(
+                "fmi2Instantiate({name:?}, guid {}, resources {resources:?})",
+                F::GUID
+            )
+        });
+        Component::into_raw(F::new(base, &name, resources))
     });
     result.unwrap_or(std::ptr::null_mut())
 }
 
-pub unsafe fn free_instance<M: Model>(c: Fmi2Component) {
+pub unsafe fn free_instance<F: Fmu>(c: Fmi2Component) {
     // SAFETY: the FMI contract on `c`; after this call the master never uses it again.
-    let Some(inst) = (unsafe { instance::<M>(c) }) else {
-        return;
-    };
-    inst.log_call(|| "fmi2FreeInstance".into());
-    inst.magic = 0;
-    // SAFETY: `c` came from `Box::into_raw` in fmi2Instantiate and is freed once (its magic
-    // is cleared above, so a second call is refused while the memory is still ours).
-    let boxed = unsafe { Box::from_raw(c as *mut Instance<M>) };
-    let _ = catch_unwind(AssertUnwindSafe(move || drop(boxed)));
+    unsafe { Component::<F>::free(c) }
 }
 
-pub unsafe fn setup_experiment<M: Model>(
+pub unsafe fn setup_experiment<F: Fmu>(
     c: Fmi2Component,
     start_time: Fmi2Real,
     stop_time_defined: Fmi2Boolean,
     stop_time: Fmi2Real,
 ) -> Fmi2Status {
-    call::<M>(c, Function::SetupExperiment, |inst| {
+    call::<F>(c, Function::SetupExperiment, |inst| {
         let stop = (stop_time_defined != FMI2_FALSE).then_some(stop_time);
-        if !start_time.is_finite() {
-            return error(format!("startTime = {start_time} is not finite"));
-        }
-        if let Some(stop) = stop {
-            if stop.is_nan() || stop < start_time {
-                return error(format!(
-                    "stopTime = {stop} is not at or after startTime = {start_time}"
-                ));
-            }
-        }
-        inst.start_time = start_time;
-        inst.stop_time = stop;
+        inst.fmu
+            .base()
+            .log_call(|| format!("fmi2SetupExperiment(start {start_time}, stop {stop:?})"));
+        inst.fmu.setup_experiment(start_time, stop)
+    })
+}
+
+/// A transition of the state machine that always succeeds.
+fn enter<F: Fmu>(c: Fmi2Component, function: Function, phase: Phase) -> Fmi2Status {
+    call::<F>(c, function, |inst| {
+        inst.fmu.base().phase = phase;
         Ok(Fmi2Status::Ok)
     })
 }
 
-pub unsafe fn enter_initialization_mode<M: Model>(c: Fmi2Component) -> Fmi2Status {
-    call::<M>(c, Function::EnterInitializationMode, |inst| {
-        inst.phase = Phase::InitializationMode;
-        Ok(Fmi2Status::Ok)
+pub unsafe fn enter_initialization_mode<F: Fmu>(c: Fmi2Component) -> Fmi2Status {
+    enter::<F>(
+        c,
+        Function::EnterInitializationMode,
+        Phase::InitializationMode,
+    )
+}
+
+pub unsafe fn exit_initialization_mode<F: Fmu>(c: Fmi2Component) -> Fmi2Status {
+    call::<F>(c, Function::ExitInitializationMode, |inst| {
+        let status = inst.fmu.exit_initialization_mode()?;
+        inst.fmu.base().phase = Phase::StepComplete;
+        Ok(status)
     })
 }
 
-pub unsafe fn exit_initialization_mode<M: Model>(c: Fmi2Component) -> Fmi2Status {
-    call::<M>(c, Function::ExitInitializationMode, |inst| {
-        // On an error the instance stays in initialization mode: the master can correct the
-        // parameter and try again.
-        let mut trial = inst.model.clone();
-        trial.initialize().map_err(|m| (Fmi2Status::Error, m))?;
-        inst.model = trial;
-        inst.phase = Phase::StepComplete;
-        Ok(Fmi2Status::Ok)
-    })
+pub unsafe fn terminate<F: Fmu>(c: Fmi2Component) -> Fmi2Status {
+    enter::<F>(c, Function::Terminate, Phase::Terminated)
 }
 
-pub unsafe fn terminate<M: Model>(c: Fmi2Component) -> Fmi2Status {
-    call::<M>(c, Function::Terminate, |inst| {
-        inst.phase = Phase::Terminated;
-        Ok(Fmi2Status::Ok)
-    })
-}
-
-pub unsafe fn reset<M: Model>(c: Fmi2Component) -> Fmi2Status {
-    call::<M>(c, Function::Reset, |inst| {
-        inst.logger
-            .set_debug_logging(inst.logging_on, &[])
-            .map_err(|m| (Fmi2Status::Error, m))?;
-        inst.model = M::new();
-        inst.phase = Phase::Instantiated;
-        inst.start_time = 0.0;
-        inst.stop_time = None;
+pub unsafe fn reset<F: Fmu>(c: Fmi2Component) -> Fmi2Status {
+    call::<F>(c, Function::Reset, |inst| {
+        inst.fmu.base().reset()?;
+        inst.fmu.reset();
         Ok(Fmi2Status::Ok)
     })
 }
@@ -176,8 +169,8 @@ pub unsafe fn reset<M: Model>(c: Fmi2Component) -> Fmi2Status {
 /// fmi2Get{Real,Integer,Boolean}.
 ///
 /// # Safety
-/// `vr` and `value` hold `nvr` elements (FMI contract).
-pub unsafe fn get<M: Model, T>(
+/// The FMI contract on `c`; `vr` and `value` hold `nvr` elements.
+pub unsafe fn get<F: Fmu, T>(
     c: Fmi2Component,
     function: Function,
     kind: Kind,
@@ -186,24 +179,20 @@ pub unsafe fn get<M: Model, T>(
     value: *mut T,
     convert: fn(Value) -> T,
 ) -> Fmi2Status {
-    call::<M>(c, function, |inst| {
+    call::<F>(c, function, |inst| {
         // SAFETY: FMI contract: `vr` holds `nvr` value references.
-        let Some(vrs) = (unsafe { slice(vr, nvr) }) else {
-            return null("vr");
-        };
+        let vrs = unsafe { slice(vr, nvr) }.ok_or_else(|| null("vr"))?;
         // SAFETY: FMI contract: `value` holds `nvr` writable values, apart from `vr`.
-        let Some(out) = (unsafe { slice_mut(value, nvr) }) else {
-            return null("value");
-        };
-        inst.get(vrs, kind, |k, v| out[k] = convert(v))
+        let out = unsafe { slice_mut(value, nvr) }.ok_or_else(|| null("value"))?;
+        inst.fmu.get(vrs, kind, |k, v| out[k] = convert(v))
     })
 }
 
 /// fmi2Set{Real,Integer,Boolean}.
 ///
 /// # Safety
-/// `vr` and `value` hold `nvr` elements (FMI contract).
-pub unsafe fn set<M: Model, T: Copy>(
+/// The FMI contract on `c`; `vr` and `value` hold `nvr` elements.
+pub unsafe fn set<F: Fmu, T: Copy>(
     c: Fmi2Component,
     function: Function,
     vr: *const Fmi2ValueReference,
@@ -211,50 +200,43 @@ pub unsafe fn set<M: Model, T: Copy>(
     value: *const T,
     convert: fn(T) -> Value,
 ) -> Fmi2Status {
-    call::<M>(c, function, |inst| {
+    call::<F>(c, function, |inst| {
         // SAFETY: FMI contract: `vr` holds `nvr` value references.
-        let Some(vrs) = (unsafe { slice(vr, nvr) }) else {
-            return null("vr");
-        };
+        let vrs = unsafe { slice(vr, nvr) }.ok_or_else(|| null("vr"))?;
         // SAFETY: FMI contract: `value` holds `nvr` values.
-        let Some(values) = (unsafe { slice(value, nvr) }) else {
-            return null("value");
-        };
-        let values: Vec<Value> = values.iter().map(|&v| convert(v)).collect();
-        inst.set(vrs, &values)
+        let values = unsafe { slice(value, nvr) }.ok_or_else(|| null("value"))?;
+        inst.fmu.set(vrs, values.iter().map(|&v| convert(v)))
     })
 }
 
-/// fmi2GetString / fmi2SetString: the model has no String variables.
+/// fmi2GetString / fmi2SetString: the FMU has no String variables.
 ///
 /// # Safety
-/// `vr` holds `nvr` elements (FMI contract).
-pub unsafe fn no_strings<M: Model>(
+/// The FMI contract on `c`; `vr` holds `nvr` elements.
+pub unsafe fn no_strings<F: Fmu>(
     c: Fmi2Component,
     function: Function,
     vr: *const Fmi2ValueReference,
     nvr: usize,
 ) -> Fmi2Status {
-    call::<M>(c, function, |_| {
+    call::<F>(c, function, |_| {
         // SAFETY: FMI contract: `vr` holds `nvr` value references.
-        let Some(vrs) = (unsafe { slice(vr, nvr) }) else {
-            return null("vr");
-        };
+        let vrs = unsafe { slice(vr, nvr) }.ok_or_else(|| null("vr"))?;
         match vrs.first() {
             None => Ok(Fmi2Status::Ok),
-            Some(vr) => error(format!(
+            Some(vr) => Err(Failure::error(format!(
                 "value reference {vr} is not a String variable: this FMU has none"
-            )),
+            ))),
         }
     })
 }
 
-/// Value conversions for the exported getters and setters.
+/// Value conversions for the exported getters and setters (the type is checked before).
 pub fn real_of(v: Value) -> Fmi2Real {
     v.number()
 }
 
-/// As [`real_of`], for Integer variables (the type is checked before).
+/// As [`real_of`], for Integer variables.
 pub fn integer_of(v: Value) -> Fmi2Integer {
     match v {
         Value::Integer(n) => n,
@@ -272,74 +254,182 @@ pub fn boolean_value(b: Fmi2Boolean) -> Value {
     Value::Boolean(b != FMI2_FALSE)
 }
 
+/// An FMU-state function: refused with [`NO_FMU_STATE`] if the FMU provides none.
+fn with_states<F: Fmu>(
+    c: Fmi2Component,
+    function: Function,
+    body: impl FnOnce(&mut Component<F>) -> Outcome,
+) -> Fmi2Status {
+    call::<F>(c, function, |inst| {
+        if !F::FMU_STATES {
+            return Err(Failure::error(NO_FMU_STATE));
+        }
+        body(inst)
+    })
+}
+
+pub unsafe fn get_fmu_state<F: Fmu>(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
+    with_states::<F>(c, Function::GetFMUstate, |inst| {
+        // SAFETY: `state` is NULL or points to a writable state handle (FMI contract).
+        let handle = unsafe { state.as_mut() }.ok_or_else(|| null("FMUstate"))?;
+        let captured = inst.fmu.get_fmu_state()?;
+        *handle = inst.states.keep(*handle as usize, captured)? as Fmi2FmuState;
+        Ok(Fmi2Status::Ok)
+    })
+}
+
+pub unsafe fn set_fmu_state<F: Fmu>(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status {
+    with_states::<F>(c, Function::SetFMUstate, |inst| {
+        let state = inst.states.get(state as usize)?;
+        inst.fmu.set_fmu_state(state)
+    })
+}
+
+pub unsafe fn free_fmu_state<F: Fmu>(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
+    with_states::<F>(c, Function::FreeFMUstate, |inst| {
+        // SAFETY: `state` is NULL or points to a state handle (FMI contract).
+        let Some(handle) = (unsafe { state.as_mut() }) else {
+            return Ok(Fmi2Status::Ok);
+        };
+        if handle.is_null() {
+            return Ok(Fmi2Status::Ok);
+        }
+        inst.states.free(*handle as usize)?;
+        *handle = std::ptr::null_mut();
+        Ok(Fmi2Status::Ok)
+    })
+}
+
+pub unsafe fn serialized_fmu_state_size<F: Fmu>(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    size: *mut usize,
+) -> Fmi2Status {
+    with_states::<F>(c, Function::SerializedFMUstateSize, |inst| {
+        // SAFETY: `size` is NULL or writable (FMI contract).
+        let size = unsafe { size.as_mut() }.ok_or_else(|| null("size"))?;
+        *size = F::serialize_fmu_state(inst.states.get(state as usize)?)?.len();
+        Ok(Fmi2Status::Ok)
+    })
+}
+
+pub unsafe fn serialize_fmu_state<F: Fmu>(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    serialized: *mut Fmi2Byte,
+    size: usize,
+) -> Fmi2Status {
+    with_states::<F>(c, Function::SerializeFMUstate, |inst| {
+        let bytes = F::serialize_fmu_state(inst.states.get(state as usize)?)?;
+        if size < bytes.len() {
+            return Err(Failure::error(format!(
+                "size = {size} is too small: the state needs {} bytes \
+                 (fmi2SerializedFMUstateSize)",
+                bytes.len()
+            )));
+        }
+        // SAFETY: FMI contract: `serialized` holds `size` writable bytes.
+        let out = unsafe { slice_mut(serialized.cast::<u8>(), size) }
+            .ok_or_else(|| null("serializedState"))?;
+        out[..bytes.len()].copy_from_slice(&bytes);
+        Ok(Fmi2Status::Ok)
+    })
+}
+
+pub unsafe fn deserialize_fmu_state<F: Fmu>(
+    c: Fmi2Component,
+    serialized: *const Fmi2Byte,
+    size: usize,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
+    with_states::<F>(c, Function::DeSerializeFMUstate, |inst| {
+        // SAFETY: FMI contract: `serialized` holds `size` bytes.
+        let bytes = unsafe { slice(serialized.cast::<u8>(), size) }
+            .ok_or_else(|| null("serializedState"))?;
+        // SAFETY: FMI contract: `state` is NULL or a writable handle.
+        let handle = unsafe { state.as_mut() }.ok_or_else(|| null("FMUstate"))?;
+        let restored = F::deserialize_fmu_state(bytes)?;
+        *handle = inst.states.keep(*handle as usize, restored)? as Fmi2FmuState;
+        Ok(Fmi2Status::Ok)
+    })
+}
+
 /// Any function the model description declares unsupported: fmi2Error with `why`, after the
 /// state table check.
-pub fn unsupported<M: Model>(c: Fmi2Component, function: Function, why: &str) -> Fmi2Status {
-    call::<M>(c, function, |_| error(why.to_string()))
+///
+/// # Safety
+/// The FMI contract on `c`.
+pub unsafe fn unsupported<F: Fmu>(c: Fmi2Component, function: Function, why: &str) -> Fmi2Status {
+    call::<F>(c, function, |_| Err(Failure::error(why)))
 }
 
-pub unsafe fn do_step<M: Model>(c: Fmi2Component, t: Fmi2Real, h: Fmi2Real) -> Fmi2Status {
-    call::<M>(c, Function::DoStep, |inst| {
-        inst.log_call(|| format!("fmi2DoStep({t}, {h})"));
-        inst.do_step(t, h)
+pub unsafe fn do_step<F: Fmu>(c: Fmi2Component, t: Fmi2Real, h: Fmi2Real) -> Fmi2Status {
+    call::<F>(c, Function::DoStep, |inst| {
+        inst.fmu.base().log_call(|| format!("fmi2DoStep({t}, {h})"));
+        inst.fmu.do_step(t, h)
     })
 }
 
-pub unsafe fn cancel_step<M: Model>(c: Fmi2Component) -> Fmi2Status {
+pub unsafe fn cancel_step<F: Fmu>(c: Fmi2Component) -> Fmi2Status {
     // Allowed in no state (see the table): the refusal message says why.
-    call::<M>(c, Function::CancelStep, |_| Ok(Fmi2Status::Ok))
+    call::<F>(c, Function::CancelStep, |_| Ok(Fmi2Status::Ok))
 }
 
-pub unsafe fn get_status<M: Model>(c: Fmi2Component, function: Function, s: c_int) -> Fmi2Status {
-    call::<M>(c, function, |_| {
-        discard(format!(
+/// fmi2GetStatus and fmi2GetStringStatus: no step is ever pending.
+///
+/// # Safety
+/// The FMI contract on `c`.
+pub unsafe fn get_status<F: Fmu>(c: Fmi2Component, function: Function, s: c_int) -> Fmi2Status {
+    call::<F>(c, function, |_| {
+        Err(Failure::discard(format!(
             "status kind {s} is not available: fmi2DoStep is synchronous and never returns \
              fmi2Pending"
-        ))
+        )))
     })
 }
 
-pub unsafe fn get_real_status<M: Model>(
+pub unsafe fn get_real_status<F: Fmu>(
     c: Fmi2Component,
     s: c_int,
     value: *mut Fmi2Real,
 ) -> Fmi2Status {
-    call::<M>(c, Function::GetRealStatus, |inst| {
+    call::<F>(c, Function::GetRealStatus, |inst| {
         if s != FMI2_LAST_SUCCESSFUL_TIME {
-            return discard(format!(
+            return Err(Failure::discard(format!(
                 "status kind {s} is not a Real status (fmi2LastSuccessfulTime = \
                  {FMI2_LAST_SUCCESSFUL_TIME})"
-            ));
+            )));
         }
         // SAFETY: `value` is NULL or writable (FMI contract).
-        let Some(value) = (unsafe { value.as_mut() }) else {
-            return null("value");
-        };
-        *value = inst.time();
+        let value = unsafe { value.as_mut() }.ok_or_else(|| null("value"))?;
+        *value = inst.fmu.time();
         Ok(Fmi2Status::Ok)
     })
 }
 
-pub unsafe fn get_boolean_status<M: Model>(
+pub unsafe fn get_integer_status<F: Fmu>(c: Fmi2Component, s: c_int) -> Fmi2Status {
+    call::<F>(c, Function::GetIntegerStatus, |_| {
+        Err(Failure::discard(format!(
+            "status kind {s}: FMI 2.0 defines no Integer status"
+        )))
+    })
+}
+
+pub unsafe fn get_boolean_status<F: Fmu>(
     c: Fmi2Component,
     s: c_int,
     value: *mut Fmi2Boolean,
 ) -> Fmi2Status {
-    call::<M>(c, Function::GetBooleanStatus, |_| {
+    call::<F>(c, Function::GetBooleanStatus, |_| {
         if s != FMI2_TERMINATED {
-            return discard(format!(
+            return Err(Failure::discard(format!(
                 "status kind {s} is not a Boolean status (fmi2Terminated = {FMI2_TERMINATED})"
-            ));
+            )));
         }
         // SAFETY: `value` is NULL or writable (FMI contract).
-        let Some(value) = (unsafe { value.as_mut() }) else {
-            return null("value");
-        };
+        let value = unsafe { value.as_mut() }.ok_or_else(|| null("value"))?;
+        // The model never asks the master to end the simulation.
         *value = FMI2_FALSE;
         Ok(Fmi2Status::Ok)
     })
 }
-
-/// The reason the FMU-state functions give.
-pub const NO_FMU_STATE: &str =
-    "FMU states are not provided (canGetAndSetFMUstate=\"false\", canSerializeFMUstate=\"false\")";

@@ -1,13 +1,16 @@
-//! A generic FMI 2.0 Co-Simulation instance for a small model, and the bodies of the 34 C
-//! functions over it. The model supplies its variable table and get/set/initialize/step
-//! ([`Model`]); everything an FMU owes a master is here, once: pointer checks,
-//! `catch_unwind`, the allowed-state table ([`Function::allowed`]), causality, type, range
-//! and finiteness checks on every set (all or nothing), communication-point checks, and a
-//! logged message for every refusal. [`crate::export_fmi2!`] turns these into the exported
-//! symbols of one cdylib.
+//! The generic FMI 2.0 Co-Simulation shell: the bodies of the 34 C functions ([`exports`])
+//! over any instance that implements [`Fmu`], and an [`Fmu`] for a small model described by
+//! the [`Model`] trait (the Reference-FMUs split: the model supplies its variable table and
+//! get/set/initialize/step). Everything an FMU owes a master is in the shell, once: pointer
+//! checks, `catch_unwind`, the allowed-state table ([`Function::allowed`]), the state
+//! machine, FMU-state handles, and a logged message for every refusal.
+//! [`crate::export_fmi2!`] turns the bodies into the exported symbols of one cdylib.
 //!
-//! FMU states are not provided (`canGetAndSetFMUstate="false"`): those functions answer
-//! fmi2Error saying so.
+//! A [`Model`] gets causality, type, range and finiteness checks on every set (all or
+//! nothing) and communication-point checks; it provides no FMU states
+//! (`canGetAndSetFMUstate="false"`): those functions answer fmi2Error saying so. An FMU that
+//! needs more (GantryCrane: provisional models in initialization mode, FMU states) implements
+//! [`Fmu`] itself.
 //!
 //! Pointer contract (FMI 2.0 §2.1): `c` is NULL or a value returned by fmi2Instantiate and not
 //! yet freed; array arguments hold at least the number of elements their count says. NULL
@@ -16,17 +19,18 @@
 #![allow(clippy::missing_safety_doc)] // The contract is the FMI standard's, stated above.
 #![allow(clippy::too_many_arguments)] // The signatures are the standard's.
 
-use std::ffi::{c_int, CStr};
-use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::path::PathBuf;
 
-use crate::logger::{Category, Logger};
 use crate::states::{Function, Phase};
 use crate::types::*;
-use crate::uri::resource_path;
 
 mod exports;
+mod fmu;
 
 pub use exports::*;
+pub use fmu::{
+    call_on, component, Base, Component, Failure, Fmu, FmuStates, Outcome, NO_FMU_STATE,
+};
 
 /// The type of a variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -167,79 +171,81 @@ pub fn variable<M: Model>(vr: Fmi2ValueReference) -> Option<&'static Variable> {
     M::VARIABLES.iter().find(|v| v.vr == vr)
 }
 
-/// A status and, for anything but fmi2OK, the reason.
-pub type Outcome = Result<Fmi2Status, (Fmi2Status, String)>;
-
-fn error<T>(message: impl Into<String>) -> Result<T, (Fmi2Status, String)> {
-    Err((Fmi2Status::Error, message.into()))
-}
-
-fn discard<T>(message: impl Into<String>) -> Result<T, (Fmi2Status, String)> {
-    Err((Fmi2Status::Discard, message.into()))
+fn error<T>(message: impl Into<String>) -> Outcome<T> {
+    Err(Failure::error(message))
 }
 
 /// Tolerance on the communication point (masters' times differ in the last bits).
 const TIME_TOL: f64 = 1e-9;
 
-/// One instance. `repr(C)` puts `magic` first, so a pointer is checked by reading one word.
-#[repr(C)]
+/// The instance of a small [`Model`].
 pub struct Instance<M: Model> {
-    magic: u64,
-    pub logger: Logger,
-    logging_on: bool,
-    pub phase: Phase,
+    pub base: Base,
     pub model: M,
     start_time: f64,
     stop_time: Option<f64>,
 }
 
-/// The magic word of a live instance of `M` (different per model identifier, so that a
-/// component of another FMU of this workspace is refused).
-fn magic<M: Model>() -> u64 {
-    M::INFO
-        .model_identifier
-        .bytes()
-        .fold(0xcbf2_9ce4_8422_2325_u64, |h, b| {
-            (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
-        })
-        | 1
-}
+impl<M: Model> Fmu for Instance<M> {
+    const MODEL_IDENTIFIER: &'static str = M::INFO.model_identifier;
+    const GUID: &'static str = M::INFO.guid;
+    type State = std::convert::Infallible;
 
-impl<M: Model> Instance<M> {
-    /// A freshly instantiated instance.
-    pub fn new(logger: Logger, logging_on: bool) -> Self {
+    fn new(base: Base, _name: &str, _resources: Option<PathBuf>) -> Self {
         Self {
-            magic: magic::<M>(),
-            logger,
-            logging_on,
-            phase: Phase::Instantiated,
+            base,
             model: M::new(),
             start_time: 0.0,
             stop_time: None,
         }
     }
 
-    /// The FMU's time.
-    pub fn time(&self) -> f64 {
+    fn base(&mut self) -> &mut Base {
+        &mut self.base
+    }
+
+    fn time(&self) -> f64 {
         self.start_time + self.model.time()
     }
 
-    fn log_call(&self, text: impl FnOnce() -> String) {
-        if self.logger.enabled(Category::Calls) {
-            self.logger.log(Fmi2Status::Ok, Category::Calls, &text());
+    fn setup_experiment(&mut self, start_time: f64, stop: Option<f64>) -> Outcome {
+        if !start_time.is_finite() {
+            return error(format!("startTime = {start_time} is not finite"));
         }
+        if let Some(stop) = stop {
+            if stop.is_nan() || stop < start_time {
+                return error(format!(
+                    "stopTime = {stop} is not at or after startTime = {start_time}"
+                ));
+            }
+        }
+        self.start_time = start_time;
+        self.stop_time = stop;
+        Ok(Fmi2Status::Ok)
     }
 
-    /// Reads `vrs` of type `kind` into `out` (via `write`).
-    pub fn get(
-        &self,
+    fn exit_initialization_mode(&mut self) -> Outcome {
+        let mut trial = self.model.clone();
+        trial.initialize().map_err(Failure::error)?;
+        self.model = trial;
+        Ok(Fmi2Status::Ok)
+    }
+
+    fn reset(&mut self) {
+        self.model = M::new();
+        self.start_time = 0.0;
+        self.stop_time = None;
+    }
+
+    fn get(
+        &mut self,
         vrs: &[Fmi2ValueReference],
         kind: Kind,
         mut write: impl FnMut(usize, Value),
     ) -> Outcome {
         for (k, &vr) in vrs.iter().enumerate() {
             let v = variable::<M>(vr)
-                .ok_or_else(|| (Fmi2Status::Error, format!("unknown value reference {vr}")))?;
+                .ok_or_else(|| Failure::error(format!("unknown value reference {vr}")))?;
             if v.kind != kind {
                 return error(format!(
                     "value reference {vr} ({}) is a {} variable, not {}",
@@ -253,12 +259,11 @@ impl<M: Model> Instance<M> {
         Ok(Fmi2Status::Ok)
     }
 
-    /// Sets `vrs` to `values`, all or nothing.
-    pub fn set(&mut self, vrs: &[Fmi2ValueReference], values: &[Value]) -> Outcome {
+    fn set(&mut self, vrs: &[Fmi2ValueReference], values: impl Iterator<Item = Value>) -> Outcome {
         let mut trial = self.model.clone();
-        for (&vr, &value) in vrs.iter().zip(values) {
+        for (&vr, value) in vrs.iter().zip(values) {
             let v = variable::<M>(vr)
-                .ok_or_else(|| (Fmi2Status::Error, format!("unknown value reference {vr}")))?;
+                .ok_or_else(|| Failure::error(format!("unknown value reference {vr}")))?;
             if v.kind != value.kind() {
                 return error(format!(
                     "value reference {vr} ({}) is a {} variable, not {}",
@@ -267,7 +272,7 @@ impl<M: Model> Instance<M> {
                     value.kind().name()
                 ));
             }
-            match (v.causality, self.phase) {
+            match (v.causality, self.base.phase) {
                 (Causality::Parameter, Phase::Instantiated | Phase::InitializationMode) => {}
                 (Causality::Parameter, phase) => {
                     return error(format!(
@@ -301,7 +306,7 @@ impl<M: Model> Instance<M> {
                     bound(v.max)
                 ));
             }
-            trial.set(v, value).map_err(|m| (Fmi2Status::Error, m))?;
+            trial.set(v, value).map_err(Failure::error)?;
         }
         self.model = trial;
         Ok(Fmi2Status::Ok)
@@ -334,123 +339,4 @@ impl<M: Model> Instance<M> {
         }
         Ok(Fmi2Status::Ok)
     }
-
-    fn report(&self, function: Function, status: Fmi2Status, message: &str) {
-        let category = if status >= Fmi2Status::Error {
-            Category::StatusError
-        } else {
-            Category::StatusWarning
-        };
-        self.logger
-            .log(status, category, &format!("{}: {message}", function.name()));
-    }
-}
-
-/// The instance behind `c`, or `None` for NULL or a pointer that is not a live instance.
-///
-/// # Safety
-/// `c` is NULL or points to readable memory (FMI: a component from fmi2Instantiate).
-unsafe fn instance<'a, M: Model>(c: Fmi2Component) -> Option<&'a mut Instance<M>> {
-    if c.is_null() || (c as usize) % std::mem::align_of::<Instance<M>>() != 0 {
-        return None;
-    }
-    // SAFETY: non-NULL and aligned, and by the caller's contract readable; `Instance` is
-    // `repr(C)` with `magic: u64` first, so this reads only that word.
-    let word = unsafe { c.cast::<u64>().read() };
-    if word != magic::<M>() {
-        return None;
-    }
-    // SAFETY: the magic says `c` came from fmi2Instantiate of this model (a leaked
-    // `Box<Instance<M>>`) and is not freed; the master does not call into one instance from
-    // two threads at once, so this is the only live reference.
-    Some(unsafe { &mut *(c as *mut Instance<M>) })
-}
-
-/// Runs `body` on the instance if `function` is allowed in its state; refusals, errors and
-/// panics are logged and mapped to a status here, in one place.
-fn call<M: Model>(
-    c: Fmi2Component,
-    function: Function,
-    body: impl FnOnce(&mut Instance<M>) -> Outcome,
-) -> Fmi2Status {
-    // SAFETY: see `instance`; the FMI contract on `c`.
-    let Some(inst) = (unsafe { instance::<M>(c) }) else {
-        return Fmi2Status::Error;
-    };
-    let result = catch_unwind(AssertUnwindSafe(|| {
-        if !function.allowed(inst.phase) {
-            return error(function.refusal(inst.phase));
-        }
-        body(&mut *inst)
-    }));
-    match result {
-        Ok(Ok(status)) => status,
-        Ok(Err((status, message))) => {
-            inst.report(function, status, &message);
-            status
-        }
-        Err(panic) => {
-            let what = panic
-                .downcast_ref::<&str>()
-                .map(|s| s.to_string())
-                .or_else(|| panic.downcast_ref::<String>().cloned())
-                .unwrap_or_else(|| "unknown panic".into());
-            inst.phase = Phase::Error;
-            inst.report(
-                function,
-                Fmi2Status::Error,
-                &format!(
-                    "internal error ({what}); the instance is in the error state: call \
-                     fmi2Reset or fmi2FreeInstance"
-                ),
-            );
-            Fmi2Status::Error
-        }
-    }
-}
-
-fn null<T>(name: &str) -> Result<T, (Fmi2Status, String)> {
-    error(format!("argument {name} is NULL"))
-}
-
-/// `n` elements at `p`; `None` for NULL with `n` > 0.
-///
-/// # Safety
-/// `p` is NULL or points to `n` initialised elements valid for `'a`.
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
-    if n == 0 {
-        return Some(&[]);
-    }
-    if p.is_null() {
-        return None;
-    }
-    // SAFETY: non-NULL, and the caller guarantees `n` valid elements.
-    Some(unsafe { std::slice::from_raw_parts(p, n) })
-}
-
-/// `n` writable elements at `p`; `None` for NULL with `n` > 0.
-///
-/// # Safety
-/// `p` is NULL or points to `n` writable elements not otherwise accessed during `'a`.
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
-    if n == 0 {
-        return Some(&mut []);
-    }
-    if p.is_null() {
-        return None;
-    }
-    // SAFETY: non-NULL, and the caller guarantees `n` writable, unaliased elements.
-    Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
-}
-
-/// A C string as Rust text (lossy), or `None` for NULL.
-///
-/// # Safety
-/// `s` is NULL or NUL-terminated.
-unsafe fn text(s: Fmi2String) -> Option<String> {
-    if s.is_null() {
-        return None;
-    }
-    // SAFETY: non-NULL and NUL-terminated by the caller's contract.
-    Some(unsafe { CStr::from_ptr(s) }.to_string_lossy().into_owned())
 }

@@ -1,5 +1,5 @@
-//! The FMU-state operations of an instance: fmi2GetFMUstate, fmi2SetFMUstate,
-//! fmi2FreeFMUstate, fmi2SerializeFMUstate and fmi2DeSerializeFMUstate.
+//! Taking and restoring the complete state of an instance, for fmi2GetFMUstate and
+//! fmi2SetFMUstate (the shared shell keeps the handles and the bytes).
 
 use crate::model::Crane;
 
@@ -9,9 +9,9 @@ use crate::fmi::types::Fmi2Status;
 
 impl Instance {
     /// The complete state of this instance.
-    fn capture(&self) -> FmuState {
+    pub(super) fn capture(&self) -> FmuState {
         FmuState {
-            phase: self.phase,
+            phase: self.base.phase,
             params: self.params,
             inputs: self.inputs,
             start_time: self.start_time,
@@ -20,42 +20,8 @@ impl Instance {
         }
     }
 
-    /// Stores `state` in the slot `existing` (one of ours, or 0 for a new one); returns its
-    /// address.
-    fn keep_state(&mut self, existing: usize, state: FmuState) -> Outcome<usize> {
-        if existing != 0 {
-            let slot = self.states.get_mut(&existing).ok_or_else(|| {
-                Failure::error("*FMUstate is neither NULL nor a state of this instance")
-            })?;
-            **slot = state;
-            return Ok(existing);
-        }
-        let boxed = Box::new(state);
-        let address = &*boxed as *const FmuState as usize;
-        self.states.insert(address, boxed);
-        Ok(address)
-    }
-
-    fn state(&self, address: usize) -> Outcome<&FmuState> {
-        self.states
-            .get(&address)
-            .map(|b| &**b)
-            .ok_or_else(|| Failure::error("the FMUstate is not a live state of this instance"))
-    }
-
-    /// fmi2GetFMUstate.
-    pub fn get_state(&mut self, existing: usize) -> Outcome<usize> {
-        let state = self.capture();
-        self.keep_state(existing, state)
-    }
-
-    /// fmi2SetFMUstate: all or nothing.
-    pub fn set_state(&mut self, address: usize) -> Outcome {
-        let state = self.state(address)?.clone();
-        self.restore(state)
-    }
-
-    fn restore(&mut self, state: FmuState) -> Outcome {
+    /// Restores `state`, all or nothing.
+    pub(super) fn restore(&mut self, state: FmuState) -> Outcome {
         let crane = match &state.crane {
             Some(snapshot) => {
                 // Reuse a model built with the state's parameters (restoring is all or nothing,
@@ -97,36 +63,11 @@ impl Instance {
             self.provisional = None;
         }
         self.crane = crane;
-        self.phase = state.phase;
+        self.base.phase = state.phase;
         self.params = state.params;
         self.inputs = state.inputs;
         self.start_time = state.start_time;
         self.stop_time = state.stop_time;
         Ok(Fmi2Status::Ok)
-    }
-
-    /// fmi2FreeFMUstate.
-    pub fn free_state(&mut self, address: usize) -> Outcome {
-        self.states
-            .remove(&address)
-            .ok_or_else(|| Failure::error("the FMUstate is not a live state of this instance"))?;
-        Ok(Fmi2Status::Ok)
-    }
-
-    /// fmi2SerializeFMUstate's bytes for a state.
-    pub fn serialize(&self, address: usize) -> Outcome<Vec<u8>> {
-        Ok(self.state(address)?.to_bytes())
-    }
-
-    /// fmi2DeSerializeFMUstate: validates the bytes and keeps the state like
-    /// fmi2GetFMUstate.
-    pub fn deserialize(&mut self, bytes: &[u8], existing: usize) -> Outcome<usize> {
-        let state = FmuState::from_bytes(bytes).map_err(Failure::error)?;
-        self.keep_state(existing, state)
-    }
-
-    /// Number of FMU states currently held.
-    pub fn state_count(&self) -> usize {
-        self.states.len()
     }
 }

@@ -1,9 +1,11 @@
 //! One FMU instance in safe Rust: the simulation state behind an `fmi2Component`, and every
-//! operation the C functions delegate to. The caller ([`super::api`]) has already checked the
-//! pointers and the allowed-state table.
+//! operation the C functions delegate to ([`Fmu`]). The shared shell ([`fmi2::shell`], exported
+//! by [`super::api`]) has already checked the pointers and the allowed-state table, and keeps
+//! the state machine and the FMU-state handles.
 
-use std::collections::HashMap;
 use std::path::PathBuf;
+
+use fmi2::shell::{Base, Fmu};
 
 use crate::model::{Crane, CraneInputs, CraneParameters, EventLevel};
 
@@ -12,56 +14,23 @@ mod fmu_states;
 use super::bindings::{binding, parameter_value, value_type, Binding, Value};
 use super::logger::{Category, Logger};
 use super::snapshot::FmuState;
-use super::states::{Function, Phase};
-use super::table::{variable, VarType, Variable};
-use super::types::Fmi2Status;
+use super::states::Phase;
+use super::table::{variable, VarType, Variable, GUID};
+use super::types::{Fmi2Status, Fmi2ValueReference};
 
-/// Marks a live instance, so that a stray pointer is refused rather than used.
-pub const INSTANCE_MAGIC: u64 = 0x4743_5241_4e45_4649; // "GCRANEFI"
-
-/// Why a call did not succeed: the status to return and the message for the logger.
-#[derive(Debug)]
-pub struct Failure {
-    pub status: Fmi2Status,
-    pub message: String,
-}
-
-impl Failure {
-    /// An fmi2Error with its reason.
-    pub fn error(message: impl Into<String>) -> Self {
-        Self {
-            status: Fmi2Status::Error,
-            message: message.into(),
-        }
-    }
-
-    /// An fmi2Discard with its reason (a status the FMU cannot give).
-    pub fn discard(message: impl Into<String>) -> Self {
-        Self {
-            status: Fmi2Status::Discard,
-            message: message.into(),
-        }
-    }
-}
-
-/// The outcome of an instance operation.
-pub type Outcome<T = Fmi2Status> = Result<T, Failure>;
+pub use fmi2::shell::{Failure, Outcome};
 
 /// Relative and absolute tolerance on the communication point (masters' times differ in the
 /// last bits: fmpy subtracts, libcosim rounds to nanoseconds, Ecos accumulates).
 const TIME_REL_TOL: f64 = 1e-9;
 const TIME_ABS_TOL: f64 = 1e-9;
 
-/// An FMU instance. `repr(C)` puts `magic` first, so that a pointer can be checked by reading
-/// one word before it is taken for an instance.
-#[repr(C)]
+/// An FMU instance.
 pub struct Instance {
-    pub magic: u64,
-    pub logger: Logger,
-    logging_on: bool,
+    /// The logger and the state machine.
+    pub base: Base,
     pub name: String,
     pub resources: Option<PathBuf>,
-    pub phase: Phase,
     params: CraneParameters,
     inputs: CraneInputs,
     start_time: f64,
@@ -74,21 +43,19 @@ pub struct Instance {
     /// Why the model could not be built from these parameters, so that a master reading every
     /// variable in initialization mode does not rebuild a failing model for each one.
     build_failure: Option<(CraneParameters, String)>,
-    /// FMU states handed out by fmi2GetFMUstate / fmi2DeSerializeFMUstate, keyed by address:
-    /// looking a pointer up here means a stale or foreign pointer is refused, never read.
-    states: HashMap<usize, Box<FmuState>>,
 }
 
-impl Instance {
-    /// A freshly instantiated instance.
-    pub fn new(name: &str, logger: Logger, logging_on: bool, resources: Option<PathBuf>) -> Self {
+impl Fmu for Instance {
+    const MODEL_IDENTIFIER: &'static str = "GantryCrane";
+    const GUID: &'static str = GUID;
+    const FMU_STATES: bool = true;
+    type State = FmuState;
+
+    fn new(base: Base, name: &str, resources: Option<PathBuf>) -> Self {
         Self {
-            magic: INSTANCE_MAGIC,
-            logger,
-            logging_on,
+            base,
             name: name.to_string(),
             resources,
-            phase: Phase::Instantiated,
             params: CraneParameters::default(),
             inputs: CraneInputs::default(),
             start_time: 0.0,
@@ -96,43 +63,21 @@ impl Instance {
             crane: None,
             provisional: None,
             build_failure: None,
-            states: HashMap::new(),
         }
     }
 
-    /// Logs an fmi2Error / fmi2Discard / internal fault of `function`.
-    pub fn report(&self, function: Function, failure: &Failure) {
-        let category = if failure.status >= Fmi2Status::Error {
-            Category::StatusError
-        } else {
-            Category::StatusWarning
-        };
-        self.logger.log(
-            failure.status,
-            category,
-            &format!("{}: {}", function.name(), failure.message),
-        );
-    }
-
-    /// Logs a call (category logCalls), building the text only if someone listens.
-    pub fn log_call(&self, text: impl FnOnce() -> String) {
-        if self.logger.enabled(Category::Calls) {
-            self.logger.log(Fmi2Status::Ok, Category::Calls, &text());
-        }
+    fn base(&mut self) -> &mut Base {
+        &mut self.base
     }
 
     /// The FMU's current time: start time plus the model's elapsed time.
-    pub fn time(&self) -> f64 {
+    fn time(&self) -> f64 {
         self.start_time + self.crane.as_ref().map_or(0.0, Crane::time)
     }
 
     /// fmi2Reset: back to the freshly instantiated state, all flags and settings cleared.
     /// FMU states handed out stay valid (they belong to the master until it frees them).
-    pub fn reset(&mut self) -> Outcome {
-        self.logger
-            .set_debug_logging(self.logging_on, &[])
-            .map_err(Failure::error)?;
-        self.phase = Phase::Instantiated;
+    fn reset(&mut self) {
         self.params = CraneParameters::default();
         self.inputs = CraneInputs::default();
         self.start_time = 0.0;
@@ -140,20 +85,11 @@ impl Instance {
         self.crane = None;
         self.provisional = None;
         self.build_failure = None;
-        Ok(Fmi2Status::Ok)
-    }
-
-    /// fmi2SetDebugLogging.
-    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Outcome {
-        self.logger
-            .set_debug_logging(on, categories)
-            .map_err(Failure::error)?;
-        Ok(Fmi2Status::Ok)
     }
 
     /// fmi2SetupExperiment. The tolerance is not used: the model iterates to
     /// solver.tolerance.
-    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Outcome {
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Outcome {
         if !start.is_finite() {
             return Err(Failure::error(format!(
                 "startTime = {start} is invalid: expected a finite time"
@@ -171,16 +107,10 @@ impl Instance {
         Ok(Fmi2Status::Ok)
     }
 
-    /// fmi2EnterInitializationMode.
-    pub fn enter_initialization_mode(&mut self) -> Outcome {
-        self.phase = Phase::InitializationMode;
-        Ok(Fmi2Status::Ok)
-    }
-
     /// fmi2ExitInitializationMode: builds the model from the parameters; invalid parameters
     /// are an error naming the variable, and the instance stays in initialization mode so
     /// that the master can correct them.
-    pub fn exit_initialization_mode(&mut self) -> Outcome {
+    fn exit_initialization_mode(&mut self) -> Outcome {
         let mut crane = match self.provisional.take() {
             Some(c) if *c.parameters() == self.params => c,
             _ => Crane::new(&self.params)
@@ -189,89 +119,15 @@ impl Instance {
         crane
             .set_inputs(self.inputs)
             .map_err(|e| Failure::error(e.to_string()))?;
-        forward_events(&self.logger, &mut crane);
+        forward_events(&self.base.logger, &mut crane);
         self.crane = Some(crane);
-        self.phase = Phase::StepComplete;
         Ok(Fmi2Status::Ok)
-    }
-
-    /// fmi2Terminate.
-    pub fn terminate(&mut self) -> Outcome {
-        self.phase = Phase::Terminated;
-        Ok(Fmi2Status::Ok)
-    }
-
-    fn lookup(vr: u32, ty: VarType) -> Outcome<&'static Variable> {
-        let var = variable(vr).ok_or_else(|| {
-            Failure::error(format!("value reference {vr} does not exist in this FMU"))
-        })?;
-        if var.ty != ty {
-            return Err(Failure::error(format!(
-                "value reference {vr} is {} ({}), not a {}",
-                var.name,
-                var.ty.name(),
-                ty.name()
-            )));
-        }
-        Ok(var)
-    }
-
-    /// The model outputs are read from: the running model, or in initialization mode a
-    /// provisional one built from the current parameters.
-    fn model_for(&mut self, var: &Variable) -> Outcome<&Crane> {
-        // `if let` would keep `self` borrowed below (a known limit of the borrow checker).
-        #[allow(clippy::unnecessary_unwrap)]
-        if self.crane.is_some() {
-            return Ok(self.crane.as_ref().expect("checked"));
-        }
-        if self
-            .provisional
-            .as_ref()
-            .is_none_or(|c| *c.parameters() != self.params)
-        {
-            let why = |e: &str| {
-                Failure::error(format!(
-                    "{} cannot be computed in {}, the model cannot be built: {e}",
-                    var.name,
-                    self.phase.name()
-                ))
-            };
-            if let Some((params, error)) = &self.build_failure {
-                if *params == self.params {
-                    return Err(why(error));
-                }
-            }
-            let mut crane = match Crane::new(&self.params) {
-                Ok(crane) => crane,
-                Err(e) => {
-                    let error = e.to_string();
-                    let failure = why(&error);
-                    self.build_failure = Some((self.params, error));
-                    return Err(failure);
-                }
-            };
-            crane
-                .set_inputs(self.inputs)
-                .map_err(|e| Failure::error(e.to_string()))?;
-            self.provisional = Some(crane);
-        }
-        Ok(self.provisional.as_ref().expect("built above"))
-    }
-
-    /// The value of one variable.
-    fn value(&mut self, var: &Variable) -> Outcome<Value> {
-        Ok(match binding(var.var) {
-            Binding::Parameter(_) => parameter_value(&self.params, var).expect("a parameter"),
-            Binding::Input(f) => Value::Real(*f(&mut self.inputs.clone())),
-            Binding::Calculated(f) => f(self.model_for(var)?.calculated()),
-            Binding::Output(f) => f(self.model_for(var)?.outputs()),
-        })
     }
 
     /// fmi2Get*: calls `write(k, value)` for the k-th value reference.
-    pub fn get(
+    fn get(
         &mut self,
-        vrs: &[u32],
+        vrs: &[Fmi2ValueReference],
         ty: VarType,
         mut write: impl FnMut(usize, Value),
     ) -> Outcome {
@@ -283,19 +139,20 @@ impl Instance {
     }
 
     /// fmi2Set*: all or nothing; a refused value leaves every variable as it was.
-    pub fn set(&mut self, vrs: &[u32], values: impl Iterator<Item = Value>) -> Outcome {
+    fn set(&mut self, vrs: &[Fmi2ValueReference], values: impl Iterator<Item = Value>) -> Outcome {
         let mut params = self.params;
         let mut inputs = self.inputs;
         for (&vr, value) in vrs.iter().zip(values) {
             let var = Self::lookup(vr, value_type(value))?;
             match binding(var.var) {
                 Binding::Parameter(slot) => {
-                    if !matches!(self.phase, Phase::Instantiated | Phase::InitializationMode) {
+                    let phase = self.base.phase;
+                    if !matches!(phase, Phase::Instantiated | Phase::InitializationMode) {
                         return Err(Failure::error(format!(
                             "{} is a fixed parameter: it can be set only before \
                              fmi2ExitInitializationMode (the instance is in {})",
                             var.name,
-                            self.phase.name()
+                            phase.name()
                         )));
                     }
                     slot(&mut params)
@@ -334,7 +191,7 @@ impl Instance {
     /// fmi2DoStep: one communication step, all or nothing. A failed step is an fmi2Error
     /// with the model's reason; the instance stays at its last good state, ready for a
     /// retry (say with a smaller step) or fmi2SetFMUstate.
-    pub fn do_step(&mut self, point: f64, h: f64) -> Outcome {
+    fn do_step(&mut self, point: f64, h: f64) -> Outcome {
         let now = self.time();
         if !(h.is_finite() && h > 0.0) {
             return Err(Failure::error(format!(
@@ -363,7 +220,7 @@ impl Instance {
             .expect("a model exists in step complete");
         let result = crane.set_inputs(inputs).and_then(|()| crane.do_step(h));
         let mut crane = self.crane.take().expect("present");
-        forward_events(&self.logger, &mut crane);
+        forward_events(&self.base.logger, &mut crane);
         self.crane = Some(crane);
         result.map_err(|e| {
             Failure::error(format!(
@@ -371,6 +228,93 @@ impl Instance {
             ))
         })?;
         Ok(Fmi2Status::Ok)
+    }
+
+    fn get_fmu_state(&self) -> Outcome<FmuState> {
+        Ok(self.capture())
+    }
+
+    /// fmi2SetFMUstate: all or nothing.
+    fn set_fmu_state(&mut self, state: &FmuState) -> Outcome {
+        self.restore(state.clone())
+    }
+
+    fn serialize_fmu_state(state: &FmuState) -> Outcome<Vec<u8>> {
+        Ok(state.to_bytes())
+    }
+
+    /// fmi2DeSerializeFMUstate: validates the bytes.
+    fn deserialize_fmu_state(bytes: &[u8]) -> Outcome<FmuState> {
+        FmuState::from_bytes(bytes).map_err(Failure::error)
+    }
+}
+
+impl Instance {
+    fn lookup(vr: u32, ty: VarType) -> Outcome<&'static Variable> {
+        let var = variable(vr).ok_or_else(|| {
+            Failure::error(format!("value reference {vr} does not exist in this FMU"))
+        })?;
+        if var.ty != ty {
+            return Err(Failure::error(format!(
+                "value reference {vr} is {} ({}), not a {}",
+                var.name,
+                var.ty.name(),
+                ty.name()
+            )));
+        }
+        Ok(var)
+    }
+
+    /// The model outputs are read from: the running model, or in initialization mode a
+    /// provisional one built from the current parameters.
+    fn model_for(&mut self, var: &Variable) -> Outcome<&Crane> {
+        // `if let` would keep `self` borrowed below (a known limit of the borrow checker).
+        #[allow(clippy::unnecessary_unwrap)]
+        if self.crane.is_some() {
+            return Ok(self.crane.as_ref().expect("checked"));
+        }
+        if self
+            .provisional
+            .as_ref()
+            .is_none_or(|c| *c.parameters() != self.params)
+        {
+            let why = |e: &str| {
+                Failure::error(format!(
+                    "{} cannot be computed in {}, the model cannot be built: {e}",
+                    var.name,
+                    self.base.phase.name()
+                ))
+            };
+            if let Some((params, error)) = &self.build_failure {
+                if *params == self.params {
+                    return Err(why(error));
+                }
+            }
+            let mut crane = match Crane::new(&self.params) {
+                Ok(crane) => crane,
+                Err(e) => {
+                    let error = e.to_string();
+                    let failure = why(&error);
+                    self.build_failure = Some((self.params, error));
+                    return Err(failure);
+                }
+            };
+            crane
+                .set_inputs(self.inputs)
+                .map_err(|e| Failure::error(e.to_string()))?;
+            self.provisional = Some(crane);
+        }
+        Ok(self.provisional.as_ref().expect("built above"))
+    }
+
+    /// The value of one variable.
+    fn value(&mut self, var: &Variable) -> Outcome<Value> {
+        Ok(match binding(var.var) {
+            Binding::Parameter(_) => parameter_value(&self.params, var).expect("a parameter"),
+            Binding::Input(f) => Value::Real(*f(&mut self.inputs.clone())),
+            Binding::Calculated(f) => f(self.model_for(var)?.calculated()),
+            Binding::Output(f) => f(self.model_for(var)?.outputs()),
+        })
     }
 
     /// The parameters in effect.
