@@ -548,13 +548,18 @@ mod tests {
     fn the_portal_and_the_beams_are_block_chains() {
         // The 3D portal's free DOFs are its slots: no gather. With the planar switch (or a
         // beam's restrained end DOFs) some slots are empty and the solve gathers.
+        // One block per free node: the beam's and both columns' nodes less the two clamped
+        // bases, the corners counted once.
+        let p = PortalParameters::default();
+        let free_nodes = p.top_elements + 2 * p.leg_elements - 1;
         let m = portal(false);
         let layout = BlockChainLayout::detect(&m.pattern, &m.dofs).expect("a chain");
         assert!(layout.slots.is_none() && layout.empty_slots.is_empty());
-        assert_eq!(layout.blocks(), 69);
+        assert_eq!(layout.blocks(), free_nodes);
         let m = portal(true);
         let layout = BlockChainLayout::detect(&m.pattern, &m.dofs).expect("a chain");
-        assert_eq!(layout.empty_slots.len(), 69 * 3);
+        // The planar switch empties the three out-of-plane slots of every node.
+        assert_eq!(layout.empty_slots.len(), 3 * free_nodes);
         for supports in [
             BeamSupports::SimplySupported,
             BeamSupports::ClampedClamped,
