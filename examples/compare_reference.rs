@@ -1,5 +1,5 @@
 //! Runs a scenario and prints, per output, the largest difference to the reference as a
-//! fraction of the reference's peak.
+//! fraction of the reference's peak: `compare_reference [default|fig8] [dt] [rho_inf]`.
 #[path = "../tests/support/reference.rs"]
 mod reference;
 use gantry_crane::model::parameters::MotionMode;
@@ -23,6 +23,9 @@ fn main() {
         "default.csv"
     };
     p.solver.dt = dt;
+    if let Some(rho) = std::env::args().nth(3) {
+        p.solver.rho_inf = rho.parse().unwrap();
+    }
     let r = reference::Reference::load(file);
     let t = r.column("t");
     let t0 = std::time::Instant::now();

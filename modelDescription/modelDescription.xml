@@ -257,157 +257,159 @@
     <!-- 59 --><ScalarVariable name="solver.tolerance" valueReference="59" causality="parameter" variability="fixed" description="Relative convergence tolerance of the coupling iteration">
       <Real start="1e-10"/>
     </ScalarVariable>
-    <!-- 60 --><ScalarVariable name="frame.nDof" valueReference="101" causality="calculatedParameter" variability="fixed" initial="calculated" description="Free structural degrees of freedom">
+    <!-- 60 --><ScalarVariable name="solver.rhoInf" valueReference="60" causality="parameter" variability="fixed" description="Spectral radius at infinite frequency of the generalized-alpha integrator (1 = Newmark average acceleration, no numerical damping; lower damps the unresolved high modes after forcing jumps)">
+      <Real min="0" max="1" start="0.9"/>
+    </ScalarVariable>
+    <!-- 61 --><ScalarVariable name="frame.nDof" valueReference="101" causality="calculatedParameter" variability="fixed" initial="calculated" description="Free structural degrees of freedom">
       <Integer/>
     </ScalarVariable>
-    <!-- 61 --><ScalarVariable name="frame.f1" valueReference="102" causality="calculatedParameter" variability="fixed" initial="calculated" description="Lowest natural frequency of the bare frame">
+    <!-- 62 --><ScalarVariable name="frame.f1" valueReference="102" causality="calculatedParameter" variability="fixed" initial="calculated" description="Lowest natural frequency of the bare frame">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 62 --><ScalarVariable name="frame.f2" valueReference="103" causality="calculatedParameter" variability="fixed" initial="calculated" description="Second natural frequency of the bare frame">
+    <!-- 63 --><ScalarVariable name="frame.f2" valueReference="103" causality="calculatedParameter" variability="fixed" initial="calculated" description="Second natural frequency of the bare frame">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 63 --><ScalarVariable name="damping.alphaM" valueReference="104" causality="calculatedParameter" variability="fixed" initial="calculated" description="Rayleigh mass coefficient">
+    <!-- 64 --><ScalarVariable name="damping.alphaM" valueReference="104" causality="calculatedParameter" variability="fixed" initial="calculated" description="Rayleigh mass coefficient">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 64 --><ScalarVariable name="damping.betaK" valueReference="105" causality="calculatedParameter" variability="fixed" initial="calculated" description="Rayleigh stiffness coefficient">
+    <!-- 65 --><ScalarVariable name="damping.betaK" valueReference="105" causality="calculatedParameter" variability="fixed" initial="calculated" description="Rayleigh stiffness coefficient">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- 65 --><ScalarVariable name="static.midspanZ" valueReference="106" causality="calculatedParameter" variability="fixed" initial="calculated" description="Static mid-span deflection with trolley and payload at mid-span">
+    <!-- 66 --><ScalarVariable name="static.midspanZ" valueReference="106" causality="calculatedParameter" variability="fixed" initial="calculated" description="Static mid-span deflection with trolley and payload at mid-span">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 66 --><ScalarVariable name="trolley.accelerationIn" valueReference="201" causality="input" variability="continuous" description="Trolley acceleration (trolley.mode = 3)">
+    <!-- 67 --><ScalarVariable name="trolley.accelerationIn" valueReference="201" causality="input" variability="continuous" description="Trolley acceleration (trolley.mode = 3)">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <!-- 67 --><ScalarVariable name="gantry.accelerationIn" valueReference="202" causality="input" variability="continuous" description="Gantry acceleration (gantry.mode = 3)">
+    <!-- 68 --><ScalarVariable name="gantry.accelerationIn" valueReference="202" causality="input" variability="continuous" description="Gantry acceleration (gantry.mode = 3)">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <!-- 68 --><ScalarVariable name="hoist.accelerationIn" valueReference="203" causality="input" variability="continuous" description="Cable length acceleration (hoist.mode = 1)">
+    <!-- 69 --><ScalarVariable name="hoist.accelerationIn" valueReference="203" causality="input" variability="continuous" description="Cable length acceleration (hoist.mode = 1)">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <!-- 69 --><ScalarVariable name="midspan.x" valueReference="301" causality="output" variability="continuous" description="Displacement of the mid-span point C_P along X">
+    <!-- 70 --><ScalarVariable name="midspan.x" valueReference="301" causality="output" variability="continuous" description="Displacement of the mid-span point C_P along X">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 70 --><ScalarVariable name="midspan.y" valueReference="302" causality="output" variability="continuous" description="Displacement of C_P along Y">
+    <!-- 71 --><ScalarVariable name="midspan.y" valueReference="302" causality="output" variability="continuous" description="Displacement of C_P along Y">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 71 --><ScalarVariable name="midspan.z" valueReference="303" causality="output" variability="continuous" description="Displacement of C_P along Z (up)">
+    <!-- 72 --><ScalarVariable name="midspan.z" valueReference="303" causality="output" variability="continuous" description="Displacement of C_P along Z (up)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 72 --><ScalarVariable name="midspan.moment" valueReference="304" causality="output" variability="continuous" description="Vertical-plane bending moment at C_P, sagging positive">
+    <!-- 73 --><ScalarVariable name="midspan.moment" valueReference="304" causality="output" variability="continuous" description="Vertical-plane bending moment at C_P, sagging positive">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 73 --><ScalarVariable name="midspan.lateralMoment" valueReference="305" causality="output" variability="continuous" description="Lateral-plane bending moment at C_P">
+    <!-- 74 --><ScalarVariable name="midspan.lateralMoment" valueReference="305" causality="output" variability="continuous" description="Lateral-plane bending moment at C_P">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 74 --><ScalarVariable name="midspan.axialForce" valueReference="306" causality="output" variability="continuous" description="Axial force at C_P, tension positive">
+    <!-- 75 --><ScalarVariable name="midspan.axialForce" valueReference="306" causality="output" variability="continuous" description="Axial force at C_P, tension positive">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 75 --><ScalarVariable name="midspan.stress" valueReference="307" causality="output" variability="continuous" description="Combined normal stress at C_P">
+    <!-- 76 --><ScalarVariable name="midspan.stress" valueReference="307" causality="output" variability="continuous" description="Combined normal stress at C_P">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- 76 --><ScalarVariable name="trolley.s" valueReference="308" causality="output" variability="continuous" description="Trolley position along the beam">
+    <!-- 77 --><ScalarVariable name="trolley.s" valueReference="308" causality="output" variability="continuous" description="Trolley position along the beam">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 77 --><ScalarVariable name="trolley.v" valueReference="309" causality="output" variability="continuous" description="Trolley speed">
+    <!-- 78 --><ScalarVariable name="trolley.v" valueReference="309" causality="output" variability="continuous" description="Trolley speed">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 78 --><ScalarVariable name="trolley.a" valueReference="310" causality="output" variability="continuous" description="Trolley acceleration">
+    <!-- 79 --><ScalarVariable name="trolley.a" valueReference="310" causality="output" variability="continuous" description="Trolley acceleration">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 79 --><ScalarVariable name="gantry.y" valueReference="311" causality="output" variability="continuous" description="Gantry position along the rails">
+    <!-- 80 --><ScalarVariable name="gantry.y" valueReference="311" causality="output" variability="continuous" description="Gantry position along the rails">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 80 --><ScalarVariable name="gantry.v" valueReference="312" causality="output" variability="continuous" description="Gantry speed">
+    <!-- 81 --><ScalarVariable name="gantry.v" valueReference="312" causality="output" variability="continuous" description="Gantry speed">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 81 --><ScalarVariable name="gantry.a" valueReference="313" causality="output" variability="continuous" description="Gantry acceleration">
+    <!-- 82 --><ScalarVariable name="gantry.a" valueReference="313" causality="output" variability="continuous" description="Gantry acceleration">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 82 --><ScalarVariable name="hoist.length" valueReference="314" causality="output" variability="continuous" description="Cable length">
+    <!-- 83 --><ScalarVariable name="hoist.length" valueReference="314" causality="output" variability="continuous" description="Cable length">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 83 --><ScalarVariable name="hoist.rate" valueReference="315" causality="output" variability="continuous" description="Cable length rate">
+    <!-- 84 --><ScalarVariable name="hoist.rate" valueReference="315" causality="output" variability="continuous" description="Cable length rate">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 84 --><ScalarVariable name="hoist.acceleration" valueReference="316" causality="output" variability="continuous" description="Cable length acceleration">
+    <!-- 85 --><ScalarVariable name="hoist.acceleration" valueReference="316" causality="output" variability="continuous" description="Cable length acceleration">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 85 --><ScalarVariable name="payload.thetaX" valueReference="317" causality="output" variability="continuous" description="Swing angle from the vertical towards +X">
+    <!-- 86 --><ScalarVariable name="payload.thetaX" valueReference="317" causality="output" variability="continuous" description="Swing angle from the vertical towards +X">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 86 --><ScalarVariable name="payload.thetaY" valueReference="318" causality="output" variability="continuous" description="Swing angle from the vertical towards +Y">
+    <!-- 87 --><ScalarVariable name="payload.thetaY" valueReference="318" causality="output" variability="continuous" description="Swing angle from the vertical towards +Y">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 87 --><ScalarVariable name="payload.x" valueReference="319" causality="output" variability="continuous" description="Payload position X (ground frame)">
+    <!-- 88 --><ScalarVariable name="payload.x" valueReference="319" causality="output" variability="continuous" description="Payload position X (ground frame)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 88 --><ScalarVariable name="payload.y" valueReference="320" causality="output" variability="continuous" description="Payload position Y (ground frame)">
+    <!-- 89 --><ScalarVariable name="payload.y" valueReference="320" causality="output" variability="continuous" description="Payload position Y (ground frame)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 89 --><ScalarVariable name="payload.z" valueReference="321" causality="output" variability="continuous" description="Payload position Z (ground frame)">
+    <!-- 90 --><ScalarVariable name="payload.z" valueReference="321" causality="output" variability="continuous" description="Payload position Z (ground frame)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 90 --><ScalarVariable name="cable.tension" valueReference="322" causality="output" variability="continuous" description="Cable tension">
+    <!-- 91 --><ScalarVariable name="cable.tension" valueReference="322" causality="output" variability="continuous" description="Cable tension">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 91 --><ScalarVariable name="contact.fx" valueReference="323" causality="output" variability="continuous" description="Force of trolley and cable on the beam, X">
+    <!-- 92 --><ScalarVariable name="contact.fx" valueReference="323" causality="output" variability="continuous" description="Force of trolley and cable on the beam, X">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 92 --><ScalarVariable name="contact.fy" valueReference="324" causality="output" variability="continuous" description="Force of trolley and cable on the beam, Y">
+    <!-- 93 --><ScalarVariable name="contact.fy" valueReference="324" causality="output" variability="continuous" description="Force of trolley and cable on the beam, Y">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 93 --><ScalarVariable name="contact.fz" valueReference="325" causality="output" variability="continuous" description="Force of trolley and cable on the beam, Z">
+    <!-- 94 --><ScalarVariable name="contact.fz" valueReference="325" causality="output" variability="continuous" description="Force of trolley and cable on the beam, Z">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 94 --><ScalarVariable name="drive.trolleyForce" valueReference="326" causality="output" variability="continuous" description="Force the trolley drive must deliver">
+    <!-- 95 --><ScalarVariable name="drive.trolleyForce" valueReference="326" causality="output" variability="continuous" description="Force the trolley drive must deliver">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 95 --><ScalarVariable name="drive.gantryForce" valueReference="327" causality="output" variability="continuous" description="Force the gantry drive must deliver">
+    <!-- 96 --><ScalarVariable name="drive.gantryForce" valueReference="327" causality="output" variability="continuous" description="Force the gantry drive must deliver">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 96 --><ScalarVariable name="drive.hoistForce" valueReference="328" causality="output" variability="continuous" description="Force the hoist must deliver">
+    <!-- 97 --><ScalarVariable name="drive.hoistForce" valueReference="328" causality="output" variability="continuous" description="Force the hoist must deliver">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 97 --><ScalarVariable name="base.Rx" valueReference="329" causality="output" variability="continuous" description="Sum of both base reactions, X">
+    <!-- 98 --><ScalarVariable name="base.Rx" valueReference="329" causality="output" variability="continuous" description="Sum of both base reactions, X">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 98 --><ScalarVariable name="base.Ry" valueReference="330" causality="output" variability="continuous" description="Sum of both base reactions, Y">
+    <!-- 99 --><ScalarVariable name="base.Ry" valueReference="330" causality="output" variability="continuous" description="Sum of both base reactions, Y">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 99 --><ScalarVariable name="base.Rz" valueReference="331" causality="output" variability="continuous" description="Sum of both base reactions, Z">
+    <!-- 100 --><ScalarVariable name="base.Rz" valueReference="331" causality="output" variability="continuous" description="Sum of both base reactions, Z">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 100 --><ScalarVariable name="max.midspanZ" valueReference="332" causality="output" variability="continuous" description="Running maximum of |midspan.z| since t = 0">
+    <!-- 101 --><ScalarVariable name="max.midspanZ" valueReference="332" causality="output" variability="continuous" description="Running maximum of |midspan.z| since t = 0">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 101 --><ScalarVariable name="max.swing" valueReference="333" causality="output" variability="continuous" description="Running maximum swing angle since t = 0">
+    <!-- 102 --><ScalarVariable name="max.swing" valueReference="333" causality="output" variability="continuous" description="Running maximum swing angle since t = 0">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 102 --><ScalarVariable name="max.tension" valueReference="334" causality="output" variability="continuous" description="Running maximum of the cable tension since t = 0">
+    <!-- 103 --><ScalarVariable name="max.tension" valueReference="334" causality="output" variability="continuous" description="Running maximum of the cable tension since t = 0">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 103 --><ScalarVariable name="max.stress" valueReference="335" causality="output" variability="continuous" description="Running maximum of |midspan.stress| since t = 0">
+    <!-- 104 --><ScalarVariable name="max.stress" valueReference="335" causality="output" variability="continuous" description="Running maximum of |midspan.stress| since t = 0">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- 104 --><ScalarVariable name="flag.slackCable" valueReference="336" causality="output" variability="discrete" description="Alarm: the cable went slack">
+    <!-- 105 --><ScalarVariable name="flag.slackCable" valueReference="336" causality="output" variability="discrete" description="Alarm: the cable went slack">
       <Boolean/>
     </ScalarVariable>
-    <!-- 105 --><ScalarVariable name="flag.endStop" valueReference="337" causality="output" variability="discrete" description="Alarm: a drive reached an end stop">
+    <!-- 106 --><ScalarVariable name="flag.endStop" valueReference="337" causality="output" variability="discrete" description="Alarm: a drive reached an end stop">
       <Boolean/>
     </ScalarVariable>
-    <!-- 106 --><ScalarVariable name="flag.notConverged" valueReference="338" causality="output" variability="discrete" description="Alarm: the coupling iteration did not converge">
+    <!-- 107 --><ScalarVariable name="flag.notConverged" valueReference="338" causality="output" variability="discrete" description="Alarm: the coupling iteration did not converge">
       <Boolean/>
     </ScalarVariable>
-    <!-- 107 --><ScalarVariable name="flag.minLength" valueReference="339" causality="output" variability="discrete" description="Alarm: the cable reached hoist.minLength">
+    <!-- 108 --><ScalarVariable name="flag.minLength" valueReference="339" causality="output" variability="discrete" description="Alarm: the cable reached hoist.minLength">
       <Boolean/>
     </ScalarVariable>
-    <!-- 108 --><ScalarVariable name="flag.coarseStep" valueReference="340" causality="output" variability="discrete" description="Alarm: solver.dt exceeds a tenth of the payload's swing period">
+    <!-- 109 --><ScalarVariable name="flag.coarseStep" valueReference="340" causality="output" variability="discrete" description="Alarm: solver.dt exceeds a tenth of the payload's swing period">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="69"/>
       <Unknown index="70"/>
       <Unknown index="71"/>
       <Unknown index="72"/>
@@ -447,15 +449,15 @@
       <Unknown index="106"/>
       <Unknown index="107"/>
       <Unknown index="108"/>
+      <Unknown index="109"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="60"/>
       <Unknown index="61"/>
       <Unknown index="62"/>
       <Unknown index="63"/>
       <Unknown index="64"/>
       <Unknown index="65"/>
-      <Unknown index="69"/>
+      <Unknown index="66"/>
       <Unknown index="70"/>
       <Unknown index="71"/>
       <Unknown index="72"/>
@@ -495,6 +497,7 @@
       <Unknown index="106"/>
       <Unknown index="107"/>
       <Unknown index="108"/>
+      <Unknown index="109"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,4 +1,4 @@
-//! Against an independent implementation (../shared/reference: monolithic Radau IIA at
+//! Against an independent implementation (tests/reference: monolithic Radau IIA at
 //! dt = 1e-3): the default 3D scenario and the 500 kg braking mass, every output both have,
 //! over the whole run, and the distance falling at second order as dt halves.
 

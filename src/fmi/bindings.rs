@@ -95,6 +95,7 @@ pub fn binding(v: Var) -> Binding {
         Var::SolverDt => P(|p| R(&mut p.solver.dt)),
         Var::SolverMaxIterations => P(|p| N(&mut p.solver.max_iterations)),
         Var::SolverTolerance => P(|p| R(&mut p.solver.tolerance)),
+        Var::SolverRhoInf => P(|p| R(&mut p.solver.rho_inf)),
         Var::FrameNDof => C(|c| OI(i32::try_from(c.n_dof).unwrap_or(i32::MAX))),
         Var::FrameF1 => C(|c| OR(c.f1)),
         Var::FrameF2 => C(|c| OR(c.f2)),

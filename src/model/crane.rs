@@ -120,7 +120,8 @@ impl Crane {
             let w = d.modes.map(|m| modes.angular_frequency(m - 1));
             Rayleigh::fit_equal(w[0], w[1], d.ratio)?
         };
-        let mut newmark = Newmark::new(matrices.clone(), damping, NewmarkParameters::default())?;
+        let method = NewmarkParameters::generalized_alpha(params.solver.rho_inf);
+        let mut newmark = Newmark::new(matrices.clone(), damping, method)?;
         newmark.set_nominal_step(params.solver.dt);
         let structure = Structure::new(frame, beam, matrices, params)?;
         let gravity = Vector3::new(0.0, 0.0, -params.gravity);

@@ -1,46 +1,117 @@
-//! Newmark time integration of `M q_dd + C q_d + K q = f` (Rayleigh C) with an optional rigid
-//! point inertia `N M_p N^T` that changes every step, solved by Sherman–Morrison–Woodbury over
-//! the once-factorised effective stiffness (Newmark 1959; Bathe, §9.2.4).
+//! Time integration of `M q_dd + C q_d + K q = f` (Rayleigh C) by the generalized-α method
+//! (Chung & Hulbert 1993) in the form of Arnold & Brüls (2007): the equation of motion holds at
+//! every step end, in the true accelerations, and a pseudo-acceleration `ã` carries the method's
+//! numerical dissipation,
+//!
+//!   (1 - α_m) ã_{n+1} + α_m ã_n = (1 - α_f) q_dd_{n+1} + α_f q_dd_n,
+//!   q_{n+1} = q_n + h q_d_n + h² ((1/2 - β) ã_n + β ã_{n+1}),
+//!   q_d_{n+1} = q_d_n + h ((1 - γ) ã_n + γ ã_{n+1}).
+//!
+//! The spectral radius ρ∞ at ω h → ∞ sets α_m = (2ρ∞ - 1)/(ρ∞ + 1), α_f = ρ∞/(ρ∞ + 1),
+//! γ = 1/2 - α_m + α_f, β = (γ + 1/2)²/4: second order for every ρ∞ in [0, 1], and ρ∞ = 1 is
+//! Newmark's average-acceleration rule (γ = 1/2, β = 1/4, ã = q_dd). Because equilibrium holds
+//! at t_{n+1}, an implicit point inertia `N M_p N^T` (trolley and payload), the point's force
+//! and every output that contains accelerations stay exactly as in Newmark's method.
+//!
+//! The step is solved for the new accelerations (the "a-form"): `(M + h γ' C + h² β' K) q_dd =
+//! f - C v̂ - K q̂` with predictors q̂, v̂. Unlike the displacement form, whose
+//! `q_dd = (q - q̂) / (β h²)` cancels catastrophically, it stays well conditioned for steps of
+//! any length: a sub-step of 1e-12 s is as exact as an equilibrium solve.
 //!
 //! A step runs in two stages so that a coupled subsystem can iterate at the point alone:
-//! [`Newmark::prepare`] does the four sparse solves (predictor and the three columns of
-//! `K_eff^-1 N`); [`Newmark::point_response`] then gives, in 3 x 3 algebra, the point's motion for
-//! any point inertia and force; [`Newmark::finish`] updates the full state once.
+//! [`Newmark::prepare`] does the sparse solve (the predictor; the columns of `A^-1 N` are
+//! cached); [`Newmark::point_response`] then gives, in 3 x 3 algebra, the point's motion for
+//! any point inertia and force (Sherman–Morrison–Woodbury); [`Newmark::finish`] updates the full
+//! state once.
 
 use std::sync::Arc;
 
 use nalgebra::{Matrix3, Vector3};
 
 use super::assembly::StructuralMatrices;
-use super::block_chain::{BlockChainLayout, BlockChainPair};
+use super::block_chain::BlockChainLayout;
+use super::block_chain::BlockChainPair;
 use super::cholesky::{CholeskyFactor, SymbolicFactor, MAX_RHS};
 use super::damping::Rayleigh;
 use super::error::ModelError;
 use super::point::PointShape;
 use super::sparse::{PairedEntry, Pattern};
 
-/// Newmark's parameters; the default is the average-acceleration rule (gamma 1/2, beta 1/4).
+/// The method's parameters (Chung & Hulbert's α_m, α_f, γ, β); the default is Newmark's
+/// average-acceleration rule (ρ∞ = 1).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct NewmarkParameters {
+    pub alpha_m: f64,
+    pub alpha_f: f64,
     pub gamma: f64,
     pub beta: f64,
 }
 
 impl Default for NewmarkParameters {
     fn default() -> Self {
+        Self::generalized_alpha(1.0)
+    }
+}
+
+impl NewmarkParameters {
+    /// Generalized-α with spectral radius `rho_inf` (in [0, 1]) at infinite frequency.
+    pub fn generalized_alpha(rho_inf: f64) -> Self {
+        let alpha_m = (2.0 * rho_inf - 1.0) / (rho_inf + 1.0);
+        let alpha_f = rho_inf / (rho_inf + 1.0);
+        let gamma = 0.5 - alpha_m + alpha_f;
         Self {
-            gamma: 0.5,
-            beta: 0.25,
+            alpha_m,
+            alpha_f,
+            gamma,
+            beta: 0.25 * (gamma + 0.5) * (gamma + 0.5),
+        }
+    }
+
+    /// (1 - α_f) / (1 - α_m): how much of the step's new acceleration enters ã_{n+1}.
+    fn weight(&self) -> f64 {
+        (1.0 - self.alpha_f) / (1.0 - self.alpha_m)
+    }
+
+    /// The coefficients of a step of length h.
+    fn step(&self, h: f64) -> StepCoefficients {
+        let r = self.weight();
+        let inv = 1.0 / (1.0 - self.alpha_m);
+        StepCoefficients {
+            h,
+            displacement: h * h * self.beta * r,
+            velocity: h * self.gamma * r,
+            new_acceleration: r,
+            old_acceleration: self.alpha_f * inv,
+            old_pseudo: self.alpha_m * inv,
+            beta: self.beta,
+            gamma: self.gamma,
         }
     }
 }
 
-/// Displacements, velocities and accelerations of the free DOFs (relative to the base).
+/// One step's coefficients: q_{n+1} = q̂ + `displacement` q_dd_{n+1},
+/// q_d_{n+1} = v̂ + `velocity` q_dd_{n+1},
+/// ã_{n+1} = `new_acceleration` q_dd_{n+1} + `old_acceleration` q_dd_n - `old_pseudo` ã_n.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct StepCoefficients {
+    h: f64,
+    displacement: f64,
+    velocity: f64,
+    new_acceleration: f64,
+    old_acceleration: f64,
+    old_pseudo: f64,
+    beta: f64,
+    gamma: f64,
+}
+
+/// Displacements, velocities and accelerations of the free DOFs (relative to the base), and
+/// the integrator's pseudo-acceleration ã (equal to q_dd for the average-acceleration rule).
 #[derive(Debug, PartialEq)]
 pub struct StructuralState {
     pub q: Vec<f64>,
     pub q_d: Vec<f64>,
     pub q_dd: Vec<f64>,
+    pub pseudo_acceleration: Vec<f64>,
 }
 
 // By hand so that `clone_from` copies into the existing buffers (a per-step backup).
@@ -50,6 +121,7 @@ impl Clone for StructuralState {
             q: self.q.clone(),
             q_d: self.q_d.clone(),
             q_dd: self.q_dd.clone(),
+            pseudo_acceleration: self.pseudo_acceleration.clone(),
         }
     }
 
@@ -57,6 +129,8 @@ impl Clone for StructuralState {
         self.q.clone_from(&source.q);
         self.q_d.clone_from(&source.q_d);
         self.q_dd.clone_from(&source.q_dd);
+        self.pseudo_acceleration
+            .clone_from(&source.pseudo_acceleration);
     }
 }
 
@@ -67,6 +141,7 @@ impl StructuralState {
             q: vec![0.0; n],
             q_d: vec![0.0; n],
             q_dd: vec![0.0; n],
+            pseudo_acceleration: vec![0.0; n],
         }
     }
 
@@ -178,26 +253,27 @@ enum Coupling {
 }
 
 /// A point functional `L^T q` at the end of a prepared step, affine in the point force f:
-/// value = L^T x0 + G f, rate = c1 value - L^T V*, acceleration = c0 value - L^T A*.
+/// acceleration = L^T x0 + G f, value = L^T q̂ + c_q acceleration, rate = L^T v̂ + c_v
+/// acceleration (x0 the step's solution without point force, q̂ and v̂ its predictors).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PointFunctional {
     value: Vector3<f64>,
     rate: Vector3<f64>,
     acceleration: Vector3<f64>,
-    /// G = L^T K_eff^-1 N.
+    /// G = L^T A^-1 N.
     gain: Matrix3<f64>,
-    c0: f64,
-    c1: f64,
+    displacement: f64,
+    velocity: f64,
 }
 
 impl PointFunctional {
     /// Value, rate and second rate of the functional at t_{n+1} for point force `force`.
     pub fn at(&self, force: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
-        let dv = self.gain * force;
+        let acceleration = self.acceleration + self.gain * force;
         (
-            self.value + dv,
-            self.rate + self.c1 * dv,
-            self.acceleration + self.c0 * dv,
+            self.value + self.displacement * acceleration,
+            self.rate + self.velocity * acceleration,
+            acceleration,
         )
     }
 }
@@ -376,14 +452,12 @@ pub struct Newmark {
     clock: u64,
     /// Scratch values of K_eff on the shared pattern.
     effective: Vec<f64>,
-    /// Newmark predictor A* = c0 q + c2 q_d + c3 q_dd, with q_dd(n+1) = c0 q(n+1) - A*.
-    a_star: Vec<f64>,
-    /// Velocity predictor V* = c1 q + c4 q_d + c5 q_dd, with q_d(n+1) = c1 q(n+1) - V*.
-    v_star: Vec<f64>,
-    /// M and C = alpha_M M + beta_K K side by side: a step's inertia and damping load is
-    /// M A* + C V*, one product.
-    mass_damping: PairedProduct,
-    /// -K and -C: the equilibrium residual at a forcing jump is load - K q - C q_d.
+    /// Displacement predictor q̂, with q_{n+1} = q̂ + c_q q_dd_{n+1}.
+    q_hat: Vec<f64>,
+    /// Velocity predictor v̂, with q_d_{n+1} = v̂ + c_v q_dd_{n+1}.
+    v_hat: Vec<f64>,
+    /// -C and -K side by side: a step's right-hand side is f - C v̂ - K q̂ and the
+    /// equilibrium residual at a forcing jump f - C q_d - K q, each one product.
     restoring: PairedProduct,
     /// Step lengths this close (relative) to it use its factor: master step jitter.
     nominal_dt: f64,
@@ -392,8 +466,10 @@ pub struct Newmark {
     influence: InfluenceColumns,
     /// The same columns under M's factor, for the consistent accelerations at forcing jumps.
     mass_influence: InfluenceColumns,
-    /// Step length of the prepared step (0 when none is prepared).
-    dt: f64,
+    /// Coefficients of the prepared step (h = 0 when none is prepared).
+    step: StepCoefficients,
+    /// N^T q̂ of the prepared step's point.
+    point_q_hat: Vector3<f64>,
     factorisations: usize,
 }
 
@@ -421,16 +497,14 @@ impl Newmark {
             .map(|(m, k)| damping.alpha_m * m + damping.beta_k * k)
             .collect();
         let minus = |v: &[f64]| v.iter().map(|x| -x).collect::<Vec<f64>>();
-        let mass_damping = PairedProduct::new(pattern, chain, &matrices.mass, &damping_values);
         let restoring = PairedProduct::new(
             pattern,
             chain,
-            &minus(&matrices.stiffness),
             &minus(&damping_values),
+            &minus(&matrices.stiffness),
         );
         Ok(Self {
             effective: vec![0.0; matrices.pattern.nnz()],
-            mass_damping,
             restoring,
             matrices,
             damping,
@@ -439,14 +513,15 @@ impl Newmark {
             factors,
             mass_factor,
             clock: 0,
-            a_star: vec![0.0; n],
-            v_star: vec![0.0; n],
+            q_hat: vec![0.0; n],
+            v_hat: vec![0.0; n],
             b: vec![0.0; n],
             nominal_dt: f64::NAN,
             solve: LowRankSolve::new(n),
             influence: InfluenceColumns::new(n),
             mass_influence: InfluenceColumns::new(n),
-            dt: 0.0,
+            step: params.step(0.0),
+            point_q_hat: Vector3::zeros(),
             factorisations: 0,
         })
     }
@@ -468,35 +543,35 @@ impl Newmark {
 
     /// Length of the prepared step (the nominal one when it was snapped to it).
     pub fn prepared_step(&self) -> f64 {
-        self.dt
+        self.step.h
     }
 
-    /// Number of numeric factorisations of K_eff so far (for benchmarks and tests).
+    /// The method's parameters.
+    pub fn parameters(&self) -> NewmarkParameters {
+        self.params
+    }
+
+    /// Number of numeric factorisations of the step matrix so far (for benchmarks and tests).
     pub fn factorisation_count(&self) -> usize {
         self.factorisations
     }
 
-    /// c0 = 1/(beta dt^2), the factor of the point inertia in K_eff.
-    fn c0(&self, dt: f64) -> f64 {
-        1.0 / (self.params.beta * dt * dt)
-    }
-
-    /// Index of the cached factor of K_eff for `dt`, factorising it if needed.
-    fn effective_factor(&mut self, dt: f64) -> Result<usize, ModelError> {
+    /// Index of the cached factor of the step matrix `A = M + h γ' C + h² β' K` for step h,
+    /// factorising it if needed.
+    fn effective_factor(&mut self, h: f64) -> Result<usize, ModelError> {
         self.clock += 1;
-        if let Some(i) = self.factors.iter().position(|f| f.dt == dt) {
+        if let Some(i) = self.factors.iter().position(|f| f.dt == h) {
             self.factors[i].last_used = self.clock;
             return Ok(i);
         }
         let i = (0..self.factors.len())
             .min_by_key(|&i| self.factors[i].last_used)
             .expect("cache is not empty");
-        let NewmarkParameters { gamma, beta } = self.params;
-        let c0 = 1.0 / (beta * dt * dt);
-        let c1 = gamma / (beta * dt);
-        let (ck, cm) = (
-            1.0 + c1 * self.damping.beta_k,
-            c0 + c1 * self.damping.alpha_m,
+        let c = self.params.step(h);
+        // C = α_M M + β_K K, so A = (1 + c_v α_M) M + (c_v β_K + c_q) K.
+        let (cm, ck) = (
+            1.0 + c.velocity * self.damping.alpha_m,
+            c.velocity * self.damping.beta_k + c.displacement,
         );
         let m = &self.matrices;
         for ((e, k), mm) in self.effective.iter_mut().zip(&m.stiffness).zip(&m.mass) {
@@ -506,7 +581,7 @@ impl Newmark {
         slot.dt = f64::NAN;
         slot.factor
             .factorize(&self.symbolic, &m.pattern, &self.effective)?;
-        slot.dt = dt;
+        slot.dt = h;
         slot.generation += 1;
         slot.last_used = self.clock;
         self.factorisations += 1;
@@ -533,23 +608,25 @@ impl Newmark {
             dt
         };
         let slot = self.effective_factor(dt)?;
-        let NewmarkParameters { gamma, beta } = self.params;
-        let (c0, c1) = (1.0 / (beta * dt * dt), gamma / (beta * dt));
-        let (c2, c3) = (1.0 / (beta * dt), 0.5 / beta - 1.0);
-        let (c4, c5) = (gamma / beta - 1.0, dt * (0.5 * gamma / beta - 1.0));
-        // b = f + M A* + C V*: the load, inertia and damping parts.
-        let predictors = self.a_star.iter_mut().zip(self.v_star.iter_mut());
-        let state_now = state.q.iter().zip(&state.q_d).zip(&state.q_dd);
-        for ((a_star, v_star), ((&q, &v), &a)) in predictors.zip(state_now) {
-            *a_star = c0 * q + c2 * v + c3 * a;
-            *v_star = c1 * q + c4 * v + c5 * a;
+        let c = self.params.step(dt);
+        // q̂ and v̂: the new state with q_dd_{n+1} = 0 (ã_{n+1} from the old accelerations alone).
+        let (h, h2) = (dt, dt * dt);
+        let (pq, pv) = (0.5 - c.beta, 1.0 - c.gamma);
+        let predictors = self.q_hat.iter_mut().zip(self.v_hat.iter_mut());
+        let state_now = (state.q.iter().zip(&state.q_d))
+            .zip(state.q_dd.iter().zip(&state.pseudo_acceleration));
+        for ((q_hat, v_hat), ((&q, &v), (&a, &pseudo))) in predictors.zip(state_now) {
+            let pseudo_new = c.old_acceleration * a - c.old_pseudo * pseudo;
+            *q_hat = q + h * v + h2 * (pq * pseudo + c.beta * pseudo_new);
+            *v_hat = v + h * (pv * pseudo + c.gamma * pseudo_new);
         }
+        // b = f - C v̂ - K q̂.
         self.b.copy_from_slice(load);
-        self.mass_damping.mul_vec_add(
+        self.restoring.mul_vec_add(
             &self.matrices.pattern,
             self.symbolic.block_chain(),
-            &self.a_star,
-            &self.v_star,
+            &self.v_hat,
+            &self.q_hat,
             &mut self.b,
         );
 
@@ -561,7 +638,8 @@ impl Newmark {
         let factor = &mut self.factors[slot].factor;
         factor.solve_in_place(&self.symbolic, self.solve.rhs_mut());
         self.solve.finish_solve(&self.influence);
-        self.dt = dt;
+        self.point_q_hat = point.map_or(Vector3::zeros(), |p| p.interpolate(&self.q_hat));
+        self.step = c;
         Ok(())
     }
 
@@ -575,15 +653,10 @@ impl Newmark {
     /// Stage 2: the point's motion at t_{n+1} if it carries inertia `inertia` (M_p, symmetric
     /// positive semi-definite) and force `force` (everything but -M_p N^T q_dd). Cheap: 3 x 3 only.
     pub fn point_response(&self, inertia: &Matrix3<f64>, force: &Vector3<f64>) -> PointResponse {
-        let c0 = self.c0(self.dt);
-        // N^T A*: the point's part of the acceleration predictor of the prepared step.
-        let a_star_p = self.solve.shape.interpolate(&self.a_star);
-        let w = inertia * c0;
-        let h = force + inertia * a_star_p;
-        let (displacement, total_force) = self.solve.point(&w, &h);
+        let (acceleration, total_force) = self.solve.point(inertia, force);
         PointResponse {
-            displacement,
-            acceleration: c0 * displacement - a_star_p,
+            displacement: self.point_q_hat + self.step.displacement * acceleration,
+            acceleration,
             force: total_force,
         }
     }
@@ -593,7 +666,7 @@ impl Newmark {
     /// [`PointFunctional::at`] in 3 x 3 algebra, as often as a coupling iteration needs.
     pub fn functional(&self, shape: &PointShape) -> PointFunctional {
         let n = self.matrices.dim();
-        let value = shape.interpolate(&self.solve.columns[..n]);
+        let acceleration = shape.interpolate(&self.solve.columns[..n]);
         let gain = match self.solve.coupling {
             Coupling::None => Matrix3::zeros(),
             Coupling::Cached => {
@@ -606,39 +679,35 @@ impl Newmark {
                 gain
             }
         };
-        let NewmarkParameters { gamma, beta } = self.params;
-        let (c0, c1) = (self.c0(self.dt), gamma / (beta * self.dt));
         PointFunctional {
-            value,
-            rate: c1 * value - shape.interpolate(&self.v_star),
-            acceleration: c0 * value - shape.interpolate(&self.a_star),
+            value: shape.interpolate(&self.q_hat),
+            rate: shape.interpolate(&self.v_hat),
+            acceleration,
             gain,
-            c0,
-            c1,
+            displacement: self.step.displacement,
+            velocity: self.step.velocity,
         }
     }
 
     /// Stage 3: completes the step with the total point force on the structure (from
     /// [`point_response`](Self::point_response); ignored without a point).
     pub fn finish(&mut self, state: &mut StructuralState, point_force: &Vector3<f64>) {
-        let dt = self.dt;
-        let NewmarkParameters { gamma, .. } = self.params;
-        let c0 = self.c0(dt);
-        // New displacement into b (scratch), then a and v from the Newmark relations.
+        let c = self.step;
+        // New accelerations into b (scratch), then q, q_d and ã from them.
         self.solve
             .solution_into(point_force, &self.influence, &mut self.b);
-        let state_new = state
-            .q
-            .iter_mut()
-            .zip(state.q_d.iter_mut())
-            .zip(state.q_dd.iter_mut());
-        for (((q, v), a), (&q_new, &a_star)) in state_new.zip(self.b.iter().zip(&self.a_star)) {
-            let a_new = c0 * q_new - a_star;
-            *v += dt * ((1.0 - gamma) * *a + gamma * a_new);
+        let state_new = (state.q.iter_mut().zip(state.q_d.iter_mut()))
+            .zip(state.q_dd.iter_mut().zip(state.pseudo_acceleration.iter_mut()));
+        let predicted = self.q_hat.iter().zip(&self.v_hat);
+        for (((q, v), (a, pseudo)), (&a_new, (&q_hat, &v_hat))) in
+            state_new.zip(self.b.iter().zip(predicted))
+        {
+            *q = q_hat + c.displacement * a_new;
+            *v = v_hat + c.velocity * a_new;
+            *pseudo = c.new_acceleration * a_new + c.old_acceleration * *a - c.old_pseudo * *pseudo;
             *a = a_new;
-            *q = q_new;
         }
-        self.dt = 0.0;
+        self.step.h = 0.0;
     }
 
     /// One plain step without a point inertia.
@@ -656,19 +725,21 @@ impl Newmark {
     /// Sets `state.q_dd` to the acceleration in equilibrium with `load`, the current q and q_d,
     /// and optionally a point of inertia `M_p` carrying `force`:
     /// `(M + N M_p N^T) q_dd = load - C q_d - K q + N force`. Returns the point's response.
+    /// The pseudo-acceleration moves by the same jump, so that a step load restarts nothing
+    /// the method has damped (at t = 0, from rest, it becomes q_dd).
     pub fn equilibrate_acceleration(
         &mut self,
         state: &mut StructuralState,
         load: &[f64],
         point: Option<(&PointShape, &Matrix3<f64>, &Vector3<f64>)>,
     ) -> PointResponse {
-        // b = load - K q - C q_d, in one product.
+        // b = load - C q_d - K q, in one product.
         self.b.copy_from_slice(load);
         self.restoring.mul_vec_add(
             &self.matrices.pattern,
             self.symbolic.block_chain(),
-            &state.q,
             &state.q_d,
+            &state.q,
             &mut self.b,
         );
         // M's factor never changes: its influence columns stay valid while the point stays in
@@ -684,7 +755,12 @@ impl Newmark {
         let (inertia, force) = point.map_or((Matrix3::zeros(), Vector3::zeros()), |p| (*p.1, *p.2));
         let (acceleration, total_force) = self.solve.point(&inertia, &force);
         self.solve
-            .solution_into(&total_force, &self.mass_influence, &mut state.q_dd);
+            .solution_into(&total_force, &self.mass_influence, &mut self.b);
+        let accelerations = state.q_dd.iter_mut().zip(state.pseudo_acceleration.iter_mut());
+        for ((a, pseudo), &a_new) in accelerations.zip(&self.b) {
+            *pseudo += a_new - *a;
+            *a = a_new;
+        }
         PointResponse {
             displacement: point.map_or(Vector3::zeros(), |p| p.0.interpolate(&state.q)),
             acceleration,

@@ -129,6 +129,10 @@ pub struct SolverParameters {
     pub max_iterations: usize,
     /// Convergence tolerance of the coupling iteration (relative).
     pub tolerance: f64,
+    /// Spectral radius ρ∞ of the generalized-α integrator at infinite frequency (1 = Newmark's
+    /// average-acceleration rule, no numerical dissipation; below 1 the unresolved high modes
+    /// are damped out after a forcing jump instead of ringing).
+    pub rho_inf: f64,
     /// Test switch, not a user option: lag the payload's cable force from the last iterate
     /// instead of putting its inertia in the implicit solve, to show why MODEL.md §7 forbids it.
     pub explicit_payload_inertia: bool,
@@ -228,6 +232,7 @@ impl Default for CraneParameters {
                 dt: 0.01,
                 max_iterations: 20,
                 tolerance: 1e-10,
+                rho_inf: 0.9,
                 explicit_payload_inertia: false,
             },
         }
@@ -383,7 +388,15 @@ impl CraneParameters {
                 "an integer from 1 to 1000",
             ));
         }
-        check_positive("solver.tolerance", s.tolerance)
+        check_positive("solver.tolerance", s.tolerance)?;
+        if !(0.0..=1.0).contains(&s.rho_inf) {
+            return Err(ModelError::parameter(
+                "solver.rhoInf",
+                s.rho_inf,
+                "a spectral radius from 0 to 1 (1 = average acceleration, no numerical damping)",
+            ));
+        }
+        Ok(())
     }
 
     /// MODEL.md §2: in planar mode gantry motion or an out-of-plane swing is an error.

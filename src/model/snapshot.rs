@@ -261,7 +261,8 @@ impl CraneSnapshot {
             i.hoist_acceleration,
         ]);
         w.u64(self.structure.q.len() as u64);
-        for v in [&self.structure.q, &self.structure.q_d, &self.structure.q_dd] {
+        let q = &self.structure;
+        for v in [&q.q, &q.q_d, &q.q_dd, &q.pseudo_acceleration] {
             w.f64s(v);
         }
         match self.swing {
@@ -316,11 +317,12 @@ impl CraneSnapshot {
             gantry_acceleration: r.f64()?,
             hoist_acceleration: r.f64()?,
         };
-        let n = r.length(3 * 8)?;
+        let n = r.length(4 * 8)?;
         let structure = StructuralState {
             q: r.f64s(n)?,
             q_d: r.f64s(n)?,
             q_dd: r.f64s(n)?,
+            pseudo_acceleration: r.f64s(n)?,
         };
         let swing = match r.u64()? {
             0 => Swing::Nonlinear {

@@ -1,4 +1,5 @@
-//! Reads the reference time histories of ../shared/reference (an independent implementation).
+//! Reads the reference time histories of `tests/reference/` (an independent implementation of
+//! the model; its README says where they come from and what agreement they support).
 
 use std::collections::HashMap;
 use std::path::PathBuf;
@@ -8,20 +9,14 @@ pub struct Reference {
     pub columns: HashMap<String, Vec<f64>>,
 }
 
-/// The shared folder: beside the repository (CI lays a copy there too).
-pub fn shared_dir() -> PathBuf {
-    let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    for candidate in [here.join("../shared"), here.join("../../shared")] {
-        if candidate.join("reference").is_dir() {
-            return candidate;
-        }
-    }
-    panic!("../shared/reference not found beside {}", here.display());
+/// The folder of the reference histories, inside the repository.
+pub fn reference_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/reference")
 }
 
 impl Reference {
     pub fn load(name: &str) -> Self {
-        let path = shared_dir().join("reference").join(name);
+        let path = reference_dir().join(name);
         let text =
             std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         let mut lines = text.lines();
