@@ -28,9 +28,13 @@ use super::parameters::CraneParameters;
 use super::payload::{Cable, Payload};
 use super::snapshot::{CraneSnapshot, Forcing};
 use super::statics::solve_static;
+use super::step_plan::StepEnds;
 
 /// Most internal steps one communication step may take (bounds the work of a single call).
 pub const MAX_INTERNAL_STEPS: usize = 10_000_000;
+
+/// How far (relative to 1 + |t|) a master's communication point may lie from the model's time.
+pub const TIME_TOLERANCE: f64 = 1e-9;
 
 /// The parts of the model that do not change while it runs.
 #[derive(Debug)]
@@ -226,6 +230,23 @@ impl Crane {
 
     /// Advances by one communication step of length `h` > 0.
     pub fn do_step(&mut self, h: f64) -> Result<(), ModelError> {
+        self.do_step_from(self.state.time, h)
+    }
+
+    /// Advances by one communication step of length `h` > 0 from the master's communication
+    /// point `t0`, which may differ from the model's time by the master's rounding (at most
+    /// [`TIME_TOLERANCE`]): the step is [t0, t0 + h], so that masters that name the same times
+    /// up to rounding see the same cut points, and the model's time never drifts from theirs.
+    pub fn do_step_from(&mut self, t0: f64, h: f64) -> Result<(), ModelError> {
+        let now = self.state.time;
+        let tolerance = TIME_TOLERANCE * (1.0 + now.abs());
+        if !((t0 - now).abs() <= tolerance) {
+            return Err(ModelError::parameter(
+                "communication point",
+                t0,
+                format!("the model's time {now} s within {tolerance:e} s"),
+            ));
+        }
         if !(h.is_finite() && h > 0.0) {
             return Err(ModelError::parameter(
                 "communication step",
@@ -245,6 +266,7 @@ impl Crane {
             ));
         }
         self.backup.clone_from(&self.state);
+        self.state.time = t0;
         let events_before = self.events.len();
         match self.advance(h, steps as usize) {
             Ok(()) => Ok(()),
@@ -527,73 +549,6 @@ impl Crane {
             time: self.state.time,
             message,
         });
-    }
-}
-
-/// Ends of the internal steps of [t0, t1], t1 last: the equal split t0 + h k / n merged with the
-/// sorted cut points, dropping points closer than 1e-9 of a step to the last one kept or to t1
-/// (no sliver steps from round-off). Lazy: memory does not grow with the number of steps.
-struct StepEnds<'a> {
-    t0: f64,
-    t1: f64,
-    steps: usize,
-    /// Next index of the equal split (1..steps) and of the cut points.
-    k: usize,
-    j: usize,
-    cuts: &'a [f64],
-    last: f64,
-    merge: f64,
-    finished: bool,
-}
-
-impl<'a> StepEnds<'a> {
-    fn new(t0: f64, t1: f64, steps: usize, cuts: &'a [f64]) -> Self {
-        Self {
-            t0,
-            t1,
-            steps,
-            k: 1,
-            j: 0,
-            cuts,
-            last: t0,
-            merge: 1e-9 * (t1 - t0) / steps as f64,
-            finished: false,
-        }
-    }
-}
-
-impl Iterator for StepEnds<'_> {
-    type Item = f64;
-
-    fn next(&mut self) -> Option<f64> {
-        let h = self.t1 - self.t0;
-        loop {
-            let equal =
-                (self.k < self.steps).then(|| self.t0 + h * self.k as f64 / self.steps as f64);
-            let t = match (equal, self.cuts.get(self.j).copied()) {
-                (Some(e), Some(c)) if c.total_cmp(&e).is_lt() => {
-                    self.j += 1;
-                    c
-                }
-                (Some(e), _) => {
-                    self.k += 1;
-                    e
-                }
-                (None, Some(c)) => {
-                    self.j += 1;
-                    c
-                }
-                (None, None) if self.finished => return None,
-                (None, None) => {
-                    self.finished = true;
-                    return Some(self.t1);
-                }
-            };
-            if t - self.last > self.merge && self.t1 - t > self.merge {
-                self.last = t;
-                return Some(t);
-            }
-        }
     }
 }
 

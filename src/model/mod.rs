@@ -28,6 +28,7 @@ pub mod section;
 pub mod snapshot;
 pub mod sparse;
 pub mod statics;
+pub mod step_plan;
 pub mod structures;
 
 pub use crane::Crane;

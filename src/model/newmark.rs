@@ -613,8 +613,8 @@ impl Newmark {
         let (h, h2) = (dt, dt * dt);
         let (pq, pv) = (0.5 - c.beta, 1.0 - c.gamma);
         let predictors = self.q_hat.iter_mut().zip(self.v_hat.iter_mut());
-        let state_now = (state.q.iter().zip(&state.q_d))
-            .zip(state.q_dd.iter().zip(&state.pseudo_acceleration));
+        let state_now =
+            (state.q.iter().zip(&state.q_d)).zip(state.q_dd.iter().zip(&state.pseudo_acceleration));
         for ((q_hat, v_hat), ((&q, &v), (&a, &pseudo))) in predictors.zip(state_now) {
             let pseudo_new = c.old_acceleration * a - c.old_pseudo * pseudo;
             *q_hat = q + h * v + h2 * (pq * pseudo + c.beta * pseudo_new);
@@ -696,8 +696,12 @@ impl Newmark {
         // New accelerations into b (scratch), then q, q_d and ã from them.
         self.solve
             .solution_into(point_force, &self.influence, &mut self.b);
-        let state_new = (state.q.iter_mut().zip(state.q_d.iter_mut()))
-            .zip(state.q_dd.iter_mut().zip(state.pseudo_acceleration.iter_mut()));
+        let state_new = (state.q.iter_mut().zip(state.q_d.iter_mut())).zip(
+            state
+                .q_dd
+                .iter_mut()
+                .zip(state.pseudo_acceleration.iter_mut()),
+        );
         let predicted = self.q_hat.iter().zip(&self.v_hat);
         for (((q, v), (a, pseudo)), (&a_new, (&q_hat, &v_hat))) in
             state_new.zip(self.b.iter().zip(predicted))
@@ -756,7 +760,10 @@ impl Newmark {
         let (acceleration, total_force) = self.solve.point(&inertia, &force);
         self.solve
             .solution_into(&total_force, &self.mass_influence, &mut self.b);
-        let accelerations = state.q_dd.iter_mut().zip(state.pseudo_acceleration.iter_mut());
+        let accelerations = state
+            .q_dd
+            .iter_mut()
+            .zip(state.pseudo_acceleration.iter_mut());
         for ((a, pseudo), &a_new) in accelerations.zip(&self.b) {
             *pseudo += a_new - *a;
             *a = a_new;

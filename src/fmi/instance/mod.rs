@@ -207,18 +207,22 @@ impl Fmu for Instance {
             )));
         }
         if let Some(stop) = self.stop_time {
-            if now + h > stop + TIME_ABS_TOL + TIME_REL_TOL * stop.abs() {
+            if point + h > stop + TIME_ABS_TOL + TIME_REL_TOL * stop.abs() {
                 return Err(Failure::error(format!(
                     "a step of {h} s from t = {now} s would pass stopTime = {stop} s"
                 )));
             }
         }
-        let inputs = self.inputs;
+        let (inputs, start) = (self.inputs, self.start_time);
         let crane = self
             .crane
             .as_mut()
             .expect("a model exists in step complete");
-        let result = crane.set_inputs(inputs).and_then(|()| crane.do_step(h));
+        // The step runs from the master's point, not the FMU's own sum of step sizes: masters
+        // that name the same times up to rounding then see the same cut points.
+        let result = crane
+            .set_inputs(inputs)
+            .and_then(|()| crane.do_step_from(point - start, h));
         let mut crane = self.crane.take().expect("present");
         forward_events(&self.base.logger, &mut crane);
         self.crane = Some(crane);
