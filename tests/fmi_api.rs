@@ -591,10 +591,12 @@ fn a_nonzero_start_time_shifts_the_clock_not_the_model() {
     shifted.expect_error(&["currentCommunicationPoint"]);
     let plain = fmu.instantiate("t0 = 0");
     plain.initialize();
+    // The FMU steps from the point it is given, its model time being point - startTime: the
+    // plain instance, given those same model times, must agree bit for bit.
     let mut t = 5.0;
-    for k in 0..50 {
+    for _ in 0..50 {
         assert_eq!(shifted.do_step(t, 0.01), OK);
-        assert_eq!(plain.do_step(k as f64 * 0.01, 0.01), OK);
+        assert_eq!(plain.do_step(t - 5.0, 0.01), OK);
         t += 0.01;
     }
     assert_eq!(output_bits(&shifted), output_bits(&plain));

@@ -23,11 +23,13 @@ fn drive(inst: &Instance, k: usize) {
     assert_eq!(inst.set_real(&[vr("trolley.accelerationIn")], &[a]), OK);
 }
 
-fn run_driven(inst: &Instance, t0: f64, k0: usize, n: usize) -> Vec<Vec<u64>> {
+/// Steps k0 .. k0 + n at the master's times t = k H (the FMU steps from the point it is given,
+/// so a replay must name the same times, bit for bit, to reproduce a run bit for bit).
+fn run_driven(inst: &Instance, k0: usize, n: usize) -> Vec<Vec<u64>> {
     (0..n)
         .map(|k| {
             drive(inst, k0 + k);
-            let t = t0 + (k as f64) * H;
+            let t = (k0 + k) as f64 * H;
             assert_eq!(inst.do_step(t, H), OK, "{:?}", inst.log.take());
             output_bits(inst)
         })
@@ -40,7 +42,7 @@ fn the_drive_input_reaches_the_model() {
     let fmu = Fmu::load();
     let driven = initialized(&fmu, "driven");
     let idle = initialized(&fmu, "idle");
-    let a = run_driven(&driven, 0.0, 0, 20);
+    let a = run_driven(&driven, 0, 20);
     let b = run(&idle, 0.0, H, 20);
     assert_ne!(a.last(), b.last());
 }
@@ -49,15 +51,15 @@ fn the_drive_input_reaches_the_model() {
 fn get_and_set_state_replays_bit_for_bit() {
     let fmu = Fmu::load();
     let inst = initialized(&fmu, "replay");
-    run_driven(&inst, 0.0, 0, 20);
+    run_driven(&inst, 0, 20);
     let mut state: State = std::ptr::null_mut();
     assert_eq!(inst.get_state(&mut state), OK);
     assert!(!state.is_null());
     let t = inst.real_status(2).1;
-    let first = run_driven(&inst, t, 20, 30);
+    let first = run_driven(&inst, 20, 30);
     assert_eq!(inst.set_state(state), OK);
     assert_eq!(inst.real_status(2).1.to_bits(), t.to_bits());
-    assert_eq!(run_driven(&inst, t, 20, 30), first);
+    assert_eq!(run_driven(&inst, 20, 30), first);
     // Reusing the handle overwrites the state in place.
     let again = state;
     assert_eq!(inst.get_state(&mut state), OK);
@@ -70,13 +72,13 @@ fn get_and_set_state_replays_bit_for_bit() {
 fn serialized_state_replays_in_another_instance() {
     let fmu = Fmu::load();
     let a = initialized(&fmu, "a");
-    run_driven(&a, 0.0, 0, 15);
+    run_driven(&a, 0, 15);
     let mut state: State = std::ptr::null_mut();
     assert_eq!(a.get_state(&mut state), OK);
     let (s, bytes) = a.serialize(state);
     assert_eq!(s, OK);
     let t = a.real_status(2).1;
-    let expected = run_driven(&a, t, 15, 25);
+    let expected = run_driven(&a, 15, 25);
 
     // A fresh instance, with other parameters still at their defaults and in another state.
     let b = fmu.instantiate("b");
@@ -93,7 +95,7 @@ fn serialized_state_replays_in_another_instance() {
         (OK, vec![3]),
         "parameters travel with the state"
     );
-    assert_eq!(run_driven(&b, t, 15, 25), expected);
+    assert_eq!(run_driven(&b, 15, 25), expected);
     assert_eq!(b.free_state(&mut restored), OK);
     assert_eq!(a.free_state(&mut state), OK);
 }
@@ -122,7 +124,7 @@ fn a_state_taken_in_initialization_mode_restores_that_mode() {
 fn corrupted_truncated_and_foreign_blobs_are_errors_not_crashes() {
     let fmu = Fmu::load();
     let inst = initialized(&fmu, "blobs");
-    run_driven(&inst, 0.0, 0, 5);
+    run_driven(&inst, 0, 5);
     let mut state: State = std::ptr::null_mut();
     assert_eq!(inst.get_state(&mut state), OK);
     let (_, bytes) = inst.serialize(state);
@@ -213,7 +215,7 @@ fn eight_instances_in_threads_agree_with_one() {
     let fmu = Fmu::load();
     let single = {
         let inst = initialized(&fmu, "single");
-        run_driven(&inst, 0.0, 0, 100)
+        run_driven(&inst, 0, 100)
     };
     let results: Vec<_> = std::thread::scope(|scope| {
         let handles: Vec<_> = (0..8)
@@ -221,7 +223,7 @@ fn eight_instances_in_threads_agree_with_one() {
                 let fmu = &fmu;
                 scope.spawn(move || {
                     let inst = initialized(fmu, &format!("thread {k}"));
-                    run_driven(&inst, 0.0, 0, 100)
+                    run_driven(&inst, 0, 100)
                 })
             })
             .collect();
@@ -246,7 +248,7 @@ fn interleaved_instances_do_not_share_state() {
         assert_eq!(b.do_step(k as f64 * H, H), OK);
     }
     let fresh = initialized(&fmu, "fresh");
-    let expected = run_driven(&fresh, 0.0, 0, 20);
+    let expected = run_driven(&fresh, 0, 20);
     assert_eq!(&output_bits(&a), expected.last().unwrap());
     assert_eq!(a.get_real(&[vr("payload.mass")]), (OK, vec![400.0]));
     assert_eq!(b.get_real(&[vr("payload.mass")]), (OK, vec![50.0]));
@@ -256,7 +258,7 @@ fn interleaved_instances_do_not_share_state() {
 fn a_save_and_restore_at_any_step_replays_exactly() {
     let fmu = Fmu::load();
     let inst = initialized(&fmu, "any step");
-    let reference = run_driven(&inst, 0.0, 0, 60);
+    let reference = run_driven(&inst, 0, 60);
     assert_eq!(inst.reset(), OK);
     assert_eq!(inst.set_integer(&[vr("trolley.mode")], &[3]), OK);
     inst.initialize();
@@ -264,11 +266,11 @@ fn a_save_and_restore_at_any_step_replays_exactly() {
     for k in 0..55 {
         assert_eq!(inst.get_state(&mut state), OK);
         let t = k as f64 * H;
-        let ahead = run_driven(&inst, t, k, 5);
+        let ahead = run_driven(&inst, k, 5);
         assert_eq!(ahead, reference[k..k + 5], "replay from step {k}");
         assert_eq!(inst.set_state(state), OK);
         assert_eq!(
-            run_driven(&inst, t, k, 1),
+            run_driven(&inst, k, 1),
             reference[k..k + 1],
             "after restore at {k}"
         );
@@ -280,7 +282,7 @@ fn a_save_and_restore_at_any_step_replays_exactly() {
 fn serialized_bytes_are_deterministic_and_round_trip() {
     let fmu = Fmu::load();
     let inst = initialized(&fmu, "bytes");
-    run_driven(&inst, 0.0, 0, 10);
+    run_driven(&inst, 0, 10);
     let mut state: State = std::ptr::null_mut();
     assert_eq!(inst.get_state(&mut state), OK);
     let (_, first) = inst.serialize(state);
@@ -290,7 +292,7 @@ fn serialized_bytes_are_deterministic_and_round_trip() {
     assert_eq!(inst.deserialize(&first, &mut copy), OK);
     assert_eq!(inst.serialize(copy).1, first);
     let other = initialized(&fmu, "other");
-    run_driven(&other, 0.0, 0, 10);
+    run_driven(&other, 0, 10);
     let mut theirs: State = std::ptr::null_mut();
     assert_eq!(other.get_state(&mut theirs), OK);
     assert_eq!(other.serialize(theirs).1, first, "same run, same bytes");

@@ -1,6 +1,7 @@
 //! Against an independent implementation (tests/reference: monolithic Radau IIA at
 //! dt = 1e-3): the default 3D scenario and the 500 kg braking mass, every output both have,
-//! over the whole run, and the distance falling at second order as dt halves.
+//! over the whole run, and the distance falling at second order as dt halves; with the default
+//! integrator (generalized-alpha, solver.rhoInf = 0.9) and with the paper's (rhoInf = 1).
 
 mod support;
 
@@ -48,15 +49,51 @@ fn quoted(figure: f64) -> f64 {
     figure + 0.5 * unit
 }
 
-/// Checks the distance at dt = 0.01 against the quoted figure and, for displacements, angles
-/// and moments, its fall at second order when dt halves (outside the window right after a
-/// jump of the forcing, where a dt-sized shift of the response dominates).
-///
-/// Forces that contain accelerations (tension, contact force, reactions) are checked for the
-/// distance only: after every jump of the forcing the average-acceleration rule, A-stable but
-/// not L-stable, keeps the stiffly damped high modes ringing with alternating sign for a while
-/// (per-step factor about -1 + 4/(2 xi w dt)), so their accelerations converge more slowly than
-/// dt^2 there; the L-stable Radau reference damps them at once.
+/// The distances of one output at dt = 0.01 and 0.005, and the order of their fall.
+struct Agreement {
+    coarse: f64,
+    fine: f64,
+    order: f64,
+}
+
+/// Runs `p` at dt = 0.01 and 0.005 and measures each output against the reference: the
+/// distances over the whole run and their order of fall outside the windows `jumps`, right after
+/// a jump of the forcing, where a dt-sized shift of the response dominates.
+fn agreements(
+    name: &str,
+    p: &CraneParameters,
+    file: &str,
+    outputs: &[(&str, Pick)],
+    jumps: &[(f64, f64)],
+) -> Vec<Agreement> {
+    let reference = Reference::load(file);
+    let duration = *reference.column("t").last().unwrap();
+    let coarse = run(p, duration, 0.01);
+    let mut finer = *p;
+    finer.solver.dt = 0.005;
+    let fine = run(&finer, duration, 0.01);
+    let rho = p.solver.rho_inf;
+    outputs
+        .iter()
+        .map(|&(column, pick)| {
+            let a = Agreement {
+                coarse: distance(&coarse, &reference, column, pick),
+                fine: distance(&fine, &reference, column, pick),
+                order: (distance_outside(&coarse, &reference, column, pick, jumps)
+                    / distance_outside(&fine, &reference, column, pick, jumps))
+                .log2(),
+            };
+            println!(
+                "{name} (rhoInf {rho}) {column:>8}: {:.2e} at dt = 0.01, {:.2e} at 0.005, order {:.2}",
+                a.coarse, a.fine, a.order
+            );
+            a
+        })
+        .collect()
+}
+
+/// Checks each distance at dt = 0.01 against the reference README's figure and, where asked, its
+/// fall at second order when dt halves.
 fn check(
     name: &str,
     p: &CraneParameters,
@@ -64,28 +101,66 @@ fn check(
     limits: &[(&str, Pick, f64, bool)],
     jumps: &[(f64, f64)],
 ) {
-    let reference = Reference::load(file);
-    let duration = *reference.column("t").last().unwrap();
-    let coarse = run(p, duration, 0.01);
-    let mut finer = *p;
-    finer.solver.dt = 0.005;
-    let fine = run(&finer, duration, 0.01);
-    for &(column, pick, figure, second_order) in limits {
-        let d1 = distance(&coarse, &reference, column, pick);
-        let order = (distance_outside(&coarse, &reference, column, pick, jumps)
-            / distance_outside(&fine, &reference, column, pick, jumps))
-        .log2();
-        let d2 = distance(&fine, &reference, column, pick);
-        println!("{name} {column:>8}: {d1:.2e} at dt = 0.01 (quoted {figure:.0e}), {d2:.2e} at 0.005, order {order:.2}");
-        assert!(d1 < quoted(figure), "{name} {column}: {d1:.3e}");
+    let outputs: Vec<(&str, Pick)> = limits.iter().map(|l| (l.0, l.1)).collect();
+    let measured = agreements(name, p, file, &outputs, jumps);
+    for (&(column, _, figure, second_order), a) in limits.iter().zip(&measured) {
+        assert!(
+            a.coarse < quoted(figure),
+            "{name} {column}: {:.3e} (quoted {figure:.0e})",
+            a.coarse
+        );
         if second_order {
-            assert!(order > 1.6, "{name} {column}: order {order:.2}");
+            assert!(a.order > 1.6, "{name} {column}: order {:.2}", a.order);
         }
     }
 }
 
+/// The paper's integrator, Newmark's average-acceleration rule (generalized-α with ρ∞ = 1).
+fn average_acceleration(mut p: CraneParameters) -> CraneParameters {
+    p.solver.rho_inf = 1.0;
+    p
+}
+
+/// Every jump of the default scenario's forcing: start, trolley corners 2, 6, 8 s and gantry
+/// corners 4, 8, 12 s, each with the 0.1 s after it, where the numerical transient of the jump
+/// (decaying by a factor per step, not per second) dominates the forces' error.
+const DEFAULT_JUMPS: [(f64, f64); 6] = [
+    (0.0, 0.1),
+    (2.0, 2.1),
+    (4.0, 4.1),
+    (6.0, 6.1),
+    (8.0, 8.1),
+    (12.0, 12.1),
+];
+
 #[test]
 fn default_scenario_agrees_with_the_reference() {
+    // With the default numerical dissipation (solver.rhoInf = 0.9) the forces that contain
+    // accelerations converge at second order too, outside the steps right after a jump.
+    let limits: [(&str, Pick, f64, bool); 11] = [
+        ("zC", |o| o.midspan_z, 4e-4, true),
+        ("Mv_C", |o| o.midspan_moment, 4e-4, true),
+        ("xC", |o| o.midspan_x, 7e-4, true),
+        ("yC", |o| o.midspan_y, 6e-4, true),
+        ("thetaX", |o| o.payload_theta_x, 1e-4, true),
+        ("thetaY", |o| o.payload_theta_y, 2e-4, true),
+        ("tension", |o| o.cable_tension, 2e-2, true),
+        ("fZ", |o| o.contact_fz, 2e-2, true),
+        ("RZ", |o| o.base_rz, 2e-2, true),
+        ("driveT", |o| o.drive_trolley_force, 2e-2, true),
+        ("driveG", |o| o.drive_gantry_force, 2e-2, true),
+    ];
+    let p = CraneParameters::default();
+    check("default", &p, "default.csv", &limits, &DEFAULT_JUMPS);
+}
+
+#[test]
+fn default_scenario_with_the_papers_integrator_agrees_with_the_reference() {
+    // Forces that contain accelerations are checked for the distance only: after every jump of
+    // the forcing the average-acceleration rule, A-stable but not L-stable, keeps the stiffly
+    // damped high modes ringing with alternating sign (per-step factor about
+    // -1 + 4/(2 xi w dt)), so their accelerations converge more slowly than dt^2 there; the
+    // L-stable Radau reference damps them at once.
     let limits: [(&str, Pick, f64, bool); 9] = [
         ("zC", |o| o.midspan_z, 4e-4, true),
         ("Mv_C", |o| o.midspan_moment, 4e-4, true),
@@ -97,18 +172,15 @@ fn default_scenario_agrees_with_the_reference() {
         ("fZ", |o| o.contact_fz, 2e-2, false),
         ("RZ", |o| o.base_rz, 2e-2, false),
     ];
-    // The trolley stops and the gantry starts braking at t = 8 s.
-    check(
-        "default",
-        &CraneParameters::default(),
-        "default.csv",
-        &limits,
-        &[(8.0, 8.05)],
-    );
+    let p = average_acceleration(CraneParameters::default());
+    check("default", &p, "default.csv", &limits, &DEFAULT_JUMPS);
 }
 
+/// The 900 m/s^2 braking pulse, t = 0.6567 to 0.6667 s, and the steps after it.
+const BRAKING_PULSE: [(f64, f64); 1] = [(0.65, 0.75)];
+
 #[test]
-fn braking_500_kg_mass_agrees_with_the_reference() {
+fn braking_500_kg_mass_with_the_papers_integrator_agrees_with_the_reference() {
     let limits: [(&str, Pick, f64, bool); 5] = [
         ("zC", |o| o.midspan_z, 8e-3, true),
         ("Mv_C", |o| o.midspan_moment, 8e-3, true),
@@ -116,13 +188,58 @@ fn braking_500_kg_mass_agrees_with_the_reference() {
         ("fZ", |o| o.contact_fz, 2e-2, false),
         ("RZ", |o| o.base_rz, 2e-2, false),
     ];
-    // The 900 m/s^2 braking pulse, t = 0.6617 to 0.6717 s.
+    let p = average_acceleration(braking_mass(500.0));
+    check("fig8", &p, "fig8_m500.csv", &limits, &BRAKING_PULSE);
+}
+
+#[test]
+fn braking_500_kg_mass_agrees_with_the_reference() {
+    let limits: [(&str, Pick, f64, bool); 4] = [
+        ("zC", |o| o.midspan_z, 8e-3, true),
+        ("xC", |o| o.midspan_x, 6e-2, true),
+        ("fZ", |o| o.contact_fz, 2e-2, false),
+        ("RZ", |o| o.base_rz, 2e-2, false),
+    ];
     check(
         "fig8",
         &braking_mass(500.0),
         "fig8_m500.csv",
         &limits,
-        &[(0.66, 0.75)],
+        &BRAKING_PULSE,
+    );
+    // The mid-span moment right after the 10 ms pulse, which falls inside one 10 ms step, is
+    // the one figure where the dissipation costs accuracy at dt = 0.01: the pulse excites
+    // modes of 20-150 Hz that neither step resolves, and generalized-alpha's damping of them
+    // (a decaying period-2 overshoot for 8 steps) puts the moment at t = 0.70 s 9.3e-3 of its
+    // peak away from the reference, against 7.6e-3 for the average-acceleration rule
+    // (docs/verification.md). What the default must do instead: converge at second order and
+    // be at least as close as the paper's integrator once dt halves.
+    let moment: [(&str, Pick); 1] = [("Mv_C", |o| o.midspan_moment)];
+    let default = &agreements(
+        "fig8",
+        &braking_mass(500.0),
+        "fig8_m500.csv",
+        &moment,
+        &BRAKING_PULSE,
+    )[0];
+    let paper = &agreements(
+        "fig8",
+        &average_acceleration(braking_mass(500.0)),
+        "fig8_m500.csv",
+        &moment,
+        &BRAKING_PULSE,
+    )[0];
+    assert!(default.order > 1.6, "Mv_C order {:.2}", default.order);
+    assert!(
+        default.fine <= paper.fine,
+        "Mv_C at dt = 0.005: {:.3e} against {:.3e} with rhoInf = 1",
+        default.fine,
+        paper.fine
+    );
+    assert!(
+        default.coarse < 1e-2,
+        "Mv_C at dt = 0.01: {:.3e}",
+        default.coarse
     );
 }
 

@@ -267,7 +267,7 @@ mod tests {
             }
             checked += 1;
         }
-        assert_eq!(checked, 62);
+        assert_eq!(checked, 63);
     }
 
     #[test]

@@ -369,7 +369,10 @@ pub fn run(
             stop_at_rest(&before, theta_rate, p.gravity)
         };
         crane.set_inputs(inputs).unwrap();
-        crane.do_step(H).unwrap_or_else(|e| panic!("step {k}: {e}"));
+        // From the master's point k H, as the FMU steps (so the two agree bit for bit).
+        crane
+            .do_step_from(k as f64 * H, H)
+            .unwrap_or_else(|e| panic!("step {k}: {e}"));
         let o = *crane.outputs();
         observe(k, &inputs, &o);
         if k + 1 < total {
