@@ -1,6 +1,8 @@
-//! The Newmark average-acceleration integrator: energy conservation, second-order
-//! convergence on a damped oscillator, Rayleigh damping ratios on the fitted modes, and the
-//! Woodbury point inertia against the same inertia assembled into M.
+//! The structural integrator (generalized-alpha; rhoInf = 1 is Newmark's average-acceleration
+//! rule): energy conservation, second-order convergence on a damped oscillator for every
+//! spectral radius, the decay of unresolved modes by rhoInf per step, exactness on steps of any
+//! length, Rayleigh damping ratios on the fitted modes, and the Woodbury point inertia against
+//! the same inertia assembled into M.
 
 use std::sync::Arc;
 
@@ -72,51 +74,208 @@ fn oscillator(mass: f64, stiffness: f64) -> Arc<StructuralMatrices> {
     })
 }
 
-#[test]
-fn damped_oscillator_converges_at_second_order() {
-    // u'' + 2 xi w u' + w^2 u = F0 sin(W t), u(0) = u0, u'(0) = 0; damping split between
-    // the mass and stiffness terms of Rayleigh's form. Exact: transient + steady state.
-    let (w, xi, f0, big_w, u0) = (2.0 * std::f64::consts::PI, 0.05, 3.0, 4.0, 0.1);
+/// u'' + 2 xi w u' + w^2 u = F0 sin(W t), u(0) = u0, u'(0) = 0: the exact displacement,
+/// velocity and acceleration (transient plus steady state).
+fn forced_oscillator_exact(t: f64) -> [f64; 3] {
+    let (w, xi, f0, big_w, u0) = OSCILLATOR;
+    let wd = w * (1.0 - xi * xi).sqrt();
+    let den = (w * w - big_w * big_w).powi(2) + (2.0 * xi * w * big_w).powi(2);
+    let (a, b) = (
+        f0 * (w * w - big_w * big_w) / den,
+        -f0 * 2.0 * xi * w * big_w / den,
+    );
+    // Particular solution a sin(Wt) + b cos(Wt); homogeneous part from the initial values.
+    let (c1, v_p0) = (u0 - b, a * big_w);
+    let c2 = (-v_p0 + xi * w * c1) / wd;
+    let (s, c) = ((wd * t).sin(), (wd * t).cos());
+    let decay = (-xi * w * t).exp();
+    let h = decay * (c1 * c + c2 * s);
+    let h_d = decay * ((c2 * wd - xi * w * c1) * c - (c1 * wd + xi * w * c2) * s);
+    let u = h + a * (big_w * t).sin() + b * (big_w * t).cos();
+    let v = h_d + a * big_w * (big_w * t).cos() - b * big_w * (big_w * t).sin();
+    // From the equation of motion itself.
+    let acc = f0 * (big_w * t).sin() - 2.0 * xi * w * v - w * w * u;
+    [u, v, acc]
+}
+
+/// (w, xi, F0, W, u0) of the forced oscillator.
+const OSCILLATOR: (f64, f64, f64, f64, f64) = (2.0 * std::f64::consts::PI, 0.05, 3.0, 4.0, 0.1);
+
+/// Largest errors in u, u' and u'' over 3 s at step dt with spectral radius rho_inf.
+fn forced_oscillator_errors(rho_inf: f64, dt: f64) -> [f64; 3] {
+    let (w, xi, f0, big_w, u0) = OSCILLATOR;
+    // Damping split between the mass and stiffness terms of Rayleigh's form.
     let damping = Rayleigh {
         alpha_m: xi * w,
         beta_k: xi / w,
     };
     let matrices = oscillator(1.0, w * w);
-    let exact = |t: f64| {
-        let wd = w * (1.0 - xi * xi).sqrt();
-        let den = (w * w - big_w * big_w).powi(2) + (2.0 * xi * w * big_w).powi(2);
-        let (a, b) = (
-            f0 * (w * w - big_w * big_w) / den,
-            -f0 * 2.0 * xi * w * big_w / den,
-        );
-        // Particular solution a sin(Wt) + b cos(Wt); homogeneous part from the initial values.
-        let (c1, v_p0) = (u0 - b, a * big_w);
-        let c2 = (-v_p0 + xi * w * c1) / wd;
-        (-xi * w * t).exp() * (c1 * (wd * t).cos() + c2 * (wd * t).sin())
-            + a * (big_w * t).sin()
-            + b * (big_w * t).cos()
-    };
-    let run = |dt: f64| {
-        let mut newmark = integrator(&matrices, damping);
-        let mut state = StructuralState::at_rest(1);
-        state.q[0] = u0;
-        newmark.equilibrate_acceleration(&mut state, &[0.0], None);
-        let steps = (3.0 / dt).round() as usize;
-        let mut err: f64 = 0.0;
-        for i in 1..=steps {
-            let t = i as f64 * dt;
-            newmark
-                .step(&mut state, dt, &[f0 * (big_w * t).sin()])
-                .unwrap();
-            err = err.max((state.q[0] - exact(t)).abs());
+    let method = NewmarkParameters::generalized_alpha(rho_inf);
+    let mut newmark = Newmark::new(matrices, damping, method).unwrap();
+    let mut state = StructuralState::at_rest(1);
+    state.q[0] = u0;
+    newmark.equilibrate_acceleration(&mut state, &[0.0], None);
+    let steps = (3.0 / dt).round() as usize;
+    let mut err = [0.0f64; 3];
+    for i in 1..=steps {
+        let t = i as f64 * dt;
+        newmark
+            .step(&mut state, dt, &[f0 * (big_w * t).sin()])
+            .unwrap();
+        let exact = forced_oscillator_exact(t);
+        let got = [state.q[0], state.q_d[0], state.q_dd[0]];
+        for k in 0..3 {
+            err[k] = err[k].max((got[k] - exact[k]).abs());
         }
-        err
-    };
+    }
+    err
+}
+
+#[test]
+fn damped_oscillator_converges_at_second_order_for_every_spectral_radius() {
+    // Chung & Hulbert's parameters are second order for any rhoInf in [0, 1]; in Arnold and
+    // Bruls' form the accelerations satisfy the equation of motion, so they converge as well.
     let dts = [0.02, 0.01, 0.005, 0.0025];
-    let errors: Vec<f64> = dts.iter().map(|&dt| run(dt)).collect();
-    let orders: Vec<f64> = errors.windows(2).map(|e| (e[0] / e[1]).log2()).collect();
-    println!("errors {errors:?}, observed orders {orders:?}");
-    assert!(orders.iter().all(|&p| (p - 2.0).abs() < 0.05), "{orders:?}");
+    for rho_inf in [1.0, 0.9, 0.5, 0.0] {
+        let errors: Vec<[f64; 3]> = dts
+            .iter()
+            .map(|&dt| forced_oscillator_errors(rho_inf, dt))
+            .collect();
+        for (k, what) in ["displacement", "velocity", "acceleration"]
+            .iter()
+            .enumerate()
+        {
+            let orders: Vec<f64> = errors
+                .windows(2)
+                .map(|e| (e[0][k] / e[1][k]).log2())
+                .collect();
+            println!("rhoInf {rho_inf}: {what} orders {orders:?}");
+            let last = *orders.last().unwrap();
+            assert!(
+                (last - 2.0).abs() < 0.1,
+                "rhoInf {rho_inf} {what}: {orders:?}"
+            );
+            assert!(
+                orders.iter().all(|&p| p > 1.8),
+                "rhoInf {rho_inf} {what}: {orders:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn an_unresolved_mode_decays_by_rho_inf_per_step() {
+    // w dt = 1e4: the mode is far beyond what the step resolves. Its amplitude must fall by
+    // the spectral radius rhoInf per step (period-2 sign change), and not at all for rhoInf = 1
+    // (the average-acceleration rule's undamped ringing).
+    let w = 1e6;
+    let dt = 0.01;
+    for rho_inf in [1.0, 0.9, 0.6, 0.3] {
+        let method = NewmarkParameters::generalized_alpha(rho_inf);
+        let mut newmark = Newmark::new(oscillator(1.0, w * w), Rayleigh::NONE, method).unwrap();
+        let mut state = StructuralState::at_rest(1);
+        state.q[0] = 1.0;
+        newmark.equilibrate_acceleration(&mut state, &[0.0], None);
+        // Three roots meet at -rhoInf for w dt -> infinity, so the amplitude goes as
+        // n^2 rhoInf^n: measure from step 300 to 600, where n^2 changes the rate by 0.5 %,
+        // renormalising the (linear) state so that rhoInf^600 does not underflow.
+        let mut log_amplitude = 0.0;
+        let mut sign_changes = 0;
+        for k in 0..600 {
+            let before = state.q_dd[0];
+            newmark.step(&mut state, dt, &[0.0]).unwrap();
+            let scale = state.q_dd[0].abs();
+            if k >= 300 {
+                log_amplitude += (scale / before.abs()).ln();
+                sign_changes += (before * state.q_dd[0] < 0.0) as usize;
+            }
+            for v in [
+                &mut state.q,
+                &mut state.q_d,
+                &mut state.q_dd,
+                &mut state.pseudo_acceleration,
+            ] {
+                v[0] /= scale;
+            }
+        }
+        let per_step = (log_amplitude / 300.0).exp();
+        println!(
+            "rhoInf {rho_inf}: amplitude ratio per step {per_step:.4}, {sign_changes} sign changes"
+        );
+        assert!((per_step - rho_inf).abs() < 0.01, "{per_step}");
+        // Period 2, but for where the n^2 factor's polynomial itself changes sign.
+        assert!(
+            sign_changes >= 298,
+            "period 2: {sign_changes} sign changes in 300 steps"
+        );
+    }
+}
+
+#[test]
+fn a_picosecond_step_is_as_exact_as_an_equilibrium_solve() {
+    // The step is solved for the new accelerations, so a 1e-12 s sub-step (a cut a rounding
+    // error away from a step end) leaves q and q_d unchanged to round-off and gives the
+    // accelerations in equilibrium with the new load; in the displacement form its
+    // q_dd = (q - q_hat) / (beta dt^2) would amplify round-off in q by 4e24.
+    let (portal, matrices) = portal(false);
+    let line = BeamLine::new(&portal.frame, &portal.top_beam).unwrap();
+    let n = matrices.dim();
+    let damping = Rayleigh {
+        alpha_m: 0.1,
+        beta_k: 1e-3,
+    };
+    for rho_inf in [1.0, 0.9] {
+        let method = NewmarkParameters::generalized_alpha(rho_inf);
+        let mut newmark = Newmark::new(matrices.clone(), damping, method).unwrap();
+        let mut load = vec![0.0; n];
+        line.contact_point(4.1, Travel::Forward)
+            .shape
+            .distribute(&Vector3::new(3e3, 2e3, -1e4), &mut load);
+        let mut state = StructuralState::at_rest(n);
+        newmark.equilibrate_acceleration(&mut state, &load, None);
+        for _ in 0..20 {
+            newmark.step(&mut state, 0.01, &load).unwrap();
+        }
+        let before = state.clone();
+        // A new load, then sliver steps of 1e-9 .. 1e-15 s.
+        let mut jumped = load.clone();
+        line.contact_point(7.3, Travel::Forward)
+            .shape
+            .distribute(&Vector3::new(0.0, 0.0, -2e4), &mut jumped);
+        let scale = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let mut at_rest_of_time = vec![];
+        for h in [1e-9, 1e-12, 1e-15] {
+            let mut state = before.clone();
+            newmark.step(&mut state, h, &jumped).unwrap();
+            assert!(state.q_dd.iter().all(|a| a.is_finite()));
+            // Equation of motion at the step's end: the accelerations in equilibrium with the
+            // new load at the new q and q_d.
+            let mut equilibrium = state.clone();
+            newmark.equilibrate_acceleration(&mut equilibrium, &jumped, None);
+            let residual =
+                max_difference(&state.q_dd, &equilibrium.q_dd) / scale(&equilibrium.q_dd);
+            assert!(residual < 1e-9, "h = {h:e}: {residual:e}");
+            // q and q_d move by h q_d and h q_dd: continuous in h.
+            let dq = max_difference(&state.q, &before.q);
+            assert!(
+                dq <= 2.0 * h * scale(&before.q_d),
+                "h = {h:e}: q moved {dq:e}"
+            );
+            // Against the equilibrium at the step's start, the accelerations differ by O(h)
+            // (the stiffest modes' q_ddd times h), so the sliver is a continuous limit.
+            let mut start = before.clone();
+            newmark.equilibrate_acceleration(&mut start, &jumped, None);
+            at_rest_of_time.push(max_difference(&state.q_dd, &start.q_dd) / scale(&start.q_dd));
+            println!("rhoInf {rho_inf}, h = {h:e}: residual {residual:.1e}, q moved {dq:.1e}, q_dd - start {:.1e}", at_rest_of_time.last().unwrap());
+        }
+        for pair in at_rest_of_time.windows(2) {
+            let ratio = pair[1] / pair[0];
+            assert!(
+                ratio > 0.5e-3 && ratio < 2e-3,
+                "not linear in h: {at_rest_of_time:?}"
+            );
+        }
+    }
 }
 
 #[test]
