@@ -28,7 +28,7 @@ use super::parameters::CraneParameters;
 use super::payload::{Cable, Payload};
 use super::snapshot::{CraneSnapshot, Forcing};
 use super::statics::solve_static;
-use super::step_plan::StepEnds;
+use super::step_plan::{internal_steps, StepEnds};
 
 /// Most internal steps one communication step may take (bounds the work of a single call).
 pub const MAX_INTERNAL_STEPS: usize = 10_000_000;
@@ -255,7 +255,7 @@ impl Crane {
             ));
         }
         let dt = self.params.solver.dt;
-        let steps = (h / dt * (1.0 - 1e-12)).ceil().max(1.0);
+        let steps = internal_steps(h, dt);
         if steps > MAX_INTERNAL_STEPS as f64 {
             return Err(ModelError::parameter(
                 "communication step",

@@ -541,6 +541,21 @@ impl Newmark {
         self.nominal_dt = dt;
     }
 
+    /// The step length that is integrated for a requested one: the nominal step for lengths
+    /// within 1e-12 of it, else the length rounded to 40 significant bits (a relative change of
+    /// at most 2^-41). Step sizes that differ only in their last bits (fmpy's t(k+1) - t(k), a
+    /// sub-step between cut points) thus share one factor instead of each costing a new one,
+    /// and, as a function of the length alone, a replay from an FMU state integrates the same
+    /// steps bit for bit whatever the cache held.
+    fn canonical_step(&self, dt: f64) -> f64 {
+        if (dt - self.nominal_dt).abs() <= NOMINAL_TOLERANCE * self.nominal_dt {
+            return self.nominal_dt;
+        }
+        const DROPPED_BITS: u32 = 12;
+        let half = 1u64 << (DROPPED_BITS - 1);
+        f64::from_bits((dt.to_bits() + half) & !((1u64 << DROPPED_BITS) - 1))
+    }
+
     /// Length of the prepared step (the nominal one when it was snapped to it).
     pub fn prepared_step(&self) -> f64 {
         self.step.h
@@ -600,13 +615,7 @@ impl Newmark {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(ModelError::parameter("time step", dt, "a finite value > 0"));
         }
-        // Steps that differ from the nominal one only in the last bits (a master's t(i+1) - t(i))
-        // are taken as the nominal step: a relative change of at most 1e-12 in the step length.
-        let dt = if (dt - self.nominal_dt).abs() <= NOMINAL_TOLERANCE * self.nominal_dt {
-            self.nominal_dt
-        } else {
-            dt
-        };
+        let dt = self.canonical_step(dt);
         let slot = self.effective_factor(dt)?;
         let c = self.params.step(dt);
         // q̂ and v̂: the new state with q_dd_{n+1} = 0 (ã_{n+1} from the old accelerations alone).

@@ -1,7 +1,7 @@
 //! How a communication step is split into internal steps (MODEL.md §7).
 //!
 //! The step [t0, t1] is divided into n = ceil((t1 - t0) / solver.dt) equal internal steps of
-//! length h_int = (t1 - t0) / n, and cut further wherever the forcing jumps inside it (a drive's
+//! length h_int = (t1 - t0) / n (see [`internal_steps`] for the rounding), and cut further wherever the forcing jumps inside it (a drive's
 //! corner, an input change, the trolley crossing a node).
 //!
 //! The rule that keeps every internal step sound: the points are taken in time order, and a
@@ -18,8 +18,18 @@
 //! keeps a cut that lands a
 //! few rounding steps of the master's time away from a step end from making a step of a few ulps.
 
-/// A cut this close to a step end, relative to the internal step, is moved onto it.
+/// A cut this close to a step end, relative to the internal step, is moved onto it; an
+/// internal step may exceed solver.dt by this fraction before the step is split once more.
 pub const CUT_MERGE_FRACTION: f64 = 1e-6;
+
+/// The number n of equal internal steps of a communication step h: ceil(h / dt), except that a
+/// step longer than a multiple of dt by at most one part in 1e6 is not split once more. Masters'
+/// step sizes carry their clocks' rounding (t(k+1) - t(k), accumulated sums, nanoseconds), and
+/// a rounding error must not change n, which would change the result by the integration error.
+/// As a float, so that an absurd h is refused before any conversion.
+pub fn internal_steps(h: f64, dt: f64) -> f64 {
+    (h / dt * (1.0 - CUT_MERGE_FRACTION)).ceil().max(1.0)
+}
 
 /// The merge distance δ for internal steps of length `h_int` near time `t`.
 pub fn merge_distance(h_int: f64, t: f64) -> f64 {
@@ -121,7 +131,7 @@ mod tests {
     }
 
     fn steps_of(h: f64, dt: f64) -> usize {
-        (h / dt * (1.0 - 1e-12)).ceil().max(1.0) as usize
+        internal_steps(h, dt) as usize
     }
 
     proptest! {
@@ -174,6 +184,15 @@ mod tests {
                 prop_assert!(ends.contains(&c));
             }
         }
+    }
+
+    #[test]
+    fn a_masters_rounding_does_not_change_the_number_of_internal_steps() {
+        for (h, n) in [(0.01, 1.0), (0.01 * (1.0 + 1e-9), 1.0), (0.03 + 4e-17, 3.0)] {
+            assert_eq!(internal_steps(h, 0.01), n, "{h}");
+        }
+        assert_eq!(internal_steps(0.0100001, 0.01), 2.0);
+        assert_eq!(internal_steps(1e-4, 0.01), 1.0);
     }
 
     #[test]
