@@ -49,15 +49,17 @@ fn step(inst: &Instance, k: usize, u: &[f64; 3]) -> Vec<u64> {
         vr("hoist.accelerationIn"),
     ];
     assert_eq!(inst.set_real(&names, u), OK);
-    let t = inst.real_status(2).1;
-    assert_eq!(t.to_bits(), time(k).to_bits(), "step {k}");
+    // The master's clock t = k H, as in long_run::run; the FMU's time after the last step,
+    // (k - 1) H + H, differs from it only by rounding.
+    let t = time(k);
+    assert!((inst.real_status(2).1 - t).abs() < 1e-12, "step {k}");
     assert_eq!(inst.do_step(t, long_run::H), OK, "{:?}", inst.log.take());
     output_bits(inst)
 }
 
 /// The FMU's time before step k, accumulated as the FMU does.
 fn time(k: usize) -> f64 {
-    (0..k).fold(0.0, |t, _| t + long_run::H)
+    k as f64 * long_run::H
 }
 
 fn replay(inst: &Instance, inputs: &[[f64; 3]]) -> Vec<Vec<u64>> {
@@ -114,7 +116,7 @@ fn the_fmu_equals_the_in_process_model_bit_for_bit() {
             gantry_acceleration: u[1],
             hoist_acceleration: u[2],
         });
-        crane.do_step(long_run::H).unwrap();
+        crane.do_step_from(time(k), long_run::H).unwrap();
         assert_eq!(crane.outputs(), &outputs[k], "the model replays itself");
         assert_eq!(bits, model_output_bits(&crane), "step {k}");
     }

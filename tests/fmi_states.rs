@@ -79,6 +79,7 @@ fn serialized_state_replays_in_another_instance() {
     assert_eq!(s, OK);
     let t = a.real_status(2).1;
     let expected = run_driven(&a, 15, 25);
+    assert!((t - 15.0 * H).abs() < 1e-12, "the FMU's clock at step 15");
 
     // A fresh instance, with other parameters still at their defaults and in another state.
     let b = fmu.instantiate("b");
@@ -265,7 +266,6 @@ fn a_save_and_restore_at_any_step_replays_exactly() {
     let mut state: State = std::ptr::null_mut();
     for k in 0..55 {
         assert_eq!(inst.get_state(&mut state), OK);
-        let t = k as f64 * H;
         let ahead = run_driven(&inst, k, 5);
         assert_eq!(ahead, reference[k..k + 5], "replay from step {k}");
         assert_eq!(inst.set_state(state), OK);

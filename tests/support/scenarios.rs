@@ -45,15 +45,15 @@ pub fn planar_without_gantry() -> CraneParameters {
     p
 }
 
-/// Runs `duration` seconds in communication steps of `h`, returning the outputs at every
-/// communication point (t = 0 included).
+/// Runs `duration` seconds in communication steps of `h` at the master's times t = k h,
+/// returning the outputs at every communication point (t = 0 included).
 pub fn run(p: &CraneParameters, duration: f64, h: f64) -> Vec<(f64, CraneOutputs)> {
     let mut crane = Crane::new(p).unwrap();
     let steps = (duration / h).round() as usize;
     let mut out = Vec::with_capacity(steps + 1);
     out.push((0.0, *crane.outputs()));
     for k in 1..=steps {
-        crane.do_step(h).unwrap();
+        crane.do_step_from((k - 1) as f64 * h, h).unwrap();
         out.push((k as f64 * h, *crane.outputs()));
     }
     out
