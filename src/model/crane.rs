@@ -240,7 +240,7 @@ impl Crane {
     pub fn do_step_from(&mut self, t0: f64, h: f64) -> Result<(), ModelError> {
         let now = self.state.time;
         let tolerance = TIME_TOLERANCE * (1.0 + now.abs());
-        if !((t0 - now).abs() <= tolerance) {
+        if (t0 - now).abs().is_nan() || (t0 - now).abs() > tolerance {
             return Err(ModelError::parameter(
                 "communication point",
                 t0,
