@@ -1,8 +1,9 @@
-//! The cost of the FMI layer: one fmi2DoStep of 0.01 s through the C ABI of the real cdylib
-//! against one in-process `Crane::do_step(0.01)`, both along the default run. Prints medians
+//! The cost of the FMI layer: one fmi2DoStep through the C ABI of the real cdylib against one
+//! in-process `Crane::do_step_from`, both along the first 10 s of the default run, at the
+//! communication steps of 10 ms and of 1 ms (drive and control co-simulation). Prints medians
 //! and the conditions. `cargo bench --bench fmi_step`
 //!
-//! Each round runs the same 1000 steps once through the FMU and once in-process, one after the
+//! Each round runs the same steps once through the FMU and once in-process, one after the
 //! other, in alternating order (interleaving single steps would make the two models evict each other's data from
 //! the cache); the figure is the median over all steps of all rounds.
 
@@ -13,8 +14,8 @@ use std::time::{Duration, Instant};
 
 use gantry_crane::model::{Crane, CraneParameters};
 
-const H: f64 = 0.01;
-const STEPS: usize = 1000;
+/// Simulated time per round [s].
+const SPAN: f64 = 10.0;
 const ROUNDS: usize = 6;
 
 fn median(mut v: Vec<Duration>) -> Duration {
@@ -26,12 +27,21 @@ type DoStep = unsafe extern "C" fn(*mut std::ffi::c_void, f64, f64, i32) -> i32;
 
 fn main() {
     let fmu = common::Fmu::load();
+    for h in [0.01, 0.001] {
+        measure(&fmu, h);
+    }
+}
+
+/// Medians of fmi2DoStep and of the in-process step at communication step `h`.
+fn measure(fmu: &common::Fmu, h: f64) {
     // Resolved once, as a master does: the cost measured is the call, not dlsym.
+    // SAFETY: fmi2DoStep is exported with exactly this C signature.
     let do_step: libloading::Symbol<DoStep> =
         unsafe { fmu.lib.get(b"fmi2DoStep\0") }.expect("fmi2DoStep");
     let params = CraneParameters::default();
-    let mut abi = Vec::with_capacity(STEPS * ROUNDS);
-    let mut direct = Vec::with_capacity(STEPS * ROUNDS);
+    let steps = (SPAN / h).round() as usize;
+    let mut abi = Vec::with_capacity(steps * ROUNDS);
+    let mut direct = Vec::with_capacity(steps * ROUNDS);
     for round in 0..ROUNDS {
         // Alternate which goes first, so that neither always runs on a warmer machine.
         for fmu_turn in [round % 2 == 0, round % 2 == 1] {
@@ -41,18 +51,21 @@ fn main() {
                     .instantiate_with("bench", gantry_crane::fmi::GUID, None, false)
                     .expect("instantiate");
                 inst.initialize();
-                for k in 0..STEPS {
-                    let t = k as f64 * H;
+                for k in 0..steps {
+                    let t = k as f64 * h;
                     let start = Instant::now();
-                    let status = unsafe { do_step(inst.c, t, H, 0) };
+                    // SAFETY: a live instance pointer, as the C ABI expects.
+                    let status = unsafe { do_step(inst.c, t, h, 0) };
                     abi.push(start.elapsed());
                     assert_eq!(status, common::OK);
                 }
             } else {
                 let mut crane = Crane::new(&params).expect("default crane");
-                for _ in 0..STEPS {
+                for k in 0..steps {
                     let start = Instant::now();
-                    crane.do_step(H).expect("in-process step");
+                    crane
+                        .do_step_from(k as f64 * h, h)
+                        .expect("in-process step");
                     direct.push(start.elapsed());
                 }
             }
@@ -61,7 +74,7 @@ fn main() {
     let (a, d) = (median(abi), median(direct));
     let cores = std::thread::available_parallelism().map_or(0, |n| n.get());
     println!(
-        "fmi_step: {ROUNDS} x {STEPS} steps of {H} s along the default run; mesh nTop = {}, \
+        "fmi_step: {ROUNDS} x {steps} steps of {h} s along the default run; mesh nTop = {}, \
          nLeg = {}, solver.dt = {} s; {cores} cores",
         params.portal.top_elements, params.portal.leg_elements, params.solver.dt
     );
