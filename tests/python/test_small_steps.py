@@ -106,6 +106,7 @@ def test_libcosim_at_one_millisecond_agrees_with_fmpy(fmu, md, unzipdir):
         assert len(values) == n, name
         peak = np.abs(rows[:, k]).max()
         difference = np.abs(values - rows[:, k]).max() / peak
+        print(f"libcosim vs fmpy at 1 ms, {name}: {difference:.1e} of the peak")
         assert difference < 1e-6, (name, difference)
 
 
@@ -157,6 +158,7 @@ def test_every_study_scenario_runs_at_one_millisecond_and_converges_to_it(study_
     # 1 ms run as the step halves, never moving away from it (the order itself is measured in
     # tests/communication_steps.rs and tests/reference_histories.rs).
     crane = study_scenarios
+    print(f"{len(crane.scenarios)} study scenarios")
     assert len(crane.scenarios) >= 20, len(crane.scenarios)
     for key, label in crane.scenarios.items():
         start = dict(key)
