@@ -133,24 +133,54 @@ const DEFAULT_JUMPS: [(f64, f64); 6] = [
     (12.0, 12.1),
 ];
 
+/// The reference README's figures for the default scenario (the drive forces, which it does
+/// not quote, at the tension's).
+const DEFAULT_FIGURES: [(&str, Pick, f64); 11] = [
+    ("zC", |o| o.midspan_z, 4e-4),
+    ("Mv_C", |o| o.midspan_moment, 4e-4),
+    ("xC", |o| o.midspan_x, 7e-4),
+    ("yC", |o| o.midspan_y, 6e-4),
+    ("thetaX", |o| o.payload_theta_x, 1e-4),
+    ("thetaY", |o| o.payload_theta_y, 2e-4),
+    ("tension", |o| o.cable_tension, 2e-2),
+    ("fZ", |o| o.contact_fz, 2e-2),
+    ("RZ", |o| o.base_rz, 2e-2),
+    ("driveT", |o| o.drive_trolley_force, 2e-2),
+    ("driveG", |o| o.drive_gantry_force, 2e-2),
+];
+
+/// Its figures for the braking mass.
+const BRAKING_FIGURES: [(&str, Pick, f64); 5] = [
+    ("zC", |o| o.midspan_z, 8e-3),
+    ("Mv_C", |o| o.midspan_moment, 8e-3),
+    ("xC", |o| o.midspan_x, 6e-2),
+    ("fZ", |o| o.contact_fz, 2e-2),
+    ("RZ", |o| o.base_rz, 2e-2),
+];
+
+/// Forces that contain accelerations.
+fn is_force(column: &str) -> bool {
+    matches!(column, "tension" | "fZ" | "RZ" | "driveT" | "driveG")
+}
+
+/// The figures as limits, the second order asked of displacements, angles and moments, and of
+/// the forces when `forces_too`.
+fn limits(
+    figures: &[(&'static str, Pick, f64)],
+    forces_too: bool,
+) -> Vec<(&'static str, Pick, f64, bool)> {
+    figures
+        .iter()
+        .map(|&(column, pick, figure)| (column, pick, figure, forces_too || !is_force(column)))
+        .collect()
+}
+
 #[test]
 fn default_scenario_agrees_with_the_reference() {
     // With the default numerical dissipation (solver.rhoInf = 0.9) the forces that contain
     // accelerations converge at second order too, outside the steps right after a jump.
-    let limits: [(&str, Pick, f64, bool); 11] = [
-        ("zC", |o| o.midspan_z, 4e-4, true),
-        ("Mv_C", |o| o.midspan_moment, 4e-4, true),
-        ("xC", |o| o.midspan_x, 7e-4, true),
-        ("yC", |o| o.midspan_y, 6e-4, true),
-        ("thetaX", |o| o.payload_theta_x, 1e-4, true),
-        ("thetaY", |o| o.payload_theta_y, 2e-4, true),
-        ("tension", |o| o.cable_tension, 2e-2, true),
-        ("fZ", |o| o.contact_fz, 2e-2, true),
-        ("RZ", |o| o.base_rz, 2e-2, true),
-        ("driveT", |o| o.drive_trolley_force, 2e-2, true),
-        ("driveG", |o| o.drive_gantry_force, 2e-2, true),
-    ];
     let p = CraneParameters::default();
+    let limits = limits(&DEFAULT_FIGURES, true);
     check("default", &p, "default.csv", &limits, &DEFAULT_JUMPS);
 }
 
@@ -161,18 +191,8 @@ fn default_scenario_with_the_papers_integrator_agrees_with_the_reference() {
     // damped high modes ringing with alternating sign (per-step factor about
     // -1 + 4/(2 xi w dt)), so their accelerations converge more slowly than dt^2 there; the
     // L-stable Radau reference damps them at once.
-    let limits: [(&str, Pick, f64, bool); 9] = [
-        ("zC", |o| o.midspan_z, 4e-4, true),
-        ("Mv_C", |o| o.midspan_moment, 4e-4, true),
-        ("xC", |o| o.midspan_x, 7e-4, true),
-        ("yC", |o| o.midspan_y, 6e-4, true),
-        ("thetaX", |o| o.payload_theta_x, 1e-4, true),
-        ("thetaY", |o| o.payload_theta_y, 2e-4, true),
-        ("tension", |o| o.cable_tension, 2e-2, false),
-        ("fZ", |o| o.contact_fz, 2e-2, false),
-        ("RZ", |o| o.base_rz, 2e-2, false),
-    ];
     let p = average_acceleration(CraneParameters::default());
+    let limits = limits(&DEFAULT_FIGURES[..9], false);
     check("default", &p, "default.csv", &limits, &DEFAULT_JUMPS);
 }
 
@@ -181,32 +201,17 @@ const BRAKING_PULSE: [(f64, f64); 1] = [(0.65, 0.75)];
 
 #[test]
 fn braking_500_kg_mass_with_the_papers_integrator_agrees_with_the_reference() {
-    let limits: [(&str, Pick, f64, bool); 5] = [
-        ("zC", |o| o.midspan_z, 8e-3, true),
-        ("Mv_C", |o| o.midspan_moment, 8e-3, true),
-        ("xC", |o| o.midspan_x, 6e-2, true),
-        ("fZ", |o| o.contact_fz, 2e-2, false),
-        ("RZ", |o| o.base_rz, 2e-2, false),
-    ];
     let p = average_acceleration(braking_mass(500.0));
+    let limits = limits(&BRAKING_FIGURES, false);
     check("fig8", &p, "fig8_m500.csv", &limits, &BRAKING_PULSE);
 }
 
 #[test]
 fn braking_500_kg_mass_agrees_with_the_reference() {
-    let limits: [(&str, Pick, f64, bool); 4] = [
-        ("zC", |o| o.midspan_z, 8e-3, true),
-        ("xC", |o| o.midspan_x, 6e-2, true),
-        ("fZ", |o| o.contact_fz, 2e-2, false),
-        ("RZ", |o| o.base_rz, 2e-2, false),
-    ];
-    check(
-        "fig8",
-        &braking_mass(500.0),
-        "fig8_m500.csv",
-        &limits,
-        &BRAKING_PULSE,
-    );
+    let mut limits = limits(&BRAKING_FIGURES, false);
+    limits.retain(|l| l.0 != "Mv_C");
+    let p = braking_mass(500.0);
+    check("fig8", &p, "fig8_m500.csv", &limits, &BRAKING_PULSE);
     // The mid-span moment right after the 10 ms pulse, which falls inside one 10 ms step, is
     // the one figure where the dissipation costs accuracy at dt = 0.01: the pulse excites
     // modes of 20-150 Hz that neither step resolves, and generalized-alpha's damping of them
