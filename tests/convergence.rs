@@ -1,6 +1,6 @@
-//! Second-order convergence in dt of the coupled Newmark–RK4 scheme (issue 3, check 6):
-//! runs at dt = 0.01, 0.005, 0.0025, 0.00125 against a dt = 0.0003 run; the order is the least-
-//! squares slope of log(max error) against log(dt).
+//! Second-order convergence in dt of the coupled generalized-α–RK4 scheme (issue 3, check 6;
+//! issue 13): runs at dt = 0.01, 0.005, 0.0025, 0.00125 against a dt = 0.0003 run; the order is
+//! the least-squares slope of log(max error) against log(dt).
 
 mod support;
 
@@ -80,6 +80,27 @@ fn default_3d_scenario_converges_at_second_order() {
     assert!(o[0] >= 1.9 && o[1] >= 1.9, "{o:?}");
     // theta_X's error is tiny (1e-7 rad) and not monotone there.
     assert!(o[2] >= 1.8, "{o:?}");
+}
+
+#[test]
+fn the_coupled_scenario_converges_at_second_order_at_the_ends_of_the_rho_inf_range() {
+    // solver.rhoInf = 0 (the most dissipative) and 1 (the paper's average-acceleration rule):
+    // the default scenario's first 9 s, through the trolley's stop.
+    for rho_inf in [0.0, 1.0] {
+        let mut p = CraneParameters::default();
+        p.solver.rho_inf = rho_inf;
+        let o = orders(
+            &p,
+            9.0,
+            &[
+                ("z_C", |o| o.midspan_z),
+                ("y_C", |o| o.midspan_y),
+                ("theta_X", |o| o.payload_theta_x),
+            ],
+        );
+        println!("rhoInf {rho_inf}: orders {o:?}");
+        assert!(o.iter().all(|&v| v >= 1.8), "rhoInf {rho_inf}: {o:?}");
+    }
 }
 
 #[test]

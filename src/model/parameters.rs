@@ -466,6 +466,11 @@ mod tests {
         let mut p = d();
         p.solver.dt = 1e-9;
         assert_eq!(error_names(p), "solver.dt");
+        for rho in [-0.1, 1.01, f64::NAN] {
+            let mut p = d();
+            p.solver.rho_inf = rho;
+            assert_eq!(error_names(p), "solver.rhoInf");
+        }
         assert!(MotionMode::from_code("trolley.mode", 7).is_err());
     }
 
