@@ -87,7 +87,7 @@ impl Profile {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AxisParameters {
     pub profile: Profile,
-    /// The mass the drive moves rigidly [kg] (the trolley's own mass for the trolley axis).
+    /// The mass the drive moves rigidly \[kg\] (the trolley's own mass for the trolley axis).
     pub mass: f64,
     /// Proportional gain of the speed controller [1/s] (acceleration per speed error).
     pub kp: f64,
@@ -95,11 +95,11 @@ pub struct AxisParameters {
     pub ki: f64,
     /// Position loop gain [1/s].
     pub kpos: f64,
-    /// Drive (current loop and motor) time constant [s]; 0 for none.
+    /// Drive (current loop and motor) time constant \[s\]; 0 for none.
     pub tau: f64,
-    /// The drive's force limit [N].
+    /// The drive's force limit \[N\].
     pub force_max: f64,
-    /// Time constant of a first-order filter on the measured load [s]; 0 for none (the
+    /// Time constant of a first-order filter on the measured load \[s\]; 0 for none (the
     /// hoist's load carries the frame's vertical acceleration at the trolley, which answers
     /// the hoist's command within a communication step: unfiltered, that loop can diverge).
     pub load_tau: f64,
@@ -110,22 +110,22 @@ pub struct AxisParameters {
 pub struct Measured {
     pub position: f64,
     pub speed: f64,
-    /// The cable's pull on the driven mass against the direction of travel [N].
+    /// The cable's pull on the driven mass against the direction of travel \[N\].
     pub load: f64,
 }
 
 /// The state of one axis controller.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct AxisState {
-    /// Integral of the speed error [m].
+    /// Integral of the speed error \[m\].
     pub integral: f64,
-    /// The drive force [N].
+    /// The drive force \[N\].
     pub force: f64,
-    /// The force demanded before the limit [N].
+    /// The force demanded before the limit \[N\].
     pub demand: f64,
-    /// The load force used over the last step [N] (after the filter, if any).
+    /// The load force used over the last step \[N\] (after the filter, if any).
     pub load: f64,
-    /// Where the axis started [m] (the reference position is relative to it).
+    /// Where the axis started \[m\] (the reference position is relative to it).
     pub origin: f64,
 }
 

@@ -1,13 +1,15 @@
 //! The coupled crane: portal frame, moving trolley, hoisted payload, drives (MODEL.md §3–§8).
 //!
 //! This is the model the FMU wraps. Build it from [`CraneParameters`], set [`CraneInputs`],
-//! advance by communication steps with [`Crane::do_step`] (all or nothing: on an error the state
-//! is left at the last good step), read [`CraneOutputs`], save and restore a [`CraneSnapshot`].
+//! advance by communication steps with [`Crane::do_step_from`] from the master's communication
+//! point (all or nothing: on an error the state is left at the last good step), read
+//! [`CraneOutputs`], save and restore a [`CraneSnapshot`].
 //!
 //! Each communication step is split into equal internal steps, cut further wherever the forcing
-//! jumps (a drive's corner, an input change, the trolley crossing a node). Per internal step the
-//! structure (Newmark) and the payload (RK4) are iterated to convergence at the contact point, with
-//! trolley and payload inertia implicit in the structure's solve (MODEL.md §7).
+//! jumps (a drive's corner, an input change, the trolley crossing a node; the rule is in
+//! [`super::step_plan`]). Per internal step the structure (generalized-α) and the payload (RK4)
+//! are iterated to convergence at the contact point, with trolley and payload inertia implicit in
+//! the structure's solve (MODEL.md §7).
 
 use std::sync::Arc;
 
@@ -187,7 +189,7 @@ impl Crane {
         &self.state.outputs
     }
 
-    /// Current simulation time [s].
+    /// Current simulation time \[s\].
     pub fn time(&self) -> f64 {
         self.state.time
     }

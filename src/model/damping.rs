@@ -8,7 +8,7 @@ use super::error::ModelError;
 pub struct Rayleigh {
     /// Coefficient of the mass matrix alpha_M [1/s].
     pub alpha_m: f64,
-    /// Coefficient of the stiffness matrix beta_K [s].
+    /// Coefficient of the stiffness matrix beta_K \[s\].
     pub beta_k: f64,
 }
 

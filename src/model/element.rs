@@ -18,7 +18,7 @@ pub type ElementMatrix = SMatrix<f64, 12, 12>;
 /// Geometry and properties of one space-frame element.
 #[derive(Clone, Copy, Debug)]
 pub struct SpaceFrameElement {
-    /// Length l [m].
+    /// Length l \[m\].
     pub length: f64,
     /// Rows are the local x, y, z axes in global coordinates.
     pub rotation: Matrix3<f64>,

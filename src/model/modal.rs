@@ -27,7 +27,7 @@ impl Modes {
         self.eigenvalues[i].sqrt()
     }
 
-    /// Natural frequency f_i [Hz] of mode i (0-based).
+    /// Natural frequency f_i \[Hz\] of mode i (0-based).
     pub fn frequency_hz(&self, i: usize) -> f64 {
         self.angular_frequency(i) / (2.0 * std::f64::consts::PI)
     }

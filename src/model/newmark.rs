@@ -29,8 +29,7 @@ use std::sync::Arc;
 use nalgebra::{Matrix3, Vector3};
 
 use super::assembly::StructuralMatrices;
-use super::block_chain::BlockChainLayout;
-use super::block_chain::BlockChainPair;
+use super::block_chain::{BlockChainLayout, BlockChainPair};
 use super::cholesky::{CholeskyFactor, SymbolicFactor, MAX_RHS};
 use super::damping::Rayleigh;
 use super::error::ModelError;

@@ -6,13 +6,13 @@
 pub struct CalculatedParameters {
     /// Free structural DOFs (`frame.nDof`).
     pub n_dof: usize,
-    /// Lowest two natural frequencies of the bare frame [Hz] (`frame.f1`, `frame.f2`).
+    /// Lowest two natural frequencies of the bare frame \[Hz\] (`frame.f1`, `frame.f2`).
     pub f1: f64,
     pub f2: f64,
-    /// Rayleigh coefficients (`damping.alphaM` [1/s], `damping.betaK` [s]).
+    /// Rayleigh coefficients (`damping.alphaM` [1/s], `damping.betaK` \[s\]).
     pub alpha_m: f64,
     pub beta_k: f64,
-    /// Static mid-span deflection with trolley and payload at mid-span [m] (`static.midspanZ`).
+    /// Static mid-span deflection with trolley and payload at mid-span \[m\] (`static.midspanZ`).
     pub static_midspan_z: f64,
 }
 
@@ -30,7 +30,7 @@ pub struct CraneInputs {
 /// Outputs at the current time (SI units, Z up, angles in rad).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct CraneOutputs {
-    /// Displacement of the mid-span point C_P [m] (`midspan.x`, `.y`, `.z`).
+    /// Displacement of the mid-span point C_P \[m\] (`midspan.x`, `.y`, `.z`).
     pub midspan_x: f64,
     pub midspan_y: f64,
     pub midspan_z: f64,
@@ -38,9 +38,9 @@ pub struct CraneOutputs {
     pub midspan_moment: f64,
     /// Lateral-plane bending moment at C_P [N m] (`midspan.lateralMoment`).
     pub midspan_lateral_moment: f64,
-    /// Axial force at C_P, tension positive [N] (`midspan.axialForce`).
+    /// Axial force at C_P, tension positive \[N\] (`midspan.axialForce`).
     pub midspan_axial_force: f64,
-    /// Combined normal stress at C_P [Pa] (`midspan.stress`).
+    /// Combined normal stress at C_P \[Pa\] (`midspan.stress`).
     pub midspan_stress: f64,
     /// Trolley position, speed, acceleration along the beam (`trolley.s`, `.v`, `.a`).
     pub trolley_s: f64,
@@ -54,24 +54,24 @@ pub struct CraneOutputs {
     pub hoist_length: f64,
     pub hoist_rate: f64,
     pub hoist_acceleration: f64,
-    /// Swing angles from the vertical [rad] (`payload.thetaX`, `.thetaY`).
+    /// Swing angles from the vertical \[rad\] (`payload.thetaX`, `.thetaY`).
     pub payload_theta_x: f64,
     pub payload_theta_y: f64,
-    /// Payload position in the ground frame [m] (`payload.x`, `.y`, `.z`).
+    /// Payload position in the ground frame \[m\] (`payload.x`, `.y`, `.z`).
     pub payload_x: f64,
     pub payload_y: f64,
     pub payload_z: f64,
-    /// Cable tension F [N] (`cable.tension`).
+    /// Cable tension F \[N\] (`cable.tension`).
     pub cable_tension: f64,
-    /// Force of trolley and cable on the beam [N] (`contact.fx`, `.fy`, `.fz`).
+    /// Force of trolley and cable on the beam \[N\] (`contact.fx`, `.fy`, `.fz`).
     pub contact_fx: f64,
     pub contact_fy: f64,
     pub contact_fz: f64,
-    /// Forces the drives must deliver [N] (`drive.trolleyForce`, `.gantryForce`, `.hoistForce`).
+    /// Forces the drives must deliver \[N\] (`drive.trolleyForce`, `.gantryForce`, `.hoistForce`).
     pub drive_trolley_force: f64,
     pub drive_gantry_force: f64,
     pub drive_hoist_force: f64,
-    /// Sum of both base reactions [N] (`base.Rx`, `.Ry`, `.Rz`).
+    /// Sum of both base reactions \[N\] (`base.Rx`, `.Ry`, `.Rz`).
     pub base_rx: f64,
     pub base_ry: f64,
     pub base_rz: f64,
@@ -89,7 +89,7 @@ pub struct CraneOutputs {
 }
 
 /// Mechanical energy of the crane in the frame of the gantry (the ground frame when the gantry
-/// stands), with gravity potential measured from z = 0 (the column bases) [J].
+/// stands), with gravity potential measured from z = 0 (the column bases) \[J\].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct MechanicalEnergy {
     /// Kinetic plus strain energy of the frame, 1/2 q_d^T M q_d + 1/2 q^T K q.

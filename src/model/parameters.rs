@@ -84,9 +84,9 @@ impl HoistMode {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DriveProfile {
     pub mode: MotionMode,
-    /// Start position [m].
+    /// Start position \[m\].
     pub start: f64,
-    /// End position [m].
+    /// End position \[m\].
     pub end: f64,
     /// Cruise speed [m/s].
     pub max_speed: f64,
@@ -94,7 +94,7 @@ pub struct DriveProfile {
     pub acceleration: f64,
     /// Deceleration [m/s^2].
     pub deceleration: f64,
-    /// Start time [s].
+    /// Start time \[s\].
     pub start_time: f64,
 }
 
@@ -107,7 +107,7 @@ pub struct DampingParameters {
     pub modes: [usize; 2],
     /// Fit to the frequencies below instead of two modes (`damping.byFrequency`).
     pub by_frequency: bool,
-    /// Frequencies [Hz] (`damping.freq1`, `damping.freq2`).
+    /// Frequencies \[Hz\] (`damping.freq1`, `damping.freq2`).
     pub frequencies: [f64; 2],
 }
 
@@ -123,7 +123,7 @@ pub struct ModelOptions {
 /// Internal time stepping and coupling iteration (`solver.*`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SolverParameters {
-    /// Internal step dt [s].
+    /// Internal step dt \[s\].
     pub dt: f64,
     /// Coupling iterations per internal step (1 = the paper's single pass).
     pub max_iterations: usize,
@@ -141,10 +141,10 @@ pub struct SolverParameters {
 /// Trolley, cable and payload.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PayloadParameters {
-    /// Payload mass m_P [kg]; 0 = no payload.
+    /// Payload mass m_P \[kg\]; 0 = no payload.
     pub mass: f64,
     pub model: PayloadModel,
-    /// Initial swing angles [rad] towards +X and +Y.
+    /// Initial swing angles \[rad\] towards +X and +Y.
     pub initial_angle: [f64; 2],
     /// Initial swing rates [rad/s].
     pub initial_rate: [f64; 2],
@@ -154,11 +154,11 @@ pub struct PayloadParameters {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct HoistParameters {
     pub mode: HoistMode,
-    /// Cable length at t = 0 [m].
+    /// Cable length at t = 0 \[m\].
     pub length0: f64,
     /// Rate of the constant-rate mode [m/s].
     pub rate0: f64,
-    /// Length at which the hoist stops [m].
+    /// Length at which the hoist stops \[m\].
     pub min_length: f64,
 }
 
@@ -169,7 +169,7 @@ pub struct CraneParameters {
     pub damping: DampingParameters,
     /// Gravity g [m/s^2].
     pub gravity: f64,
-    /// Trolley mass m_T [kg].
+    /// Trolley mass m_T \[kg\].
     pub trolley_mass: f64,
     pub trolley: DriveProfile,
     pub gantry: DriveProfile,
@@ -239,7 +239,7 @@ impl Default for CraneParameters {
     }
 }
 
-/// Smallest internal step accepted [s].
+/// Smallest internal step accepted \[s\].
 pub const MIN_DT: f64 = 1e-6;
 
 impl DriveProfile {

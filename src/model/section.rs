@@ -10,7 +10,7 @@ use super::error::{check_positive, ModelError};
 /// Isotropic linear-elastic material.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Material {
-    /// Young's modulus E [Pa].
+    /// Young's modulus E \[Pa\].
     pub youngs_modulus: f64,
     /// Density rho [kg/m^3].
     pub density: f64,
@@ -58,9 +58,9 @@ pub struct Section {
     pub inertia_out_of_plane: f64,
     /// St Venant torsion constant J [m^4].
     pub torsion_constant: f64,
-    /// Depth in the reference plane h [m] (extreme fibre at h/2, for stresses).
+    /// Depth in the reference plane h \[m\] (extreme fibre at h/2, for stresses).
     pub depth: f64,
-    /// Width out of the reference plane b [m].
+    /// Width out of the reference plane b \[m\].
     pub width: f64,
 }
 

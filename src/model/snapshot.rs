@@ -228,7 +228,7 @@ impl CraneSnapshot {
         })
     }
 
-    /// Simulation time of the snapshot [s].
+    /// Simulation time of the snapshot \[s\].
     pub fn time(&self) -> f64 {
         self.time
     }

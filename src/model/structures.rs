@@ -16,9 +16,9 @@ pub const MAX_ELEMENTS: usize = 10_000;
 /// Parameters of the portal frame: geometry, mesh, material, sections, planar switch.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PortalParameters {
-    /// Top beam length L [m] (`frame.L`).
+    /// Top beam length L \[m\] (`frame.L`).
     pub span: f64,
-    /// Column height H [m] (`frame.H`).
+    /// Column height H \[m\] (`frame.H`).
     pub height: f64,
     /// Elements on the top beam (`frame.nTop`).
     pub top_elements: usize,

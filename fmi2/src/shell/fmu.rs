@@ -282,7 +282,7 @@ pub unsafe fn component<'a, F: Fmu>(c: Fmi2Component) -> Option<&'a mut Componen
     Some(unsafe { &mut *(c as *mut Component<F>) })
 }
 
-/// [`call`] for in-process callers (tests): `body` runs as the body of `function` would.
+/// `call` for in-process callers (tests): `body` runs as the body of `function` would.
 ///
 /// # Safety
 /// As [`component`].

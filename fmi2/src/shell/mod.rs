@@ -1,4 +1,4 @@
-//! The generic FMI 2.0 Co-Simulation shell: the bodies of the 34 C functions ([`exports`])
+//! The generic FMI 2.0 Co-Simulation shell: the bodies of the 34 C functions (`exports`)
 //! over any instance that implements [`Fmu`], and an [`Fmu`] for a small model described by
 //! the [`Model`] trait (the Reference-FMUs split: the model supplies its variable table and
 //! get/set/initialize/step). Everything an FMU owes a master is in the shell, once: pointer
