@@ -7,12 +7,13 @@
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::{Command, ExitCode};
+use std::process::ExitCode;
 
 use gantry_crane::fmi::{Causality, VarType, GUID, MODEL_DESCRIPTION, VARIABLES};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
+mod binary;
 mod controller;
 
 fn main() -> ExitCode {
@@ -34,6 +35,7 @@ fn main() -> ExitCode {
 }
 
 fn run() -> Result<PathBuf, String> {
+    let extra = extra_binaries(std::env::args().skip(1))?;
     let root = Path::new(env!("CARGO_MANIFEST_DIR"))
         .parent()
         .ok_or("packaging/ has no parent")?
@@ -41,101 +43,158 @@ fn run() -> Result<PathBuf, String> {
     let target = std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join("target"));
-    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    eprintln!("packaging: building the release cdylib");
-    let status = Command::new(cargo)
-        .current_dir(&root)
-        .args([
-            "build",
-            "--release",
-            "-p",
-            "gantry-crane",
-            "-p",
-            "crane-drive-controller-fmu",
-            "--lib",
-        ])
-        .status()
-        .map_err(|e| format!("cannot run cargo: {e}"))?;
-    if !status.success() {
-        return Err(format!("cargo build --release failed ({status})"));
-    }
-    let library = target.join("release").join("libgantry_crane.so");
-    let binary = std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
-    // The binary and the model description must come from the same build: the guid that
-    // fmi2Instantiate checks is compiled into both.
-    if !binary.windows(GUID.len()).any(|w| w == GUID.as_bytes()) {
-        return Err(format!(
-            "{} does not contain guid {GUID}: rebuild (the packaging tool and the library \
-             were built from different sources)",
-            library.display()
-        ));
-    }
+    let built = binary::build(&root, &target)?;
     let out_dir = target.join("fmu");
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
-    let fmu = out_dir.join("GantryCrane.fmu");
+
     let crane = Archive {
         identifier: "GantryCrane",
+        guid: GUID,
         model_description: MODEL_DESCRIPTION.to_string(),
         documentation: documentation(),
     };
-    write_fmu(&crane, &binary, &fmu)?;
-    eprintln!("packaging: wrote {} (guid {GUID})", fmu.display());
+    let fmu = out_dir.join("GantryCrane.fmu");
+    package(&crane, &built.join("libgantry_crane.so"), &extra, &fmu)?;
 
-    let library = target
-        .join("release")
-        .join("libcrane_drive_controller_fmu.so");
-    let binary = std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
-    let guid = crane_drive_controller::GUID;
-    if !binary.windows(guid.len()).any(|w| w == guid.as_bytes()) {
-        return Err(format!(
-            "{} does not contain guid {guid}: rebuild",
-            library.display()
-        ));
-    }
     let controller = Archive {
         identifier: "CraneDriveController",
+        guid: crane_drive_controller::GUID,
         model_description: crane_drive_controller::model_description(),
         documentation: controller::documentation(),
     };
     let path = out_dir.join("CraneDriveController.fmu");
-    write_fmu(&controller, &binary, &path)?;
-    eprintln!("packaging: wrote {} (guid {guid})", path.display());
+    package(
+        &controller,
+        &built.join("libcrane_drive_controller_fmu.so"),
+        &extra,
+        &path,
+    )?;
     Ok(fmu)
+}
+
+/// A binary built elsewhere: `--binary IDENTIFIER:PLATFORM=FILE`.
+struct Extra {
+    identifier: String,
+    platform: String,
+    file: PathBuf,
+}
+
+fn extra_binaries(args: impl Iterator<Item = String>) -> Result<Vec<Extra>, String> {
+    let mut extra = Vec::new();
+    let mut args = args.peekable();
+    while let Some(arg) = args.next() {
+        let spec = match arg.strip_prefix("--binary=") {
+            Some(spec) => spec.to_string(),
+            None if arg == "--binary" => args
+                .next()
+                .ok_or("--binary needs IDENTIFIER:PLATFORM=FILE")?,
+            None => return Err(format!(
+                "unknown argument {arg:?} (--binary IDENTIFIER:PLATFORM=FILE, --variable-table)"
+            )),
+        };
+        let (name, file) = spec
+            .split_once('=')
+            .ok_or_else(|| format!("--binary {spec}: expected IDENTIFIER:PLATFORM=FILE"))?;
+        let (identifier, platform) = name
+            .split_once(':')
+            .ok_or_else(|| format!("--binary {spec}: expected IDENTIFIER:PLATFORM=FILE"))?;
+        if identifier != "GantryCrane" && identifier != "CraneDriveController" {
+            return Err(format!(
+                "--binary {spec}: no FMU {identifier:?} (GantryCrane, CraneDriveController)"
+            ));
+        }
+        binary::file_name(platform, identifier).map_err(|e| format!("--binary {spec}: {e}"))?;
+        extra.push(Extra {
+            identifier: identifier.to_string(),
+            platform: platform.to_string(),
+            file: PathBuf::from(file),
+        });
+    }
+    Ok(extra)
+}
+
+/// Strips and checks the binary built here, checks the binaries given for other platforms,
+/// and writes the archive.
+fn package(archive: &Archive, library: &Path, extra: &[Extra], fmu: &Path) -> Result<(), String> {
+    let out_dir = fmu.parent().ok_or("the FMU has no directory")?;
+    let so = binary::file_name("linux64", archive.identifier)?;
+    // Beside the FMU: the archived binary as it is in the archive, and its debug info.
+    let stripped = out_dir.join(&so);
+    let debug = out_dir.join(format!("{so}.debug"));
+    let mut binaries = vec![(
+        "linux64".to_string(),
+        binary::strip(library, &stripped, &debug)?,
+    )];
+    binary::check(
+        &binaries[0].1,
+        "linux64",
+        archive.guid,
+        &library.display().to_string(),
+    )?;
+    for e in extra.iter().filter(|e| e.identifier == archive.identifier) {
+        let data = std::fs::read(&e.file).map_err(|err| format!("{}: {err}", e.file.display()))?;
+        binary::check(
+            &data,
+            &e.platform,
+            archive.guid,
+            &e.file.display().to_string(),
+        )?;
+        eprintln!(
+            "packaging: {}: binaries/{}/ from {}",
+            archive.identifier,
+            e.platform,
+            e.file.display()
+        );
+        binaries.retain(|(platform, _)| *platform != e.platform);
+        binaries.push((e.platform.clone(), data));
+    }
+    binaries.sort_by(|a, b| a.0.cmp(&b.0));
+    write_fmu(archive, &binaries, fmu)?;
+    eprintln!("packaging: wrote {} (guid {})", fmu.display(), archive.guid);
+    Ok(())
 }
 
 /// What goes into one FMU archive besides its binary.
 struct Archive {
     identifier: &'static str,
+    guid: &'static str,
     model_description: String,
     documentation: String,
 }
 
 /// Writes the archive next to `fmu` and moves it into place.
-fn write_fmu(archive: &Archive, binary: &[u8], fmu: &Path) -> Result<(), String> {
+fn write_fmu(archive: &Archive, binaries: &[(String, Vec<u8>)], fmu: &Path) -> Result<(), String> {
     let partial = fmu.with_extension("fmu.partial");
-    write_archive(&partial, archive, binary).map_err(|e| format!("{}: {e}", partial.display()))?;
+    write_archive(&partial, archive, binaries)
+        .map_err(|e| format!("{}: {e}", partial.display()))?;
     std::fs::rename(&partial, fmu).map_err(|e| format!("{}: {e}", fmu.display()))
 }
 
 fn write_archive(
     path: &Path,
     archive: &Archive,
-    binary: &[u8],
+    binaries: &[(String, Vec<u8>)],
 ) -> Result<(), Box<dyn std::error::Error>> {
     let file = std::fs::File::create(path)?;
     let mut zip = ZipWriter::new(file);
     // A fixed timestamp: the same sources give the same archive.
     let options = SimpleFileOptions::default()
         .compression_method(CompressionMethod::Deflated)
+        .compression_level(Some(9))
         .last_modified_time(DateTime::default())
         .unix_permissions(0o644);
     zip.start_file("modelDescription.xml", options)?;
     zip.write_all(archive.model_description.as_bytes())?;
-    zip.start_file(
-        format!("binaries/linux64/{}.so", archive.identifier),
-        options.unix_permissions(0o755),
-    )?;
-    zip.write_all(binary)?;
+    for (platform, binary) in binaries {
+        zip.start_file(
+            format!(
+                "binaries/{platform}/{}",
+                binary::file_name(platform, archive.identifier)?
+            ),
+            options.unix_permissions(0o755),
+        )?;
+        zip.write_all(binary)?;
+    }
     zip.start_file("documentation/index.html", options)?;
     zip.write_all(archive.documentation.as_bytes())?;
     zip.finish()?;

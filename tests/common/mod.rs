@@ -138,16 +138,18 @@ macro_rules! sym {
 
 impl Fmu {
     pub fn load() -> Fmu {
-        let path = library_path();
+        Fmu::load_from(&library_path(), gantry_crane::fmi::GUID)
+    }
+
+    /// A build with this `guid` (benches/fmi_step_compare: another build of the crane).
+    pub fn load_from(path: &std::path::Path, guid: &str) -> Fmu {
         // SAFETY: loading our own cdylib, which has no library initialisers.
-        let lib = unsafe { Library::new(&path) }.unwrap_or_else(|e| {
+        let lib = unsafe { Library::new(path) }.unwrap_or_else(|e| {
             panic!("cannot load {}: {e} (cargo test builds it)", path.display())
         });
         let fmu = Fmu { lib };
         // The library must be the one built from these sources, not a stale copy.
-        let fresh = fmu
-            .instantiate_with("check", gantry_crane::fmi::GUID, None, true)
-            .is_some();
+        let fresh = fmu.instantiate_with("check", guid, None, true).is_some();
         assert!(
             fresh,
             "{} is stale: its guid differs from the sources'",
