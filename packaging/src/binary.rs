@@ -14,8 +14,6 @@ use object::{BinaryFormat, Endianness, Object, ObjectSymbol};
 /// (cargo-zigbuild's `<triple>.<glibc>` form): manylinux2014's baseline.
 pub const TRIPLE: &str = "x86_64-unknown-linux-gnu";
 pub const GLIBC: &str = "2.17";
-/// The cargo profile of the packaged binaries (Cargo.toml: release plus LTO, one codegen unit).
-pub const PROFILE: &str = "fmu-release";
 /// Set to 1 for a developer build linked the plain way, against this machine's glibc: the
 /// archive then loads only on systems at least as new, and the tests of the package fail.
 pub const PLAIN_ENV: &str = "GANTRY_CRANE_PLAIN_BUILD";
@@ -66,19 +64,23 @@ pub const FMI2_FUNCTIONS: [&str; 34] = [
     "fmi2GetStringStatus",
 ];
 
+/// Whether the developer asked for the plain, non-portable build.
+pub fn plain() -> bool {
+    std::env::var_os(PLAIN_ENV).is_some_and(|v| v == "1")
+}
+
 /// Builds the cdylibs of both FMUs and returns the directory holding them.
 pub fn build(root: &Path, target: &Path) -> Result<PathBuf, String> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let packages = [
-        "--profile",
-        PROFILE,
+        "--release",
         "-p",
         "gantry-crane",
         "-p",
         "crane-drive-controller-fmu",
         "--lib",
     ];
-    if std::env::var_os(PLAIN_ENV).is_some_and(|v| v == "1") {
+    if plain() {
         eprintln!(
             "packaging: {PLAIN_ENV}=1: building the plain way, against this machine's glibc; \
              the FMUs will NOT load on older Linux systems (not for release)"
@@ -92,7 +94,7 @@ pub fn build(root: &Path, target: &Path) -> Result<PathBuf, String> {
         if !status.success() {
             return Err(format!("cargo build failed ({status})"));
         }
-        return Ok(target.join(PROFILE));
+        return Ok(target.join("release"));
     }
     let (zigbuild, python) = zigbuild(root)?;
     eprintln!(
@@ -117,7 +119,7 @@ pub fn build(root: &Path, target: &Path) -> Result<PathBuf, String> {
     if !status.success() {
         return Err(format!("cargo zigbuild failed ({status})"));
     }
-    Ok(target.join(TRIPLE).join(PROFILE))
+    Ok(target.join(TRIPLE).join("release"))
 }
 
 /// cargo-zigbuild, and the Python whose ziglang it uses: $CARGO_ZIGBUILD, else the project's
@@ -202,8 +204,15 @@ pub fn file_name(platform: &str, identifier: &str) -> Result<String, String> {
     }
 }
 
-/// Checks that `binary` can go into binaries/`platform`/ of the FMU with `guid`.
-pub fn check(binary: &[u8], platform: &str, guid: &str, what: &str) -> Result<(), String> {
+/// Checks that `binary` can go into binaries/`platform`/ of the FMU with `guid`. `baseline`:
+/// a linux64 binary needing a newer glibc is an error (else a warning: the plain build).
+pub fn check(
+    binary: &[u8],
+    platform: &str,
+    guid: &str,
+    what: &str,
+    baseline: bool,
+) -> Result<(), String> {
     let file = object::File::parse(binary).map_err(|e| format!("{what}: not a binary: {e}"))?;
     let (format, bits64) = (file.format(), file.is_64());
     let expected = match platform {
@@ -258,15 +267,15 @@ pub fn check(binary: &[u8], platform: &str, guid: &str, what: &str) -> Result<()
     if platform == "linux64" {
         let too_new = too_new(&version_needs(binary).map_err(|e| format!("{what}: {e}"))?);
         if !too_new.is_empty() {
-            let hint = if std::env::var_os(PLAIN_ENV).is_some_and(|v| v == "1") {
-                format!(" (built with {PLAIN_ENV}=1)")
-            } else {
-                String::new()
-            };
-            return Err(format!(
-                "{what}: needs {}, newer than the baseline glibc {GLIBC} (manylinux2014){hint}",
+            let message = format!(
+                "{what}: needs {}, newer than the baseline glibc {GLIBC} (manylinux2014)",
                 too_new.join(", ")
-            ));
+            );
+            if !baseline {
+                eprintln!("packaging: WARNING: {message}: this FMU is NOT portable");
+            } else {
+                return Err(message);
+            }
         }
     }
     Ok(())
@@ -348,9 +357,9 @@ mod tests {
     #[test]
     fn a_binary_of_the_wrong_format_is_refused() {
         let this = std::fs::read(std::env::current_exe().unwrap()).unwrap();
-        let err = check(&this, "win64", "x", "this test").unwrap_err();
+        let err = check(&this, "win64", "x", "this test", true).unwrap_err();
         assert!(err.contains("cannot go into binaries/win64"), "{err}");
-        let err = check(&this, "linux64", "x", "this test").unwrap_err();
+        let err = check(&this, "linux64", "x", "this test", true).unwrap_err();
         assert!(err.contains("does not export 34 of the 34 fmi2"), "{err}");
     }
 }

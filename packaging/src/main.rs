@@ -1,8 +1,11 @@
-//! `cargo run --release -p packaging`: builds the release cdylibs and writes
-//! `target/fmu/GantryCrane.fmu` (modelDescription.xml with this build's guid,
-//! binaries/linux64/GantryCrane.so, documentation/index.html) and, beside it,
+//! `cargo run --release -p packaging`: builds the release cdylibs (portable: linked by
+//! cargo-zigbuild against glibc 2.17, see binary.rs), strips them (debug info split
+//! off beside the FMU) and writes `target/fmu/GantryCrane.fmu` (modelDescription.xml with this
+//! build's guid, binaries/linux64/GantryCrane.so, documentation/index.html) and, beside it,
 //! `target/fmu/CraneDriveController.fmu` (the drive controller, same layout). Only the crane's
 //! path is printed on stdout (scripts rely on it); the controller's goes to stderr.
+//! `--binary GantryCrane:win64=FILE` (or darwin64, linux64; CraneDriveController too) adds a
+//! binary built elsewhere, checked first; `--out DIR` writes the archives there instead.
 //! `cargo run -p packaging -- --variable-table` prints the variable table for README.md.
 
 use std::io::Write;
@@ -35,7 +38,7 @@ fn main() -> ExitCode {
 }
 
 fn run() -> Result<PathBuf, String> {
-    let extra = extra_binaries(std::env::args().skip(1))?;
+    let Options { extra, out } = options(std::env::args().skip(1))?;
     let root = Path::new(env!("CARGO_MANIFEST_DIR"))
         .parent()
         .ok_or("packaging/ has no parent")?
@@ -44,7 +47,7 @@ fn run() -> Result<PathBuf, String> {
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join("target"));
     let built = binary::build(&root, &target)?;
-    let out_dir = target.join("fmu");
+    let out_dir = out.unwrap_or_else(|| target.join("fmu"));
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
 
     let crane = Archive {
@@ -79,18 +82,33 @@ struct Extra {
     file: PathBuf,
 }
 
-fn extra_binaries(args: impl Iterator<Item = String>) -> Result<Vec<Extra>, String> {
+/// The command line: `--binary IDENTIFIER:PLATFORM=FILE` (repeated), `--out DIR` (instead of
+/// target/fmu).
+struct Options {
+    extra: Vec<Extra>,
+    out: Option<PathBuf>,
+}
+
+fn options(args: impl Iterator<Item = String>) -> Result<Options, String> {
     let mut extra = Vec::new();
+    let mut out = None;
     let mut args = args.peekable();
     while let Some(arg) = args.next() {
+        if arg == "--out" {
+            out = Some(PathBuf::from(args.next().ok_or("--out needs a directory")?));
+            continue;
+        }
         let spec = match arg.strip_prefix("--binary=") {
             Some(spec) => spec.to_string(),
             None if arg == "--binary" => args
                 .next()
                 .ok_or("--binary needs IDENTIFIER:PLATFORM=FILE")?,
-            None => return Err(format!(
-                "unknown argument {arg:?} (--binary IDENTIFIER:PLATFORM=FILE, --variable-table)"
-            )),
+            None => {
+                return Err(format!(
+                    "unknown argument {arg:?} (--binary IDENTIFIER:PLATFORM=FILE, --out DIR, \
+                 --variable-table)"
+                ))
+            }
         };
         let (name, file) = spec
             .split_once('=')
@@ -110,7 +128,7 @@ fn extra_binaries(args: impl Iterator<Item = String>) -> Result<Vec<Extra>, Stri
             file: PathBuf::from(file),
         });
     }
-    Ok(extra)
+    Ok(Options { extra, out })
 }
 
 /// Strips and checks the binary built here, checks the binaries given for other platforms,
@@ -130,6 +148,7 @@ fn package(archive: &Archive, library: &Path, extra: &[Extra], fmu: &Path) -> Re
         "linux64",
         archive.guid,
         &library.display().to_string(),
+        !binary::plain(),
     )?;
     for e in extra.iter().filter(|e| e.identifier == archive.identifier) {
         let data = std::fs::read(&e.file).map_err(|err| format!("{}: {err}", e.file.display()))?;
@@ -138,6 +157,7 @@ fn package(archive: &Archive, library: &Path, extra: &[Extra], fmu: &Path) -> Re
             &e.platform,
             archive.guid,
             &e.file.display().to_string(),
+            true,
         )?;
         eprintln!(
             "packaging: {}: binaries/{}/ from {}",

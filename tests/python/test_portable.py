@@ -8,14 +8,18 @@ budget. The ELF reader is this file's own (no binutils, no pyelftools), so the c
 depend on the tools that made the binary.
 """
 
+import os
 import pathlib
 import re
 import struct
+import subprocess
+import sys
 import zipfile
 
 import pytest
 
 from conftest import ROOT
+
 
 # manylinux2014 (PEP 599): the newest symbol versions allowed per version namespace.
 BASELINE = {
@@ -187,3 +191,61 @@ def test_each_fmu_is_within_its_size_budget(fmu):
         size = path.stat().st_size
         assert size < BUDGET[identifier], \
             f"{path.name} is {size} bytes, over its budget of {BUDGET[identifier]}"
+
+
+# Binaries built elsewhere (a release assembled from CI runs on other systems): stand-ins with
+# the same exports, cross-compiled here with the pinned zig of .venv (scripts/python-env).
+def stub_library(tmp, target, suffix, guid, functions):
+    source = tmp / f"stub-{suffix}.c"
+    export = '__attribute__((visibility("default")))'
+    source.write_text("".join(f"{export} void {f}(void) {{}}\n" for f in functions)
+                      + f'{export} const char guid[] = "{guid}";\n')
+    out = tmp / f"stub.{suffix}"
+    subprocess.run([sys.executable, "-m", "ziglang", "cc", "-target", target, "-shared", "-O1",
+                    "-o", str(out), str(source)], check=True, cwd=tmp)
+    return out
+
+
+def package(out, *binaries):
+    args = [a for b in binaries for a in ("--binary", b)]
+    return subprocess.run(["cargo", "run", "--release", "-q", "-p", "packaging", "--",
+                           "--out", str(out), *args], cwd=ROOT, stdout=subprocess.PIPE,
+                          stderr=subprocess.PIPE, text=True)
+
+
+@pytest.fixture(scope="module")
+def fmi2_functions():
+    text = (ROOT / "packaging" / "src" / "binary.rs").read_text()
+    names = re.findall(r'"(fmi2\w+)"', text.split("FMI2_FUNCTIONS")[1].split("];")[0])
+    assert len(names) == FMI2_FUNCTIONS
+    return names
+
+
+def test_binaries_for_other_platforms_are_checked_and_added(md, tmp_path, fmi2_functions):
+    if os.environ.get("GANTRY_CRANE_FMU"):
+        pytest.skip("packages the sources' own build; GANTRY_CRANE_FMU names another")
+    dll = stub_library(tmp_path, "x86_64-windows-gnu", "dll", md.guid, fmi2_functions)
+    dylib = stub_library(tmp_path, "x86_64-macos", "dylib", md.guid, fmi2_functions)
+    out = tmp_path / "release"
+    done = package(out, f"GantryCrane:win64={dll}", f"GantryCrane:darwin64={dylib}")
+    assert done.returncode == 0, done.stderr
+    with zipfile.ZipFile(out / "GantryCrane.fmu") as z:
+        names = set(z.namelist())
+        assert z.read("binaries/win64/GantryCrane.dll") == dll.read_bytes()
+        assert z.read("binaries/darwin64/GantryCrane.dylib") == dylib.read_bytes()
+    assert "binaries/linux64/GantryCrane.so" in names
+    with zipfile.ZipFile(out / "CraneDriveController.fmu") as z:
+        assert not [n for n in z.namelist() if "win64" in n or "darwin64" in n]
+
+    # Refused, with the reason: a missing function, another build's guid, the wrong format.
+    short = stub_library(tmp_path, "x86_64-windows-gnu", "dll", md.guid,
+                         [f for f in fmi2_functions if f != "fmi2DoStep"])
+    done = package(out, f"GantryCrane:win64={short}")
+    assert done.returncode != 0 and "does not export 1 of the 34 fmi2 functions: fmi2DoStep" \
+        in done.stderr, done.stderr
+    other = stub_library(tmp_path, "x86_64-macos", "dylib", "{00000000-0000-0000-0000-000000000000}",
+                         fmi2_functions)
+    done = package(out, f"GantryCrane:darwin64={other}")
+    assert done.returncode != 0 and "does not contain guid" in done.stderr, done.stderr
+    done = package(out, f"GantryCrane:linux64={dylib}")
+    assert done.returncode != 0 and "cannot go into binaries/linux64" in done.stderr, done.stderr
