@@ -67,7 +67,8 @@ fn main() {
         .iter()
         .map(|f| unsafe { f.lib.get(b"fmi2DoStep\0") }.expect("fmi2DoStep"))
         .collect();
-    let mut times = vec![Vec::with_capacity(STEPS * ROUNDS); 2];
+    let mut times: Vec<Vec<Duration>> =
+        (0..2).map(|_| Vec::with_capacity(STEPS * ROUNDS)).collect();
     for round in 0..ROUNDS {
         for turn in 0..2 {
             let which = (round + turn) % 2;
