@@ -433,7 +433,8 @@ pub fn build_inputs_digest() -> Vec<u8> {
     for file in files {
         let content =
             std::fs::read(&file).unwrap_or_else(|e| fail(&format!("{}: {e}", file.display())));
-        digest.extend_from_slice(file.to_string_lossy().as_bytes());
+        // '/' on every system: a Windows or macOS build of the same commit has the same guid.
+        digest.extend_from_slice(file.to_string_lossy().replace('\\', "/").as_bytes());
         digest.push(0);
         digest.extend_from_slice(&fnv1a(0xcbf2_9ce4_8422_2325, &content).to_le_bytes());
     }

@@ -44,7 +44,8 @@ fn main() {
     }
     let mut content = format!("{}\0", env!("CARGO_PKG_VERSION")).into_bytes();
     for file in files {
-        content.extend_from_slice(file.to_string_lossy().as_bytes());
+        // '/' on every system: a Windows or macOS build of the same commit has the same guid.
+        content.extend_from_slice(file.to_string_lossy().replace('\\', "/").as_bytes());
         content.push(0);
         let bytes = std::fs::read(&file).expect("readable file");
         content.extend_from_slice(&fnv1a(0xcbf2_9ce4_8422_2325, &bytes).to_le_bytes());
