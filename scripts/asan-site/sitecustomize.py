@@ -1,5 +1,5 @@
 """Imported at start-up by every Python process scripts/asan runs (it puts this folder on
-PYTHONPATH): pytest, the fmpy command line, the libcosim runs of systems/drive, the Dask
+PYTHONPATH): pytest, the fmpy command line, the libcosim runs of gantrycrane.cosim.drive, the Dask
 workers. With the ASan runtime preloaded and ASAN_OPTIONS=...:leak_check_at_exit=0, runs
 LeakSanitizer once at interpreter exit without ending the process: the report goes to
 ASan's log_path, where scripts/asan keeps the leaks allocated by an FMU and fails on them

@@ -1,4 +1,4 @@
-"""The crane drive system (systems/drive): GantryCrane.fmu in the loop with
+"""The crane drive system (gantrycrane.cosim.drive): GantryCrane.fmu in the loop with
 CraneDriveController.fmu, run by libcosim from the OSP system structure and by the fmpy
 master, and the physics the closed loop must show."""
 
@@ -12,10 +12,9 @@ import pytest
 from fmpy import read_model_description
 from fmpy.validation import validate_fmu
 
-from conftest import ROOT, Slave
+from conftest import Slave
 
-sys.path.insert(0, str(ROOT / "systems" / "drive"))
-import system  # noqa: E402
+from gantrycrane.cosim.drive import system
 
 M_TROLLEY, M_PAYLOAD = 200.0, 400.0  # as in OspSystemStructure.xml
 AMAX = 0.5
@@ -48,7 +47,7 @@ def libcosim(fmu_dir, tmp, name, *args):
     """A libcosim run of the OSP system in a subprocess (libcosimpy ends the process on an
     FMU error in initialization)."""
     csv = pathlib.Path(tmp) / f"{name}.csv"
-    subprocess.run([sys.executable, str(ROOT / "systems" / "drive" / "run_libcosim.py"),
+    subprocess.run([sys.executable, "-m", "gantrycrane.cosim.drive.run_libcosim",
                     "--fmu-dir", fmu_dir, "--csv", str(csv), *args],
                    check=True, stdout=subprocess.DEVNULL)
     data = np.genfromtxt(csv, delimiter=",", names=True, deletechars="")

@@ -1,11 +1,10 @@
 """The FMU under the communication steps real masters use, through fmpy and libcosim: the
 issue's own reproduction (fmpy's FMU2Slave, the master accumulating t += h), the planar V3 case
 that returned garbage, libcosim at 1 ms against fmpy, and every scenario of the paper study
-(study/) at a 1 ms step against its 10 ms run. The convergence order and the agreement of the
+(gantrycrane.paper) at a 1 ms step against its 10 ms run. The convergence order and the agreement of the
 masters to 1e-10 are checked through the C ABI in tests/communication_steps.rs; here the point
 is that real importers reach the end of every run with no alarm the physics does not raise."""
 
-import sys
 
 import numpy as np
 import pytest
@@ -14,11 +13,8 @@ from libcosimpy.CosimExecution import CosimExecution
 from libcosimpy.CosimObserver import CosimObserver
 from libcosimpy.CosimSlave import CosimLocalSlave
 
-from conftest import ROOT, Slave
-
-sys.path.insert(0, str(ROOT))
-
-from study import FIGURES, common  # noqa: E402
+from conftest import Slave
+from gantrycrane.paper import FIGURES, common
 
 G, PAYLOAD = 9.81, 400.0
 WATCHED = ["midspan.z", "midspan.x", "payload.thetaX", "payload.thetaY", "cable.tension",
@@ -129,7 +125,7 @@ def study_scenarios(fmu, tmp_path_factory):
     recorder = Recorder(fmu)
     out = tmp_path_factory.mktemp("study-scenarios")
     for name in FIGURES:
-        module = __import__(f"study.{name}", fromlist=["run"])
+        module = __import__(f"gantrycrane.paper.{name}", fromlist=["run"])
         module.run(recorder, out, reduced=False, stop=10.0 if name == "threshold" else 3.0)
     return recorder
 

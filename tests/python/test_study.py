@@ -1,21 +1,17 @@
-"""The paper study (study/, docs/report.md) in reduced form: every scenario module runs a short
+"""The paper study (gantrycrane.paper, docs/report.md) in reduced form: every scenario module runs a short
 time window through the packaged FMU with fmpy, writes its CSV and PNG, and its key numbers are
 finite and physically in range. One long-enough check: the 500 kg moving mass braked to rest at
 mid-span settles on the FMU's static.midspanZ."""
 
 import math
 import pathlib
-import sys
 
 import numpy as np
 import pytest
 
 from conftest import ROOT
-
-sys.path.insert(0, str(ROOT))
-
-from study import FIGURES, common, fig08, fig09, fig12, fig13_14, fig15, threshold  # noqa: E402
-from study import fig16, fig17, fig18, damping3d  # noqa: E402
+from gantrycrane.paper import FIGURES, common, fig08, fig09, fig12, fig13_14, fig15, threshold
+from gantrycrane.paper import fig16, fig17, fig18, damping3d
 
 G = 9.81
 
@@ -52,7 +48,7 @@ def finite(x):
 
 
 def test_every_figure_module_is_listed():
-    found = sorted(p.stem for p in (ROOT / "study").glob("*.py")
+    found = sorted(p.stem for p in (ROOT / "python" / "gantrycrane" / "paper").glob("*.py")
                    if p.stem not in ("__init__", "common", "run_all"))
     assert sorted(FIGURES) == found
 

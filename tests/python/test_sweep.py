@@ -1,5 +1,5 @@
-"""Parametric studies on Dask (sweep/, docs/sweeps.md): study files, case generation,
-summaries on hand-computable signals, and the small study (studies/small.toml) through the
+"""Parametric studies on Dask (gantrycrane.sweep, docs/sweeps.md): study files, case generation,
+summaries on hand-computable signals, and the small study (sweep/studies/small.toml) through the
 packaged FMU: a LocalCluster of 2 worker processes gives results bit-identical to the same cases
 run one by one in this process; a study killed half-way resumes with only its missing cases; a
 case with an invalid parameter is reported failed with the FMU's message while the others
@@ -18,14 +18,12 @@ import time
 import numpy as np
 import pytest
 
+import faults
 from conftest import ROOT
+from gantrycrane.sweep import cases, driver, store, studyfile, summaries
+from gantrycrane.sweep.runner import RunSpec
 
-sys.path.insert(0, str(ROOT))
-
-from sweep import cases, driver, store, studyfile, summaries, testing  # noqa: E402
-from sweep.runner import RunSpec  # noqa: E402
-
-SMALL = ROOT / "studies" / "small.toml"
+SMALL = ROOT / "python" / "gantrycrane" / "sweep" / "studies" / "small.toml"
 VOLATILE = {"wall_s", "worker", "session"}
 
 
@@ -213,7 +211,7 @@ def test_local_cluster_gives_the_serial_results_bit_for_bit(fmu, tmp_path, seria
 
 def test_serial_results_equal_an_independent_fmpy_run(fmu, serial_small, variables):
     """One case against study/common.py's own fmpy loop (same stepping): bit-identical."""
-    from study import common
+    from gantrycrane.paper import common
 
     row = serial_small[5]
     s = studyfile.load(SMALL, variables)
@@ -250,7 +248,7 @@ def test_a_killed_study_resumes_where_it_stopped(fmu, tmp_path):
         "payload.model" = [0, 1]
         """)
     out = tmp_path / "out"
-    cmd = [sys.executable, "-m", "sweep", str(study), "--out", str(out), "--fmu", fmu,
+    cmd = [sys.executable, "-m", "gantrycrane.sweep", str(study), "--out", str(out), "--fmu", fmu,
            "--workers", "2", "--no-progress", "--no-plots"]
     proc = subprocess.Popen(cmd, cwd=ROOT, start_new_session=True, stdout=subprocess.PIPE,
                             stderr=subprocess.STDOUT, text=True)
@@ -322,14 +320,14 @@ def test_transient_errors_are_retried_up_to_the_limit_and_reported(fmu, tmp_path
     prep = driver.Prepared(SMALL, fmu, tmp_path / "probe")
     ids = [c.id for c in prep.cases]
     fail = {ids[1]: 1, ids[4]: 2, ids[7]: 9}  # once, twice, always
-    task = functools.partial(testing.flaky, fail=fail)
+    task = functools.partial(faults.flaky, fail=fail)
     kw = {"serial": True} if where == "serial" else {"scheduler": cluster}
     _, stats = driver.run_study(SMALL, fmu, tmp_path / "out", retries=2, task=task,
                                 progress=False, **kw)
     assert stats["ok"] == 11 and stats["error"] == 1 and stats["retried"] == 1 + 2 + 2
     rows = {r["case_id"]: r for r in store.read(tmp_path / "out").to_pylist()}
     assert rows[ids[1]]["attempts"] == 2 and rows[ids[1]]["status"] == "ok"
-    assert rows[ids[1]]["retry_log"] == "attempt 1: sweep.testing.InjectedFault: injected " \
+    assert rows[ids[1]]["retry_log"] == "attempt 1: faults.InjectedFault: injected " \
                                          "transient fault (attempt 1)"
     assert rows[ids[4]]["attempts"] == 3 and rows[ids[4]]["status"] == "ok"
     bad = rows[ids[7]]
@@ -343,7 +341,7 @@ def test_transient_errors_are_retried_up_to_the_limit_and_reported(fmu, tmp_path
 
 def test_command_line_reports_a_bad_study_file(fmu, tmp_path):
     p = write(tmp_path, 'stop_time = 1\n[vary]\n"trolley.vmx" = [1, 2]')
-    done = subprocess.run([sys.executable, "-m", "sweep", str(p), "--fmu", fmu, "--out",
+    done = subprocess.run([sys.executable, "-m", "gantrycrane.sweep", str(p), "--fmu", fmu, "--out",
                            str(tmp_path / "o")], cwd=ROOT, stdout=subprocess.PIPE,
                           stderr=subprocess.STDOUT, text=True)
     assert done.returncode == 2
@@ -353,7 +351,7 @@ def test_command_line_reports_a_bad_study_file(fmu, tmp_path):
 
 def test_plots_of_the_small_study(fmu, tmp_path):
     driver.run_study(SMALL, fmu, tmp_path, serial=True, progress=False)
-    from sweep import plots
+    from gantrycrane.sweep import plots
 
     made = plots.plot_all(tmp_path)
     names = {p.name for p in made}

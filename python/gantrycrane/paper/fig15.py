@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 
-from .common import DEG, G, TABLE1, LINEAR, NONLINEAR, PLANAR, figure, peak, save, trolley_profile, window, write_csv
+from .common import DEG, TABLE1, LINEAR, NONLINEAR, PLANAR, figure, peak, save, trolley_profile, window, write_csv
 
 NAME = "fig15"
 PROFILES = ["V1", "V2", "V3"]
@@ -38,10 +38,10 @@ def run(crane, out, reduced=False, stop=None):
         ts = STOP_TIME[v]
         accel, vmax = TABLE1[v]
         ta = vmax / accel
-        omega = math.sqrt(G / float(np.interp(ta / 2, rn.t, rn["hoist.length"])))
+        omega = math.sqrt(rn.g / float(np.interp(ta / 2, rn.t, rn["hoist.length"])))
         # rigid support, constant length: an acceleration a held for t_a leaves a free swing of
         # amplitude (a/g) 2 |sin(omega t_a / 2)|
-        s["after_accel_theory_deg"] = accel / G * 2 * abs(math.sin(omega * ta / 2)) * DEG
+        s["after_accel_theory_deg"] = accel / rn.g * 2 * abs(math.sin(omega * ta / 2)) * DEG
         if ts - ta > 1.0 and stop > ts:
             s["cruise_deg"] = peak(rn["payload.thetaX"][window(rn, ta, ts - ta)]) * DEG
         if stop > ts + 5:

@@ -2,7 +2,7 @@
 """The crane drive system (OspSystemStructure.xml beside this file) stepped by a plain fmpy
 master, for users without the Open Simulation Platform.
 
-    python systems/drive/run_fmpy.py [--shaper 0|1|2] [--step 0.01] [--stop 30]
+    python -m gantrycrane.cosim.drive.run_fmpy [--shaper 0|1|2] [--step 0.01] [--stop 30]
                                      [--algorithm jacobi|gauss-seidel] [--fmu-dir DIR]
                                      [--set drives.trolley.forceMax=150 ...] [--csv out.csv]
 
@@ -14,25 +14,27 @@ crane first and passes its outputs to the drives before they step.
 
 import argparse
 import json
-import pathlib
-import sys
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-import system  # noqa: E402
+from . import system
 
 
-def parse_set(items, structure):
-    sims, _, _ = system.read_structure(structure)
+def parse_set(items, structure, fmu_dir=None):
+    """{(sim, var): (type, value)} from SIM.VAR=VALUE items, each typed by the variable's
+    declared type in the simulator's model description (Real, Integer or Boolean; Booleans as
+    true/false/1/0). An unknown simulator, variable or a bad value is an error naming it."""
+    from ...fmu import Model, VariableError
+
+    sims = system.with_overrides(system.read_structure(structure)[0], {}, fmu_dir)
     overrides = {}
     for item in items:
-        key, value = item.split("=", 1)
-        sim, var = key.split(".", 1)
-        kind = "Real"
-        if var in sims.get(sim, (None, {}))[1]:
-            kind = sims[sim][1][var][0]
-        elif var.endswith((".mode", ".type", ".tracking", "nTop", "nLeg")):
-            kind = "Integer"
-        overrides[(sim, var)] = (kind, {"Real": float, "Integer": int}.get(kind, lambda v: v == "true")(value))
+        key, sep, value = item.partition("=")
+        sim, _, var = key.partition(".")
+        if not sep or not var:
+            raise VariableError(f"--set {item!r}: expected SIM.VAR=VALUE")
+        if sim not in sims:
+            raise VariableError(f"--set {item!r}: no simulator {sim!r} (there are {', '.join(sims)})")
+        v, x = Model.open(sims[sim][0]).coerce(var, value)
+        overrides[(sim, var)] = (v.type, x)
     return overrides
 
 
@@ -47,7 +49,7 @@ def main():
     ap.add_argument("--csv", help="write the recorded signals here")
     ap.add_argument("--structure", default=str(system.OSP))
     args = ap.parse_args()
-    overrides = parse_set(args.set, args.structure)
+    overrides = parse_set(args.set, args.structure, args.fmu_dir)
     if args.shaper is not None:
         overrides[("drives", "shaper.type")] = ("Integer", args.shaper)
     run = system.run_fmpy(stop_time=args.stop, step=args.step, overrides=overrides,

@@ -10,9 +10,8 @@ import json
 import pathlib
 import sys
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-import system  # noqa: E402
-from run_fmpy import parse_set  # noqa: E402
+from . import system
+from .run_fmpy import parse_set
 
 
 def main():
@@ -25,7 +24,7 @@ def main():
     ap.add_argument("--csv")
     ap.add_argument("--structure", default=str(system.OSP))
     args = ap.parse_args()
-    overrides = parse_set(args.set, args.structure)
+    overrides = parse_set(args.set, args.structure, args.fmu_dir)
     if args.shaper is not None:
         overrides[("drives", "shaper.type")] = ("Integer", args.shaper)
     run = system.run_libcosim(stop_time=args.stop, step=args.step, overrides=overrides,

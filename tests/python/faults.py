@@ -1,6 +1,7 @@
-"""Fault injection for the tests of the driver's retries (tests/python/test_sweep.py)."""
+"""Fault injection for the tests of the sweep driver's retries (test_sweep.py): a test helper,
+not part of the package."""
 
-from . import runner
+from gantrycrane.sweep import runner
 
 
 class InjectedFault(RuntimeError):

@@ -20,9 +20,7 @@ import time
 
 import numpy as np
 
-HERE = pathlib.Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE))
-import system  # noqa: E402
+from . import system
 
 SHAPERS = {0: "unshaped", 1: "ZV", 2: "ZVD"}
 LIMIT = 150.0  # N: half of what (m_T + m_P) amax needs
@@ -42,7 +40,7 @@ def libcosim(out, name, args):
     """One libcosim run in a subprocess (libcosimpy ends the process on an FMU error)."""
     csv = out / f"{name}.csv"
     started = time.perf_counter()
-    subprocess.run([sys.executable, str(HERE / "run_libcosim.py"), "--csv", str(csv), *args],
+    subprocess.run([sys.executable, "-m", "gantrycrane.cosim.drive.run_libcosim", "--csv", str(csv), *args],
                    check=True, stdout=subprocess.DEVNULL)
     print(f"  libcosim {name}: {time.perf_counter() - started:.1f} s")
     return load(csv)

@@ -14,7 +14,7 @@ import math
 import numpy as np
 
 from .threshold import elliptic_ratio
-from .common import DEG, G, PLANAR, figure, peak, save, swing_periods, trolley_profile, window, write_csv
+from .common import DEG, PLANAR, figure, peak, save, swing_periods, trolley_profile, window, write_csv
 
 NAME = "fig13_14"
 STOP = 50.0
@@ -60,14 +60,14 @@ def run(crane, out, reduced=False, stop=None):
         p = params()
         p.update({"trolley.mode": 0, "trolley.s0": 12.0, "trolley.s1": 12.0, "payload.model": 1,
                   "payload.theta0X": 0.05, "hoist.rate0": 0.0})
-        kx = 400.0 * G * 0.05 / abs(crane.initial(p, ("midspan.x",))["midspan.x"])
+        kx = 400.0 * crane.g(p) * 0.05 / abs(crane.initial(p, ("midspan.x",))["midspan.x"])
         summary["k_sway_at_end"] = kx
         pred = []
         for tm, T, Tp in periods:
             w = window(r, tm - T / 2, tm + T / 2)
             amp = peak(th[w])
             rr = float(np.interp(tm, r.t, r["hoist.length"]))
-            pred.append((tm, amp * DEG, T / Tp, elliptic_ratio(amp) * math.sqrt(1 + 400.0 * G / rr / kx)))
+            pred.append((tm, amp * DEG, T / Tp, elliptic_ratio(amp) * math.sqrt(1 + 400.0 * r.g / rr / kx)))
         summary["period_prediction"] = pred
         summary["period_pred_max_dev"] = float(max(abs(a / b - 1) for _, _, a, b in pred))
         summary["z_after_stop_span"] = float(z[after].max() - z[after].min())
@@ -92,7 +92,7 @@ def run(crane, out, reduced=False, stop=None):
         tm = [p[0] for p in summary["periods"]]
         ax[2, 0].plot(tm, [p[1] for p in summary["periods"]], "o", ms=4, label="measured swing period [s]")
         tt = r.t[r.t >= 14]
-        ax[2, 0].plot(tt, 2 * math.pi * np.sqrt(r["hoist.length"][r.t >= 14] / G), "k:",
+        ax[2, 0].plot(tt, 2 * math.pi * np.sqrt(r["hoist.length"][r.t >= 14] / r.g), "k:",
                       label=r"$2\pi\sqrt{r(t)/g}$ [s]")
     ax[2, 0].set_xlabel("time [s]")
     ax[2, 0].set_ylabel("m, s")

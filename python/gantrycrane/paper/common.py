@@ -1,10 +1,12 @@
-"""Shared machinery of the paper study: drives the packaged GantryCrane.fmu through fmpy's
-FMI 2.0 co-simulation API, one instance per run, and writes CSVs and figures.
+"""Shared machinery of the paper study: drives the packaged GantryCrane.fmu through the package's
+FMU runner (gantrycrane.fmu), one instance per run, and writes CSVs and figures.
 
 Every run is stepped with a fixed communication step (t_k = k h) and records the outputs listed
 in OUTPUTS at every communication point, t = 0 included. The FMU's calculated parameters
 (static.midspanZ, frame.f1, ...) are read after initialisation. Runs are cached by their
 parameter set within one process, so figures that share runs (16 and 18) simulate them once.
+Gravity in the analyses is each run's own g (its parameter, or the model description's start
+value when the run does not set it), not a constant.
 """
 
 import math
@@ -12,21 +14,14 @@ import pathlib
 import time
 
 import numpy as np
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import (
-    FMU2Slave,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
-)
-from fmpy import calloc, free
+
+from ..fmu import Model, Refused
+
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-G = 9.81
 DEG = 180.0 / math.pi
 
 OUTPUTS = [
@@ -55,11 +50,13 @@ def trolley_profile(name, s1=12.0):
 
 
 class Run:
-    """The recorded outputs of one run: run["midspan.z"] is a numpy array over run.t."""
+    """The recorded outputs of one run: run["midspan.z"] is a numpy array over run.t; run.g is
+    the gravity the run used."""
 
-    def __init__(self, label, start, t, data, calculated, messages, wall):
+    def __init__(self, label, start, t, data, calculated, messages, wall, g):
         self.label, self.start, self.t = label, dict(start), t
         self.data, self.calculated, self.messages, self.wall = data, calculated, messages, wall
+        self.g = g
 
     def __getitem__(self, name):
         return self.t if name == "time" else self.data[name]
@@ -73,60 +70,25 @@ class Crane:
 
     def __init__(self, fmu_path, verbose=True):
         self.path = str(fmu_path)
-        self.md = read_model_description(self.path)
-        self.dir = extract(self.path)
-        self.vars = {v.name: v for v in self.md.modelVariables}
+        self.model = Model.open(self.path)
+        self.md = self.model.md
+        self.vars = self.model.vars
         self.verbose = verbose
         self._cache = {}
         self.total_wall = 0.0
         self.runs = 0
 
-    def _instance(self, name, start, messages):
-        def log(env, instance, status, category, message):
-            messages.append((status, category.decode(), message.decode()))
-
-        logger = fmi2CallbackLoggerTYPE(log)
-        callbacks = fmi2CallbackFunctions()
-        callbacks.logger = logger
-        callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        slave = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
-                          modelIdentifier=self.md.coSimulation.modelIdentifier,
-                          instanceName=name)
-        slave.instantiate(callbacks=callbacks, loggingOn=True)
-        slave._keep = (logger, callbacks)
-        slave.setupExperiment(startTime=0.0)
-        for key, value in start.items():
-            v = self.vars[key]  # KeyError names a misspelt parameter
-            if v.type == "Real":
-                slave.setReal([v.valueReference], [float(value)])
-            elif v.type == "Integer":
-                slave.setInteger([v.valueReference], [int(value)])
-            elif v.type == "Boolean":
-                slave.setBoolean([v.valueReference], [bool(value)])
-            else:
-                raise TypeError(f"{key}: unsupported type {v.type}")
-        slave.enterInitializationMode()
-        slave.exitInitializationMode()
-        return slave
+    def g(self, start):
+        """The gravity of a parameter set: its g, else the model description's start value."""
+        return float(start["g"]) if "g" in start else float(self.model.start("g"))
 
     def calculated(self, start, names=CALCULATED):
         """Calculated parameters for a parameter set (no stepping)."""
-        messages = []
-        slave = self._instance("calc", start, messages)
-        values = slave.getReal([self.vars[n].valueReference for n in names])
-        slave.terminate()
-        slave.freeInstance()
-        return dict(zip(names, values))
+        return self.model.read(start, list(names), name="calc")
 
     def initial(self, start, names=("midspan.z",)):
         """Outputs at t = 0, i.e. in the initial static equilibrium (MODEL.md §6)."""
-        messages = []
-        slave = self._instance("init", start, messages)
-        values = slave.getReal([self.vars[n].valueReference for n in names])
-        slave.terminate()
-        slave.freeInstance()
-        return dict(zip(names, values))
+        return self.model.read(start, list(names), name="init")
 
     def influence_line(self, start, s_grid):
         """Static z_C with the trolley (and payload) at rest at each s: the quasi-static
@@ -146,33 +108,21 @@ class Crane:
             if self.verbose:
                 print(f"  {tag:7s} {label:34s} {stop:5.1f} s, the same run as before (reused)", flush=True)
             return self._cache[key]
-        messages = []
         began = time.monotonic()
-        slave = self._instance(label, start, messages)
-        out_refs = [self.vars[n].valueReference for n in OUTPUTS]
-        flag_refs = [self.vars[n].valueReference for n in FLAGS]
-        calc = dict(zip(CALCULATED, slave.getReal([self.vars[n].valueReference for n in CALCULATED])))
-        n = int(round(stop / h))
-        rows = np.empty((n + 1, len(OUTPUTS) + len(FLAGS)))
-        rows[0, :len(OUTPUTS)] = slave.getReal(out_refs)
-        rows[0, len(OUTPUTS):] = slave.getBoolean(flag_refs)
-        for k in range(n):
-            t = k * h
-            slave.doStep(currentCommunicationPoint=t, communicationStepSize=(k + 1) * h - t)
-            rows[k + 1, :len(OUTPUTS)] = slave.getReal(out_refs)
-            rows[k + 1, len(OUTPUTS):] = slave.getBoolean(flag_refs)
-        slave.terminate()
-        slave.freeInstance()
+        res = self.model.simulate(start, stop, h, OUTPUTS + FLAGS, calculated=CALCULATED,
+                                  name=label, logging_on=True)
+        if res.error is not None:
+            raise Refused(f"{label}: {res.error}")
+        messages = res.log.messages
         wall = time.monotonic() - began
         self.total_wall += wall
         self.runs += 1
-        t = np.arange(n + 1) * h
-        data = {name: rows[:, i] for i, name in enumerate(OUTPUTS + FLAGS)}
+        data = res.series()
         warnings = [m for (s, _, m) in messages if s >= 1]
         if self.verbose:
             note = f"  ({len(warnings)} warnings: {warnings[0][:70]})" if warnings else ""
             print(f"  {tag:7s} {label:34s} {stop:5.1f} s simulated in {wall:5.2f} s{note}", flush=True)
-        result = Run(label, start, t, data, calc, messages, wall)
+        result = Run(label, start, res.t, data, res.calculated, messages, wall, self.g(start))
         self._cache[key] = result
         return result
 
@@ -239,7 +189,7 @@ def swing_periods(run, t0, angle="payload.thetaX"):
     for a, b in zip(tc[:-1], tc[1:]):
         tm = 0.5 * (a + b)
         r = np.interp(tm, run.t, run["hoist.length"])
-        out.append((tm, b - a, 2 * math.pi * math.sqrt(r / G)))
+        out.append((tm, b - a, 2 * math.pi * math.sqrt(r / run.g)))
     return out
 
 
@@ -277,6 +227,7 @@ def conclusion2(run, t0, mass_payload, mass_trolley, t1=None):
     mean_sq = float(np.trapezoid(theta**2, t) / (b - a))
     # the model's own tension against the pendulum's m (g cos(theta) + r theta_dot^2) (trolley at
     # rest, constant hoist rate: r_dd = 0, a_c only the beam's small vibration)
+    G = run.g
     rate = np.gradient(run["payload.thetaX"], run.t)[w]
     pend = mass_payload * (G * np.cos(theta) + r * rate**2)
     resid = float(np.max(np.abs(run["cable.tension"][w] - pend)) / (mass_payload * G)) if mass_payload else 0.0

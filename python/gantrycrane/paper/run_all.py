@@ -1,4 +1,4 @@
-"""Regenerates every figure of the paper study: python -m study.run_all FMU [OUT_DIR]
+"""Regenerates every figure of the paper study: python -m gantrycrane.paper.run_all FMU [OUT_DIR]
 (default OUT_DIR: out/study). Prints one line per run with its wall time, writes
 <OUT_DIR>/<figure>.csv, <OUT_DIR>/<figure>.png and <OUT_DIR>/summary.json (the report's numbers).
 `--reduced` runs the short versions the tests use."""
@@ -53,7 +53,7 @@ def main(argv=None):
     for i, name in enumerate(names, 1):
         print(f"[{i}/{len(names)}] {name}", flush=True)
         t0 = time.monotonic()
-        module = importlib.import_module(f"study.{name}")
+        module = importlib.import_module(f"{__package__}.{name}")
         summary[name] = module.run(crane, out, reduced=args.reduced)
         print(f"  -> {out / (name + '.png')} ({time.monotonic() - t0:.1f} s)", flush=True)
         if args.publish and not args.reduced:

@@ -12,7 +12,8 @@ import sys
 
 from . import driver, plots, store, studyfile
 
-ROOT = pathlib.Path(__file__).resolve().parents[1]
+ROOT = pathlib.Path(__file__).resolve().parents[3]  # the repository (python/gantrycrane/sweep/..)
+STUDIES = pathlib.Path(__file__).resolve().parent / "studies"
 DEFAULT_FMU = ROOT / "target" / "fmu" / "GantryCrane.fmu"
 
 

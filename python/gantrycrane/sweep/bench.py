@@ -1,7 +1,7 @@
 """Benchmark: cases per second, serial vs a local Dask cluster, for the same cases, and the
 scheduler's overhead per case (docs/sweeps.md § Benchmark).
 
-    python -m sweep.bench [--study studies/small.toml] [--workers 2] [--repeats 3]
+    python -m gantrycrane.sweep.bench [--study python/gantrycrane/sweep/studies/small.toml] [--workers 2] [--repeats 3]
 
 - serial: the driver's serial loop in this process (the FMU extracted once, results written to
   a store as in a real study);
@@ -26,7 +26,8 @@ import time
 
 from . import driver, runner, store
 
-ROOT = pathlib.Path(__file__).resolve().parents[1]
+ROOT = pathlib.Path(__file__).resolve().parents[3]  # the repository (python/gantrycrane/sweep/..)
+STUDIES = pathlib.Path(__file__).resolve().parent / "studies"
 
 
 def noop(x):
@@ -67,7 +68,7 @@ def timed(prep, mode, client=None):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--study", default=str(ROOT / "studies" / "small.toml"))
+    ap.add_argument("--study", default=str(STUDIES / "small.toml"))
     ap.add_argument("--fmu", default=str(ROOT / "target" / "fmu" / "GantryCrane.fmu"))
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--repeats", type=int, default=3)

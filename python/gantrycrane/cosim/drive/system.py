@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import math
 import pathlib
-import shutil
 import tempfile
 import xml.etree.ElementTree as ET
 
@@ -92,29 +91,29 @@ def with_overrides(sims, overrides, fmu_dir=None):
 
 def run_fmpy(stop_time=30.0, step=None, overrides=None, fmu_dir=None, algorithm="jacobi",
              structure=OSP):
-    """Steps the system with fmpy; returns {column: np.array} with "time"."""
-    from fmpy import extract, read_model_description
-    from fmpy.fmi2 import FMU2Slave
+    """Steps the system with fmpy (the package's FMU runner, gantrycrane.fmu); returns
+    {column: np.array} with "time"."""
+    import contextlib
+
+    from ...fmu import Model
 
     sims, conns, base = read_structure(structure)
     sims = with_overrides(sims, overrides, fmu_dir)
     h = step or base
-    slaves, refs, dirs = {}, {}, []
-    for name, (source, values) in sims.items():
-        md = read_model_description(str(source))
-        d = extract(str(source))
-        dirs.append(d)
-        fmu = FMU2Slave(guid=md.guid, unzipDirectory=d,
-                        modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
-        fmu.instantiate(loggingOn=False)
-        fmu.setupExperiment(startTime=0.0)
-        refs[name] = {v.name: (v.valueReference, v.type) for v in md.modelVariables}
-        for var, (kind, value) in values.items():
-            vr = refs[name][var][0]
-            {"Real": fmu.setReal, "Integer": fmu.setInteger, "Boolean": fmu.setBoolean}[kind]([vr], [value])
-        fmu.enterInitializationMode()
-        slaves[name] = fmu
+    slaves, refs = {}, {}
+    with contextlib.ExitStack() as stack:
+        for name, (source, values) in sims.items():
+            model = Model.open(source)
+            fmu = stack.enter_context(model.instance(
+                {var: value for var, (_, value) in values.items()}, name=name,
+                logging_on=False, initialize=False))
+            refs[name] = {v.name: (v.valueReference, v.type) for v in model.md.modelVariables}
+            fmu.enterInitializationMode()
+            slaves[name] = fmu
+        return _step(slaves, refs, conns, h, stop_time, algorithm)
 
+
+def _step(slaves, refs, conns, h, stop_time, algorithm):
     def get(sim, var):
         vr, kind = refs[sim][var]
         f = slaves[sim]
@@ -158,11 +157,6 @@ def run_fmpy(stop_time=30.0, step=None, overrides=None, fmu_dir=None, algorithm=
         else:
             raise ValueError(f"unknown algorithm {algorithm!r}")
         record(k + 1, t_next)
-    for f in slaves.values():
-        f.terminate()
-        f.freeInstance()
-    for d in dirs:
-        shutil.rmtree(d, ignore_errors=True)
     return to_columns(rows)
 
 
