@@ -7,15 +7,9 @@ import pathlib
 import subprocess
 
 import pytest
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import (
-    FMU2Slave,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
-)
-from fmpy import calloc, free
+from fmpy.fmi2 import FMU2Slave
+
+from gantrycrane.fmu import Log, Model
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
@@ -37,13 +31,19 @@ def fmu():
 
 
 @pytest.fixture(scope="session")
-def md(fmu):
-    return read_model_description(fmu)
+def model(fmu):
+    """The FMU through the package's runner (gantrycrane.fmu): extracted once."""
+    return Model.open(fmu)
 
 
 @pytest.fixture(scope="session")
-def unzipdir(fmu, tmp_path_factory):
-    return extract(fmu, unzipdir=str(tmp_path_factory.mktemp("GantryCrane")))
+def md(model):
+    return model.md
+
+
+@pytest.fixture(scope="session")
+def unzipdir(model):
+    return model.dir
 
 
 @pytest.fixture(scope="session")
@@ -54,19 +54,13 @@ def vr(md):
 
 
 class Slave:
-    """An fmpy FMU2Slave whose logger records every message."""
+    """An fmpy FMU2Slave of its own (several may live at once) whose logger, the runner's Log,
+    records every message."""
 
     def __init__(self, md, unzipdir, name="crane", guid=None, logging=True):
-        self.messages = []
-
-        def log(env, instance, status, category, message):
-            self.messages.append((status, category.decode(), message.decode()))
-
-        self._logger = fmi2CallbackLoggerTYPE(log)
-        self.callbacks = fmi2CallbackFunctions()
-        self.callbacks.logger = self._logger
-        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        self.log = Log()
+        self.messages = self.log.messages
+        self.callbacks = self.log.callbacks
         self.fmu = FMU2Slave(
             guid=guid or md.guid,
             unzipDirectory=unzipdir,
