@@ -136,3 +136,21 @@ def test_fault_injection_is_not_in_the_package():
         __import__("gantrycrane.sweep.testing")
     for p in PACKAGE.rglob("*.py"):
         assert "InjectedFault" not in p.read_text(), p
+
+
+def test_the_package_uploaded_to_a_remote_cluster_holds_the_runner(tmp_path):
+    import zipfile
+
+    from gantrycrane.sweep import driver
+
+    (tmp_path / "pkg.zip").write_bytes(driver.package_zip())
+    names = zipfile.ZipFile(tmp_path / "pkg.zip").namelist()
+    assert {"gantrycrane/__init__.py", "gantrycrane/fmu.py", "gantrycrane/sweep/runner.py",
+            "gantrycrane/sweep/__init__.py"} <= set(names)
+    # importable from the zip alone (no editable install on the path)
+    code = ("import sys; sys.path[:0] = [sys.argv[1]]; import importlib.machinery as m; "
+            "sys.meta_path = [f for f in sys.meta_path if 'editable' not in repr(f).lower()]; "
+            "import gantrycrane.sweep.runner as r; assert r.__file__.startswith(sys.argv[1]), r.__file__")
+    done = subprocess.run([sys.executable, "-c", code, str(tmp_path / "pkg.zip")], cwd=tmp_path,
+                          stderr=subprocess.PIPE, text=True)
+    assert done.returncode == 0, done.stderr

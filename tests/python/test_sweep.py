@@ -1,5 +1,5 @@
 """Parametric studies on Dask (gantrycrane.sweep, docs/sweeps.md): study files, case generation,
-summaries on hand-computable signals, and the small study (sweep/studies/small.toml) through the
+summaries on hand-computable signals, and the small study (python/gantrycrane/sweep/studies/small.toml) through the
 packaged FMU: a LocalCluster of 2 worker processes gives results bit-identical to the same cases
 run one by one in this process; a study killed half-way resumes with only its missing cases; a
 case with an invalid parameter is reported failed with the FMU's message while the others
@@ -210,7 +210,7 @@ def test_local_cluster_gives_the_serial_results_bit_for_bit(fmu, tmp_path, seria
 
 
 def test_serial_results_equal_an_independent_fmpy_run(fmu, serial_small, variables):
-    """One case against study/common.py's own fmpy loop (same stepping): bit-identical."""
+    """One case against gantrycrane.paper.common's own fmpy loop (same stepping): bit-identical."""
     from gantrycrane.paper import common
 
     row = serial_small[5]

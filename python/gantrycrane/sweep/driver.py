@@ -214,11 +214,13 @@ class Runner:
 
 
 def package_zip():
-    """This package as a zip for Client.upload_file (workers of a remote cluster import it)."""
+    """What the workers of a remote cluster import, as a zip for Client.upload_file: this
+    package (gantrycrane.sweep) and the FMU runner it uses (gantrycrane.fmu)."""
     buf = io.BytesIO()
+    top = PACKAGE.parent
     with zipfile.ZipFile(buf, "w") as z:
-        for p in sorted(PACKAGE.glob("*.py")):
-            z.write(p, f"sweep/{p.name}")
+        for p in [top / "__init__.py", top / "fmu.py"] + sorted(PACKAGE.glob("*.py")):
+            z.write(p, p.relative_to(top.parent).as_posix())
     return buf.getvalue()
 
 

@@ -6,8 +6,8 @@
      position, the hoist drive holding the cable length (drives.hoist.distance = 0; set it,
      e.g. to 2 with hoist.vmax = hoist.amax = 0.2, for the combined trolley and lowering move
      of docs/drive-system.md).
-     Run it with libcosim (cosim run systems/drive, or libcosimpy's from_osp_config_file) or
-     with systems/drive/run_fmpy.py, which reads this file. Sources are relative to this
+     Run it with libcosim (cosim run python/gantrycrane/cosim/drive, or libcosimpy's from_osp_config_file) or
+     with python -m gantrycrane.cosim.drive.run_fmpy, which reads this file. Sources are relative to this
      directory: build the FMUs first (scripts/drive-system does). -->
 <OspSystemStructure xmlns="http://opensimulationplatform.com/MSMI/OSPSystemStructure" version="0.1">
   <StartTime>0.0</StartTime>

@@ -7,7 +7,7 @@ agreement; the combined move (the 12 m trolley move while the hoist lowers the p
 initial length; a 2 m hoisting move with and without a binding hoist force limit. Writes CSVs
 and summary.json to OUT, figures to FIGURES, prints the numbers.
 
-    python systems/drive/report.py [--fmu-dir DIR] [--out out/drive] [--figures docs/figures]
+    python -m gantrycrane.cosim.drive.report [--fmu-dir DIR] [--out out/drive] [--figures docs/figures]
 """
 
 import argparse
