@@ -356,6 +356,22 @@ class Model:
             error = "; ".join(log.errors()) or str(e)
         return Result(t, names, values, calc, log, error)
 
+    def step_time(self, params, stop_time, step, **kw):
+        """The FMU's own time for a fixed-grid run: seconds spent in a bare loop of
+        fmi2DoStep calls (no reads, no recording) after initialisation, for comparison with a
+        recorded run's wall time."""
+        import time
+
+        h = float(step)
+        n_steps = int(round(stop_time / h))
+        with self.instance(params, **kw) as slave:
+            do_step, c = slave._functions["fmi2DoStep"], slave.component
+            began = time.perf_counter()
+            for k in range(n_steps):
+                tk = k * h
+                _check(do_step(c, tk, (k + 1) * h - tk, 1), "fmi2DoStep")
+            return time.perf_counter() - began
+
 
 def fixed_grid(stop_time, step):
     """The communication points t_k = k h of a fixed-grid run, t = 0 included."""

@@ -74,6 +74,7 @@ def main(argv=None):
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--noops", type=int, default=400)
     ap.add_argument("--json", help="also write the figures to this file")
+    ap.add_argument("--serial-only", action="store_true", help="no cluster: serial and the FMU's own time")
     args = ap.parse_args(argv)
 
     with tempfile.TemporaryDirectory() as d:
@@ -86,6 +87,25 @@ def main(argv=None):
     serial = [timed(prep, "serial") for _ in range(args.repeats)]
     s_wall = statistics.median(w for w, _ in serial)
     s_case = statistics.median(c for _, c in serial) / n
+    # the FMU's own time per case: the same cases, a bare fmi2DoStep loop (no reads, no
+    # recording, no summaries), the median over the repeats of the mean over the cases
+    model = runner.loaded(prep.fmu_sha)
+    fmu_case = statistics.median(
+        sum(model.step_time(c.params, prep.study.stop_time, prep.study.step, logging_on=False)
+            for c in prep.cases) / n for _ in range(args.repeats))
+    print(f"  serial        : {n / s_wall:7.2f} cases/s  ({s_wall:.2f} s; {1e3 * s_case:.1f} ms "
+          f"per case run and summarised; the FMU alone {1e3 * fmu_case:.1f} ms per case)")
+    res = {
+        "study": prep.study.name, "cases": n, "stop_time": prep.study.stop_time,
+        "repeats": args.repeats,
+        "serial_cases_per_s": n / s_wall, "serial_wall_s": s_wall, "serial_case_s": s_case,
+        "fmu_case_s": fmu_case, "fmu_cases_per_s": 1 / fmu_case,
+        "serial_walls": [w for w, _ in serial],
+    }
+    if args.serial_only:
+        if args.json:
+            pathlib.Path(args.json).write_text(json.dumps(res, indent=1))
+        return res
 
     began = time.perf_counter()
     client, cluster = driver.connect(workers=args.workers, log=lambda *_: None)
@@ -103,20 +123,16 @@ def main(argv=None):
     c_wall = statistics.median(w for w, _ in clus)
     c_case = statistics.median(c for _, c in clus) / n
     over = statistics.median((args.workers * w - c) / n for w, c in clus)
-    res = {
-        "study": prep.study.name, "cases": n, "stop_time": prep.study.stop_time,
-        "workers": args.workers, "repeats": args.repeats,
-        "serial_cases_per_s": n / s_wall, "serial_wall_s": s_wall, "serial_case_s": s_case,
+    res.update({
+        "workers": args.workers,
         "cluster_cases_per_s": n / c_wall, "cluster_wall_s": c_wall, "cluster_case_s": c_case,
         "speedup": s_wall / c_wall, "cluster_startup_s": startup,
         "noop_roundtrip_ms": 1e3 * statistics.median(noops),
         "overhead_per_case_ms": 1e3 * over,
-        "serial_walls": [w for w, _ in serial], "cluster_walls": [w for w, _ in clus],
-    }
-    print(f"  serial        : {res['serial_cases_per_s']:7.2f} cases/s  ({s_wall:.2f} s; "
-          f"{1e3 * s_case:.0f} ms per case in the FMU)")
+        "cluster_walls": [w for w, _ in clus],
+    })
     print(f"  LocalCluster {args.workers}: {res['cluster_cases_per_s']:7.2f} cases/s  "
-          f"({c_wall:.2f} s; {1e3 * c_case:.0f} ms per case in the FMU); speed-up "
+          f"({c_wall:.2f} s; {1e3 * c_case:.0f} ms per case run and summarised); speed-up "
           f"{res['speedup']:.2f}x; cluster start-up {startup:.1f} s (not counted)")
     print(f"  overhead      : no-op task round trip {res['noop_roundtrip_ms']:.1f} ms; per case "
           f"(workers x wall - sum of case times) / cases = {res['overhead_per_case_ms']:.1f} ms")
