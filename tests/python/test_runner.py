@@ -20,11 +20,6 @@ from gantrycrane.paper import common
 PACKAGE = ROOT / "python" / "gantrycrane"
 
 
-@pytest.fixture(scope="module")
-def model(fmu):
-    return Model.open(fmu)
-
-
 def test_extracted_once_per_file(fmu, model):
     assert Model.open(fmu) is model
     assert Model.open(pathlib.Path(fmu)) is model
@@ -154,3 +149,26 @@ def test_the_package_uploaded_to_a_remote_cluster_holds_the_runner(tmp_path):
     done = subprocess.run([sys.executable, "-c", code, str(tmp_path / "pkg.zip")], cwd=tmp_path,
                           stderr=subprocess.PIPE, text=True)
     assert done.returncode == 0, done.stderr
+
+
+def test_the_lean_loop_equals_fmpys_own_calls_bit_for_bit(model, md, unzipdir, outputs):
+    """The runner's loop (the C functions called directly, arrays built once) against fmpy's
+    FMU2Slave wrappers stepping the same grid: the same bits, -0.0 and NaN included."""
+    from conftest import Slave, bits, step_run
+
+    params = {"trolley.mode": 1, "trolley.s1": 6.0, "trolley.vmax": 2.0, "trolley.accel": 1.0,
+              "trolley.decel": 1.0, "payload.model": 0, "options.planar": False}
+    reals, bools = outputs
+    res = model.simulate(params, 2.0, 0.01, [v.name for v in reals + bools])
+    assert res.error is None
+    s = Slave(md, unzipdir)
+    try:
+        s.fmu.setupExperiment(startTime=0.0)
+        model.set(s.fmu, params)
+        s.fmu.enterInitializationMode()
+        s.fmu.exitInitializationMode()
+        ref = step_run(s.fmu, outputs, 0.0, 0.01, 200)
+    finally:
+        s.free()
+    got = [[bits(x) for x in row] for row in res.values[1:]]
+    assert got == ref
