@@ -172,3 +172,14 @@ def test_the_lean_loop_equals_fmpys_own_calls_bit_for_bit(model, md, unzipdir, o
         s.free()
     got = [[bits(x) for x in row] for row in res.values[1:]]
     assert got == ref
+
+
+def test_one_runner_instantiates_the_fmus():
+    """Every FMU instance of the package comes from gantrycrane.fmu: no other module creates an
+    FMU2Slave, extracts an FMU or calls fmpy's simulate_fmu (the four loops of before)."""
+    import re
+
+    pattern = re.compile(r"FMU2Slave\(|\bextract\(|simulate_fmu\(|fmi2CallbackLoggerTYPE")
+    for p in PACKAGE.rglob("*.py"):
+        if p.name != "fmu.py":
+            assert not pattern.search(p.read_text()), p

@@ -5,8 +5,8 @@ One concept per module:
 - `studyfile`: reads and validates a study file (TOML or YAML) into a `Study`;
 - `cases`: the cases a study asks for (full grid, or a Latin-hypercube sample with a seed) and
   their stable ids;
-- `runner`: simulates one case through the packaged FMU with fmpy (one extraction per process,
-  reused);
+- `runner`: simulates one case through the packaged FMU with the package's FMU runner,
+  `gantrycrane.fmu` (one extraction per process, reused);
 - `summaries`: the physical summaries of a run (peak |z_C|, peak swing, residual swing, ...);
 - `store`: the result table, written incrementally as Parquet part files, read back to resume;
 - `driver`: runs the missing cases serially or on a Dask cluster (local or by address), with

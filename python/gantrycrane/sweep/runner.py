@@ -72,38 +72,6 @@ def where():
     return f"{socket.gethostname()}:{os.getpid()}"
 
 
-class _Log:
-    def __init__(self):
-        self.messages = []
-
-        def log(env, instance, status, category, message):
-            self.messages.append((status, category.decode(errors="replace"),
-                                  message.decode(errors="replace")))
-
-        self.logger = fmi2CallbackLoggerTYPE(log)
-        self.callbacks = fmi2CallbackFunctions()
-        self.callbacks.logger = self.logger
-        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-
-    def errors(self):
-        return [m for s, _, m in self.messages if s >= FMI_ERROR]
-
-    def warnings(self):
-        return [m for s, _, m in self.messages if s == FMI_WARNING]
-
-
-def _set(slave, v, value):
-    if v.type == "Real":
-        slave.setReal([v.valueReference], [float(value)])
-    elif v.type == "Integer":
-        slave.setInteger([v.valueReference], [int(value)])
-    elif v.type == "Boolean":
-        slave.setBoolean([v.valueReference], [bool(value)])
-    else:
-        raise TypeError(f"{v.name}: unsupported type {v.type}")
-
-
 def recorded(spec, fmu):
     """The variables recorded at every point: the study's outputs, what its summaries read,
     and the FMU's Boolean alarms (flag.*)."""

@@ -1,6 +1,7 @@
 """The crane drive system of OspSystemStructure.xml, run by two masters:
 
-- `run_fmpy`: a plain fmpy master (FMU2Slave), stepping both FMUs with the same fixed
+- `run_fmpy`: a plain fmpy master (FMU2Slave instances from the package's FMU runner,
+  gantrycrane.fmu: extraction, typed sets, freeing), stepping both FMUs with the same fixed
   communication step. `algorithm="jacobi"` is what libcosim's fixed-step algorithm does: every
   FMU steps from t_k with the inputs it got at t_k, then all outputs are passed on; with
   `"gauss-seidel"` the crane steps first and the drives see its outputs at t_(k+1) before
