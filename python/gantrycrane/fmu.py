@@ -152,6 +152,12 @@ class Result:
         return {n: self.values[:, i] for i, n in enumerate(self.names)}
 
 
+# fmi2GetReal(component, const fmi2ValueReference vr[], size_t nvr, fmi2Real value[]), the value
+# array passed as an address
+_GET_REAL = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.POINTER(ctypes.c_uint),
+                             ctypes.c_size_t, ctypes.c_void_p)
+
+
 def _check(status, function):
     if status > FMI_WARNING:
         raise FMICallException(function=function, status=status)
@@ -307,8 +313,7 @@ class Model:
         rvr = (ctypes.c_uint * nr)(*self.refs(by_type["Real"]))
         ivr = (ctypes.c_uint * ni)(*self.refs(by_type["Integer"]))
         bvr = (ctypes.c_uint * nb)(*self.refs(by_type["Boolean"]))
-        rbuf, ibuf, bbuf = (ctypes.c_double * nr)(), (ctypes.c_int * ni)(), (ctypes.c_int * nb)()
-        rview = np.ctypeslib.as_array(rbuf) if nr else None
+        ibuf, bbuf = (ctypes.c_int * ni)(), (ctypes.c_int * nb)()
         iview = np.ctypeslib.as_array(ibuf) if ni else None
         bview = np.ctypeslib.as_array(bbuf) if nb else None
         i0, i1 = nr, nr + ni
@@ -321,28 +326,31 @@ class Model:
                 calc_names = [c for c in calculated if c in self.vars]
                 calc = dict(zip(calc_names, slave.getReal(self.refs(calc_names))))
                 f = slave._functions
-                do_step, get_real = f["fmi2DoStep"], f["fmi2GetReal"]
+                do_step = f["fmi2DoStep"]
                 get_int, get_bool = f["fmi2GetInteger"], f["fmi2GetBoolean"]
+                # fmi2GetReal writes straight into the row of `values` (the Real columns come
+                # first and a row is contiguous): the same C function, its value argument an address
+                get_real = _GET_REAL(ctypes.cast(f["fmi2GetReal"], ctypes.c_void_p).value)
                 c = slave.component
+                addr, stride = values.ctypes.data, values.strides[0]
 
-                def read(row):
-                    if nr:
-                        _check(get_real(c, rvr, nr, rbuf), "fmi2GetReal")
-                        row[:i0] = rview
+                def read(k):
+                    if nr and get_real(c, rvr, nr, addr + k * stride) > FMI_WARNING:
+                        raise FMICallException(function="fmi2GetReal", status=FMI_ERROR)
                     if ni:
                         _check(get_int(c, ivr, ni, ibuf), "fmi2GetInteger")
-                        row[i0:i1] = iview
+                        values[k, i0:i1] = iview
                     if nb:
                         _check(get_bool(c, bvr, nb, bbuf), "fmi2GetBoolean")
-                        row[i1:] = bview
+                        values[k, i1:] = bview
 
-                read(values[0])
+                read(0)
                 for k in range(n_steps):
                     tk = k * h
                     status = do_step(c, tk, (k + 1) * h - tk, 1)
                     if status > FMI_WARNING:
                         raise FMICallException(function="fmi2DoStep", status=status)
-                    read(values[k + 1])
+                    read(k + 1)
                     if progress is not None:
                         progress(t[k + 1])
         except FMICallException as e:
