@@ -183,3 +183,14 @@ def test_one_runner_instantiates_the_fmus():
     for p in PACKAGE.rglob("*.py"):
         if p.name != "fmu.py":
             assert not pattern.search(p.read_text()), p
+
+
+def test_shipped_studies_by_name(tmp_path, monkeypatch):
+    from gantrycrane.sweep import cli
+
+    for name in ("small", "paper", "lhs"):
+        assert cli.study_path(name) == PACKAGE / "sweep" / "studies" / f"{name}.toml"
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "paper").write_text("")  # a file of that name in the current folder wins
+    assert cli.study_path("paper") == pathlib.Path("paper")
+    assert cli.study_path("mine.toml") == pathlib.Path("mine.toml")

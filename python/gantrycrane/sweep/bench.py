@@ -68,7 +68,10 @@ def timed(prep, mode, client=None):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--study", default=str(STUDIES / "small.toml"))
+    from .cli import study_path
+
+    ap.add_argument("--study", type=study_path, default=str(STUDIES / "small.toml"),
+                    help="study file, or the name of a shipped one (small, paper, lhs)")
     ap.add_argument("--fmu", default=str(ROOT / "target" / "fmu" / "GantryCrane.fmu"))
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--repeats", type=int, default=3)

@@ -17,10 +17,22 @@ STUDIES = pathlib.Path(__file__).resolve().parent / "studies"
 DEFAULT_FMU = ROOT / "target" / "fmu" / "GantryCrane.fmu"
 
 
+def study_path(arg):
+    """A study file's path; a bare name that is not a file (small, paper, lhs) names one of the
+    shipped study files, python/gantrycrane/sweep/studies/<name>.toml."""
+    p = pathlib.Path(arg)
+    if not p.exists() and not p.suffix and (STUDIES / f"{arg}.toml").is_file():
+        return STUDIES / f"{arg}.toml"
+    return p
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="scripts/sweep", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("study", help="study file (.toml, .yaml)")
+    shipped = ", ".join(sorted(q.stem for q in STUDIES.glob("*.toml")))
+    ap.add_argument("study", type=study_path,
+                    help=f"study file (.toml, .yaml), or the name of a shipped one ({shipped}: "
+                         f"python/gantrycrane/sweep/studies/)")
     ap.add_argument("--out", help="output folder (default: out/sweeps/<study name>)")
     ap.add_argument("--fmu", default=str(DEFAULT_FMU), help="the FMU (default: %(default)s)")
     ap.add_argument("--scheduler", metavar="ADDR",
