@@ -194,3 +194,18 @@ def test_shipped_studies_by_name(tmp_path, monkeypatch):
     (tmp_path / "paper").write_text("")  # a file of that name in the current folder wins
     assert cli.study_path("paper") == pathlib.Path("paper")
     assert cli.study_path("mine.toml") == pathlib.Path("mine.toml")
+
+
+def test_the_default_experiment_equals_fmpys_simulate_fmu(fmu):
+    """scripts/run-default's gantrycrane.default gives what fmpy.simulate_fmu gave (the same
+    calls, the same columns and dtypes, the same bits)."""
+    import fmpy
+
+    from gantrycrane import default
+
+    ours = default.simulate(fmu)
+    md = fmpy.read_model_description(fmu)
+    theirs = fmpy.simulate_fmu(fmu, stop_time=float(md.defaultExperiment.stopTime),
+                               output_interval=float(md.defaultExperiment.stepSize))
+    assert ours.dtype == theirs.dtype and ours.shape == theirs.shape
+    assert ours.tobytes() == theirs.tobytes()
