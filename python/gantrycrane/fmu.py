@@ -117,6 +117,7 @@ class Log:
 
     def __init__(self):
         self.messages = []
+        self.instantiated = False  # set by Model.instance once fmi2Instantiate succeeded
 
         def log(env, instance, status, category, message):
             self.messages.append((status, category.decode(errors="replace"),
@@ -265,7 +266,7 @@ class Model:
         instantiated = False
         try:
             slave.instantiate(callbacks=log.callbacks, loggingOn=logging_on)
-            instantiated = True
+            instantiated = log.instantiated = True
             slave._keep_log = log
             if debug_categories is not None:
                 slave.setDebugLogging(True, list(debug_categories))
@@ -308,7 +309,6 @@ class Model:
         calc = {}
         error = None
         k = -1
-        instantiated = []
 
         rvr = (ctypes.c_uint * nr)(*self.refs(by_type["Real"]))
         ivr = (ctypes.c_uint * ni)(*self.refs(by_type["Integer"]))
@@ -322,7 +322,6 @@ class Model:
                                debug_categories=debug_categories,
                                stop_time=float(stop_time) if setup_stop_time else None,
                                tolerance=tolerance) as slave:
-                instantiated.append(True)
                 calc_names = [c for c in calculated if c in self.vars]
                 calc = dict(zip(calc_names, slave.getReal(self.refs(calc_names))))
                 f = slave._functions
@@ -359,7 +358,7 @@ class Model:
         except VariableError:
             raise
         except Exception as e:
-            if instantiated:
+            if log.instantiated:
                 raise
             error = "; ".join(log.errors()) or str(e)
         return Result(t, names, values, calc, log, error)
