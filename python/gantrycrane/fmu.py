@@ -245,7 +245,8 @@ class Model:
 
     def slave(self, name="instance"):
         """This thread's FMU2Slave: the shared library is loaded once per thread and kept
-        from instance to instance."""
+        from instance to instance (so one live instance per Model and thread; the tests' own
+        FMU2Slave helpers make several at once)."""
         s = getattr(self._local, "slave", None)
         if s is None:
             s = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
@@ -263,6 +264,9 @@ class Model:
         case. `log` (a Log) records the messages."""
         log = log or Log()
         slave = self.slave(name)
+        if slave.component is not None:
+            raise RuntimeError("one instance per Model and thread at a time: this thread's "
+                               "instance of the FMU is still alive")
         instantiated = False
         try:
             slave.instantiate(callbacks=log.callbacks, loggingOn=logging_on)

@@ -99,6 +99,11 @@ def test_instance_freed_when_the_loop_raises(model):
         model.simulate({}, 0.1, 0.01, ["midspan.z"], progress=boom)
     assert model.slave().component is None
     assert model.simulate({}, 0.1, 0.01, ["midspan.z"]).error is None
+    with model.instance({}):
+        with pytest.raises(RuntimeError, match="one instance"):
+            with model.instance({}):
+                pass
+    assert model.slave().component is None
 
 
 def test_paper_analyses_use_the_runs_own_g(fmu, model):
