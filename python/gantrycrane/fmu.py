@@ -66,6 +66,14 @@ _LOCK = threading.Lock()
 
 
 def _extract(data, sha, root=None):
+    """Extracts into root/fmu-<sha>-<pid>; in the default temporary folder the extraction is
+    removed when the process exits (a Dask worker's own folder is the worker's to clean)."""
+    if root is None:
+        import atexit
+        import shutil
+
+        target = pathlib.Path(tempfile.gettempdir()) / f"fmu-{sha[:16]}-{os.getpid()}"
+        atexit.register(shutil.rmtree, target, ignore_errors=True)
     root = pathlib.Path(root or tempfile.gettempdir())
     root.mkdir(parents=True, exist_ok=True)
     target = root / f"fmu-{sha[:16]}-{os.getpid()}"
