@@ -1,7 +1,7 @@
 """Benchmark: cases per second, serial vs a local Dask cluster, for the same cases, and the
 scheduler's overhead per case (docs/sweeps.md § Benchmark).
 
-    python -m sweep.bench [--study studies/small.toml] [--workers 2] [--repeats 3]
+    python -m gantrycrane.sweep.bench [--study python/gantrycrane/sweep/studies/small.toml] [--workers 2] [--repeats 3]
 
 - serial: the driver's serial loop in this process (the FMU extracted once, results written to
   a store as in a real study);
@@ -26,7 +26,8 @@ import time
 
 from . import driver, runner, store
 
-ROOT = pathlib.Path(__file__).resolve().parents[1]
+ROOT = pathlib.Path(__file__).resolve().parents[3]  # the repository (python/gantrycrane/sweep/..)
+STUDIES = pathlib.Path(__file__).resolve().parent / "studies"
 
 
 def noop(x):
@@ -67,12 +68,16 @@ def timed(prep, mode, client=None):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--study", default=str(ROOT / "studies" / "small.toml"))
+    from .cli import study_path
+
+    ap.add_argument("--study", type=study_path, default=str(STUDIES / "small.toml"),
+                    help="study file, or the name of a shipped one (small, paper, lhs)")
     ap.add_argument("--fmu", default=str(ROOT / "target" / "fmu" / "GantryCrane.fmu"))
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--noops", type=int, default=400)
     ap.add_argument("--json", help="also write the figures to this file")
+    ap.add_argument("--serial-only", action="store_true", help="no cluster: serial and the FMU's own time")
     args = ap.parse_args(argv)
 
     with tempfile.TemporaryDirectory() as d:
@@ -85,6 +90,25 @@ def main(argv=None):
     serial = [timed(prep, "serial") for _ in range(args.repeats)]
     s_wall = statistics.median(w for w, _ in serial)
     s_case = statistics.median(c for _, c in serial) / n
+    # the FMU's own time per case: the same cases, a bare fmi2DoStep loop (no reads, no
+    # recording, no summaries), the median over the repeats of the mean over the cases
+    model = runner.loaded(prep.fmu_sha)
+    fmu_case = statistics.median(
+        sum(model.step_time(c.params, prep.study.stop_time, prep.study.step, logging_on=False)
+            for c in prep.cases) / n for _ in range(args.repeats))
+    print(f"  serial        : {n / s_wall:7.2f} cases/s  ({s_wall:.2f} s; {1e3 * s_case:.1f} ms "
+          f"per case run and summarised; the FMU alone {1e3 * fmu_case:.1f} ms per case)")
+    res = {
+        "study": prep.study.name, "cases": n, "stop_time": prep.study.stop_time,
+        "repeats": args.repeats,
+        "serial_cases_per_s": n / s_wall, "serial_wall_s": s_wall, "serial_case_s": s_case,
+        "fmu_case_s": fmu_case, "fmu_cases_per_s": 1 / fmu_case,
+        "serial_walls": [w for w, _ in serial],
+    }
+    if args.serial_only:
+        if args.json:
+            pathlib.Path(args.json).write_text(json.dumps(res, indent=1))
+        return res
 
     began = time.perf_counter()
     client, cluster = driver.connect(workers=args.workers, log=lambda *_: None)
@@ -102,20 +126,16 @@ def main(argv=None):
     c_wall = statistics.median(w for w, _ in clus)
     c_case = statistics.median(c for _, c in clus) / n
     over = statistics.median((args.workers * w - c) / n for w, c in clus)
-    res = {
-        "study": prep.study.name, "cases": n, "stop_time": prep.study.stop_time,
-        "workers": args.workers, "repeats": args.repeats,
-        "serial_cases_per_s": n / s_wall, "serial_wall_s": s_wall, "serial_case_s": s_case,
+    res.update({
+        "workers": args.workers,
         "cluster_cases_per_s": n / c_wall, "cluster_wall_s": c_wall, "cluster_case_s": c_case,
         "speedup": s_wall / c_wall, "cluster_startup_s": startup,
         "noop_roundtrip_ms": 1e3 * statistics.median(noops),
         "overhead_per_case_ms": 1e3 * over,
-        "serial_walls": [w for w, _ in serial], "cluster_walls": [w for w, _ in clus],
-    }
-    print(f"  serial        : {res['serial_cases_per_s']:7.2f} cases/s  ({s_wall:.2f} s; "
-          f"{1e3 * s_case:.0f} ms per case in the FMU)")
+        "cluster_walls": [w for w, _ in clus],
+    })
     print(f"  LocalCluster {args.workers}: {res['cluster_cases_per_s']:7.2f} cases/s  "
-          f"({c_wall:.2f} s; {1e3 * c_case:.0f} ms per case in the FMU); speed-up "
+          f"({c_wall:.2f} s; {1e3 * c_case:.0f} ms per case run and summarised); speed-up "
           f"{res['speedup']:.2f}x; cluster start-up {startup:.1f} s (not counted)")
     print(f"  overhead      : no-op task round trip {res['noop_roundtrip_ms']:.1f} ms; per case "
           f"(workers x wall - sum of case times) / cases = {res['overhead_per_case_ms']:.1f} ms")
