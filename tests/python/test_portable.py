@@ -221,6 +221,9 @@ def fmi2_functions():
     return names
 
 
+# In the deep tier (scripts/test-deep): the first Windows stand-in makes zig build its MinGW
+# runtime, about 1.5 min on a new machine.
+@pytest.mark.deep
 def test_binaries_for_other_platforms_are_checked_and_added(md, tmp_path, fmi2_functions):
     if os.environ.get("GANTRY_CRANE_FMU"):
         pytest.skip("packages the sources' own build; GANTRY_CRANE_FMU names another")
