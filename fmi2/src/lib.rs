@@ -24,6 +24,45 @@ mod xml;
 
 pub use xml::model_description;
 
+/// The 34 functions of FMI 2.0 Co-Simulation (fmi2Functions.h) that every FMU exports, by
+/// their C names: what packaging checks a binary for and the tests resolve.
+pub const FUNCTIONS: [&str; 34] = [
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+];
+
 /// Exports the 34 FMI 2.0 Co-Simulation functions from the invoking cdylib, in a module
 /// `fmi2_exports` (invoke it once, in the FMU crate, never in a library others link):
 /// `export_fmi2!(fmu T)` over the [`shell::Fmu`] `T`, `export_fmi2!(M)` over the instance
@@ -431,4 +470,28 @@ macro_rules! export_fmi2 {
     ($model:ty) => {
         $crate::export_fmi2!(fmu $crate::shell::Instance<$model>);
     };
+}
+
+#[cfg(test)]
+mod function_list_tests {
+    use super::{states::RULES, FUNCTIONS};
+
+    #[test]
+    fn every_function_of_the_state_table_is_in_the_list_once() {
+        for rule in &RULES {
+            assert_eq!(
+                FUNCTIONS.iter().filter(|f| **f == rule.name).count(),
+                1,
+                "{}",
+                rule.name
+            );
+        }
+        let mut sorted = FUNCTIONS.to_vec();
+        sorted.sort_unstable();
+        sorted.dedup();
+        assert_eq!(sorted.len(), 34);
+        for outside in ["fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2Instantiate"] {
+            assert!(FUNCTIONS.contains(&outside));
+        }
+    }
 }

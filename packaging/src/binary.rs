@@ -7,6 +7,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use fmi2::FUNCTIONS;
 use object::read::elf::{ElfFile64, FileHeader};
 use object::{BinaryFormat, Endianness, Object, ObjectSymbol};
 
@@ -24,44 +25,6 @@ const BASELINE: [(&str, &[u32]); 4] = [
     ("GCC", &[4, 8, 0]),
     ("GLIBCXX", &[3, 4, 19]),
     ("CXXABI", &[1, 3, 7]),
-];
-
-/// The FMI 2.0 Co-Simulation functions every binary exports (fmi2Functions.h, 34 of them).
-pub const FMI2_FUNCTIONS: [&str; 34] = [
-    "fmi2GetTypesPlatform",
-    "fmi2GetVersion",
-    "fmi2SetDebugLogging",
-    "fmi2Instantiate",
-    "fmi2FreeInstance",
-    "fmi2SetupExperiment",
-    "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode",
-    "fmi2Terminate",
-    "fmi2Reset",
-    "fmi2GetReal",
-    "fmi2GetInteger",
-    "fmi2GetBoolean",
-    "fmi2GetString",
-    "fmi2SetReal",
-    "fmi2SetInteger",
-    "fmi2SetBoolean",
-    "fmi2SetString",
-    "fmi2GetFMUstate",
-    "fmi2SetFMUstate",
-    "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize",
-    "fmi2SerializeFMUstate",
-    "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative",
-    "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep",
-    "fmi2CancelStep",
-    "fmi2GetStatus",
-    "fmi2GetRealStatus",
-    "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus",
-    "fmi2GetStringStatus",
 ];
 
 /// Whether the developer asked for the plain, non-portable build.
@@ -242,7 +205,7 @@ pub fn check(
             .map(|e| String::from_utf8_lossy(e.name()).into_owned())
             .collect(),
     };
-    let missing: Vec<&str> = FMI2_FUNCTIONS
+    let missing: Vec<&str> = FUNCTIONS
         .iter()
         .copied()
         .filter(|f| {

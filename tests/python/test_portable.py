@@ -215,8 +215,8 @@ def package(out, *binaries):
 
 @pytest.fixture(scope="module")
 def fmi2_functions():
-    text = (ROOT / "packaging" / "src" / "binary.rs").read_text()
-    names = re.findall(r'"(fmi2\w+)"', text.split("FMI2_FUNCTIONS")[1].split("];")[0])
+    text = (ROOT / "fmi2" / "src" / "lib.rs").read_text()
+    names = re.findall(r'"(fmi2\w+)"', text.split("pub const FUNCTIONS")[1].split("];")[0])
     assert len(names) == FMI2_FUNCTIONS
     return names
 
