@@ -322,7 +322,16 @@ mod tests {
         let this = std::fs::read(std::env::current_exe().unwrap()).unwrap();
         let err = check(&this, "win64", "x", "this test", true).unwrap_err();
         assert!(err.contains("cannot go into binaries/win64"), "{err}");
+        // An ELF executable in linux64 is refused too. Which check refuses it first depends on
+        // the build: a plain one exports no fmi2 function, but an AddressSanitizer build
+        // (scripts/asan) exports every symbol of the executable, the fmi2 functions linked in
+        // from the crane's library included, and is then refused for its glibc versions.
+        // (The exports check itself is tested on stand-in libraries in test_portable.py.)
         let err = check(&this, "linux64", "x", "this test", true).unwrap_err();
-        assert!(err.contains("does not export 34 of the 34 fmi2"), "{err}");
+        assert!(
+            err.contains("does not export 34 of the 34 fmi2")
+                || err.contains("newer than the baseline glibc 2.17"),
+            "{err}"
+        );
     }
 }
