@@ -560,11 +560,6 @@ impl Newmark {
         self.step.h
     }
 
-    /// The method's parameters.
-    pub fn parameters(&self) -> NewmarkParameters {
-        self.params
-    }
-
     /// Number of numeric factorisations of the step matrix so far (for benchmarks and tests).
     pub fn factorisation_count(&self) -> usize {
         self.factorisations
