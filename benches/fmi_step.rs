@@ -9,6 +9,7 @@
 
 #[path = "../tests/common/mod.rs"]
 mod common;
+use common::LoadCrane as _;
 
 use std::time::{Duration, Instant};
 

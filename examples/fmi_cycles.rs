@@ -17,23 +17,13 @@ use gantry_crane::fmi::api::*;
 use gantry_crane::fmi::types::*;
 use gantry_crane::fmi::{GUID, VARIABLES};
 
-/// fmi2CallbackFunctions with a logger that counts messages (this FMU passes no varargs; a
-/// non-variadic callee is called correctly through the variadic pointer on the platforms the
-/// FMU is built for).
-#[repr(C)]
-struct Callbacks {
-    logger:
-        Option<unsafe extern "C" fn(*mut c_void, Fmi2String, Fmi2Status, Fmi2String, Fmi2String)>,
-    allocate: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
-    free: Option<unsafe extern "C" fn(*mut c_void)>,
-    step_finished: Option<unsafe extern "C" fn(*mut c_void, Fmi2Status)>,
-    environment: *mut c_void,
-}
+/// fmi2CallbackFunctions of the workspace's one loader, with a logger that counts messages.
+use fmi2_master::Callbacks;
 
 unsafe extern "C" fn count(
     env: *mut c_void,
     _instance: *const c_char,
-    _status: Fmi2Status,
+    _status: std::ffi::c_int,
     _category: *const c_char,
     _message: *const c_char,
 ) {
@@ -56,13 +46,7 @@ fn ok(status: Fmi2Status, what: &str) {
 /// One full life of an instance; returns the last midspan deflection and the messages logged.
 fn cycle(k: usize, guid: &CString) -> (f64, u64) {
     let mut messages = 0u64;
-    let callbacks = Callbacks {
-        logger: Some(count),
-        allocate: None,
-        free: None,
-        step_finished: None,
-        environment: (&mut messages as *mut u64).cast(),
-    };
+    let callbacks = Callbacks::with_logger(count, (&mut messages as *mut u64).cast());
     let name = CString::new(format!("cycle {k}")).expect("no NUL");
     let mesh = [vr("frame.nTop"), vr("frame.nLeg")];
     let (mass, input, z) = (

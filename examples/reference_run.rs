@@ -6,7 +6,7 @@
 //! `cargo run --release --example reference_run -- STOP_TIME STEP`
 
 use gantry_crane::fmi::bindings::{binding, Binding, Value};
-use gantry_crane::fmi::{Causality, VARIABLES};
+use gantry_crane::fmi::{Causality, Var, VARIABLES};
 use gantry_crane::model::{Crane, CraneParameters};
 
 fn main() {
@@ -34,7 +34,7 @@ fn main() {
         let row: Vec<String> = outputs
             .iter()
             .map(|v| {
-                let Binding::Output(f) = binding(v.var) else {
+                let Binding::Output(f) = binding(Var::of(v)) else {
                     unreachable!("an output")
                 };
                 let x = match f(crane.outputs()) {

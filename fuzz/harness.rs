@@ -28,7 +28,7 @@ use std::sync::OnceLock;
 
 use gantry_crane::fmi::api::*;
 use gantry_crane::fmi::types::*;
-use gantry_crane::fmi::{VarType, GUID, VARIABLES};
+use gantry_crane::fmi::{Kind, GUID, VARIABLES};
 
 /// Most calls one input makes: each execution stays in the milliseconds.
 const MAX_OPS: usize = 48;
@@ -108,13 +108,7 @@ impl Input<'_> {
 
     /// A value for a Real variable: often near its start value, otherwise the palette.
     fn real_for(&mut self, vr: u32) -> f64 {
-        let start = VARIABLES
-            .iter()
-            .find(|v| v.vr == vr)
-            .and_then(|v| match v.start {
-                Some(gantry_crane::fmi::table::Start::Real(x)) => Some(x),
-                _ => None,
-            });
+        let start = VARIABLES.iter().find(|v| v.vr == vr).and_then(|v| v.start);
         match (self.u8() % 4, start) {
             (0 | 1, Some(x)) => x * f64::from(self.u8()) / 64.0,
             _ => self.real(),
@@ -146,11 +140,11 @@ impl Input<'_> {
     }
 
     /// A value reference of type `ty` most of the time, any other sometimes.
-    fn vr_of(&mut self, ty: VarType) -> u32 {
+    fn vr_of(&mut self, ty: Kind) -> u32 {
         if self.u8() < 200 {
             let typed: Vec<u32> = VARIABLES
                 .iter()
-                .filter(|v| v.ty == ty)
+                .filter(|v| v.kind == ty)
                 .map(|v| v.vr)
                 .collect();
             typed[self.below(typed.len())]
@@ -214,18 +208,8 @@ impl Env {
     }
 }
 
-/// fmi2CallbackFunctions as the master's side declares it: the logger without varargs (the
-/// FMU passes none; a non-variadic callee is called correctly through a variadic pointer on
-/// the platforms the FMU is built for), the layout of `Fmi2CallbackFunctions`.
-#[repr(C)]
-struct Callbacks {
-    logger:
-        Option<unsafe extern "C" fn(*mut c_void, Fmi2String, Fmi2Status, Fmi2String, Fmi2String)>,
-    allocate: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
-    free: Option<unsafe extern "C" fn(*mut c_void)>,
-    step_finished: Option<unsafe extern "C" fn(*mut c_void, Fmi2Status)>,
-    environment: *mut c_void,
-}
+/// fmi2CallbackFunctions as the master's side declares it (the workspace's one loader's).
+use fmi2_master::Callbacks;
 
 /// The memory callbacks: the FMU declares it never calls them.
 unsafe extern "C" fn allocate(_n: usize, _size: usize) -> *mut c_void {
@@ -245,7 +229,7 @@ const CATEGORIES: [&str; 4] = [
 unsafe extern "C" fn logger(
     env: *mut c_void,
     instance: Fmi2String,
-    status: Fmi2Status,
+    status: c_int,
     category: Fmi2String,
     message: Fmi2String,
 ) {
@@ -280,8 +264,10 @@ unsafe extern "C" fn logger(
         if message.contains('%') {
             return Err(format!("message with a printf directive: {message:?}"));
         }
-        if matches!(status, Fmi2Status::Fatal | Fmi2Status::Pending) {
-            return Err(format!("logged status {status:?}: {message}"));
+        if !(Fmi2Status::Ok as c_int..=Fmi2Status::Error as c_int).contains(&status) {
+            return Err(format!(
+                "logged status {status} (fatal, pending or no status): {message}"
+            ));
         }
         if message.contains("internal error") {
             return Err(format!("a panic inside the FMU: {message}"));
@@ -316,20 +302,20 @@ fn observe(c: Fmi2Component) -> Vec<u64> {
     let mut seen = Vec::with_capacity(2 * VARIABLES.len() + 2);
     for v in VARIABLES.iter() {
         let vr = [v.vr];
-        let (status, bits) = match v.ty {
-            VarType::Real => {
+        let (status, bits) = match v.kind {
+            Kind::Real => {
                 let mut x = [f64::from_bits(0x7ff8_dead_beef_0001)];
                 // SAFETY: `c` is a live instance; one value reference and one writable value.
                 let s = unsafe { fmi2GetReal(c, vr.as_ptr(), 1, x.as_mut_ptr()) };
                 (s, x[0].to_bits())
             }
-            VarType::Integer => {
+            Kind::Integer => {
                 let mut n = [-0x5eed];
                 // SAFETY: as above.
                 let s = unsafe { fmi2GetInteger(c, vr.as_ptr(), 1, n.as_mut_ptr()) };
                 (s, n[0] as u32 as u64)
             }
-            VarType::Boolean => {
+            Kind::Boolean => {
                 let mut b = [-0x5eed];
                 // SAFETY: as above.
                 let s = unsafe { fmi2GetBoolean(c, vr.as_ptr(), 1, b.as_mut_ptr()) };
@@ -805,7 +791,7 @@ impl Run<'_> {
 
     fn set_values(&mut self, c: Fmi2Component) -> (Fmi2Status, &'static str) {
         let i = &mut self.input;
-        let ty = [VarType::Real, VarType::Integer, VarType::Boolean][i.below(3)];
+        let ty = [Kind::Real, Kind::Integer, Kind::Boolean][i.below(3)];
         let n = i.below(4);
         let vrs: Vec<u32> = (0..n).map(|_| i.vr_of(ty)).collect();
         let null = n > 0 && i.u8() < 12;
@@ -817,7 +803,7 @@ impl Run<'_> {
         // SAFETY (the three calls): `c` is live; `vr_ptr` and the value pointer are NULL or
         // hold `n` elements.
         match ty {
-            VarType::Real => {
+            Kind::Real => {
                 let values: Vec<f64> = vrs.iter().map(|&vr| i.real_for(vr)).collect();
                 let v = if null {
                     std::ptr::null()
@@ -826,7 +812,7 @@ impl Run<'_> {
                 };
                 (unsafe { fmi2SetReal(c, vr_ptr, n, v) }, "fmi2SetReal")
             }
-            VarType::Integer => {
+            Kind::Integer => {
                 let values: Vec<i32> = vrs
                     .iter()
                     .map(|&vr| {
@@ -846,7 +832,7 @@ impl Run<'_> {
                 };
                 (unsafe { fmi2SetInteger(c, vr_ptr, n, v) }, "fmi2SetInteger")
             }
-            VarType::Boolean => {
+            Kind::Boolean => {
                 let values: Vec<i32> = (0..n)
                     .map(|_| {
                         if i.u8() < 200 {

@@ -70,6 +70,12 @@
       <BaseUnit rad="1" s="-1"/>
       <DisplayUnit name="deg/s" factor="57.29577951308232"/>
     </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+    </Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Warnings: a physical guard rail was hit (slack cable, coupling not converged)"/>
@@ -221,8 +227,8 @@
     <!-- 47 --><ScalarVariable name="payload.omega0Y" valueReference="47" causality="parameter" variability="fixed" description="Initial swing rate about the Y swing">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
-    <!-- 48 --><ScalarVariable name="hoist.mode" valueReference="48" causality="parameter" variability="fixed" description="Hoist mode: 0 constant rate (length0 + rate0 t), 1 input">
-      <Integer min="0" max="1" start="0"/>
+    <!-- 48 --><ScalarVariable name="hoist.mode" valueReference="48" causality="parameter" variability="fixed" description="Hoist mode: 0 constant rate (length0 + rate0 t), 1 input (acceleration), 2 force (hoist.forceIn drives the cable)">
+      <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- 49 --><ScalarVariable name="hoist.length0" valueReference="49" causality="parameter" variability="fixed" description="Cable length at t = 0">
       <Real unit="m" start="5"/>
@@ -233,185 +239,219 @@
     <!-- 51 --><ScalarVariable name="hoist.minLength" valueReference="51" causality="parameter" variability="fixed" description="Cable length at which the hoist stops">
       <Real unit="m" start="0.5"/>
     </ScalarVariable>
-    <!-- 52 --><ScalarVariable name="options.planar" valueReference="52" causality="parameter" variability="fixed" description="The 2D frame: out-of-plane DOFs restrained">
+    <!-- 52 --><ScalarVariable name="hoist.driveMass" valueReference="61" causality="parameter" variability="fixed" description="Inertia of the hoist's drum, gearbox and motor reflected to the rope (CraneDriveTrain's hoist.reflectedMass), carried with the payload in hoist.mode = 2">
+      <Real unit="kg" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 53 --><ScalarVariable name="options.planar" valueReference="52" causality="parameter" variability="fixed" description="The 2D frame: out-of-plane DOFs restrained">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- 53 --><ScalarVariable name="options.convectiveTerms" valueReference="53" causality="parameter" variability="fixed" description="Include the convective terms of the moving contact">
+    <!-- 54 --><ScalarVariable name="options.convectiveTerms" valueReference="53" causality="parameter" variability="fixed" description="Include the convective terms of the moving contact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 54 --><ScalarVariable name="options.gantryInertia" valueReference="54" causality="parameter" variability="fixed" description="Include the gantry&apos;s inertial load">
+    <!-- 55 --><ScalarVariable name="options.gantryInertia" valueReference="54" causality="parameter" variability="fixed" description="Include the gantry&apos;s inertial load">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 55 --><ScalarVariable name="options.selfWeight" valueReference="55" causality="parameter" variability="fixed" description="Include the frame&apos;s self weight">
+    <!-- 56 --><ScalarVariable name="options.selfWeight" valueReference="55" causality="parameter" variability="fixed" description="Include the frame&apos;s self weight">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- 56 --><ScalarVariable name="options.initialEquilibrium" valueReference="56" causality="parameter" variability="fixed" description="Start from static equilibrium">
+    <!-- 57 --><ScalarVariable name="options.initialEquilibrium" valueReference="56" causality="parameter" variability="fixed" description="Start from static equilibrium">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 57 --><ScalarVariable name="solver.dt" valueReference="57" causality="parameter" variability="fixed" description="Internal time step">
+    <!-- 58 --><ScalarVariable name="solver.dt" valueReference="57" causality="parameter" variability="fixed" description="Internal time step">
       <Real unit="s" start="0.01"/>
     </ScalarVariable>
-    <!-- 58 --><ScalarVariable name="solver.maxIterations" valueReference="58" causality="parameter" variability="fixed" description="Coupling iterations per internal step">
+    <!-- 59 --><ScalarVariable name="solver.maxIterations" valueReference="58" causality="parameter" variability="fixed" description="Coupling iterations per internal step">
       <Integer min="1" max="1000" start="20"/>
     </ScalarVariable>
-    <!-- 59 --><ScalarVariable name="solver.tolerance" valueReference="59" causality="parameter" variability="fixed" description="Relative convergence tolerance of the coupling iteration">
+    <!-- 60 --><ScalarVariable name="solver.tolerance" valueReference="59" causality="parameter" variability="fixed" description="Relative convergence tolerance of the coupling iteration">
       <Real start="1e-10"/>
     </ScalarVariable>
-    <!-- 60 --><ScalarVariable name="solver.rhoInf" valueReference="60" causality="parameter" variability="fixed" description="Spectral radius at infinite frequency of the generalized-alpha integrator (1 = Newmark average acceleration, no numerical damping; lower damps the unresolved high modes after forcing jumps)">
+    <!-- 61 --><ScalarVariable name="solver.rhoInf" valueReference="60" causality="parameter" variability="fixed" description="Spectral radius at infinite frequency of the generalized-alpha integrator (1 = Newmark average acceleration, no numerical damping; lower damps the unresolved high modes after forcing jumps)">
       <Real min="0" max="1" start="0.9"/>
     </ScalarVariable>
-    <!-- 61 --><ScalarVariable name="frame.nDof" valueReference="101" causality="calculatedParameter" variability="fixed" initial="calculated" description="Free structural degrees of freedom">
+    <!-- 62 --><ScalarVariable name="frame.nDof" valueReference="101" causality="calculatedParameter" variability="fixed" initial="calculated" description="Free structural degrees of freedom">
       <Integer/>
     </ScalarVariable>
-    <!-- 62 --><ScalarVariable name="frame.f1" valueReference="102" causality="calculatedParameter" variability="fixed" initial="calculated" description="Lowest natural frequency of the bare frame">
+    <!-- 63 --><ScalarVariable name="frame.f1" valueReference="102" causality="calculatedParameter" variability="fixed" initial="calculated" description="Lowest natural frequency of the bare frame">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 63 --><ScalarVariable name="frame.f2" valueReference="103" causality="calculatedParameter" variability="fixed" initial="calculated" description="Second natural frequency of the bare frame">
+    <!-- 64 --><ScalarVariable name="frame.f2" valueReference="103" causality="calculatedParameter" variability="fixed" initial="calculated" description="Second natural frequency of the bare frame">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 64 --><ScalarVariable name="damping.alphaM" valueReference="104" causality="calculatedParameter" variability="fixed" initial="calculated" description="Rayleigh mass coefficient">
+    <!-- 65 --><ScalarVariable name="damping.alphaM" valueReference="104" causality="calculatedParameter" variability="fixed" initial="calculated" description="Rayleigh mass coefficient">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 65 --><ScalarVariable name="damping.betaK" valueReference="105" causality="calculatedParameter" variability="fixed" initial="calculated" description="Rayleigh stiffness coefficient">
+    <!-- 66 --><ScalarVariable name="damping.betaK" valueReference="105" causality="calculatedParameter" variability="fixed" initial="calculated" description="Rayleigh stiffness coefficient">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- 66 --><ScalarVariable name="static.midspanZ" valueReference="106" causality="calculatedParameter" variability="fixed" initial="calculated" description="Static mid-span deflection with trolley and payload at mid-span">
+    <!-- 67 --><ScalarVariable name="static.midspanZ" valueReference="106" causality="calculatedParameter" variability="fixed" initial="calculated" description="Static mid-span deflection with trolley and payload at mid-span">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 67 --><ScalarVariable name="trolley.accelerationIn" valueReference="201" causality="input" variability="continuous" description="Trolley acceleration (trolley.mode = 3)">
+    <!-- 68 --><ScalarVariable name="trolley.accelerationIn" valueReference="201" causality="input" variability="continuous" description="Trolley acceleration (trolley.mode = 3)">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <!-- 68 --><ScalarVariable name="gantry.accelerationIn" valueReference="202" causality="input" variability="continuous" description="Gantry acceleration (gantry.mode = 3)">
+    <!-- 69 --><ScalarVariable name="gantry.accelerationIn" valueReference="202" causality="input" variability="continuous" description="Gantry acceleration (gantry.mode = 3)">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <!-- 69 --><ScalarVariable name="hoist.accelerationIn" valueReference="203" causality="input" variability="continuous" description="Cable length acceleration (hoist.mode = 1)">
+    <!-- 70 --><ScalarVariable name="hoist.accelerationIn" valueReference="203" causality="input" variability="continuous" description="Cable length acceleration (hoist.mode = 1)">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <!-- 70 --><ScalarVariable name="midspan.x" valueReference="301" causality="output" variability="continuous" description="Displacement of the mid-span point C_P along X">
+    <!-- 71 --><ScalarVariable name="hoist.forceIn" valueReference="204" causality="input" variability="continuous" description="Rope pull of the hoist drive on the cable (hoist.mode = 2): positive holds the payload up, payload.mass g holds it at rest; the start value holds the default 400 kg">
+      <Real unit="N" start="3924"/>
+    </ScalarVariable>
+    <!-- 72 --><ScalarVariable name="midspan.x" valueReference="301" causality="output" variability="continuous" description="Displacement of the mid-span point C_P along X">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 71 --><ScalarVariable name="midspan.y" valueReference="302" causality="output" variability="continuous" description="Displacement of C_P along Y">
+    <!-- 73 --><ScalarVariable name="midspan.y" valueReference="302" causality="output" variability="continuous" description="Displacement of C_P along Y">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 72 --><ScalarVariable name="midspan.z" valueReference="303" causality="output" variability="continuous" description="Displacement of C_P along Z (up)">
+    <!-- 74 --><ScalarVariable name="midspan.z" valueReference="303" causality="output" variability="continuous" description="Displacement of C_P along Z (up)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 73 --><ScalarVariable name="midspan.moment" valueReference="304" causality="output" variability="continuous" description="Vertical-plane bending moment at C_P, sagging positive">
+    <!-- 75 --><ScalarVariable name="midspan.moment" valueReference="304" causality="output" variability="continuous" description="Vertical-plane bending moment at C_P, sagging positive">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 74 --><ScalarVariable name="midspan.lateralMoment" valueReference="305" causality="output" variability="continuous" description="Lateral-plane bending moment at C_P">
+    <!-- 76 --><ScalarVariable name="midspan.lateralMoment" valueReference="305" causality="output" variability="continuous" description="Lateral-plane bending moment at C_P">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 75 --><ScalarVariable name="midspan.axialForce" valueReference="306" causality="output" variability="continuous" description="Axial force at C_P, tension positive">
+    <!-- 77 --><ScalarVariable name="midspan.axialForce" valueReference="306" causality="output" variability="continuous" description="Axial force at C_P, tension positive">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 76 --><ScalarVariable name="midspan.stress" valueReference="307" causality="output" variability="continuous" description="Combined normal stress at C_P">
+    <!-- 78 --><ScalarVariable name="midspan.stress" valueReference="307" causality="output" variability="continuous" description="Combined normal stress at C_P">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- 77 --><ScalarVariable name="trolley.s" valueReference="308" causality="output" variability="continuous" description="Trolley position along the beam">
+    <!-- 79 --><ScalarVariable name="trolley.s" valueReference="308" causality="output" variability="continuous" description="Trolley position along the beam">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 78 --><ScalarVariable name="trolley.v" valueReference="309" causality="output" variability="continuous" description="Trolley speed">
+    <!-- 80 --><ScalarVariable name="trolley.v" valueReference="309" causality="output" variability="continuous" description="Trolley speed">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 79 --><ScalarVariable name="trolley.a" valueReference="310" causality="output" variability="continuous" description="Trolley acceleration">
+    <!-- 81 --><ScalarVariable name="trolley.a" valueReference="310" causality="output" variability="continuous" description="Trolley acceleration">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 80 --><ScalarVariable name="gantry.y" valueReference="311" causality="output" variability="continuous" description="Gantry position along the rails">
+    <!-- 82 --><ScalarVariable name="gantry.y" valueReference="311" causality="output" variability="continuous" description="Gantry position along the rails">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 81 --><ScalarVariable name="gantry.v" valueReference="312" causality="output" variability="continuous" description="Gantry speed">
+    <!-- 83 --><ScalarVariable name="gantry.v" valueReference="312" causality="output" variability="continuous" description="Gantry speed">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 82 --><ScalarVariable name="gantry.a" valueReference="313" causality="output" variability="continuous" description="Gantry acceleration">
+    <!-- 84 --><ScalarVariable name="gantry.a" valueReference="313" causality="output" variability="continuous" description="Gantry acceleration">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 83 --><ScalarVariable name="hoist.length" valueReference="314" causality="output" variability="continuous" description="Cable length">
+    <!-- 85 --><ScalarVariable name="hoist.length" valueReference="314" causality="output" variability="continuous" description="Cable length">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 84 --><ScalarVariable name="hoist.rate" valueReference="315" causality="output" variability="continuous" description="Cable length rate">
+    <!-- 86 --><ScalarVariable name="hoist.rate" valueReference="315" causality="output" variability="continuous" description="Cable length rate">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 85 --><ScalarVariable name="hoist.acceleration" valueReference="316" causality="output" variability="continuous" description="Cable length acceleration">
+    <!-- 87 --><ScalarVariable name="hoist.acceleration" valueReference="316" causality="output" variability="continuous" description="Cable length acceleration">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 86 --><ScalarVariable name="payload.thetaX" valueReference="317" causality="output" variability="continuous" description="Swing angle from the vertical towards +X">
+    <!-- 88 --><ScalarVariable name="payload.thetaX" valueReference="317" causality="output" variability="continuous" description="Swing angle from the vertical towards +X">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 87 --><ScalarVariable name="payload.thetaY" valueReference="318" causality="output" variability="continuous" description="Swing angle from the vertical towards +Y">
+    <!-- 89 --><ScalarVariable name="payload.thetaY" valueReference="318" causality="output" variability="continuous" description="Swing angle from the vertical towards +Y">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 88 --><ScalarVariable name="payload.x" valueReference="319" causality="output" variability="continuous" description="Payload position X (ground frame)">
+    <!-- 90 --><ScalarVariable name="payload.x" valueReference="319" causality="output" variability="continuous" description="Payload position X (ground frame)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 89 --><ScalarVariable name="payload.y" valueReference="320" causality="output" variability="continuous" description="Payload position Y (ground frame)">
+    <!-- 91 --><ScalarVariable name="payload.y" valueReference="320" causality="output" variability="continuous" description="Payload position Y (ground frame)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 90 --><ScalarVariable name="payload.z" valueReference="321" causality="output" variability="continuous" description="Payload position Z (ground frame)">
+    <!-- 92 --><ScalarVariable name="payload.z" valueReference="321" causality="output" variability="continuous" description="Payload position Z (ground frame)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 91 --><ScalarVariable name="cable.tension" valueReference="322" causality="output" variability="continuous" description="Cable tension">
+    <!-- 93 --><ScalarVariable name="cable.tension" valueReference="322" causality="output" variability="continuous" description="Cable tension">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 92 --><ScalarVariable name="contact.fx" valueReference="323" causality="output" variability="continuous" description="Force of trolley and cable on the beam, X">
+    <!-- 94 --><ScalarVariable name="contact.fx" valueReference="323" causality="output" variability="continuous" description="Force of trolley and cable on the beam, X">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 93 --><ScalarVariable name="contact.fy" valueReference="324" causality="output" variability="continuous" description="Force of trolley and cable on the beam, Y">
+    <!-- 95 --><ScalarVariable name="contact.fy" valueReference="324" causality="output" variability="continuous" description="Force of trolley and cable on the beam, Y">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 94 --><ScalarVariable name="contact.fz" valueReference="325" causality="output" variability="continuous" description="Force of trolley and cable on the beam, Z">
+    <!-- 96 --><ScalarVariable name="contact.fz" valueReference="325" causality="output" variability="continuous" description="Force of trolley and cable on the beam, Z">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 95 --><ScalarVariable name="drive.trolleyForce" valueReference="326" causality="output" variability="continuous" description="Force the trolley drive must deliver">
+    <!-- 97 --><ScalarVariable name="drive.trolleyForce" valueReference="326" causality="output" variability="continuous" description="Force the trolley drive must deliver">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 96 --><ScalarVariable name="drive.gantryForce" valueReference="327" causality="output" variability="continuous" description="Force the gantry drive must deliver">
+    <!-- 98 --><ScalarVariable name="drive.gantryForce" valueReference="327" causality="output" variability="continuous" description="Force the gantry drive must deliver">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 97 --><ScalarVariable name="drive.hoistForce" valueReference="328" causality="output" variability="continuous" description="Force the hoist must deliver">
+    <!-- 99 --><ScalarVariable name="drive.hoistForce" valueReference="328" causality="output" variability="continuous" description="Force the hoist must deliver">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 98 --><ScalarVariable name="base.Rx" valueReference="329" causality="output" variability="continuous" description="Sum of both base reactions, X">
+    <!-- 100 --><ScalarVariable name="base.Rx" valueReference="329" causality="output" variability="continuous" description="Sum of both base reactions, X">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 99 --><ScalarVariable name="base.Ry" valueReference="330" causality="output" variability="continuous" description="Sum of both base reactions, Y">
+    <!-- 101 --><ScalarVariable name="base.Ry" valueReference="330" causality="output" variability="continuous" description="Sum of both base reactions, Y">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 100 --><ScalarVariable name="base.Rz" valueReference="331" causality="output" variability="continuous" description="Sum of both base reactions, Z">
+    <!-- 102 --><ScalarVariable name="base.Rz" valueReference="331" causality="output" variability="continuous" description="Sum of both base reactions, Z">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 101 --><ScalarVariable name="max.midspanZ" valueReference="332" causality="output" variability="continuous" description="Running maximum of |midspan.z| since t = 0">
+    <!-- 103 --><ScalarVariable name="max.midspanZ" valueReference="332" causality="output" variability="continuous" description="Running maximum of |midspan.z| since t = 0">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 102 --><ScalarVariable name="max.swing" valueReference="333" causality="output" variability="continuous" description="Running maximum swing angle since t = 0">
+    <!-- 104 --><ScalarVariable name="max.swing" valueReference="333" causality="output" variability="continuous" description="Running maximum swing angle since t = 0">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 103 --><ScalarVariable name="max.tension" valueReference="334" causality="output" variability="continuous" description="Running maximum of the cable tension since t = 0">
+    <!-- 105 --><ScalarVariable name="max.tension" valueReference="334" causality="output" variability="continuous" description="Running maximum of the cable tension since t = 0">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 104 --><ScalarVariable name="max.stress" valueReference="335" causality="output" variability="continuous" description="Running maximum of |midspan.stress| since t = 0">
+    <!-- 106 --><ScalarVariable name="max.stress" valueReference="335" causality="output" variability="continuous" description="Running maximum of |midspan.stress| since t = 0">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- 105 --><ScalarVariable name="flag.slackCable" valueReference="336" causality="output" variability="discrete" description="Alarm: the cable went slack">
+    <!-- 107 --><ScalarVariable name="trolley.power" valueReference="341" causality="output" variability="continuous" description="Mechanical power the trolley drive delivers: the force along the deformed beam times the trolley's speed along it">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <!-- 108 --><ScalarVariable name="gantry.power" valueReference="342" causality="output" variability="continuous" description="Mechanical power the gantry drive delivers: drive.gantryForce times gantry.v">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <!-- 109 --><ScalarVariable name="hoist.power" valueReference="343" causality="output" variability="continuous" description="Mechanical power the hoist delivers to the cable: cable.tension times the hoisting speed (-hoist.rate), positive while hoisting up">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <!-- 110 --><ScalarVariable name="trolley.work" valueReference="344" causality="output" variability="continuous" description="Work of the trolley drive since t = 0 (trolley.power integrated over every internal step)">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 111 --><ScalarVariable name="gantry.work" valueReference="345" causality="output" variability="continuous" description="Work of the gantry drive since t = 0">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 112 --><ScalarVariable name="hoist.work" valueReference="346" causality="output" variability="continuous" description="Work of the hoist since t = 0">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 113 --><ScalarVariable name="energy.kinetic" valueReference="347" causality="output" variability="continuous" description="Kinetic energy of frame, trolley and payload in the ground frame">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 114 --><ScalarVariable name="energy.strain" valueReference="348" causality="output" variability="continuous" description="Strain energy of the frame, 1/2 q^T K q">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 115 --><ScalarVariable name="energy.potential" valueReference="349" causality="output" variability="continuous" description="Gravity potential of trolley and payload (and of the frame with options.selfWeight) relative to t = 0">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 116 --><ScalarVariable name="energy.dissipated" valueReference="350" causality="output" variability="continuous" description="Work of the Rayleigh damping since t = 0; drive work = change of kinetic + strain + potential + dissipated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 117 --><ScalarVariable name="flag.slackCable" valueReference="336" causality="output" variability="discrete" description="Alarm: the cable went slack">
       <Boolean/>
     </ScalarVariable>
-    <!-- 106 --><ScalarVariable name="flag.endStop" valueReference="337" causality="output" variability="discrete" description="Alarm: a drive reached an end stop">
+    <!-- 118 --><ScalarVariable name="flag.endStop" valueReference="337" causality="output" variability="discrete" description="Alarm: a drive reached an end stop">
       <Boolean/>
     </ScalarVariable>
-    <!-- 107 --><ScalarVariable name="flag.notConverged" valueReference="338" causality="output" variability="discrete" description="Alarm: the coupling iteration did not converge">
+    <!-- 119 --><ScalarVariable name="flag.notConverged" valueReference="338" causality="output" variability="discrete" description="Alarm: the coupling iteration did not converge">
       <Boolean/>
     </ScalarVariable>
-    <!-- 108 --><ScalarVariable name="flag.minLength" valueReference="339" causality="output" variability="discrete" description="Alarm: the cable reached hoist.minLength">
+    <!-- 120 --><ScalarVariable name="flag.minLength" valueReference="339" causality="output" variability="discrete" description="Alarm: the cable reached hoist.minLength">
       <Boolean/>
     </ScalarVariable>
-    <!-- 109 --><ScalarVariable name="flag.coarseStep" valueReference="340" causality="output" variability="discrete" description="Alarm: solver.dt exceeds a tenth of the payload's swing period">
+    <!-- 121 --><ScalarVariable name="flag.coarseStep" valueReference="340" causality="output" variability="discrete" description="Alarm: solver.dt exceeds a tenth of the payload's swing period">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="70"/>
-      <Unknown index="71"/>
       <Unknown index="72"/>
       <Unknown index="73"/>
       <Unknown index="74"/>
@@ -450,16 +490,26 @@
       <Unknown index="107"/>
       <Unknown index="108"/>
       <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="61"/>
       <Unknown index="62"/>
       <Unknown index="63"/>
       <Unknown index="64"/>
       <Unknown index="65"/>
       <Unknown index="66"/>
-      <Unknown index="70"/>
-      <Unknown index="71"/>
+      <Unknown index="67"/>
       <Unknown index="72"/>
       <Unknown index="73"/>
       <Unknown index="74"/>
@@ -498,6 +548,18 @@
       <Unknown index="107"/>
       <Unknown index="108"/>
       <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

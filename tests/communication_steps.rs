@@ -10,8 +10,8 @@ mod common;
 
 use std::sync::OnceLock;
 
-use common::{vr, Fmu, Instance, State, OK};
-use gantry_crane::fmi::{VarType, VARIABLES};
+use common::{vr, Fmu, Instance, LoadCrane, State, OK};
+use gantry_crane::fmi::{Kind, VARIABLES};
 
 /// Outputs compared between runs: displacements, angles, moment, and every force that
 /// contains accelerations.
@@ -143,10 +143,10 @@ fn set(inst: &Instance, name: &str, value: f64) {
         .iter()
         .find(|v| v.name == name)
         .unwrap_or_else(|| panic!("no variable {name}"));
-    let status = match v.ty {
-        VarType::Real => inst.set_real(&[v.vr], &[value]),
-        VarType::Integer => inst.set_integer(&[v.vr], &[value as i32]),
-        VarType::Boolean => inst.set_boolean(&[v.vr], &[value as i32]),
+    let status = match v.kind {
+        Kind::Real => inst.set_real(&[v.vr], &[value]),
+        Kind::Integer => inst.set_integer(&[v.vr], &[value as i32]),
+        Kind::Boolean => inst.set_boolean(&[v.vr], &[value as i32]),
     };
     assert_eq!(status, OK, "{name} = {value}: {:?}", inst.log.take());
 }

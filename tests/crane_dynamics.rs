@@ -6,7 +6,7 @@ mod support;
 use gantry_crane::model::parameters::{DriveProfile, MotionMode};
 use gantry_crane::model::section::{Material, Section};
 use gantry_crane::model::structures::{straight_beam, BeamSupports};
-use gantry_crane::model::{Crane, CraneParameters, CraneSnapshot};
+use gantry_crane::model::{Crane, CraneParameters, CraneState};
 use support::scenarios::{braking_mass, planar_without_gantry, run};
 
 #[test]
@@ -156,37 +156,6 @@ fn ten_times_heavier_trolley_and_payload_stay_stable_and_converge() {
 }
 
 #[test]
-fn an_explicit_cable_inertia_diverges_as_model_md_warns() {
-    // MODEL.md §7: lagging the payload's inertia as an explicit force from the last iterate
-    // (an added-mass scheme) diverges for a 400 kg payload on this frame.
-    let mut p = CraneParameters::default();
-    p.solver.explicit_payload_inertia = true;
-    let mut crane = Crane::new(&p).unwrap();
-    let mut failed = false;
-    for _ in 0..200 {
-        match crane.do_step(0.01) {
-            Ok(()) if crane.outputs().flag_not_converged => {
-                failed = true;
-                break;
-            }
-            Ok(()) => {}
-            Err(_) => {
-                failed = true;
-                break;
-            }
-        }
-    }
-    println!(
-        "explicit cable inertia: diverged by t = {:.2} s",
-        crane.time()
-    );
-    assert!(
-        failed,
-        "the lagged added-mass iteration should not converge"
-    );
-}
-
-#[test]
 fn without_gantry_motion_or_y_swing_every_y_output_is_exactly_zero() {
     // The 3D frame is symmetric about its plane: in-plane loads excite no out-of-plane DOF.
     let mut p = CraneParameters::default();
@@ -212,7 +181,7 @@ fn a_restored_snapshot_replays_bit_for_bit_also_through_bytes_and_in_another_cra
     for _ in 0..347 {
         a.do_step(0.01).unwrap();
     }
-    let snap = a.snapshot();
+    let snap = a.save_state();
     let bytes = snap.to_bytes();
     let mut original = Vec::new();
     for _ in 0..300 {
@@ -220,9 +189,9 @@ fn a_restored_snapshot_replays_bit_for_bit_also_through_bytes_and_in_another_cra
         original.push(*a.outputs());
     }
     let mut b = Crane::new(&p).unwrap();
-    b.restore(&CraneSnapshot::from_bytes(&bytes).unwrap())
+    b.restore_state(&CraneState::from_bytes(&bytes).unwrap())
         .unwrap();
-    a.restore(&snap).unwrap();
+    a.restore_state(&snap).unwrap();
     for o in &original {
         a.do_step(0.01).unwrap();
         b.do_step(0.01).unwrap();
@@ -230,15 +199,15 @@ fn a_restored_snapshot_replays_bit_for_bit_also_through_bytes_and_in_another_cra
         assert_eq!(b.outputs(), o);
     }
     // Truncated, extended or foreign blobs are errors, not crashes.
-    assert!(CraneSnapshot::from_bytes(&bytes[..bytes.len() - 3]).is_err());
+    assert!(CraneState::from_bytes(&bytes[..bytes.len() - 3]).is_err());
     let mut longer = bytes.clone();
     longer.push(0);
-    assert!(CraneSnapshot::from_bytes(&longer).is_err());
+    assert!(CraneState::from_bytes(&longer).is_err());
     let mut other = p;
     other.payload.mass = 300.0;
     let mut c = Crane::new(&other).unwrap();
     assert!(c
-        .restore(&CraneSnapshot::from_bytes(&bytes).unwrap())
+        .restore_state(&CraneState::from_bytes(&bytes).unwrap())
         .is_err());
 }
 

@@ -115,6 +115,7 @@ fn the_fmu_equals_the_in_process_model_bit_for_bit() {
             trolley_acceleration: u[0],
             gantry_acceleration: u[1],
             hoist_acceleration: u[2],
+            ..gantry_crane::model::CraneInputs::default()
         });
         crane.do_step_from(time(k), long_run::H).unwrap();
         assert_eq!(crane.outputs(), &outputs[k], "the model replays itself");

@@ -4,7 +4,7 @@
 mod common;
 
 use common::*;
-use gantry_crane::fmi::{Causality, VarType, VARIABLES};
+use gantry_crane::fmi::{Causality, Kind, VARIABLES};
 use gantry_crane::model::{Crane, CraneParameters};
 
 #[test]
@@ -92,9 +92,9 @@ fn instantiate_accepts_every_resource_location_form_and_any_name() {
         let inst = inst.unwrap_or_else(|| panic!("{uri:?}: {log:?}"));
         assert!(log.iter().all(|m| m.status == OK), "{uri:?}: {log:?}");
         assert_eq!(
-            inst.set_real(&[vr("frame.L")], &[f64::NAN]),
+            inst.set_real(&[vr("frame.L")], &[-1.0]),
             OK,
-            "parameters are checked at exit"
+            "a value the XML allows is checked at exit"
         );
         assert_eq!(inst.set_real(&[vr("frame.L")], &[12.0]), OK);
         inst.initialize();
@@ -184,12 +184,12 @@ fn parameters_read_back_the_model_defaults_and_calculated_values_match_in_init_m
         model_output_bits(&crane),
         "outputs in initialization mode"
     );
-    for ty in [VarType::Real, VarType::Integer, VarType::Boolean] {
+    for ty in [Kind::Real, Kind::Integer, Kind::Boolean] {
         let all = vrs(ty, None);
         let s = match ty {
-            VarType::Real => inst.get_real(&all).0,
-            VarType::Integer => inst.get_integer(&all).0,
-            VarType::Boolean => inst.get_boolean(&all).0,
+            Kind::Real => inst.get_real(&all).0,
+            Kind::Integer => inst.get_integer(&all).0,
+            Kind::Boolean => inst.get_boolean(&all).0,
         };
         assert_eq!(
             s, OK,
@@ -274,13 +274,66 @@ fn a_parameter_set_after_initialization_is_an_error_naming_it_and_the_instance_s
 }
 
 #[test]
-fn invalid_parameters_are_reported_at_exit_naming_the_variable_and_can_be_corrected() {
+fn values_outside_the_model_description_are_refused_at_the_set_naming_the_range() {
+    // The shell checks finiteness and the XML's min/max at the set, as for every FMU of the
+    // workspace; the refused value changes nothing.
     let fmu = Fmu::load();
-    let cases: [(&str, f64); 5] = [
-        ("payload.mass", -1.0),
+    let inst = fmu.instantiate("out of range");
+    assert_eq!(inst.enter(), OK);
+    let reals: [(&str, f64, &str); 4] = [
+        (
+            "payload.mass",
+            -1.0,
+            "payload.mass = -1 is outside its range [0, unbounded]",
+        ),
+        (
+            "trolley.mass",
+            f64::NAN,
+            "trolley.mass = NaN is not a finite number",
+        ),
+        (
+            "material.E",
+            f64::INFINITY,
+            "material.E = inf is not a finite number",
+        ),
+        (
+            "solver.rhoInf",
+            1.5,
+            "solver.rhoInf = 1.5 is outside its range [0, 1]",
+        ),
+    ];
+    for (name, bad, message) in reals {
+        let before = inst.get_real(&[vr(name)]);
+        assert_eq!(inst.set_real(&[vr(name)], &[bad]), ERROR, "{name}");
+        inst.expect_error(&[message]);
+        assert_eq!(inst.get_real(&[vr(name)]), before, "{name} unchanged");
+    }
+    assert_eq!(inst.set_integer(&[vr("frame.nTop")], &[0]), ERROR);
+    inst.expect_error(&["frame.nTop = 0 is outside its range [1, 10000]"]);
+    assert_eq!(inst.set_integer(&[vr("trolley.mode")], &[4]), ERROR);
+    inst.expect_error(&["trolley.mode = 4 is outside its range [0, 3] (Trolley motion mode"]);
+    assert_eq!(inst.set_integer(&[vr("frame.nLeg")], &[-3]), ERROR);
+    inst.expect_error(&["frame.nLeg", "-3"]);
+    // All or nothing: a good value beside a refused one is not taken either.
+    assert_eq!(
+        inst.set_real(&[vr("payload.mass"), vr("solver.rhoInf")], &[100.0, 2.0]),
+        ERROR
+    );
+    inst.expect_error(&["solver.rhoInf"]);
+    assert_eq!(inst.get_real(&[vr("payload.mass")]), (OK, vec![400.0]));
+    assert_eq!(inst.exit(), OK);
+    assert_eq!(inst.do_step(0.0, 0.01), OK);
+}
+
+#[test]
+fn invalid_parameters_are_reported_at_exit_naming_the_variable_and_can_be_corrected() {
+    // Values within the XML's range that the model refuses (what a range cannot say: a
+    // positive length, a positive step) are refused at fmi2ExitInitializationMode.
+    let fmu = Fmu::load();
+    let cases: [(&str, f64); 4] = [
         ("hoist.length0", 0.0),
-        ("trolley.mass", f64::NAN),
-        ("material.E", f64::INFINITY),
+        ("trolley.mass", 0.0),
+        ("material.E", -2e11),
         ("solver.dt", -0.01),
     ];
     for (name, bad) in cases {
@@ -289,7 +342,7 @@ fn invalid_parameters_are_reported_at_exit_naming_the_variable_and_can_be_correc
         assert_eq!(
             inst.set_real(&[vr(name)], &[bad]),
             OK,
-            "{name}: sets are checked at exit"
+            "{name}: checked at exit"
         );
         assert_eq!(inst.enter(), OK);
         assert_eq!(inst.get_real(&[vr("frame.f1")]).0, ERROR, "{name}");
@@ -307,19 +360,16 @@ fn invalid_parameters_are_reported_at_exit_naming_the_variable_and_can_be_correc
             .find(|v| v.name == name)
             .unwrap()
             .start;
-        let Some(gantry_crane::fmi::table::Start::Real(x)) = default else {
-            panic!()
-        };
+        let x = default.expect("a parameter's start");
         assert_eq!(inst.set_real(&[vr(name)], &[x]), OK);
         assert_eq!(inst.exit(), OK, "{name}: corrected in initialization mode");
     }
-    let inst = fmu.instantiate("zero elements");
-    assert_eq!(inst.set_integer(&[vr("frame.nTop")], &[0]), OK);
+    let inst = fmu.instantiate("too many elements in the frame");
+    assert_eq!(inst.set_integer(&[vr("frame.nTop")], &[9000]), OK);
+    assert_eq!(inst.set_integer(&[vr("frame.nLeg")], &[1000]), OK);
     assert_eq!(inst.enter(), OK);
     assert_eq!(inst.exit(), ERROR);
-    inst.expect_error(&["frame.nTop"]);
-    assert_eq!(inst.set_integer(&[vr("frame.nLeg")], &[-3]), ERROR);
-    inst.expect_error(&["frame.nLeg", "-3"]);
+    inst.expect_error(&["frame.nTop + 2 frame.nLeg = 11000"]);
 }
 
 #[test]
@@ -328,10 +378,14 @@ fn out_of_range_mode_codes_are_refused_naming_the_variable_and_the_codes() {
     let inst = fmu.instantiate("modes");
     assert_eq!(inst.enter(), OK);
     for (name, code, allowed) in [
-        ("trolley.mode", 4, "3 (input)"),
-        ("gantry.mode", -1, "0 (none)"),
-        ("payload.model", 2, "1 (linear)"),
-        ("hoist.mode", 7, "1 (input)"),
+        (
+            "trolley.mode",
+            4,
+            "[0, 3] (Trolley motion mode: 0 none, 1 trapezoid, 2 constant",
+        ),
+        ("gantry.mode", -1, "0 none"),
+        ("payload.model", 2, "1 linear"),
+        ("hoist.mode", 7, "1 input"),
     ] {
         let (_, before) = inst.get_integer(&[vr(name)]);
         assert_eq!(inst.set_integer(&[vr(name)], &[code]), ERROR);
@@ -517,10 +571,10 @@ fn every_variable_is_readable_in_every_state_after_initialization() {
     inst.initialize();
     assert_eq!(inst.do_step(0.0, 0.01), OK);
     for v in &VARIABLES {
-        let s = match v.ty {
-            VarType::Real => inst.get_real(&[v.vr]).0,
-            VarType::Integer => inst.get_integer(&[v.vr]).0,
-            VarType::Boolean => inst.get_boolean(&[v.vr]).0,
+        let s = match v.kind {
+            Kind::Real => inst.get_real(&[v.vr]).0,
+            Kind::Integer => inst.get_integer(&[v.vr]).0,
+            Kind::Boolean => inst.get_boolean(&[v.vr]).0,
         };
         assert_eq!(s, OK, "{}", v.name);
         if v.causality == Causality::Parameter {

@@ -237,9 +237,10 @@ fn absurd_sizes_are_errors_naming_the_limit_and_the_instance_can_be_corrected() 
         "frame.nTop + 2 frame.nLeg = 11000",
         "at most 10000 elements",
     ]);
-    assert_eq!(inst.set_integer(&[top, leg], &[2_000_000_000, 20]), OK);
-    assert_eq!(inst.exit(), ERROR);
-    inst.expect_error(&["frame.nTop = 2000000000", "from 1 to 10000"]);
+    // Beyond the XML's max the set itself is refused, and changes nothing.
+    assert_eq!(inst.set_integer(&[top, leg], &[2_000_000_000, 20]), ERROR);
+    inst.expect_error(&["frame.nTop = 2000000000", "[1, 10000]"]);
+    assert_eq!(inst.get_integer(&[top, leg]), (OK, vec![9_000, 1_000]));
     assert_eq!(inst.set_integer(&[top, leg], &[30, 20]), OK);
     assert_eq!(inst.set_real(&[vr("solver.dt")], &[1e-7]), OK);
     assert_eq!(inst.exit(), ERROR);

@@ -8,7 +8,7 @@ mod support;
 
 use common::*;
 use gantry_crane::fmi::bindings::{binding, Binding, Value};
-use gantry_crane::fmi::{Causality, VARIABLES};
+use gantry_crane::fmi::{Causality, Var, VARIABLES};
 use gantry_crane::model::CraneOutputs;
 use support::long_run;
 
@@ -19,7 +19,7 @@ fn model_bits(o: &CraneOutputs) -> Vec<u64> {
         .iter()
         .filter(|v| v.causality == Causality::Output)
     {
-        let Binding::Output(f) = binding(v.var) else {
+        let Binding::Output(f) = binding(Var::of(v)) else {
             unreachable!()
         };
         match f(o) {

@@ -1,14 +1,13 @@
-//! build.rs's checks of modelDescription.xml, run on the real file and on broken copies of it:
-//! each inconsistency the build must reject is rejected, with a message naming it.
+//! The build's checks of modelDescription.xml (fmi2-build, the recipe of every FMU of the
+//! workspace), run on the real file and on broken copies of it: each inconsistency the build
+//! must reject is rejected, with a message naming it.
 
-#[allow(dead_code)]
-#[path = "../build.rs"]
-mod build_script;
+use std::path::Path;
 
 const XML: &str = include_str!("../modelDescription/modelDescription.xml");
 
 fn verdict(text: &str) -> Result<(), String> {
-    build_script::parse(text).and_then(|p| build_script::check(&p))
+    fmi2_build::checked(text).map(|_| ())
 }
 
 /// The file with the first `from` replaced by `to` (which must be there).
@@ -96,20 +95,41 @@ fn a_missing_capability_flag_is_rejected() {
 }
 
 #[test]
-fn the_guid_changes_with_the_content_the_version_and_the_code() {
-    let code = build_script::build_inputs_digest();
-    let a = build_script::guid(XML, "0.1.0", &code);
-    assert_eq!(a, build_script::guid(XML, "0.1.0", &code));
-    assert_ne!(a, build_script::guid(XML, "0.1.1", &code));
-    let edited = edit("Trolley mass", "Trolley's mass");
-    assert_ne!(a, build_script::guid(&edited, "0.1.0", &code));
-    let mut other_code = code.clone();
-    other_code[0] ^= 1;
-    assert_ne!(a, build_script::guid(XML, "0.1.0", &other_code));
-    assert_eq!(a.len(), 38);
+fn a_model_name_other_than_the_identifier_and_a_broken_default_experiment_are_rejected() {
+    let broken = edit("modelName=\"GantryCrane\"", "modelName=\"Crane\"");
+    assert!(rejected(&broken).contains("modelName must be \"GantryCrane\""));
+    let broken = edit("stopTime=\"30\"", "stopTime=\"-1\"");
+    assert!(rejected(&broken).contains("DefaultExperiment"));
+    let broken = edit("stepSize=\"0.01\"", "stepSize=\"soon\"");
+    assert!(rejected(&broken).contains("stepSize = soon"));
+}
+
+#[test]
+fn the_compiled_guid_and_model_description_are_those_of_these_sources() {
+    let fmu = fmi2_build::Fmu::at(Path::new(env!("CARGO_MANIFEST_DIR"))).unwrap();
+    assert_eq!(gantry_crane::fmi::GUID, fmu.guid().unwrap());
     assert_eq!(
-        gantry_crane::fmi::GUID,
-        build_script::guid(XML, env!("CARGO_PKG_VERSION"), &code),
-        "the compiled guid is the one of these sources"
+        gantry_crane::fmi::MODEL_DESCRIPTION,
+        fmu.model_description().unwrap()
     );
+    assert!(!gantry_crane::fmi::MODEL_DESCRIPTION.contains(fmi2_build::GUID_PLACEHOLDER));
+    // Another text gives another guid.
+    let edited = edit("Trolley mass", "Trolley's mass");
+    let inputs = fmi2_build::guid::inputs_digest(&fmu.dir, &fmu.guid_inputs).unwrap();
+    assert_ne!(
+        fmi2_build::guid::guid(&edited, &fmu.version, &inputs),
+        gantry_crane::fmi::GUID
+    );
+}
+
+#[test]
+fn the_default_experiment_and_capabilities_come_from_the_file() {
+    let info = gantry_crane::fmi::INFO;
+    assert_eq!(info.model_identifier, "GantryCrane");
+    let e = info.default_experiment;
+    assert!(XML.contains(&format!(
+        "<DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"",
+        e.start, e.stop, e.step
+    )));
+    assert!(info.fmu_states && XML.contains("canGetAndSetFMUstate=\"true\""));
 }

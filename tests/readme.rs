@@ -11,7 +11,9 @@ fn readme_variable_table_matches_the_model_description() {
         .expect("README has the table's begin marker")
         + begin.len();
     let stop = readme.find(end).expect("README has the table's end marker");
-    let expected = gantry_crane::fmi::table::markdown_table();
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let fmu = fmi2_build::Fmu::at(root).unwrap();
+    let expected = fmi2_build::documentation::markdown_table(&fmu.description);
     assert!(
         readme[start..stop] == expected,
         "README.md's variable table is out of date; replace it with the output of \

@@ -93,7 +93,7 @@ fn a_step_needing_more_than_10_million_internal_steps_is_refused_before_stepping
     let mut p = CraneParameters::default();
     p.solver.dt = 1e-3;
     let mut crane = Crane::new(&p).unwrap();
-    let before = crane.snapshot();
+    let before = crane.save_state();
     let steps_before = crane.statistics().internal_steps;
     // 1e4 s in steps of 1e-3 s is exactly the limit; a hair more is refused.
     for h in [10_000.5, 1e9, 1e300] {
@@ -112,7 +112,7 @@ fn a_step_needing_more_than_10_million_internal_steps_is_refused_before_stepping
             steps_before,
             "no step taken"
         );
-        assert_eq!(crane.snapshot(), before, "state untouched");
+        assert_eq!(crane.save_state(), before, "state untouched");
     }
 }
 

@@ -1,4 +1,4 @@
-//! CraneDriveController: an FMI 2.0 Co-Simulation FMU of the gantry crane's drives, meant to
+//! The drives of the gantry crane, free of FMI: the model of CraneDriveController.fmu, meant to
 //! run in the loop with GantryCrane.fmu (its `trolley.mode = 3`, `gantry.mode = 3`,
 //! `hoist.mode = 1` inputs). Per axis (trolley, gantry, hoist): a trapezoidal move profile, a
 //! PI speed controller with acceleration feed-forward and load compensation, and a
@@ -6,55 +6,248 @@
 //! input shaper (ZV or ZVD on the pendulum frequency sqrt(g / r), its impulses placed in the
 //! pendulum's phase while the hoist changes r: [`shaper`]).
 //!
-//! The FMI plumbing is the workspace's `fmi2` crate: [`Controller`] implements its
-//! [`fmi2::shell::Model`]; the crate `controller/fmu` invokes `fmi2::export_fmi2!` on it and
-//! is the cdylib that goes into the FMU (this library has no exported symbols, so that the
-//! packaging tool can link it beside GantryCrane). The variables are one table ([`variables::VARIABLES`]); the model description is
-//! generated from it ([`model_description`]).
+//! The model is plain Rust: a [`Controller`] with public [`Parameters`] and [`Inputs`], set
+//! before [`Controller::initialize`] and between [`Controller::do_step`]s, and its outputs
+//! read with [`Controller::axis_outputs`], [`Controller::shaper_period`] and
+//! [`Controller::shaper_duration`]. Errors are `String`s that name the variable at fault.
+//!
+//! The FMU's variables are declared once, in the FMU crate's model description
+//! (`fmu/modelDescription/modelDescription.xml`). This crate reads from it only what the
+//! model needs to know of them ([`variables`]: names for its messages, start values for its
+//! defaults, bounds for its checks); it has no FMI dependency. The crate `controller/fmu`
+//! generates the variable table from the same file, binds every variable to a field or
+//! output of this crate (an exhaustive match) and is the cdylib that goes into the FMU.
+
+#![forbid(unsafe_code)]
 
 pub mod axis;
 pub mod shaper;
-pub mod variables;
 
-use fmi2::shell::{Info, Model, Unit, Value, Variable};
+/// The FMU's variables as the model sees them: `names::`, `start::`, `min::` and `max::`,
+/// generated from `fmu/modelDescription/modelDescription.xml` (the one list of the
+/// variables), so the model spells no name, default or range of its own.
+pub mod variables {
+    include!(concat!(env!("OUT_DIR"), "/constants.rs"));
+}
 
 use axis::{AxisParameters, AxisState, Measured, Profile};
 use shaper::{PhaseClock, Shaper, ShaperKind, Taps};
+use variables::{max, min, names, start};
 
-/// This build's guid (build.rs: a hash of the sources and the variable table).
-pub const GUID: &str = env!("CONTROLLER_GUID");
-
-/// The model description of this build.
-pub fn model_description() -> String {
-    fmi2::model_description::<Controller>()
+/// One of the three drive axes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Axis {
+    /// Along the top beam (the crane's X, `trolley.*`).
+    Trolley,
+    /// Along the rails (the crane's Y, `gantry.*`).
+    Gantry,
+    /// Along the cable (the cable length r, + lowering, `hoist.*`).
+    Hoist,
 }
 
-const AXES: [&str; 3] = ["trolley", "gantry", "hoist"];
-/// The hoist's index in the axis arrays; its measured position is `hoist.length`.
-const HOIST: usize = 2;
+impl Axis {
+    /// Every axis, in the order of the controller's arrays.
+    pub const ALL: [Axis; 3] = [Axis::Trolley, Axis::Gantry, Axis::Hoist];
+}
 
-/// The controller: parameters, inputs and state of the three axes.
+/// The controller's parameters (the FMU's fixed parameters), set before
+/// [`Controller::initialize`], which designs the shaper from them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Parameters {
+    /// Gravity, for the pendulum frequency sqrt(g / r) (`g`) \[m/s2\].
+    pub g: f64,
+    /// The input shaper's code (`shaper.type`): 0 none, 1 ZV, 2 ZVD ([`ShaperKind`]); an
+    /// unknown code is refused at [`Controller::initialize`].
+    pub shaper_type: i32,
+    /// The damping ratio the shaper is designed for (`shaper.damping`).
+    pub shaper_damping: f64,
+    /// Whether the shaper's impulses are placed in the pendulum's phase along the hoist's
+    /// reference length (`shaper.tracking` = 1); `false` keeps the delays of the length at
+    /// initialization.
+    pub shaper_tracking: bool,
+    /// The controller's internal step (`controller.dt`) \[s\]: each step is split into
+    /// equal steps no longer than this.
+    pub dt: f64,
+    /// The trolley's axis (`trolley.*`; no load filter: the cable's pull as it is).
+    pub trolley: AxisParameters,
+    /// The gantry's axis (`gantry.*`; no load filter).
+    pub gantry: AxisParameters,
+    /// The hoist's axis along the cable (`hoist.*`; its mass is the payload's, its load
+    /// filtered by `hoist.tauLoad`).
+    pub hoist: AxisParameters,
+}
+
+impl Default for Parameters {
+    /// The model description's start values.
+    fn default() -> Self {
+        Self {
+            g: start::G,
+            shaper_type: start::SHAPER_TYPE,
+            shaper_damping: start::SHAPER_DAMPING,
+            shaper_tracking: start::SHAPER_TRACKING != 0,
+            dt: start::CONTROLLER_DT,
+            trolley: AxisParameters {
+                profile: Profile {
+                    distance: start::TROLLEY_DISTANCE,
+                    vmax: start::TROLLEY_VMAX,
+                    amax: start::TROLLEY_AMAX,
+                    t_start: start::TROLLEY_T_START,
+                },
+                mass: start::TROLLEY_MASS,
+                kp: start::TROLLEY_KP,
+                ki: start::TROLLEY_KI,
+                kpos: start::TROLLEY_KPOS,
+                tau: start::TROLLEY_TAU,
+                force_max: start::TROLLEY_FORCE_MAX,
+                load_tau: 0.0,
+            },
+            gantry: AxisParameters {
+                profile: Profile {
+                    distance: start::GANTRY_DISTANCE,
+                    vmax: start::GANTRY_VMAX,
+                    amax: start::GANTRY_AMAX,
+                    t_start: start::GANTRY_T_START,
+                },
+                mass: start::GANTRY_MASS,
+                kp: start::GANTRY_KP,
+                ki: start::GANTRY_KI,
+                kpos: start::GANTRY_KPOS,
+                tau: start::GANTRY_TAU,
+                force_max: start::GANTRY_FORCE_MAX,
+                load_tau: 0.0,
+            },
+            hoist: AxisParameters {
+                profile: Profile {
+                    distance: start::HOIST_DISTANCE,
+                    vmax: start::HOIST_VMAX,
+                    amax: start::HOIST_AMAX,
+                    t_start: start::HOIST_T_START,
+                },
+                mass: start::HOIST_MASS,
+                kp: start::HOIST_KP,
+                ki: start::HOIST_KI,
+                kpos: start::HOIST_KPOS,
+                tau: start::HOIST_TAU,
+                force_max: start::HOIST_FORCE_MAX,
+                load_tau: start::HOIST_TAU_LOAD,
+            },
+        }
+    }
+}
+
+impl Parameters {
+    /// The parameters of `axis`.
+    pub fn axis(&self, axis: Axis) -> &AxisParameters {
+        match axis {
+            Axis::Trolley => &self.trolley,
+            Axis::Gantry => &self.gantry,
+            Axis::Hoist => &self.hoist,
+        }
+    }
+}
+
+/// What the crane reports (the FMU's inputs), held over each step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inputs {
+    /// The trolley's position (`trolley.sMeasured`) \[m\].
+    pub trolley_position: f64,
+    /// The trolley's speed (`trolley.vMeasured`) \[m/s\].
+    pub trolley_speed: f64,
+    /// The gantry's position (`gantry.sMeasured`) \[m\].
+    pub gantry_position: f64,
+    /// The gantry's speed (`gantry.vMeasured`) \[m/s\].
+    pub gantry_speed: f64,
+    /// The cable length, the hoist axis's position, + lowering (`hoist.length`) \[m\]; the
+    /// shaper is designed at its value at [`Controller::initialize`].
+    pub hoist_length: f64,
+    /// The cable length's rate (`hoist.vMeasured`) \[m/s\].
+    pub hoist_rate: f64,
+    /// The cable length's acceleration (`hoist.aMeasured`) \[m/s2\].
+    pub hoist_acceleration: f64,
+    /// The cable tension F (`cable.tension`) \[N\].
+    pub cable_tension: f64,
+    /// The swing angle towards +X (`payload.thetaX`) \[rad\].
+    pub theta_x: f64,
+    /// The swing angle towards +Y (`payload.thetaY`) \[rad\].
+    pub theta_y: f64,
+}
+
+impl Default for Inputs {
+    /// The model description's start values.
+    fn default() -> Self {
+        Self {
+            trolley_position: start::TROLLEY_S_MEASURED,
+            trolley_speed: start::TROLLEY_V_MEASURED,
+            gantry_position: start::GANTRY_S_MEASURED,
+            gantry_speed: start::GANTRY_V_MEASURED,
+            hoist_length: start::HOIST_LENGTH,
+            hoist_rate: start::HOIST_V_MEASURED,
+            hoist_acceleration: start::HOIST_A_MEASURED,
+            cable_tension: start::CABLE_TENSION,
+            theta_x: start::PAYLOAD_THETA_X,
+            theta_y: start::PAYLOAD_THETA_Y,
+        }
+    }
+}
+
+impl Inputs {
+    /// The measured position of `axis` (the cable length for the hoist) \[m\].
+    pub fn position(&self, axis: Axis) -> f64 {
+        match axis {
+            Axis::Trolley => self.trolley_position,
+            Axis::Gantry => self.gantry_position,
+            Axis::Hoist => self.hoist_length,
+        }
+    }
+
+    /// The measured speed of `axis` \[m/s\].
+    pub fn speed(&self, axis: Axis) -> f64 {
+        match axis {
+            Axis::Trolley => self.trolley_speed,
+            Axis::Gantry => self.gantry_speed,
+            Axis::Hoist => self.hoist_rate,
+        }
+    }
+}
+
+/// The outputs of one axis (`trolley.*`, `gantry.*`, `hoist.*`). The hoist reports its
+/// forces as the rope's pull (positive holding the payload, the crane's `drive.hoistForce`),
+/// the opposite of its +r (lowering) axis direction.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AxisOutputs {
+    /// The acceleration command to the crane, `(F - F_load) / m` (`accelerationCmd`) \[m/s2\].
+    pub acceleration_command: f64,
+    /// The drive force after the lag and the limit (`driveForce`) \[N\].
+    pub drive_force: f64,
+    /// The load on the drive over the last step (`loadForce`) \[N\].
+    pub load_force: f64,
+    /// The force the speed controller demands, before the limit (`forceDemand`) \[N\].
+    pub force_demand: f64,
+    /// The shaped position reference: start position + shaped profile (`sReference`) \[m\].
+    pub position_reference: f64,
+    /// The shaped speed reference (`vReference`) \[m/s\].
+    pub speed_reference: f64,
+    /// The speed profile before shaping (`vProfile`) \[m/s\].
+    pub speed_profile: f64,
+    /// Whether the force limit binds (`limited`).
+    pub limited: bool,
+}
+
+/// The controller: parameters, inputs and the state of the three axes.
 #[derive(Clone, Debug)]
 pub struct Controller {
-    g: f64,
-    shaper_code: i32,
-    shaper_damping: f64,
-    /// `shaper.tracking`: 1 places the impulses in the pendulum's phase along the hoist's
-    /// reference length, 0 keeps the delays of the length at initialization.
-    shaper_tracking: i32,
-    dt: f64,
-    axes: [AxisParameters; 3],
-    measured: [Measured; 3],
+    /// Set before [`initialize`](Self::initialize).
+    pub parameters: Parameters,
+    /// Set before each [`do_step`](Self::do_step) (and before
+    /// [`initialize`](Self::initialize): the cable length the shaper is designed at).
+    pub inputs: Inputs,
+    /// Per axis, in the order of [`Axis::ALL`].
     states: [AxisState; 3],
-    /// Cable tension, swing angles, the hoist's acceleration (inputs).
-    tension: f64,
-    theta: [f64; 2],
-    hoist_acceleration: f64,
-    /// The shaper designed at fmi2ExitInitializationMode (before: at the current inputs).
+    /// The shaper designed at initialization (before: at the current inputs).
     shaper: Option<Shaper>,
     /// The pendulum's phase along the hoist's move (tracking and a hoist move only).
     clock: Option<PhaseClock>,
-    /// The cable length the shaper was designed at (fmi2ExitInitializationMode).
+    /// The cable length the shaper was designed at (initialization).
     design_length: Option<f64>,
     /// Whether the axes' start positions have been taken from the inputs (at the first step,
     /// when every master has set them).
@@ -62,82 +255,186 @@ pub struct Controller {
     time: f64,
 }
 
+impl Default for Controller {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
 impl Controller {
-    fn start(name: &str) -> f64 {
-        let v = variables::VARIABLES
-            .iter()
-            .find(|v| v.name == name)
-            .unwrap_or_else(|| panic!("no variable {name}"));
-        v.start
-            .unwrap_or_else(|| panic!("{name} has no start value"))
+    /// The controller with every parameter and input at its start value, not initialized.
+    pub fn new() -> Self {
+        Self {
+            parameters: Parameters::default(),
+            inputs: Inputs::default(),
+            states: [AxisState::default(); 3],
+            shaper: None,
+            clock: None,
+            design_length: None,
+            started: false,
+            time: 0.0,
+        }
     }
 
-    fn axis_start(axis: &str) -> AxisParameters {
-        let s = |field: &str| Self::start(&format!("{axis}.{field}"));
-        AxisParameters {
-            profile: Profile {
-                distance: s("distance"),
-                vmax: s("vmax"),
-                amax: s("amax"),
-                t_start: s("tStart"),
-            },
-            mass: s("mass"),
-            kp: s("kp"),
-            ki: s("ki"),
-            kpos: s("kpos"),
-            tau: s("tau"),
-            force_max: s("forceMax"),
-            // Only the hoist filters its load (trolley and gantry: the cable's pull as it is).
-            load_tau: if axis == "hoist" { s("tauLoad") } else { 0.0 },
+    /// Checks the parameters together, designs the shaper at the current cable length and
+    /// starts at t = 0; an error names the variable and its allowed range. (The range of
+    /// each single variable is its own: the FMU checks it when the variable is set.)
+    pub fn initialize(&mut self) -> Result<(), String> {
+        let shaper = self.design_shaper()?;
+        self.clock = self.design_clock()?;
+        self.design_length = Some(self.inputs.hoist_length);
+        self.states = [AxisState::default(); 3];
+        self.started = false;
+        self.shaper = Some(shaper);
+        self.time = 0.0;
+        Ok(())
+    }
+
+    /// Advances by `h` > 0 with the inputs held, in equal internal steps no longer than
+    /// `controller.dt`.
+    pub fn do_step(&mut self, h: f64) -> Result<(), String> {
+        let shaper = self.shaper.ok_or("the controller is not initialized")?;
+        let n = (h / self.parameters.dt - 1e-9).ceil().max(1.0);
+        if n > 1e8 {
+            return Err(format!(
+                "communicationStepSize = {h} needs more than 1e8 internal steps of {} = {}",
+                names::CONTROLLER_DT,
+                self.parameters.dt
+            ));
+        }
+        let n = n as usize;
+        let dt = h / n as f64;
+        let [trolley, gantry] = self.cable_loads();
+        let loads = [trolley, gantry, self.hoist_load()];
+        let measured = Axis::ALL.map(|axis| Measured {
+            position: self.inputs.position(axis),
+            speed: self.inputs.speed(axis),
+            load: loads[axis as usize],
+        });
+        if !self.started {
+            // The axes start from where they are, their drives holding the load they find
+            // (a hoist takes the payload's weight before its brake opens).
+            for (state, measured) in self.states.iter_mut().zip(&measured) {
+                state.origin = measured.position;
+                state.force = measured.load;
+                state.load = measured.load;
+            }
+            self.started = true;
+        }
+        let t0 = self.time;
+        for i in 0..n {
+            let t_end = t0 + i as f64 * dt + dt;
+            let taps = self.taps(&shaper, t_end);
+            for axis in Axis::ALL {
+                let taps = if axis == Axis::Hoist {
+                    Taps::identity(t_end)
+                } else {
+                    taps
+                };
+                let k = axis as usize;
+                self.parameters.axis(axis).step(
+                    &mut self.states[k],
+                    taps.as_slice(),
+                    &measured[k],
+                    dt,
+                );
+            }
+        }
+        self.time = t0 + h;
+        Ok(())
+    }
+
+    /// Time since [`initialize`](Self::initialize) \[s\].
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// The outputs of `axis` now.
+    pub fn axis_outputs(&self, axis: Axis) -> AxisOutputs {
+        let p = self.parameters.axis(axis);
+        let s = &self.states[axis as usize];
+        let origin = if self.started {
+            s.origin
+        } else {
+            self.inputs.position(axis)
+        };
+        let taps = self.axis_taps(axis, &self.shaper_now(), self.time);
+        let (position_reference, speed_reference, _) = p.reference(taps.as_slice(), origin);
+        // The hoist reports its forces as the rope's pull, against its +r axis.
+        let sign = if axis == Axis::Hoist { -1.0 } else { 1.0 };
+        AxisOutputs {
+            acceleration_command: p.acceleration_command(s),
+            drive_force: sign * s.force,
+            load_force: sign * s.load,
+            force_demand: sign * s.demand,
+            position_reference,
+            speed_reference,
+            speed_profile: p.profile.at(self.time).1,
+            limited: p.limited(s.demand),
+        }
+    }
+
+    /// The pendulum period 2 pi / omega_d the shaper works with now (`shaper.period`) \[s\].
+    pub fn shaper_period(&self) -> f64 {
+        2.0 * std::f64::consts::PI / self.omega_d(self.time)
+    }
+
+    /// The delay the shaper adds to a move now, its last impulse's (`shaper.duration`) \[s\].
+    pub fn shaper_duration(&self) -> f64 {
+        let shaper = self.shaper_now();
+        match &self.clock {
+            Some(clock) => {
+                let taps = clock.taps(&shaper, self.time);
+                let last = taps.as_slice().last().expect("at least one tap");
+                self.time - last.time
+            }
+            None => shaper.duration(),
         }
     }
 
     /// The shaper for the current parameters and cable length.
     pub fn design_shaper(&self) -> Result<Shaper, String> {
-        let kind = ShaperKind::from_code(self.shaper_code).ok_or_else(|| {
+        let p = &self.parameters;
+        let kind = ShaperKind::from_code(p.shaper_type).ok_or_else(|| {
             format!(
-                "shaper.type = {} is not a shaper code (0 none, 1 ZV, 2 ZVD)",
-                self.shaper_code
+                "{} = {} is not a shaper code (0 none, 1 ZV, 2 ZVD)",
+                names::SHAPER_TYPE,
+                p.shaper_type
             )
         })?;
-        let r = self.hoist_length();
+        let r = self.inputs.hoist_length;
         if r.is_nan() || r <= 0.0 {
             return Err(format!(
-                "hoist.length = {r} must be positive (the pendulum length)"
+                "{} = {r} must be positive (the pendulum length)",
+                names::HOIST_LENGTH
             ));
         }
-        let omega = (self.g / r).sqrt();
-        Ok(Shaper::new(kind, omega, self.shaper_damping))
-    }
-
-    /// The measured cable length (`hoist.length`).
-    fn hoist_length(&self) -> f64 {
-        self.measured[HOIST].position
+        let omega = (p.g / r).sqrt();
+        Ok(Shaper::new(kind, omega, p.shaper_damping))
     }
 
     /// Checks the hoist's move against the cable length it starts from and makes the phase
     /// clock of the tracking shaper.
     pub fn design_clock(&self) -> Result<Option<PhaseClock>, String> {
-        let r0 = self.hoist_length();
-        let profile = self.axes[HOIST].profile;
-        let lowest = variables::VARIABLES
-            .iter()
-            .find(|v| v.name == "hoist.length")
-            .and_then(|v| v.min)
-            .expect("hoist.length has a minimum");
+        let p = &self.parameters;
+        let r0 = self.inputs.hoist_length;
+        let profile = p.hoist.profile;
+        let lowest = min::HOIST_LENGTH;
         if r0 + profile.distance < lowest {
+            let (distance, length) = (names::HOIST_DISTANCE, names::HOIST_LENGTH);
             return Err(format!(
-                "hoist.distance = {} would take the cable from hoist.length = {r0} m to {} m: \
-                 it must leave at least {lowest} m (hoist.distance in [{}, 1000])",
+                "{distance} = {} would take the cable from {length} = {r0} m to {} m: \
+                 it must leave at least {lowest} m ({distance} in [{}, {}])",
                 profile.distance,
                 r0 + profile.distance,
-                lowest - r0
+                lowest - r0,
+                max::HOIST_DISTANCE
             ));
         }
-        if self.shaper_tracking == 0 {
+        if !p.shaper_tracking {
             return Ok(None);
         }
-        Ok(PhaseClock::new(self.g, self.shaper_damping, r0, profile))
+        Ok(PhaseClock::new(p.g, p.shaper_damping, r0, profile))
     }
 
     fn shaper_now(&self) -> Shaper {
@@ -154,9 +451,9 @@ impl Controller {
         }
     }
 
-    /// The taps of axis `k` at `t`: the hoist's own move is not shaped.
-    fn axis_taps(&self, k: usize, shaper: &Shaper, t: f64) -> Taps {
-        if k == HOIST {
+    /// The taps of `axis` at `t`: the hoist's own move is not shaped.
+    fn axis_taps(&self, axis: Axis, shaper: &Shaper, t: f64) -> Taps {
+        if axis == Axis::Hoist {
             Taps::identity(t)
         } else {
             self.taps(shaper, t)
@@ -168,8 +465,9 @@ impl Controller {
         match &self.clock {
             Some(clock) => clock.omega(t).0,
             None => {
-                let r = self.design_length.unwrap_or_else(|| self.hoist_length());
-                (self.g / r).sqrt() * (1.0 - self.shaper_damping * self.shaper_damping).sqrt()
+                let p = &self.parameters;
+                let r = self.design_length.unwrap_or(self.inputs.hoist_length);
+                (p.g / r).sqrt() * (1.0 - p.shaper_damping * p.shaper_damping).sqrt()
             }
         }
     }
@@ -178,9 +476,10 @@ impl Controller {
     /// the cable direction e from the reported swing angles
     /// (`theta_X = atan2(e_X, -e_Z)`, `theta_Y = atan2(e_Y, -e_Z)`).
     pub fn cable_loads(&self) -> [f64; 2] {
-        let (tx, ty) = (self.theta[0].tan(), self.theta[1].tan());
+        let i = &self.inputs;
+        let (tx, ty) = (i.theta_x.tan(), i.theta_y.tan());
         let norm = (1.0 + tx * tx + ty * ty).sqrt();
-        [-self.tension * tx / norm, -self.tension * ty / norm]
+        [-i.cable_tension * tx / norm, -i.cable_tension * ty / norm]
     }
 
     /// The hoist's load, the payload's pull along the cable in the +r (lowering) direction
@@ -189,260 +488,7 @@ impl Controller {
     /// axes' loads act against the direction of travel, the hoist's is `-W`; the axis filters
     /// it (`hoist.tauLoad`).
     pub fn hoist_load(&self) -> f64 {
-        -(self.tension + self.axes[HOIST].mass * self.hoist_acceleration)
-    }
-
-    /// Axis index and field of an axis variable's name (`hoist.length` is the hoist's
-    /// `sMeasured`).
-    fn axis_field(name: &str) -> Option<(usize, &str)> {
-        if name == "hoist.length" {
-            return Some((HOIST, "sMeasured"));
-        }
-        let (axis, field) = name.split_once('.')?;
-        Some((AXES.iter().position(|a| *a == axis)?, field))
-    }
-}
-
-impl Model for Controller {
-    const INFO: Info = Info {
-        model_name: "CraneDriveController",
-        model_identifier: "CraneDriveController",
-        description: "Drives of a gantry crane: per axis a move profile, an input shaper \
-            (ZV / ZVD on sqrt(g / r)), PI speed control with load compensation, a first-order \
-            drive lag and a force limit; acceleration commands out for GantryCrane.fmu",
-        guid: GUID,
-        generation_tool: "crane-drive-controller (fmi2 crate)",
-        default_experiment: (0.0, 30.0, 0.01),
-    };
-    const VARIABLES: &'static [Variable] = &variables::VARIABLES;
-    const UNITS: &'static [Unit] = &[
-        Unit {
-            name: "m",
-            base: "m=\"1\"",
-        },
-        Unit {
-            name: "s",
-            base: "s=\"1\"",
-        },
-        Unit {
-            name: "kg",
-            base: "kg=\"1\"",
-        },
-        Unit {
-            name: "N",
-            base: "kg=\"1\" m=\"1\" s=\"-2\"",
-        },
-        Unit {
-            name: "m/s",
-            base: "m=\"1\" s=\"-1\"",
-        },
-        Unit {
-            name: "m/s2",
-            base: "m=\"1\" s=\"-2\"",
-        },
-        Unit {
-            name: "1/s",
-            base: "s=\"-1\"",
-        },
-        Unit {
-            name: "1/s2",
-            base: "s=\"-2\"",
-        },
-        Unit {
-            name: "rad",
-            base: "rad=\"1\"",
-        },
-    ];
-
-    fn new() -> Self {
-        Self {
-            g: Self::start("g"),
-            shaper_code: Self::start("shaper.type") as i32,
-            shaper_damping: Self::start("shaper.damping"),
-            shaper_tracking: Self::start("shaper.tracking") as i32,
-            dt: Self::start("controller.dt"),
-            axes: AXES.map(Self::axis_start),
-            measured: [
-                Measured::default(),
-                Measured::default(),
-                Measured {
-                    position: Self::start("hoist.length"),
-                    ..Measured::default()
-                },
-            ],
-            states: [AxisState::default(); 3],
-            tension: Self::start("cable.tension"),
-            theta: [Self::start("payload.thetaX"), Self::start("payload.thetaY")],
-            hoist_acceleration: Self::start("hoist.aMeasured"),
-            shaper: None,
-            clock: None,
-            design_length: None,
-            started: false,
-            time: 0.0,
-        }
-    }
-
-    fn get(&self, v: &Variable) -> Value {
-        let real = Value::Real;
-        match v.name {
-            "g" => return real(self.g),
-            "shaper.type" => return Value::Integer(self.shaper_code),
-            "shaper.damping" => return real(self.shaper_damping),
-            "shaper.tracking" => return Value::Integer(self.shaper_tracking),
-            "controller.dt" => return real(self.dt),
-            "cable.tension" => return real(self.tension),
-            "payload.thetaX" => return real(self.theta[0]),
-            "payload.thetaY" => return real(self.theta[1]),
-            "hoist.aMeasured" => return real(self.hoist_acceleration),
-            "shaper.period" => {
-                return real(2.0 * std::f64::consts::PI / self.omega_d(self.time));
-            }
-            "shaper.duration" => {
-                let shaper = self.shaper_now();
-                return real(match &self.clock {
-                    Some(clock) => {
-                        let taps = clock.taps(&shaper, self.time);
-                        let last = taps.as_slice().last().expect("at least one tap");
-                        self.time - last.time
-                    }
-                    None => shaper.duration(),
-                });
-            }
-            _ => {}
-        }
-        let (k, field) = Self::axis_field(v.name).expect("every variable is bound");
-        let (p, m, s) = (&self.axes[k], &self.measured[k], &self.states[k]);
-        let origin = if self.started { s.origin } else { m.position };
-        let reference = || {
-            let taps = self.axis_taps(k, &self.shaper_now(), self.time);
-            p.reference(taps.as_slice(), origin)
-        };
-        // The hoist reports its forces as the rope's pull (positive holding the payload,
-        // the crane's drive.hoistForce), the opposite of its +r (lowering) axis direction.
-        let sign = if k == HOIST { -1.0 } else { 1.0 };
-        match field {
-            "distance" => real(p.profile.distance),
-            "vmax" => real(p.profile.vmax),
-            "amax" => real(p.profile.amax),
-            "tStart" => real(p.profile.t_start),
-            "mass" => real(p.mass),
-            "kp" => real(p.kp),
-            "ki" => real(p.ki),
-            "kpos" => real(p.kpos),
-            "tau" => real(p.tau),
-            "forceMax" => real(p.force_max),
-            "tauLoad" => real(p.load_tau),
-            "sMeasured" => real(m.position),
-            "vMeasured" => real(m.speed),
-            "accelerationCmd" => real(p.acceleration_command(s)),
-            "driveForce" => real(sign * s.force),
-            "loadForce" => real(sign * s.load),
-            "forceDemand" => real(sign * s.demand),
-            "sReference" => real(reference().0),
-            "vReference" => real(reference().1),
-            "vProfile" => real(p.profile.at(self.time).1),
-            "limited" => Value::Boolean(p.limited(s.demand)),
-            other => unreachable!("unbound variable field {other}"),
-        }
-    }
-
-    fn set(&mut self, v: &Variable, value: Value) -> Result<(), String> {
-        let x = value.number();
-        match v.name {
-            "g" => self.g = x,
-            "shaper.type" => self.shaper_code = x as i32,
-            "shaper.damping" => self.shaper_damping = x,
-            "shaper.tracking" => self.shaper_tracking = x as i32,
-            "controller.dt" => self.dt = x,
-            "hoist.aMeasured" => self.hoist_acceleration = x,
-            "cable.tension" => self.tension = x,
-            "payload.thetaX" => self.theta[0] = x,
-            "payload.thetaY" => self.theta[1] = x,
-            name => {
-                let (k, field) =
-                    Self::axis_field(name).ok_or_else(|| format!("{name} cannot be set"))?;
-                let (p, m) = (&mut self.axes[k], &mut self.measured[k]);
-                let slot = match field {
-                    "distance" => &mut p.profile.distance,
-                    "vmax" => &mut p.profile.vmax,
-                    "amax" => &mut p.profile.amax,
-                    "tStart" => &mut p.profile.t_start,
-                    "mass" => &mut p.mass,
-                    "kp" => &mut p.kp,
-                    "ki" => &mut p.ki,
-                    "kpos" => &mut p.kpos,
-                    "tau" => &mut p.tau,
-                    "forceMax" => &mut p.force_max,
-                    "tauLoad" => &mut p.load_tau,
-                    "sMeasured" => &mut m.position,
-                    "vMeasured" => &mut m.speed,
-                    _ => return Err(format!("{name} cannot be set")),
-                };
-                *slot = x;
-            }
-        }
-        debug_assert_eq!(v.kind, value.kind());
-        Ok(())
-    }
-
-    fn initialize(&mut self) -> Result<(), String> {
-        // Ranges of single variables are checked at the set; what is left is the design.
-        let shaper = self.design_shaper()?;
-        self.clock = self.design_clock()?;
-        self.design_length = Some(self.hoist_length());
-        self.states = [AxisState::default(); 3];
-        self.started = false;
-        self.shaper = Some(shaper);
-        self.time = 0.0;
-        Ok(())
-    }
-
-    fn do_step(&mut self, h: f64) -> Result<(), String> {
-        let shaper = self.shaper.ok_or("the controller is not initialized")?;
-        let n = (h / self.dt - 1e-9).ceil().max(1.0);
-        if n > 1e8 {
-            return Err(format!(
-                "communicationStepSize = {h} needs more than 1e8 internal steps of \
-                 controller.dt = {}",
-                self.dt
-            ));
-        }
-        let n = n as usize;
-        let dt = h / n as f64;
-        let [trolley, gantry] = self.cable_loads();
-        let loads = [trolley, gantry, self.hoist_load()];
-        for (m, load) in self.measured.iter_mut().zip(loads) {
-            m.load = load;
-        }
-        if !self.started {
-            // The axes start from where they are, their drives holding the load they find
-            // (a hoist takes the payload's weight before its brake opens).
-            for (state, measured) in self.states.iter_mut().zip(&self.measured) {
-                state.origin = measured.position;
-                state.force = measured.load;
-                state.load = measured.load;
-            }
-            self.started = true;
-        }
-        let t0 = self.time;
-        for i in 0..n {
-            let t_end = t0 + i as f64 * dt + dt;
-            let taps = self.taps(&shaper, t_end);
-            for k in 0..3 {
-                let taps = if k == HOIST {
-                    Taps::identity(t_end)
-                } else {
-                    taps
-                };
-                self.axes[k].step(&mut self.states[k], taps.as_slice(), &self.measured[k], dt);
-            }
-        }
-        self.time = t0 + h;
-        Ok(())
-    }
-
-    fn time(&self) -> f64 {
-        self.time
+        -(self.inputs.cable_tension + self.parameters.hoist.mass * self.inputs.hoist_acceleration)
     }
 }
 
@@ -451,68 +497,36 @@ mod tests {
     use super::*;
 
     #[test]
-    fn every_variable_is_bound_and_starts_at_its_start_value() {
-        let c = Controller::new();
-        for v in &variables::VARIABLES {
-            let got = c.get(v);
-            assert_eq!(got.kind(), v.kind, "{}", v.name);
-            if let Some(start) = v.start {
-                assert_eq!(got.number(), start, "{}", v.name);
-                let mut d = c.clone();
-                d.set(v, Value::of(v.kind, start)).expect(v.name);
-                assert_eq!(d.get(v), got, "{}", v.name);
-            }
-        }
+    fn the_start_values_make_a_valid_design() {
+        let mut c = Controller::new();
+        assert_eq!(
+            c.do_step(0.01).unwrap_err(),
+            "the controller is not initialized"
+        );
+        c.initialize().unwrap();
+        assert_eq!(c.shaper, Some(c.design_shaper().unwrap()));
+        // Tracking is on, but the hoist does not move: constant delays, no clock.
+        assert!(c.parameters.shaper_tracking && c.clock.is_none());
+        c.do_step(0.01).unwrap();
+        assert!((c.time() - 0.01).abs() < 1e-15);
     }
 
     #[test]
-    fn the_table_is_consistent() {
-        use fmi2::shell::{Causality, Kind};
-        let vars = &variables::VARIABLES;
-        for (i, a) in vars.iter().enumerate() {
-            for b in &vars[i + 1..] {
-                assert_ne!(a.vr, b.vr, "{} {}", a.name, b.name);
-                assert_ne!(a.name, b.name);
-            }
-            let settable = matches!(a.causality, Causality::Parameter | Causality::Input);
-            assert_eq!(a.start.is_some(), settable, "{}", a.name);
-            if let (Some(s), Some(lo)) = (a.start, a.min) {
-                assert!(s >= lo, "{}", a.name);
-            }
-            if let (Some(s), Some(hi)) = (a.start, a.max) {
-                assert!(s <= hi, "{}", a.name);
-            }
-            if let Some(u) = a.unit {
-                assert!(Controller::UNITS.iter().any(|d| d.name == u), "{u}");
-            }
-            assert!(a.kind != Kind::Integer || a.start.is_none_or(|s| s.fract() == 0.0));
-        }
-    }
-
-    #[test]
-    fn the_model_description_carries_the_guid_and_every_variable() {
-        let xml = model_description();
-        assert!(xml.contains(&format!("guid=\"{GUID}\"")));
-        assert!(xml.contains("modelIdentifier=\"CraneDriveController\""));
-        for v in &variables::VARIABLES {
-            assert!(xml.contains(&format!("name=\"{}\" valueReference=\"{}\"", v.name, v.vr)));
-        }
-    }
-
-    fn var(name: &str) -> &'static Variable {
-        variables::VARIABLES
-            .iter()
-            .find(|v| v.name == name)
-            .unwrap_or_else(|| panic!("no variable {name}"))
-    }
-
-    fn set(c: &mut Controller, name: &str, x: f64) {
-        let v = var(name);
-        c.set(v, Value::of(v.kind, x)).expect(name);
-    }
-
-    fn get(c: &Controller, name: &str) -> f64 {
-        c.get(var(name)).number()
+    fn an_unknown_shaper_code_or_a_cable_length_of_zero_is_refused_naming_it() {
+        let mut c = Controller::new();
+        c.parameters.shaper_type = 3;
+        let e = c.initialize().unwrap_err();
+        assert!(
+            e.starts_with(&format!("{} = 3 ", names::SHAPER_TYPE)),
+            "{e}"
+        );
+        let mut c = Controller::new();
+        c.inputs.hoist_length = 0.0;
+        let e = c.initialize().unwrap_err();
+        assert!(
+            e.starts_with(&format!("{} = 0 ", names::HOIST_LENGTH)),
+            "{e}"
+        );
     }
 
     /// The crane's hoist as the controller sees it, the payload hanging still (no swing, a
@@ -521,41 +535,48 @@ mod tests {
     /// Returns (t, r, r', F, the controller's rope force, limited) after each step.
     fn hoist_rig(c: &mut Controller, t_end: f64) -> Vec<(f64, f64, f64, f64, f64, bool)> {
         let (m_p, g, h) = (400.0, 9.81, 0.01);
-        let (mut r, mut rd) = (get(c, "hoist.length"), 0.0);
-        set(c, "cable.tension", m_p * g);
+        let (mut r, mut rd) = (c.inputs.hoist_length, 0.0);
+        c.inputs.cable_tension = m_p * g;
         c.initialize().unwrap();
         let mut out = Vec::new();
         for k in 0..(t_end / h).round() as usize {
-            let a = get(c, "hoist.accelerationCmd");
+            let a = c.axis_outputs(Axis::Hoist).acceleration_command;
             c.do_step(h).unwrap();
             r += rd * h + 0.5 * a * h * h;
             rd += a * h;
             let tension = m_p * (g - a);
-            set(c, "hoist.length", r);
-            set(c, "hoist.vMeasured", rd);
-            set(c, "hoist.aMeasured", a);
-            set(c, "cable.tension", tension);
-            let limited = c.get(var("hoist.limited")) == Value::Boolean(true);
+            c.inputs.hoist_length = r;
+            c.inputs.hoist_rate = rd;
+            c.inputs.hoist_acceleration = a;
+            c.inputs.cable_tension = tension;
+            let hoist = c.axis_outputs(Axis::Hoist);
             out.push((
                 (k + 1) as f64 * h,
                 r,
                 rd,
                 tension,
-                get(c, "hoist.driveForce"),
-                limited,
+                hoist.drive_force,
+                hoist.limited,
             ));
         }
         out
     }
 
+    /// A hoist move of `distance` at `vmax` and `amax`.
+    fn hoist_move(distance: f64, vmax: f64, amax: f64) -> Controller {
+        let mut c = Controller::new();
+        let profile = &mut c.parameters.hoist.profile;
+        profile.distance = distance;
+        profile.vmax = vmax;
+        profile.amax = amax;
+        c
+    }
+
     #[test]
     fn the_hoist_lowers_on_its_profile_and_holds_the_payloads_weight() {
-        let mut c = Controller::new();
-        set(&mut c, "hoist.distance", 2.0);
-        set(&mut c, "hoist.vmax", 0.2);
-        set(&mut c, "hoist.amax", 0.2);
+        let mut c = hoist_move(2.0, 0.2, 0.2);
         let run = hoist_rig(&mut c, 20.0);
-        let profile = c.axes[HOIST].profile;
+        let profile = c.parameters.hoist.profile;
         for &(t, r, rd, tension, _, limited) in &run {
             let (ds, v, _) = profile.at(t);
             // The drive lag leaves the speed amax tau = 0.01 m/s behind, the PI's catching
@@ -574,8 +595,9 @@ mod tests {
         let &(_, r, rd, tension, force, _) = run.last().unwrap();
         assert!((r - 7.0).abs() < 1e-3 && rd.abs() < 1e-4, "{r} {rd}");
         assert!((tension - 3924.0).abs() < 1e-2 && (force - 3924.0).abs() < 1e-2);
-        assert!((get(&c, "hoist.loadForce") - 3924.0).abs() < 1e-9);
-        assert!((get(&c, "hoist.sReference") - 7.0).abs() < 1e-12);
+        let hoist = c.axis_outputs(Axis::Hoist);
+        assert!((hoist.load_force - 3924.0).abs() < 1e-9);
+        assert!((hoist.position_reference - 7.0).abs() < 1e-12);
     }
 
     #[test]
@@ -591,11 +613,8 @@ mod tests {
     fn a_binding_hoist_force_limit_caps_the_upward_acceleration() {
         // Hoisting up 2 m at 0.5 m/s^2 needs m_P (g + 0.5) = 4124 N; the limit leaves
         // 100 N above the weight: the payload rises at 100 N / 400 kg = 0.25 m/s^2.
-        let mut c = Controller::new();
-        set(&mut c, "hoist.distance", -2.0);
-        set(&mut c, "hoist.vmax", 0.5);
-        set(&mut c, "hoist.amax", 0.5);
-        set(&mut c, "hoist.forceMax", 4024.0);
+        let mut c = hoist_move(-2.0, 0.5, 0.5);
+        c.parameters.hoist.force_max = 4024.0;
         let run = hoist_rig(&mut c, 30.0);
         let max_force = run.iter().map(|r| r.4).fold(0.0, f64::max);
         assert!(max_force <= 4024.0 + 1e-9, "{max_force}");
@@ -609,12 +628,9 @@ mod tests {
         // position loop on the length reference (hoist.kpos) brings it to the target.
         let &(_, r, rd, _, _, _) = run.last().unwrap();
         assert!(r > 3.1 && r < 4.0 && rd.abs() < 1e-3, "{r}");
-        let mut c = Controller::new();
-        set(&mut c, "hoist.distance", -2.0);
-        set(&mut c, "hoist.vmax", 0.5);
-        set(&mut c, "hoist.amax", 0.5);
-        set(&mut c, "hoist.forceMax", 4024.0);
-        set(&mut c, "hoist.kpos", 0.5);
+        let mut c = hoist_move(-2.0, 0.5, 0.5);
+        c.parameters.hoist.force_max = 4024.0;
+        c.parameters.hoist.kpos = 0.5;
         let &(_, r, _, _, _, _) = hoist_rig(&mut c, 30.0).last().unwrap();
         assert!((r - 3.0).abs() < 1e-2, "{r}");
     }
@@ -622,10 +638,15 @@ mod tests {
     #[test]
     fn a_hoist_move_past_the_cable_length_is_refused_naming_it() {
         let mut c = Controller::new();
-        set(&mut c, "hoist.distance", -6.0);
+        c.parameters.hoist.profile.distance = -6.0;
         let e = c.initialize().unwrap_err();
+        // The bounds are the model description's: hoist.length >= 0.01 m, hoist.distance
+        // <= 1000 m.
         assert!(
-            e.contains("hoist.distance = -6") && e.contains("[-4.99, 1000]"),
+            e.contains(&format!("{} = -6 ", names::HOIST_DISTANCE))
+                && e.contains(&format!("from {} = 5 m to -1 m", names::HOIST_LENGTH))
+                && e.contains("at least 0.01 m")
+                && e.contains("[-4.99, 1000]"),
             "{e}"
         );
     }

@@ -5,6 +5,7 @@
 //! - [`logger`]: messages to the master's logger (pre-formatted, categories switched).
 //! - [`uri`]: `resourceLocation` as masters really send it.
 //! - [`states`]: the state machine as data (allowed states per function).
+//! - [`table`]: the variable table an FMU's build generates from its model description.
 //! - [`shell`] and [`export_fmi2!`]: the 34 C functions over any instance that implements
 //!   [`shell::Fmu`] (GantryCrane's, with FMU states), and such an instance for a small model
 //!   described by the [`shell::Model`] trait (the Reference-FMUs split: the model supplies
@@ -18,11 +19,9 @@
 pub mod logger;
 pub mod shell;
 pub mod states;
+pub mod table;
 pub mod types;
 pub mod uri;
-mod xml;
-
-pub use xml::model_description;
 
 /// The 34 functions of FMI 2.0 Co-Simulation (fmi2Functions.h) that every FMU exports, by
 /// their C names: what packaging checks a binary for and the tests resolve.

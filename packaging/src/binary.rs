@@ -32,7 +32,7 @@ pub fn plain() -> bool {
     std::env::var_os(PLAIN_ENV).is_some_and(|v| v == "1")
 }
 
-/// Builds the cdylibs of both FMUs and returns the directory holding them.
+/// Builds the cdylibs of the FMUs and returns the directory holding them.
 pub fn build(root: &Path, target: &Path) -> Result<PathBuf, String> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let packages = [
@@ -41,6 +41,8 @@ pub fn build(root: &Path, target: &Path) -> Result<PathBuf, String> {
         "gantry-crane",
         "-p",
         "crane-drive-controller-fmu",
+        "-p",
+        "crane-drive-train-fmu",
         "--lib",
     ];
     if plain() {

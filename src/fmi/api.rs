@@ -1,14 +1,11 @@
 //! The 34 exported functions of FMI 2.0 (25 common, 9 Co-Simulation), unprefixed, C calling
-//! convention: the shared shell's ([`fmi2::export_fmi2!`]) over this FMU's [`Instance`], which
-//! checks the pointers, contains panics, checks the allowed-state table and logs every
-//! refusal; the model's behaviour is [`Instance`]'s. Re-exported here under one path for
-//! in-process callers (tests, the fuzzing harness).
+//! convention: the shared shell's ([`fmi2::export_fmi2!`], invoked at the crate root) over this
+//! FMU's [`Instance`](super::instance::Instance), which checks the pointers, contains panics,
+//! checks the allowed-state table and logs every refusal; the model's behaviour is the
+//! instance's. Re-exported here under one path for in-process callers (tests, the fuzzing
+//! harness).
 
-use super::instance::Instance;
-
-fmi2::export_fmi2!(fmu Instance);
-
-pub use fmi2_exports::*;
+pub use crate::fmi2_exports::*;
 
 #[cfg(test)]
 mod tests {
@@ -17,6 +14,7 @@ mod tests {
     use fmi2::shell::{call_on, component};
 
     use super::*;
+    use crate::fmi::instance::Instance;
     use crate::fmi::states::{Function, Phase};
     use crate::fmi::types::*;
     use crate::fmi::GUID;

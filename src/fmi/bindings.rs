@@ -7,7 +7,7 @@
 use crate::model::parameters::{HoistMode, MotionMode, PayloadModel};
 use crate::model::{CalculatedParameters, CraneInputs, CraneOutputs, CraneParameters};
 
-use super::table::{Var, VarType, Variable};
+use super::table::{Kind, Var, Variable};
 
 /// A value of one of the FMI base types (the shared shell's).
 pub use fmi2::shell::Value;
@@ -87,6 +87,7 @@ pub fn binding(v: Var) -> Binding {
         Var::HoistLength0 => P(|p| R(&mut p.hoist.length0)),
         Var::HoistRate0 => P(|p| R(&mut p.hoist.rate0)),
         Var::HoistMinLength => P(|p| R(&mut p.hoist.min_length)),
+        Var::HoistDriveMass => P(|p| R(&mut p.hoist.drive_mass)),
         Var::OptionsPlanar => P(|p| B(&mut p.portal.planar)),
         Var::OptionsConvectiveTerms => P(|p| B(&mut p.options.convective_terms)),
         Var::OptionsGantryInertia => P(|p| B(&mut p.options.gantry_inertia)),
@@ -105,6 +106,7 @@ pub fn binding(v: Var) -> Binding {
         Var::TrolleyAccelerationIn => I(|i| &mut i.trolley_acceleration),
         Var::GantryAccelerationIn => I(|i| &mut i.gantry_acceleration),
         Var::HoistAccelerationIn => I(|i| &mut i.hoist_acceleration),
+        Var::HoistForceIn => I(|i| &mut i.hoist_force),
         Var::MidspanX => O(|o| OR(o.midspan_x)),
         Var::MidspanY => O(|o| OR(o.midspan_y)),
         Var::MidspanZ => O(|o| OR(o.midspan_z)),
@@ -140,6 +142,16 @@ pub fn binding(v: Var) -> Binding {
         Var::MaxSwing => O(|o| OR(o.max_swing)),
         Var::MaxTension => O(|o| OR(o.max_tension)),
         Var::MaxStress => O(|o| OR(o.max_stress)),
+        Var::TrolleyPower => O(|o| OR(o.trolley_power)),
+        Var::GantryPower => O(|o| OR(o.gantry_power)),
+        Var::HoistPower => O(|o| OR(o.hoist_power)),
+        Var::TrolleyWork => O(|o| OR(o.trolley_work)),
+        Var::GantryWork => O(|o| OR(o.gantry_work)),
+        Var::HoistWork => O(|o| OR(o.hoist_work)),
+        Var::EnergyKinetic => O(|o| OR(o.energy_kinetic)),
+        Var::EnergyStrain => O(|o| OR(o.energy_strain)),
+        Var::EnergyPotential => O(|o| OR(o.energy_potential)),
+        Var::EnergyDissipated => O(|o| OR(o.energy_dissipated)),
         Var::FlagSlackCable => O(|o| OB(o.flag_slack_cable)),
         Var::FlagEndStop => O(|o| OB(o.flag_end_stop)),
         Var::FlagNotConverged => O(|o| OB(o.flag_not_converged)),
@@ -162,7 +174,7 @@ impl Slot<'_> {
     }
 
     /// The FMI type the field is exposed as.
-    pub fn var_type(&self) -> VarType {
+    pub fn var_type(&self) -> Kind {
         self.value().kind()
     }
 
@@ -198,13 +210,13 @@ impl Slot<'_> {
 }
 
 /// The FMI type of a value.
-pub fn value_type(value: Value) -> VarType {
+pub fn value_type(value: Value) -> Kind {
     value.kind()
 }
 
 /// Reads parameter `var` from `params`, or `None` if `var` is not a parameter.
 pub fn parameter_value(params: &CraneParameters, var: &Variable) -> Option<Value> {
-    match binding(var.var) {
+    match binding(Var::of(var)) {
         Binding::Parameter(slot) => {
             let mut copy = *params;
             let value = slot(&mut copy).value();
@@ -216,7 +228,7 @@ pub fn parameter_value(params: &CraneParameters, var: &Variable) -> Option<Value
 
 #[cfg(test)]
 mod tests {
-    use super::super::table::{Causality, Start, VARIABLES};
+    use super::super::table::{Causality, VARIABLES};
     use super::*;
 
     #[test]
@@ -226,17 +238,17 @@ mod tests {
         let o = CraneOutputs::default();
         let mut i = CraneInputs::default();
         for v in &VARIABLES {
-            let (causality, ty) = match binding(v.var) {
+            let (causality, ty) = match binding(Var::of(v)) {
                 Binding::Parameter(f) => (Causality::Parameter, f(&mut p).var_type()),
                 Binding::Calculated(f) => (Causality::CalculatedParameter, value_type(f(&c))),
                 Binding::Input(f) => {
                     let _ = f(&mut i);
-                    (Causality::Input, VarType::Real)
+                    (Causality::Input, Kind::Real)
                 }
                 Binding::Output(f) => (Causality::Output, value_type(f(&o))),
             };
             assert_eq!(causality, v.causality, "{}", v.name);
-            assert_eq!(ty, v.ty, "{}", v.name);
+            assert_eq!(ty, v.kind, "{}", v.name);
         }
     }
 
@@ -246,7 +258,7 @@ mod tests {
         let inputs = CraneInputs::default();
         let mut checked = 0;
         for v in &VARIABLES {
-            let actual = match binding(v.var) {
+            let actual = match binding(Var::of(v)) {
                 Binding::Parameter(_) => parameter_value(&params, v).unwrap(),
                 Binding::Input(f) => Value::Real(*f(&mut inputs.clone())),
                 _ => {
@@ -254,11 +266,8 @@ mod tests {
                     continue;
                 }
             };
-            let expected = match v.start.unwrap_or_else(|| panic!("{} has no start", v.name)) {
-                Start::Real(x) => Value::Real(x),
-                Start::Integer(n) => Value::Integer(n),
-                Start::Boolean(b) => Value::Boolean(b),
-            };
+            let start = v.start.unwrap_or_else(|| panic!("{} has no start", v.name));
+            let expected = Value::of(v.kind, start);
             match (actual, expected) {
                 (Value::Real(a), Value::Real(e)) => {
                     assert_eq!(a.to_bits(), e.to_bits(), "{}: Rust {a}, XML {e}", v.name)
@@ -267,7 +276,7 @@ mod tests {
             }
             checked += 1;
         }
-        assert_eq!(checked, 63);
+        assert_eq!(checked, 65, "every parameter and input");
     }
 
     #[test]
@@ -280,22 +289,22 @@ mod tests {
             .filter(|v| v.causality == Causality::Parameter)
             .collect();
         for (k, v) in params.iter().enumerate() {
-            if let Binding::Parameter(f) = binding(v.var) {
-                let value = match v.ty {
-                    VarType::Real => Value::Real(1000.0 + k as f64),
-                    VarType::Integer => Value::Integer(match f(&mut p.clone()) {
+            if let Binding::Parameter(f) = binding(Var::of(v)) {
+                let value = match v.kind {
+                    Kind::Real => Value::Real(1000.0 + k as f64),
+                    Kind::Integer => Value::Integer(match f(&mut p.clone()) {
                         Slot::Count(_) => 1000 + k as i32,
                         _ => 0,
                     }),
-                    VarType::Boolean => Value::Boolean(true),
+                    Kind::Boolean => Value::Boolean(true),
                 };
                 f(&mut p).store(v.name, value).unwrap();
             }
         }
         for (k, v) in params.iter().enumerate() {
-            match (v.ty, parameter_value(&p, v).unwrap()) {
-                (VarType::Real, Value::Real(x)) => assert_eq!(x, 1000.0 + k as f64, "{}", v.name),
-                (VarType::Integer, Value::Integer(n)) if n != 0 => {
+            match (v.kind, parameter_value(&p, v).unwrap()) {
+                (Kind::Real, Value::Real(x)) => assert_eq!(x, 1000.0 + k as f64, "{}", v.name),
+                (Kind::Integer, Value::Integer(n)) if n != 0 => {
                     assert_eq!(n, 1000 + k as i32, "{}", v.name)
                 }
                 _ => {}

@@ -5,7 +5,7 @@
 //! - [`bindings`]: where each variable lives in the model's structs.
 //! - [`states`]: the state machine as data (allowed states per function).
 //! - [`instance`]: one instance in safe Rust (it implements `fmi2::shell::Fmu`);
-//!   [`snapshot`]: FMU states and their bytes.
+//!   [`fmu_state`]: FMU states and their bytes.
 //! - [`logger`], [`uri`]: the master's logger; `resourceLocation` parsing.
 //! - [`types`], [`states`], [`logger`] and [`uri`] are generic and live in the workspace's
 //!   `fmi2` crate, shared with the drive controller FMU; they are re-exported here.
@@ -30,22 +30,23 @@
 //! - Errors are always passed to the logger; other categories follow `loggingOn` and
 //!   fmi2SetDebugLogging.
 
-#![deny(unsafe_op_in_unsafe_fn)]
-
 pub mod api;
 pub mod bindings;
+pub mod fmu_state;
 pub mod instance;
-pub mod snapshot;
 pub mod table;
 
 pub use fmi2::{logger, states, types, uri};
 
-pub use table::{Causality, VarType, Variable, GUID, MODEL_DESCRIPTION, VARIABLES};
+pub use table::{Causality, Kind, Var, Variable, GUID, INFO, MODEL_DESCRIPTION, VARIABLES};
 
 #[cfg(test)]
 mod shared_plumbing_tests {
     #[test]
     fn the_shared_logger_knows_the_categories_of_the_model_description() {
-        assert_eq!(super::table::LOG_CATEGORIES, fmi2::logger::LOG_CATEGORIES);
+        assert_eq!(
+            super::table::INFO.log_categories,
+            fmi2::logger::LOG_CATEGORIES
+        );
     }
 }

@@ -21,8 +21,10 @@ def fmu():
     GANTRY_CRANE_FMU names another build of it instead (scripts/asan: the ASan binary)."""
     if os.environ.get("GANTRY_CRANE_FMU"):
         return os.environ["GANTRY_CRANE_FMU"]
+    # The packaging tool in the dev profile `cargo test` built its dependencies in (the FMUs'
+    # binaries it builds are release builds either way).
     done = subprocess.run(
-        ["cargo", "run", "--release", "-q", "-p", "packaging"],
+        ["cargo", "run", "-q", "-p", "packaging"],
         cwd=ROOT, check=True, stdout=subprocess.PIPE, text=True,
     )
     path = pathlib.Path(done.stdout.strip().splitlines()[-1])

@@ -40,9 +40,11 @@ def test_default_experiment_equals_the_in_process_model_and_the_low_level_api(fm
     n = int(round(stop / H))
     assert len(result) == n + 1 and result["time"][-1] == stop
 
-    # The in-process Rust model, the same step sequence, as exact bit patterns.
+    # The in-process Rust model, the same step sequence, as exact bit patterns. The dev profile
+    # that `cargo test` has built already: no optimisation level changes a bit of these results
+    # (no fast-math, no contraction), and a release build here cost 100 s of the test command.
     reference = subprocess.run(
-        ["cargo", "run", "--release", "-q", "--example", "reference_run", "--", str(stop), str(H)],
+        ["cargo", "run", "-q", "--example", "reference_run", "--", str(stop), str(H)],
         cwd=ROOT, check=True, capture_output=True, text=True, env=without_sanitizer(),
     ).stdout.splitlines()
     header = reference[0].split(",")
@@ -182,7 +184,7 @@ def test_packaging_is_reproducible(fmu):
     import hashlib
 
     before = hashlib.sha256(pathlib.Path(fmu).read_bytes()).hexdigest()
-    done = subprocess.run(["cargo", "run", "--release", "-q", "-p", "packaging"], cwd=ROOT,
+    done = subprocess.run(["cargo", "run", "-q", "-p", "packaging"], cwd=ROOT,
                           check=True, stdout=subprocess.PIPE, text=True)
     assert done.stdout.strip() == fmu
     assert hashlib.sha256(pathlib.Path(fmu).read_bytes()).hexdigest() == before

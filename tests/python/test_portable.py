@@ -34,7 +34,7 @@ SYSTEM_LIBRARIES = {
     "libstdc++.so.6", "libutil.so.1", "libnsl.so.1", "libresolv.so.2", "ld-linux-x86-64.so.2",
 }
 # Size budgets of the archives, bytes (docs/fmi.md: what they were and are).
-BUDGET = {"GantryCrane": 2_000_000, "CraneDriveController": 600_000}
+BUDGET = {"GantryCrane": 2_000_000, "CraneDriveController": 600_000, "CraneDriveTrain": 600_000}
 FMI2_FUNCTIONS = 34
 
 SHT_DYNSYM, SHT_DYNAMIC = 11, 6
@@ -126,7 +126,9 @@ def too_new(needs):
 
 def archives(fmu):
     crane = pathlib.Path(fmu)
-    return [(crane, "GantryCrane"), (crane.with_name("CraneDriveController.fmu"), "CraneDriveController")]
+    return [(crane, "GantryCrane"),
+            (crane.with_name("CraneDriveController.fmu"), "CraneDriveController"),
+            (crane.with_name("CraneDriveTrain.fmu"), "CraneDriveTrain")]
 
 
 def linux64_binary(path, identifier):
@@ -208,7 +210,7 @@ def stub_library(tmp, target, suffix, guid, functions):
 
 def package(out, *binaries):
     args = [a for b in binaries for a in ("--binary", b)]
-    return subprocess.run(["cargo", "run", "--release", "-q", "-p", "packaging", "--",
+    return subprocess.run(["cargo", "run", "-q", "-p", "packaging", "--",
                            "--out", str(out), *args], cwd=ROOT, stdout=subprocess.PIPE,
                           stderr=subprocess.PIPE, text=True)
 

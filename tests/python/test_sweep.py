@@ -305,7 +305,7 @@ def test_invalid_parameters_fail_with_the_fmu_message_and_the_study_goes_on(fmu,
     for r in rows:
         if r["payload.mass"] < 0:
             assert r["status"] == "failed" and r["attempts"] == 1
-            assert "payload.mass = -5 is invalid" in r["message"], r["message"]
+            assert "payload.mass = -5 is outside its range [0, unbounded]" in r["message"], r["message"]
             assert math.isnan(r["peak_zC"])
         else:
             assert r["status"] == "ok" and r["peak_zC"] > 0

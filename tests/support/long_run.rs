@@ -249,6 +249,7 @@ impl Signal {
             trolley_acceleration: trolley,
             gantry_acceleration: 0.0,
             hoist_acceleration: hoist,
+            ..CraneInputs::default()
         }
     }
 }
@@ -265,6 +266,7 @@ fn stop_at_rest(o: &CraneOutputs, theta_rate: f64, g: f64) -> CraneInputs {
         trolley_acceleration: trolley.clamp(-0.5, 0.5),
         gantry_acceleration: 0.0,
         hoist_acceleration: hoist.clamp(-0.3, 0.3),
+        ..CraneInputs::default()
     }
 }
 

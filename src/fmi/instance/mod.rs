@@ -5,25 +5,20 @@
 
 use std::path::PathBuf;
 
-use fmi2::shell::{Base, Fmu};
+use fmi2::shell::{check_set, lookup, Base, Experiment, Fmu};
 
-use crate::model::{Crane, CraneInputs, CraneParameters, EventLevel};
+use crate::model::parameters::HoistMode;
+use crate::model::{names, Crane, CraneInputs, CraneParameters, EventLevel};
 
-mod fmu_states;
+mod capture;
 
-use super::bindings::{binding, parameter_value, value_type, Binding, Value};
+use super::bindings::{binding, parameter_value, Binding, Value};
+use super::fmu_state::FmuState;
 use super::logger::{Category, Logger};
-use super::snapshot::FmuState;
-use super::states::Phase;
-use super::table::{variable, VarType, Variable, GUID};
+use super::table::{variable, Kind, Var, Variable, INFO};
 use super::types::{Fmi2Status, Fmi2ValueReference};
 
 pub use fmi2::shell::{Failure, Outcome};
-
-/// Relative and absolute tolerance on the communication point (masters' times differ in the
-/// last bits: fmpy subtracts, libcosim rounds to nanoseconds, Ecos accumulates).
-const TIME_REL_TOL: f64 = 1e-9;
-const TIME_ABS_TOL: f64 = 1e-9;
 
 /// An FMU instance.
 pub struct Instance {
@@ -33,8 +28,7 @@ pub struct Instance {
     pub resources: Option<PathBuf>,
     params: CraneParameters,
     inputs: CraneInputs,
-    start_time: f64,
-    stop_time: Option<f64>,
+    experiment: Experiment,
     /// The running model, from fmi2ExitInitializationMode on.
     crane: Option<Crane>,
     /// A model built on demand in initialization mode so that getters see consistent values;
@@ -43,12 +37,14 @@ pub struct Instance {
     /// Why the model could not be built from these parameters, so that a master reading every
     /// variable in initialization mode does not rebuild a failing model for each one.
     build_failure: Option<(CraneParameters, String)>,
+    /// Whether the master was told that hoist.forceIn is ignored outside hoist.mode 2 (once).
+    told_force_ignored: bool,
 }
 
 impl Fmu for Instance {
-    const MODEL_IDENTIFIER: &'static str = "GantryCrane";
-    const GUID: &'static str = GUID;
-    const FMU_STATES: bool = true;
+    const MODEL_IDENTIFIER: &'static str = INFO.model_identifier;
+    const GUID: &'static str = INFO.guid;
+    const FMU_STATES: bool = INFO.fmu_states;
     type State = FmuState;
 
     fn new(base: Base, name: &str, resources: Option<PathBuf>) -> Self {
@@ -58,11 +54,11 @@ impl Fmu for Instance {
             resources,
             params: CraneParameters::default(),
             inputs: CraneInputs::default(),
-            start_time: 0.0,
-            stop_time: None,
+            experiment: Experiment::default(),
             crane: None,
             provisional: None,
             build_failure: None,
+            told_force_ignored: false,
         }
     }
 
@@ -72,7 +68,7 @@ impl Fmu for Instance {
 
     /// The FMU's current time: start time plus the model's elapsed time.
     fn time(&self) -> f64 {
-        self.start_time + self.crane.as_ref().map_or(0.0, Crane::time)
+        self.experiment.start + self.crane.as_ref().map_or(0.0, Crane::time)
     }
 
     /// fmi2Reset: back to the freshly instantiated state, all flags and settings cleared.
@@ -80,30 +76,17 @@ impl Fmu for Instance {
     fn reset(&mut self) {
         self.params = CraneParameters::default();
         self.inputs = CraneInputs::default();
-        self.start_time = 0.0;
-        self.stop_time = None;
+        self.experiment = Experiment::default();
         self.crane = None;
         self.provisional = None;
         self.build_failure = None;
+        self.told_force_ignored = false;
     }
 
     /// fmi2SetupExperiment. The tolerance is not used: the model iterates to
     /// solver.tolerance.
     fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Outcome {
-        if !start.is_finite() {
-            return Err(Failure::error(format!(
-                "startTime = {start} is invalid: expected a finite time"
-            )));
-        }
-        if let Some(stop) = stop {
-            if !(stop.is_finite() && stop >= start) {
-                return Err(Failure::error(format!(
-                    "stopTime = {stop} is invalid: expected a finite time >= startTime = {start}"
-                )));
-            }
-        }
-        self.start_time = start;
-        self.stop_time = stop;
+        self.experiment = Experiment::new(start, stop)?;
         Ok(Fmi2Status::Ok)
     }
 
@@ -128,11 +111,11 @@ impl Fmu for Instance {
     fn get(
         &mut self,
         vrs: &[Fmi2ValueReference],
-        ty: VarType,
+        ty: Kind,
         mut write: impl FnMut(usize, Value),
     ) -> Outcome {
         for (k, &vr) in vrs.iter().enumerate() {
-            let var = Self::lookup(vr, ty)?;
+            let var = lookup(variable(vr), vr, ty)?;
             write(k, self.value(var)?);
         }
         Ok(Fmi2Status::Ok)
@@ -143,48 +126,28 @@ impl Fmu for Instance {
         let mut params = self.params;
         let mut inputs = self.inputs;
         for (&vr, value) in vrs.iter().zip(values) {
-            let var = Self::lookup(vr, value_type(value))?;
-            match binding(var.var) {
-                Binding::Parameter(slot) => {
-                    let phase = self.base.phase;
-                    if !matches!(phase, Phase::Instantiated | Phase::InitializationMode) {
-                        return Err(Failure::error(format!(
-                            "{} is a fixed parameter: it can be set only before \
-                             fmi2ExitInitializationMode (the instance is in {})",
-                            var.name,
-                            phase.name()
-                        )));
-                    }
-                    slot(&mut params)
-                        .store(var.name, value)
-                        .map_err(Failure::error)?;
-                }
-                Binding::Input(f) => {
-                    let Value::Real(x) = value else {
-                        unreachable!("inputs are Real")
-                    };
-                    if !x.is_finite() {
-                        return Err(Failure::error(format!(
-                            "{} = {x} is invalid: expected a finite number",
-                            var.name
-                        )));
-                    }
-                    *f(&mut inputs) = x;
-                }
+            let var = lookup(variable(vr), vr, value.kind())?;
+            check_set(var, value, self.base.phase)?;
+            match binding(Var::of(var)) {
+                Binding::Parameter(slot) => slot(&mut params)
+                    .store(var.name, value)
+                    .map_err(Failure::error)?,
+                Binding::Input(f) => *f(&mut inputs) = value.number(),
                 Binding::Calculated(_) | Binding::Output(_) => {
-                    return Err(Failure::error(format!(
-                        "{} cannot be set: its causality is {}",
-                        var.name,
-                        var.causality.name()
-                    )))
+                    unreachable!("check_set refuses {}", var.name)
                 }
             }
         }
         if params != self.params {
             self.provisional = None;
         }
+        let ignored =
+            inputs.hoist_force != self.inputs.hoist_force && params.hoist.mode != HoistMode::Force;
         self.params = params;
         self.inputs = inputs;
+        if ignored {
+            return Ok(self.force_ignored(inputs.hoist_force, params.hoist.mode));
+        }
         Ok(Fmi2Status::Ok)
     }
 
@@ -193,27 +156,8 @@ impl Fmu for Instance {
     /// retry (say with a smaller step) or fmi2SetFMUstate.
     fn do_step(&mut self, point: f64, h: f64) -> Outcome {
         let now = self.time();
-        if !(h.is_finite() && h > 0.0) {
-            return Err(Failure::error(format!(
-                "communicationStepSize = {h} is invalid: expected a finite step > 0 s"
-            )));
-        }
-        let tolerance = TIME_ABS_TOL + TIME_REL_TOL * now.abs();
-        let offset = (point - now).abs();
-        if offset.is_nan() || offset > tolerance {
-            return Err(Failure::error(format!(
-                "currentCommunicationPoint = {point} s does not match the FMU's time {now} s \
-                 (tolerance {tolerance:e} s)"
-            )));
-        }
-        if let Some(stop) = self.stop_time {
-            if point + h > stop + TIME_ABS_TOL + TIME_REL_TOL * stop.abs() {
-                return Err(Failure::error(format!(
-                    "a step of {h} s from t = {now} s would pass stopTime = {stop} s"
-                )));
-            }
-        }
-        let (inputs, start) = (self.inputs, self.start_time);
+        self.experiment.check_step(now, point, h)?;
+        let (inputs, start) = (self.inputs, self.experiment.start);
         let crane = self
             .crane
             .as_mut()
@@ -254,19 +198,25 @@ impl Fmu for Instance {
 }
 
 impl Instance {
-    fn lookup(vr: u32, ty: VarType) -> Outcome<&'static Variable> {
-        let var = variable(vr).ok_or_else(|| {
-            Failure::error(format!("value reference {vr} does not exist in this FMU"))
-        })?;
-        if var.ty != ty {
-            return Err(Failure::error(format!(
-                "value reference {vr} is {} ({}), not a {}",
-                var.name,
-                var.ty.name(),
-                ty.name()
-            )));
+    /// A rope force set while the hoist does not take one: kept, and an fmi2Warning (logged
+    /// once per instance, so that a master setting it every step is not flooded).
+    fn force_ignored(&mut self, force: f64, mode: HoistMode) -> Fmi2Status {
+        if !self.told_force_ignored {
+            self.told_force_ignored = true;
+            self.base.logger.log(
+                Fmi2Status::Warning,
+                Category::StatusWarning,
+                &format!(
+                    "{} = {force} is ignored while {} = {} (only mode {} drives the cable by \
+                     the rope force)",
+                    names::HOIST_FORCE_IN,
+                    names::HOIST_MODE,
+                    mode as i32,
+                    HoistMode::Force as i32
+                ),
+            );
         }
-        Ok(var)
+        Fmi2Status::Warning
     }
 
     /// The model outputs are read from: the running model, or in initialization mode a
@@ -313,7 +263,7 @@ impl Instance {
 
     /// The value of one variable.
     fn value(&mut self, var: &Variable) -> Outcome<Value> {
-        Ok(match binding(var.var) {
+        Ok(match binding(Var::of(var)) {
             Binding::Parameter(_) => parameter_value(&self.params, var).expect("a parameter"),
             Binding::Input(f) => Value::Real(*f(&mut self.inputs.clone())),
             Binding::Calculated(f) => f(self.model_for(var)?.calculated()),

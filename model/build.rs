@@ -1,0 +1,6 @@
+//! The model's names, defaults and ranges, generated from the FMU's model description (the one
+//! list of its variables) by the workspace's recipe (`fmi2-build`) into `$OUT_DIR`.
+
+fn main() {
+    fmi2_build::model_constants("../modelDescription/modelDescription.xml");
+}

@@ -1,0 +1,838 @@
+//! The coupled crane: portal frame, moving trolley, hoisted payload, drives (MODEL.md §3–§8).
+//!
+//! This is the model the FMU wraps. Build it from [`CraneParameters`], set [`CraneInputs`],
+//! advance by communication steps with [`Crane::do_step_from`] from the master's communication
+//! point (all or nothing: on an error the state is left at the last good step), read
+//! [`CraneOutputs`], save and restore a [`CraneState`].
+//!
+//! Each communication step is split into equal internal steps, cut further wherever the forcing
+//! jumps (a drive's corner, an input change, the trolley crossing a node; the rule is in
+//! [`super::step_plan`]). Per internal step the structure (generalized-α) and the payload (RK4)
+//! are iterated to convergence at the contact point, with trolley and payload inertia implicit in
+//! the structure's solve (MODEL.md §7).
+
+use crate::names;
+use std::sync::Arc;
+
+use nalgebra::{Matrix3, Vector3};
+
+use super::assembly::StructuralMatrices;
+use super::contact::{BeamLine, ContactPoint, LastContact, Travel};
+use super::coupling::{CarriageMotion, ContactDeformation, ContactLoad};
+use super::damping::Rayleigh;
+use super::error::ModelError;
+use super::frame::Frame;
+use super::modal::lowest_modes;
+use super::motion::Kinematics;
+use super::newmark::{Newmark, NewmarkParameters};
+use super::observe::ReactionWork;
+use super::outputs::{CalculatedParameters, CraneInputs, CraneOutputs, EventLevel, ModelEvent};
+use super::parameters::{CraneParameters, HoistMode};
+use super::payload::{Cable, Payload, Swing};
+use super::state::{CraneState, Forcing};
+use super::statics::solve_static;
+use super::step_plan::{internal_steps, StepEnds};
+
+/// Most internal steps one communication step may take (bounds the work of a single call).
+pub const MAX_INTERNAL_STEPS: usize = 10_000_000;
+
+/// How far (relative to 1 + |t|) a master's communication point may lie from the model's time.
+pub const TIME_TOLERANCE: f64 = 1e-9;
+
+/// The parts of the model that do not change while it runs.
+#[derive(Debug)]
+pub(super) struct Structure {
+    pub matrices: Arc<StructuralMatrices>,
+    pub line: BeamLine,
+    /// Interior node positions along the beam (where N' and N'' jump).
+    pub interior_nodes: Vec<f64>,
+    /// Free-DOF load per unit gantry acceleration, -(M r_Y) (zero with gantry inertia off).
+    pub gantry_load: Vec<f64>,
+    /// M_ff r_f + M_fr r_r: the structure's Y momentum per unit free acceleration.
+    pub gantry_momentum: Vec<f64>,
+    /// r_Y^T M r_Y: the structure's mass moved by the gantry drive.
+    pub structural_mass: f64,
+    pub self_weight: Vec<f64>,
+    /// Free and restrained Y-translation influence vectors.
+    pub r_free: Vec<f64>,
+    pub r_restrained: Vec<f64>,
+    /// The contact evaluated just behind and just ahead of mid-span (one element or two).
+    pub midspan: [ContactPoint; 2],
+}
+
+/// The crane model.
+#[derive(Debug)]
+pub struct Crane {
+    params: CraneParameters,
+    calculated: CalculatedParameters,
+    pub(super) structure: Structure,
+    newmark: Newmark,
+    pub(super) load: ContactLoad,
+    pub(super) state: CraneState,
+    /// The state before the communication step in progress, put back if the step fails.
+    backup: CraneState,
+    pub(super) reaction_work: ReactionWork,
+    pub(super) last_contact: LastContact,
+    events: Vec<ModelEvent>,
+    external: Vec<f64>,
+    cuts: Vec<f64>,
+    statistics: SolverStatistics,
+    /// Test switch: lag the payload's cable force from the last iterate instead of putting its
+    /// inertia in the implicit solve, to show why MODEL.md §7 forbids it.
+    #[cfg(test)]
+    explicit_payload_inertia: bool,
+}
+
+/// Work counters since the crane was built (diagnostics, not part of the state).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct SolverStatistics {
+    /// Internal steps taken.
+    pub internal_steps: u64,
+    /// Coupling iterations over all internal steps.
+    pub coupling_iterations: u64,
+    /// Re-equilibrations at jumps of the forcing.
+    pub equilibrations: u64,
+    /// Numeric factorisations of the effective stiffness.
+    pub factorisations: u64,
+}
+
+impl Crane {
+    /// Builds the model and its initial state from validated parameters.
+    pub fn new(params: &CraneParameters) -> Result<Self, ModelError> {
+        params.validate()?;
+        let portal = params.portal.build()?;
+        Self::on_frame(params, &portal.frame, &portal.top_beam)
+    }
+
+    /// The coupled model on another frame: the trolley travels the straight chain of elements
+    /// `beam` (a simply supported beam, say); `params.portal` then only gives the section used
+    /// for the moments and stresses at mid-span of that chain.
+    pub fn on_frame(
+        params: &CraneParameters,
+        frame: &Frame,
+        beam: &[usize],
+    ) -> Result<Self, ModelError> {
+        params.validate()?;
+        let matrices = Arc::new(StructuralMatrices::assemble(frame));
+        let count = 2.max(params.damping.modes[0]).max(params.damping.modes[1]);
+        if count > matrices.dim() {
+            return Err(ModelError::parameter(
+                names::DAMPING_MODE2,
+                count,
+                format!("a mode number up to frame.nDof = {}", matrices.dim()),
+            ));
+        }
+        let modes = lowest_modes(&matrices, count)?;
+        let d = &params.damping;
+        let damping = if d.by_frequency {
+            let w = d.frequencies.map(|f| 2.0 * std::f64::consts::PI * f);
+            Rayleigh::fit_equal(w[0], w[1], d.ratio)?
+        } else {
+            let w = d.modes.map(|m| modes.angular_frequency(m - 1));
+            Rayleigh::fit_equal(w[0], w[1], d.ratio)?
+        };
+        let method = NewmarkParameters::generalized_alpha(params.solver.rho_inf);
+        let mut newmark = Newmark::new(matrices.clone(), damping, method)?;
+        newmark.set_nominal_step(params.solver.dt);
+        let structure = Structure::new(frame, beam, matrices, params)?;
+        let gravity = Vector3::new(0.0, 0.0, -params.gravity);
+        let load = ContactLoad {
+            trolley_mass: params.trolley_mass,
+            payload: Payload {
+                mass: params.payload.mass,
+                model: params.payload.model,
+                gravity,
+            },
+            convective: params.options.convective_terms,
+        };
+        let calculated = CalculatedParameters {
+            n_dof: structure.matrices.dim(),
+            f1: modes.frequency_hz(0),
+            f2: modes.frequency_hz(1),
+            alpha_m: damping.alpha_m,
+            beta_k: damping.beta_k,
+            static_midspan_z: structure.static_midspan_deflection(params)?,
+        };
+        let state = CraneState::initial(params, &structure)?;
+        let n = structure.matrices.dim();
+        let mut crane = Self {
+            params: *params,
+            calculated,
+            structure,
+            newmark,
+            load,
+            backup: state.clone(),
+            reaction_work: ReactionWork::default(),
+            last_contact: LastContact::default(),
+            state,
+            events: Vec::new(),
+            external: vec![0.0; n],
+            // Room for the grid, breakpoint and node-crossing cuts of usual steps.
+            cuts: Vec::with_capacity(64),
+            statistics: SolverStatistics::default(),
+            #[cfg(test)]
+            explicit_payload_inertia: false,
+        };
+        let inside = 0.5 * params.solver.dt;
+        let start = crane.forcing(0.0, inside);
+        crane.equilibrate(&start);
+        crane.open_energy_account();
+        crane.check_step_resolves_swing();
+        crane.update_outputs();
+        Ok(crane)
+    }
+
+    /// The parameters the model was built with.
+    pub fn parameters(&self) -> &CraneParameters {
+        &self.params
+    }
+
+    /// Values derived from the parameters (frequencies, damping, static deflection).
+    pub fn calculated(&self) -> &CalculatedParameters {
+        &self.calculated
+    }
+
+    /// Outputs at the current time.
+    pub fn outputs(&self) -> &CraneOutputs {
+        &self.state.outputs
+    }
+
+    /// Current simulation time \[s\].
+    pub fn time(&self) -> f64 {
+        self.state.time
+    }
+
+    /// The payload's swing state (unit vector or angles, with rates).
+    pub fn swing(&self) -> super::payload::Swing {
+        self.state.swing
+    }
+
+    /// Cable length, rate and acceleration now.
+    pub fn cable(&self) -> Cable {
+        cable_of(&self.state.forcing.hoist)
+    }
+
+    /// Acceleration of the contact point (trolley) in the ground frame now.
+    pub fn contact_acceleration(&self) -> Vector3<f64> {
+        self.state.contact_acceleration
+    }
+
+    /// The drive inputs in effect.
+    pub fn inputs(&self) -> CraneInputs {
+        self.state.inputs
+    }
+
+    /// Sets the drive inputs, held constant over the next communication step.
+    pub fn set_inputs(&mut self, inputs: CraneInputs) -> Result<(), ModelError> {
+        let named = [
+            (names::TROLLEY_ACCELERATION_IN, inputs.trolley_acceleration),
+            (names::GANTRY_ACCELERATION_IN, inputs.gantry_acceleration),
+            (names::HOIST_ACCELERATION_IN, inputs.hoist_acceleration),
+            (names::HOIST_FORCE_IN, inputs.hoist_force),
+        ];
+        for (name, value) in named {
+            if !value.is_finite() {
+                return Err(ModelError::parameter(name, value, "a finite value"));
+            }
+        }
+        self.state.inputs = inputs;
+        Ok(())
+    }
+
+    /// Advances by one communication step of length `h` > 0.
+    pub fn do_step(&mut self, h: f64) -> Result<(), ModelError> {
+        self.do_step_from(self.state.time, h)
+    }
+
+    /// Advances by one communication step of length `h` > 0 from the master's communication
+    /// point `t0`, which may differ from the model's time by the master's rounding (at most
+    /// [`TIME_TOLERANCE`]): the step is [t0, t0 + h], so that masters that name the same times
+    /// up to rounding see the same cut points, and the model's time never drifts from theirs.
+    pub fn do_step_from(&mut self, t0: f64, h: f64) -> Result<(), ModelError> {
+        let now = self.state.time;
+        let tolerance = TIME_TOLERANCE * (1.0 + now.abs());
+        if (t0 - now).abs().is_nan() || (t0 - now).abs() > tolerance {
+            return Err(ModelError::parameter(
+                "communication point",
+                t0,
+                format!("the model's time {now} s within {tolerance:e} s"),
+            ));
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return Err(ModelError::parameter(
+                "communication step",
+                h,
+                "a finite value > 0",
+            ));
+        }
+        let dt = self.params.solver.dt;
+        let steps = internal_steps(h, dt);
+        if steps > MAX_INTERNAL_STEPS as f64 {
+            return Err(ModelError::parameter(
+                "communication step",
+                h,
+                format!(
+                    "at most {MAX_INTERNAL_STEPS} internal steps of solver.dt = {dt} s per step"
+                ),
+            ));
+        }
+        self.backup.clone_from(&self.state);
+        self.state.time = t0;
+        let events_before = self.events.len();
+        match self.advance(h, steps as usize) {
+            Ok(()) => Ok(()),
+            Err(e) => {
+                std::mem::swap(&mut self.state, &mut self.backup);
+                self.events.truncate(events_before);
+                Err(e)
+            }
+        }
+    }
+
+    fn advance(&mut self, h: f64, steps: usize) -> Result<(), ModelError> {
+        let (t0, t1) = (self.state.time, self.state.time + h);
+        self.state.alarms.begin_step();
+        self.plan_inputs(t0, t1);
+        self.cut_points(t0, t1);
+        let cuts = std::mem::take(&mut self.cuts);
+        let mut ta = t0;
+        let result = StepEnds::new(t0, t1, steps, &cuts).try_for_each(|tb| {
+            let r = self.internal_step(ta, tb);
+            ta = tb;
+            r
+        });
+        self.cuts = cuts;
+        result?;
+        self.state.time = t1;
+        self.check_finite()?;
+        self.report_not_converged();
+        self.check_step_resolves_swing();
+        self.state.alarms.end_step();
+        self.update_outputs();
+        Ok(())
+    }
+
+    /// Input-mode drives take their acceleration for [t0, t1]; end stops are reported once per
+    /// episode (the hoist's minimum length is reported by the internal step that reaches it).
+    fn plan_inputs(&mut self, t0: f64, t1: f64) {
+        let inputs = self.state.inputs;
+        let hoist_acceleration = if self.force_driven_hoist() {
+            // The rope force's acceleration now: the predictor each internal step corrects.
+            self.cable_acceleration_now()
+        } else {
+            inputs.hoist_acceleration
+        };
+        let s = &mut self.state;
+        let hit = s.trolley.plan(t0, t1, inputs.trolley_acceleration);
+        let held = s.trolley.held_at_limit();
+        s.gantry.plan(t0, t1, inputs.gantry_acceleration);
+        s.hoist.plan(t0, t1, hoist_acceleration);
+        if hit.is_none() && !held {
+            return;
+        }
+        s.alarms.end_stop = true;
+        if s.alarms.end_stop_reported {
+            return;
+        }
+        s.alarms.end_stop_reported = true;
+        let (time, position) = match hit {
+            Some(h) => (h.time, h.position),
+            None => (t0, s.trolley.kinematics(t0, t0).position),
+        };
+        let (lower, upper) = s.trolley.limits();
+        self.events.push(ModelEvent {
+            level: EventLevel::Warning,
+            time,
+            message: format!(
+                "the trolley reached its end stop at s = {position} m (travel limited to \
+                 {lower} m .. frame.L = {upper} m) and stopped there; it stays until the \
+                 trolley.accelerationIn points back"
+            ),
+        });
+    }
+
+    /// Where the forcing jumps inside (t0, t1), sorted: drive corners, node crossings (the
+    /// equal split is merged in by [`StepEnds`], so no step holds a vector of its internal steps).
+    fn cut_points(&mut self, t0: f64, t1: f64) {
+        let cuts = &mut self.cuts;
+        cuts.clear();
+        let s = &self.state;
+        for drive in [&s.trolley, &s.gantry, &s.hoist] {
+            cuts.extend(drive.breakpoints(t0, t1));
+        }
+        s.trolley
+            .crossings(t0, t1, &self.structure.interior_nodes, cuts);
+        cuts.sort_by(f64::total_cmp);
+    }
+
+    /// Drive kinematics and contact element at time t on the segments in force at `inside`.
+    fn forcing(&self, t: f64, inside: f64) -> Forcing {
+        let s = &self.state;
+        let trolley = s.trolley.kinematics(t, inside);
+        let mid = s.trolley.kinematics(inside, inside);
+        let travel = Travel::of_speed(mid.velocity);
+        let (element, _) = self.structure.line.locate(mid.position, travel);
+        Forcing {
+            element,
+            trolley,
+            gantry: s.gantry.kinematics(t, inside),
+            hoist: s.hoist.kinematics(t, inside),
+        }
+    }
+
+    fn free_load(&mut self, gantry_acceleration: f64) {
+        let st = &self.structure;
+        for ((f, w), g) in self
+            .external
+            .iter_mut()
+            .zip(&st.self_weight)
+            .zip(&st.gantry_load)
+        {
+            *f = w + g * gantry_acceleration;
+        }
+    }
+
+    /// Accelerations in equilibrium with the forcing just after a jump (the state's a_n^+),
+    /// with the payload keeping its absolute velocity if the contact point's speed jumped.
+    fn equilibrate(&mut self, start: &Forcing) {
+        let previous = self.state.forcing;
+        let dv = Vector3::new(
+            start.trolley.velocity - previous.trolley.velocity,
+            start.gantry.velocity - previous.gantry.velocity,
+            0.0,
+        );
+        if previous.element != usize::MAX && dv != Vector3::zeros() {
+            self.state.swing = self
+                .state
+                .swing
+                .after_support_velocity_jump(&dv, start.hoist.position);
+        }
+        let cp = self
+            .structure
+            .line
+            .contact_point_in(start.element, start.trolley.position);
+        let q = &self.state.structure;
+        let deformation = ContactDeformation {
+            slope: cp.slope.interpolate(&q.q),
+            slope_rate: cp.slope.interpolate(&q.q_d),
+            curvature: cp.curvature.interpolate(&q.q),
+        };
+        let motion = CarriageMotion {
+            trolley: start.trolley,
+            gantry: start.gantry,
+        };
+        let a_rigid = self.load.rigid_acceleration(&motion, &deformation);
+        let swing = self.state.swing;
+        let cable = cable_of(&start.hoist);
+        let inertia = self.point_inertia(&swing);
+        let force = self.point_force(&swing, &cable, &a_rigid);
+        self.free_load(start.gantry.acceleration);
+        let response = self.newmark.equilibrate_acceleration(
+            &mut self.state.structure,
+            &self.external,
+            Some((&cp.shape, &inertia, &force)),
+        );
+        self.state.contact_acceleration = a_rigid + response.acceleration;
+        self.state.contact_force = response.force;
+        self.state.forcing = *start;
+        self.statistics.equilibrations += 1;
+        self.retake_energy_rates();
+    }
+
+    /// One internal step [ta, tb] with no jump inside.
+    fn internal_step(&mut self, ta: f64, tb: f64) -> Result<(), ModelError> {
+        let (dt, mid) = (tb - ta, 0.5 * (ta + tb));
+        let start = self.forcing(ta, mid);
+        if start.jumps_from(&self.state.forcing) {
+            self.equilibrate(&start);
+        }
+        let mut end = self.forcing(tb, mid);
+        let cp = self
+            .last_contact
+            .at(&self.structure.line, start.element, end.trolley.position);
+        self.free_load(end.gantry.acceleration);
+        self.newmark
+            .prepare(&self.state.structure, dt, &self.external, Some(&cp.shape))?;
+
+        let mut hoist = *self.state.hoist.segment_at(mid);
+        let mut cable = cable_of(&end.hoist);
+        let motion = CarriageMotion {
+            trolley: end.trolley,
+            gantry: end.gantry,
+        };
+        let (a_start, swing_start) = (self.state.contact_acceleration, self.state.swing);
+        let payload = self.load.payload;
+        let (mut a_c, mut force, mut swing) = (a_start, self.state.contact_force, swing_start);
+        let slope = self.newmark.functional(&cp.slope);
+        let curvature = self.newmark.functional(&cp.curvature);
+        let deformation = |force: &Vector3<f64>| {
+            let (slope, slope_rate, _) = slope.at(force);
+            ContactDeformation {
+                slope,
+                slope_rate,
+                curvature: curvature.at(force).0,
+            }
+        };
+        let solver = self.params.solver;
+        let mut converged = solver.max_iterations == 1;
+        // A force-driven hoist: the cable's acceleration over the step is the mean of its
+        // values at the ends (second order), iterated with the contact acceleration.
+        let force_driven = self.force_driven_hoist();
+        let (rope, drum) = (self.state.inputs.hoist_force, self.params.hoist.drive_mass);
+        let r_dd_start = if force_driven {
+            payload.cable_acceleration(&swing_start, start.hoist.position, &a_start, rope, drum)
+        } else {
+            0.0
+        };
+        let mut a_hoist = hoist.acceleration;
+        for _ in 0..solver.max_iterations {
+            self.statistics.coupling_iterations += 1;
+            if force_driven {
+                self.state.hoist.plan(ta, tb, a_hoist);
+                hoist = *self.state.hoist.segment_at(mid);
+                end.hoist = self.state.hoist.kinematics(tb, mid);
+                cable = cable_of(&end.hoist);
+            }
+            if payload.is_present() {
+                swing = payload.advance(&swing_start, &hoist, ta, dt, &a_start, &a_c);
+            }
+            let guess = deformation(&force);
+            let a_rigid = self.load.rigid_acceleration(&motion, &guess);
+            let (inertia, point_force) = if self.lags_payload_inertia() {
+                // Test switch: the cable force lagged from the last iterate (added-mass scheme).
+                let lagged = self.load.payload.cable_force(&swing, &cable, &a_c);
+                let m_t = self.load.trolley_mass;
+                let trolley = m_t * (self.load.payload.gravity - a_rigid);
+                (nalgebra::Matrix3::identity() * m_t, lagged + trolley)
+            } else {
+                let inertia = self.point_inertia(&swing);
+                (inertia, self.point_force(&swing, &cable, &a_rigid))
+            };
+            let response = self.newmark.point_response(&inertia, &point_force);
+            force = response.force;
+            let a_new =
+                self.load.rigid_acceleration(&motion, &deformation(&force)) + response.acceleration;
+            let change = (a_new - a_c).norm();
+            a_c = a_new;
+            let mut hoist_change = 0.0;
+            if force_driven {
+                let r_dd_end = payload.cable_acceleration(&swing, cable.length, &a_c, rope, drum);
+                let mean = 0.5 * (r_dd_start + r_dd_end);
+                hoist_change = (mean - a_hoist).abs();
+                a_hoist = mean;
+            }
+            let scale = solver.tolerance * (a_c.norm() + self.params.gravity);
+            if change <= scale && hoist_change <= scale {
+                converged = true;
+                break;
+            }
+        }
+        self.newmark.finish(&mut self.state.structure, &force);
+        self.statistics.internal_steps += 1;
+        let s = &mut self.state;
+        s.swing = swing;
+        s.contact_acceleration = a_c;
+        s.contact_force = force;
+        s.forcing = end;
+        s.forcing.element = start.element;
+        if !converged {
+            s.alarms.not_converged = true;
+        }
+        self.book_internal_step(dt);
+        self.track_extremes(&cable);
+        Ok(())
+    }
+
+    fn check_finite(&self) -> Result<(), ModelError> {
+        let s = &self.state;
+        let q = &s.structure;
+        if !(all_finite(&q.q) && all_finite(&q.q_d) && all_finite(&q.q_dd)) {
+            return Err(ModelError::NonFinite("structural displacement".into()));
+        }
+        if !(s.contact_acceleration.iter().all(|x| x.is_finite()) && s.swing.is_finite()) {
+            return Err(ModelError::NonFinite("payload swing".into()));
+        }
+        Ok(())
+    }
+
+    /// Work done so far: internal steps, coupling iterations, re-equilibrations, factorisations.
+    pub fn statistics(&self) -> SolverStatistics {
+        SolverStatistics {
+            factorisations: self.newmark.factorisation_count() as u64,
+            ..self.statistics
+        }
+    }
+
+    /// Rayleigh damping in use.
+    pub fn damping(&self) -> Rayleigh {
+        self.newmark.damping()
+    }
+
+    /// The complete dynamic state.
+    pub fn save_state(&self) -> CraneState {
+        self.state.clone()
+    }
+
+    /// Restores a state taken from a crane with the same parameters.
+    pub fn restore_state(&mut self, state: &CraneState) -> Result<(), ModelError> {
+        state.check_compatible(&self.params, self.structure.matrices.dim())?;
+        self.state = state.clone();
+        self.update_outputs();
+        Ok(())
+    }
+
+    /// Events (warnings, notes) raised since the last call, oldest first.
+    pub fn take_events(&mut self) -> Vec<ModelEvent> {
+        std::mem::take(&mut self.events)
+    }
+
+    pub(super) fn push_event(&mut self, level: EventLevel, message: String) {
+        self.events.push(ModelEvent {
+            level,
+            time: self.state.time,
+            message,
+        });
+    }
+}
+
+/// The cable as the hoist's kinematics.
+pub(super) fn cable_of(hoist: &Kinematics) -> Cable {
+    Cable {
+        length: hoist.position,
+        rate: hoist.velocity,
+        acceleration: hoist.acceleration,
+    }
+}
+
+impl Structure {
+    fn new(
+        frame: &Frame,
+        beam: &[usize],
+        matrices: Arc<StructuralMatrices>,
+        params: &CraneParameters,
+    ) -> Result<Self, ModelError> {
+        let line = BeamLine::new(frame, beam)?;
+        let nodes = line.node_positions();
+        let interior_nodes = nodes[1..nodes.len() - 1].to_vec();
+        let unit_gantry = matrices.rigid_body_inertia_load(frame, 1, 1.0);
+        let gantry_momentum: Vec<f64> = unit_gantry.iter().map(|v| -v).collect();
+        let gantry_load = if params.options.gantry_inertia {
+            unit_gantry
+        } else {
+            vec![0.0; matrices.dim()]
+        };
+        let self_weight = if params.options.self_weight {
+            matrices.rigid_body_inertia_load(frame, 2, params.gravity)
+        } else {
+            vec![0.0; matrices.dim()]
+        };
+        let r_free = frame.translation_influence(1);
+        let r_restrained = matrices.supports.translation_influence(1);
+        let structural_mass = structural_mass(frame);
+        let half = 0.5 * line.length();
+        let midspan = [
+            line.contact_point(half, Travel::Backward),
+            line.contact_point(half, Travel::Forward),
+        ];
+        Ok(Self {
+            matrices,
+            line,
+            interior_nodes,
+            gantry_load,
+            gantry_momentum,
+            structural_mass,
+            self_weight,
+            r_free,
+            r_restrained,
+            midspan,
+        })
+    }
+
+    /// Static mid-span deflection with trolley and payload at mid-span (`static.midspanZ`).
+    fn static_midspan_deflection(&self, params: &CraneParameters) -> Result<f64, ModelError> {
+        let weight = (params.trolley_mass + params.payload.mass) * params.gravity;
+        let q =
+            self.static_deflection(0.5 * self.line.length(), &Vector3::new(0.0, 0.0, -weight))?;
+        Ok(self.midspan[1].shape.interpolate(&q)[2])
+    }
+
+    /// K q = N(s) f (+ self-weight): the deflection under a contact force f at s.
+    pub(super) fn static_deflection(
+        &self,
+        s: f64,
+        force: &Vector3<f64>,
+    ) -> Result<Vec<f64>, ModelError> {
+        let mut load = self.self_weight.clone();
+        self.line
+            .contact_point(s, Travel::Forward)
+            .shape
+            .distribute(force, &mut load);
+        Ok(solve_static(&self.matrices, &load)?.q)
+    }
+}
+
+/// Total mass of the frame (rho A l over all elements): r_Y^T M r_Y of the consistent mass.
+fn structural_mass(frame: &Frame) -> f64 {
+    frame
+        .elements
+        .iter()
+        .map(|e| e.element.material.density * e.element.section.area * e.element.length)
+        .sum()
+}
+
+/// True when no value is NaN or infinite: x * 0 is zero exactly when x is finite, and the
+/// products summed in four independent lanes vectorise (a short-circuiting search does not).
+fn all_finite(values: &[f64]) -> bool {
+    let (chunks, rest) = values.as_chunks::<4>();
+    let mut lanes = [0.0; 4];
+    for chunk in chunks {
+        for (lane, x) in lanes.iter_mut().zip(chunk) {
+            *lane += x * 0.0;
+        }
+    }
+    lanes.iter().chain(rest).all(|x| x.is_finite())
+}
+
+impl Crane {
+    /// Whether the cable length moves under the rope force (`hoist.mode = 2`).
+    pub(super) fn force_driven_hoist(&self) -> bool {
+        self.params.hoist.mode == HoistMode::Force && self.load.payload.is_present()
+    }
+
+    /// The cable tension: that of a force-driven hoist's rope (the pull plus the drum's
+    /// inertia), else what the payload's motion on the prescribed cable needs.
+    pub(super) fn hoist_tension(&self, swing: &Swing, cable: &Cable, a_c: &Vector3<f64>) -> f64 {
+        let payload = &self.load.payload;
+        match (payload.is_present(), self.force_driven_hoist()) {
+            (false, _) => 0.0,
+            (true, true) => payload.rope_tension(
+                swing,
+                cable.length,
+                a_c,
+                self.state.inputs.hoist_force,
+                self.params.hoist.drive_mass,
+            ),
+            (true, false) => payload.tension(swing, cable, a_c),
+        }
+    }
+
+    /// The force the hoist drive delivers to the rope: the pull of a force-driven hoist, else
+    /// the cable tension (`drive.hoistForce`).
+    pub(super) fn hoist_drive_force(
+        &self,
+        swing: &Swing,
+        cable: &Cable,
+        a_c: &Vector3<f64>,
+    ) -> f64 {
+        if self.force_driven_hoist() {
+            self.state.inputs.hoist_force
+        } else {
+            self.hoist_tension(swing, cable, a_c)
+        }
+    }
+
+    /// The cable's force on the trolley (see [`hoist_tension`](Self::hoist_tension)).
+    pub(super) fn cable_pull(
+        &self,
+        swing: &Swing,
+        cable: &Cable,
+        a_c: &Vector3<f64>,
+    ) -> Vector3<f64> {
+        let payload = &self.load.payload;
+        if self.force_driven_hoist() {
+            payload.cable_force_of_tension(swing, self.hoist_tension(swing, cable, a_c))
+        } else {
+            payload.cable_force(swing, cable, a_c)
+        }
+    }
+
+    /// The inertia the contact point carries in the implicit solve: the trolley's, and the
+    /// payload's along a prescribed cable, or along a force-driven one the payload and the
+    /// drum in series.
+    fn point_inertia(&self, swing: &Swing) -> Matrix3<f64> {
+        if self.force_driven_hoist() {
+            Matrix3::identity() * self.load.trolley_mass
+                + self
+                    .load
+                    .payload
+                    .rope_inertia(swing, self.params.hoist.drive_mass)
+        } else {
+            self.load.inertia(swing)
+        }
+    }
+
+    /// The force of trolley and cable on the beam, f = T + m_T (g - a_c).
+    fn point_force(&self, swing: &Swing, cable: &Cable, a_c: &Vector3<f64>) -> Vector3<f64> {
+        self.cable_pull(swing, cable, a_c)
+            + self.load.trolley_mass * (self.load.payload.gravity - a_c)
+    }
+
+    /// The cable's acceleration under the rope force now (force-driven hoist).
+    pub(super) fn cable_acceleration_now(&self) -> f64 {
+        let s = &self.state;
+        self.load.payload.cable_acceleration(
+            &s.swing,
+            s.forcing.hoist.position,
+            &s.contact_acceleration,
+            s.inputs.hoist_force,
+            self.params.hoist.drive_mass,
+        )
+    }
+
+    /// Whether the coupling lags the payload's inertia (only the divergence test sets this).
+    fn lags_payload_inertia(&self) -> bool {
+        #[cfg(test)]
+        return self.explicit_payload_inertia;
+        #[cfg(not(test))]
+        false
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{all_finite, Crane};
+    use crate::CraneParameters;
+
+    #[test]
+    fn all_finite_finds_every_non_finite_value_wherever_it_is() {
+        // In the four-lane chunks and in the remainder, and next to huge finite values
+        // (whose products with zero must not overflow into a false alarm).
+        let mut v = vec![f64::MAX; 11];
+        assert!(all_finite(&v));
+        for i in 0..v.len() {
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                let keep = v[i];
+                v[i] = bad;
+                assert!(!all_finite(&v), "{bad} at {i}");
+                v[i] = keep;
+            }
+        }
+        assert!(all_finite(&[]));
+    }
+
+    #[test]
+    fn a_lagged_cable_inertia_diverges_as_model_md_warns() {
+        // MODEL.md §7: lagging the payload's inertia as an explicit force from the last
+        // iterate (an added-mass scheme) diverges for a 400 kg payload on this frame.
+        let mut crane = Crane::new(&CraneParameters::default()).unwrap();
+        crane.explicit_payload_inertia = true;
+        let diverged = (0..200).any(|_| match crane.do_step(0.01) {
+            Ok(()) => crane.outputs().flag_not_converged,
+            Err(_) => true,
+        });
+        assert!(
+            diverged,
+            "the lagged added-mass iteration should not converge"
+        );
+    }
+
+    #[test]
+    fn the_implicit_cable_inertia_converges_where_the_lagged_one_diverges() {
+        // The control of the test above: the same run with the payload in the implicit solve.
+        let mut crane = Crane::new(&CraneParameters::default()).unwrap();
+        for _ in 0..200 {
+            crane.do_step(0.01).unwrap();
+            assert!(!crane.outputs().flag_not_converged);
+        }
+    }
+}

@@ -1,0 +1,219 @@
+//! The energy account in the ground frame (INTERFACE.md "Force-causal axes and energy"): the
+//! power each drive delivers, the kinetic, strain and potential energy, and the work of the
+//! Rayleigh damping. The work of the drives equals the change of kinetic + strain + potential
+//! energy plus the dissipated energy, up to the integration error.
+//!
+//! The powers and the dissipation rate are integrated by the trapezoidal rule over every
+//! internal step; the rates are taken again after each re-equilibration, so that no trapezoid
+//! spans a jump of the forcing. Not counted: the impulse of a jump in a drive's speed (the start
+//! of motion mode 2 at full speed, an end stop).
+
+use nalgebra::Vector3;
+
+use super::crane::{cable_of, Crane};
+use super::observe::dot;
+
+/// What the drives deliver and the damping takes, at one instant \[W\].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EnergyRates {
+    /// The trolley drive: its force along the deformed beam times the trolley's speed along it.
+    pub trolley: f64,
+    /// The gantry drive: the Y force that moves frame, trolley and payload, times gantry.v.
+    pub gantry: f64,
+    /// The hoist: the force it delivers to the rope (the cable tension, or a force-driven
+    /// hoist's pull) times the hoisting speed -r_d.
+    pub hoist: f64,
+    /// The Rayleigh damping, q_d^T C q_d.
+    pub dissipation: f64,
+}
+
+/// The frame's quadratic forms at the state's time: q_d^T M q_d, q_d^T K q_d and q^T K q
+/// (kinetic energy, the stiffness part of the damping rate, strain energy), taken in one pass
+/// after each internal step and kept with the state they belong to.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FrameForms {
+    pub velocity_mass: f64,
+    pub velocity_stiffness: f64,
+    pub displacement_stiffness: f64,
+}
+
+/// The work of the drives and of the damping since t = 0 \[J\], the rates and the frame's
+/// forms at the state's time, and the potential energy at t = 0, from which
+/// `energy.potential` is measured.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EnergyAccount {
+    pub trolley_work: f64,
+    pub gantry_work: f64,
+    pub hoist_work: f64,
+    pub dissipated: f64,
+    pub rates: EnergyRates,
+    pub forms: FrameForms,
+    pub potential_origin: f64,
+}
+
+impl EnergyAccount {
+    /// Adds one internal step of length `dt` that ends at the rates `end` (trapezoidal rule).
+    fn advance(&mut self, end: EnergyRates, dt: f64) {
+        let start = self.rates;
+        let trapezoid = |a: f64, b: f64| 0.5 * dt * (a + b);
+        self.trolley_work += trapezoid(start.trolley, end.trolley);
+        self.gantry_work += trapezoid(start.gantry, end.gantry);
+        self.hoist_work += trapezoid(start.hoist, end.hoist);
+        self.dissipated += trapezoid(start.dissipation, end.dissipation);
+        self.rates = end;
+    }
+
+    /// The work of all drives \[J\].
+    pub fn drive_work(&self) -> f64 {
+        self.trolley_work + self.gantry_work + self.hoist_work
+    }
+}
+
+/// Kinetic, strain and gravity potential energy in the ground frame \[J\] (the potential from
+/// z = 0 at the column bases, and -f_w^T q of the frame's self-weight).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EnergyLevels {
+    pub kinetic: f64,
+    pub strain: f64,
+    pub potential: f64,
+}
+
+/// The contact point's position and velocity relative to the gantry, and the beam's tangent
+/// there (unnormalised, e_X + N'^T q), at the state's time.
+pub(super) struct ContactMotion {
+    pub position: Vector3<f64>,
+    pub velocity: Vector3<f64>,
+    pub tangent: Vector3<f64>,
+}
+
+impl Crane {
+    pub(super) fn contact_motion(&self) -> ContactMotion {
+        let s = &self.state;
+        let f = s.forcing;
+        let st = &self.structure;
+        let q = &s.structure;
+        let cp = st.line.contact_point_in(
+            f.element.min(st.line.element_count() - 1),
+            f.trolley.position,
+        );
+        let along = st.line.position(1.0) - st.line.position(0.0);
+        let tangent = along + cp.slope.interpolate(&q.q);
+        ContactMotion {
+            position: st.line.position(f.trolley.position) + cp.shape.interpolate(&q.q),
+            velocity: cp.shape.interpolate(&q.q_d) + f.trolley.velocity * tangent,
+            tangent,
+        }
+    }
+
+    /// The Y force that moves the frame, the trolley and the payload with the gantry: the rate
+    /// of their Y momentum (`drive.gantryForce`).
+    pub(super) fn gantry_force(&self, cable_force: &Vector3<f64>) -> f64 {
+        let s = &self.state;
+        let st = &self.structure;
+        dot(&st.gantry_momentum, &s.structure.q_dd)
+            + st.structural_mass * s.forcing.gantry.acceleration
+            + self.load.trolley_mass * s.contact_acceleration.y
+            - cable_force.y
+    }
+
+    /// The frame's quadratic forms now (one pass over M and K).
+    fn frame_forms(&self) -> FrameForms {
+        let m = &self.structure.matrices;
+        let q = &self.state.structure;
+        let [velocity_mass, velocity_stiffness, displacement_stiffness] = m
+            .pattern
+            .quadratic_forms(&m.mass, &m.stiffness, &q.q_d, &q.q);
+        FrameForms {
+            velocity_mass,
+            velocity_stiffness,
+            displacement_stiffness,
+        }
+    }
+
+    /// The drives' powers now, and the damping's dissipation rate from the frame's forms.
+    pub(super) fn energy_rates(&self, forms: &FrameForms) -> EnergyRates {
+        let s = &self.state;
+        let f = s.forcing;
+        let cable = cable_of(&f.hoist);
+        let a_c = &s.contact_acceleration;
+        let cable_force = self.cable_pull(&s.swing, &cable, a_c);
+        let drive_force = self.hoist_drive_force(&s.swing, &cable, a_c);
+        let contact = self.contact_motion();
+        let damping = self.damping();
+        EnergyRates {
+            trolley: -f.trolley.velocity * s.contact_force.dot(&contact.tangent),
+            gantry: self.gantry_force(&cable_force) * f.gantry.velocity,
+            hoist: -drive_force * cable.rate,
+            dissipation: damping.alpha_m * forms.velocity_mass
+                + damping.beta_k * forms.velocity_stiffness,
+        }
+    }
+
+    /// Kinetic, strain and potential energy now, in the ground frame.
+    pub fn energy_levels(&self) -> EnergyLevels {
+        let s = &self.state;
+        let st = &self.structure;
+        let q = &s.structure;
+        let forms = s.energy.forms;
+        let v_g = s.forcing.gantry.velocity;
+        let frame_kinetic = 0.5 * forms.velocity_mass
+            + v_g * dot(&st.gantry_momentum, &q.q_d)
+            + 0.5 * st.structural_mass * v_g * v_g;
+        let contact = self.contact_motion();
+        let carried = Vector3::new(0.0, v_g, 0.0);
+        let cable = cable_of(&s.forcing.hoist);
+        let (m_t, m_p, g) = (
+            self.load.trolley_mass,
+            self.load.payload.mass,
+            self.parameters().gravity,
+        );
+        let payload_position = contact.position + cable.length * s.swing.direction();
+        let payload_velocity = contact.velocity + s.swing.relative_velocity(&cable);
+        // A force-driven hoist's drum turns with the rope: 1/2 m_d r_d^2.
+        let drum = if self.force_driven_hoist() {
+            0.5 * self.parameters().hoist.drive_mass * cable.rate * cable.rate
+        } else {
+            0.0
+        };
+        EnergyLevels {
+            kinetic: frame_kinetic
+                + drum
+                + 0.5 * m_t * (contact.velocity + carried).norm_squared()
+                + 0.5 * m_p * (payload_velocity + carried).norm_squared(),
+            strain: 0.5 * forms.displacement_stiffness,
+            potential: g * (m_t * contact.position.z + m_p * payload_position.z)
+                - dot(&st.self_weight, &q.q),
+        }
+    }
+
+    /// Opens the account at t = 0: the rates of the initial state, the potential's origin.
+    pub(super) fn open_energy_account(&mut self) {
+        let forms = self.frame_forms();
+        self.state.energy = EnergyAccount {
+            rates: self.energy_rates(&forms),
+            forms,
+            ..EnergyAccount::default()
+        };
+        self.state.energy.potential_origin = self.energy_levels().potential;
+    }
+
+    /// After an internal step of length `dt`: its work and dissipation.
+    pub(super) fn book_internal_step(&mut self, dt: f64) {
+        let forms = self.frame_forms();
+        let end = self.energy_rates(&forms);
+        self.state.energy.forms = forms;
+        self.state.energy.advance(end, dt);
+    }
+
+    /// After a re-equilibration (the accelerations change, the displacements and velocities
+    /// do not): the rates the next trapezoid starts from.
+    pub(super) fn retake_energy_rates(&mut self) {
+        let forms = self.state.energy.forms;
+        self.state.energy.rates = self.energy_rates(&forms);
+    }
+
+    /// The account: drive work and dissipation since t = 0.
+    pub fn energy_account(&self) -> EnergyAccount {
+        self.state.energy
+    }
+}

@@ -1,0 +1,80 @@
+//! The state at t = 0 (MODEL.md §6): the frame in static equilibrium under trolley and payload,
+//! everything at rest or at the initial swing the parameters give.
+
+use nalgebra::Vector3;
+
+use super::crane::Structure;
+use super::energy::EnergyAccount;
+use super::error::ModelError;
+use super::motion::{Drive, Kinematics};
+use super::newmark::StructuralState;
+use super::outputs::{CraneInputs, CraneOutputs};
+use super::parameters::CraneParameters;
+use super::payload::{Cable, Payload, Swing};
+use super::state::{fingerprint, Alarms, CraneState, Forcing, Maxima};
+
+/// The force the structure carries at t = 0 (MODEL.md §6): the trolley and payload weight
+/// f0 = (0, 0, -(m_T + m_P) g) for a payload hanging at rest; for an initial swing, the trolley's
+/// weight plus the cable force that holds the payload at its initial angle and rate (so the
+/// frame does not start with a sudden load it was never in equilibrium with).
+fn initial_contact_force(params: &CraneParameters, swing: &Swing) -> Vector3<f64> {
+    let p = &params.payload;
+    let g = params.gravity;
+    let hanging = p.initial_angle == [0.0; 2] && p.initial_rate == [0.0; 2];
+    if hanging || p.mass == 0.0 {
+        return Vector3::new(0.0, 0.0, -(params.trolley_mass + p.mass) * g);
+    }
+    let payload = Payload {
+        mass: p.mass,
+        model: p.model,
+        gravity: Vector3::new(0.0, 0.0, -g),
+    };
+    let cable = Cable {
+        length: params.hoist.length0,
+        rate: 0.0,
+        acceleration: 0.0,
+    };
+    payload.cable_force(swing, &cable, &Vector3::zeros())
+        + Vector3::new(0.0, 0.0, -params.trolley_mass * g)
+}
+
+impl CraneState {
+    /// The state at t = 0: static equilibrium under trolley and payload (MODEL.md §6), at rest.
+    pub(super) fn initial(
+        params: &CraneParameters,
+        structure: &Structure,
+    ) -> Result<Self, ModelError> {
+        let n = structure.matrices.dim();
+        let line_end = structure.line.length();
+        let p = &params.payload;
+        let swing = Swing::initial(p.model, p.initial_angle, p.initial_rate);
+        let mut state = StructuralState::at_rest(n);
+        if params.options.initial_equilibrium {
+            let force = initial_contact_force(params, &swing);
+            state.q = structure.static_deflection(params.trolley.start, &force)?;
+        }
+        let rest = Kinematics::default();
+        Ok(Self {
+            fingerprint: fingerprint(params),
+            time: 0.0,
+            inputs: CraneInputs::default(),
+            structure: state,
+            swing,
+            trolley: Drive::from_profile(&params.trolley, 0.0, line_end),
+            gantry: Drive::from_profile(&params.gantry, f64::NEG_INFINITY, f64::INFINITY),
+            hoist: Drive::hoist(&params.hoist),
+            contact_acceleration: Vector3::zeros(),
+            contact_force: Vector3::zeros(),
+            forcing: Forcing {
+                element: usize::MAX,
+                trolley: rest,
+                gantry: rest,
+                hoist: rest,
+            },
+            maxima: Maxima::default(),
+            alarms: Alarms::default(),
+            energy: EnergyAccount::default(),
+            outputs: CraneOutputs::default(),
+        })
+    }
+}

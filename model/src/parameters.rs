@@ -1,0 +1,557 @@
+//! Every parameter of the crane model (INTERFACE.md), with the defaults of MODEL.md and
+//! validation that names the public variable and its allowed range.
+
+use super::error::{check_finite, check_non_negative, check_positive, ModelError};
+use super::structures::PortalParameters;
+use crate::names;
+use crate::variables::{max, min, start};
+
+/// How a drive (trolley, gantry) moves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MotionMode {
+    /// At rest at the start position.
+    None = 0,
+    /// Accelerate, cruise, decelerate from start to end (the paper's Tables 1 and 2).
+    Trapezoid = 1,
+    /// At the start position with the cruise speed at t = 0, braking to rest at the end.
+    ConstantSpeedThenStop = 2,
+    /// Acceleration from the FMU input, held over each communication step.
+    Input = 3,
+}
+
+impl MotionMode {
+    /// The mode with integer code `code`, or an error naming `name` and the allowed codes.
+    pub fn from_code(name: &str, code: i32) -> Result<Self, ModelError> {
+        match code {
+            0 => Ok(MotionMode::None),
+            1 => Ok(MotionMode::Trapezoid),
+            2 => Ok(MotionMode::ConstantSpeedThenStop),
+            3 => Ok(MotionMode::Input),
+            _ => Err(ModelError::parameter(
+                name,
+                code,
+                "0 (none), 1 (trapezoid), 2 (constant speed then stop) or 3 (input)",
+            )),
+        }
+    }
+}
+
+/// Which payload equations are integrated (MODEL.md §4).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PayloadModel {
+    Nonlinear = 0,
+    Linear = 1,
+}
+
+impl PayloadModel {
+    /// The model with integer code `code` (`payload.model`).
+    pub fn from_code(code: i32) -> Result<Self, ModelError> {
+        match code {
+            0 => Ok(PayloadModel::Nonlinear),
+            1 => Ok(PayloadModel::Linear),
+            _ => Err(ModelError::parameter(
+                names::PAYLOAD_MODEL,
+                code,
+                "0 (nonlinear) or 1 (linear)",
+            )),
+        }
+    }
+}
+
+/// How the cable length is driven.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum HoistMode {
+    /// r(t) = r0 + rate0 t, stopped at the minimum length.
+    ConstantRate = 0,
+    /// r_dd from the FMU input.
+    Input = 1,
+    /// The cable length moves under the rope pull `hoist.forceIn` against the payload's
+    /// inertia and weight.
+    Force = 2,
+}
+
+impl HoistMode {
+    /// The mode with integer code `code` (`hoist.mode`).
+    pub fn from_code(code: i32) -> Result<Self, ModelError> {
+        match code {
+            0 => Ok(HoistMode::ConstantRate),
+            1 => Ok(HoistMode::Input),
+            2 => Ok(HoistMode::Force),
+            _ => Err(ModelError::parameter(
+                names::HOIST_MODE,
+                code,
+                "0 (constant rate), 1 (input) or 2 (force)",
+            )),
+        }
+    }
+}
+
+/// A drive's motion profile (positions along the beam for the trolley, the rails for the gantry).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DriveProfile {
+    pub mode: MotionMode,
+    /// Start position \[m\].
+    pub start: f64,
+    /// End position \[m\].
+    pub end: f64,
+    /// Cruise speed [m/s].
+    pub max_speed: f64,
+    /// Acceleration [m/s^2].
+    pub acceleration: f64,
+    /// Deceleration [m/s^2].
+    pub deceleration: f64,
+    /// Start time \[s\].
+    pub start_time: f64,
+}
+
+/// Rayleigh damping specification.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DampingParameters {
+    /// Damping ratio on both fitted modes (`damping.ratio`).
+    pub ratio: f64,
+    /// 1-based mode numbers (`damping.mode1`, `damping.mode2`).
+    pub modes: [usize; 2],
+    /// Fit to the frequencies below instead of two modes (`damping.byFrequency`).
+    pub by_frequency: bool,
+    /// Frequencies \[Hz\] (`damping.freq1`, `damping.freq2`).
+    pub frequencies: [f64; 2],
+}
+
+/// Model switches (`options.*`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ModelOptions {
+    pub convective_terms: bool,
+    pub gantry_inertia: bool,
+    pub self_weight: bool,
+    pub initial_equilibrium: bool,
+}
+
+/// Internal time stepping and coupling iteration (`solver.*`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SolverParameters {
+    /// Internal step dt \[s\].
+    pub dt: f64,
+    /// Coupling iterations per internal step (1 = the paper's single pass).
+    pub max_iterations: usize,
+    /// Convergence tolerance of the coupling iteration (relative).
+    pub tolerance: f64,
+    /// Spectral radius ρ∞ of the generalized-α integrator at infinite frequency (1 = Newmark's
+    /// average-acceleration rule, no numerical dissipation; below 1 the unresolved high modes
+    /// are damped out after a forcing jump instead of ringing).
+    pub rho_inf: f64,
+}
+
+/// Trolley, cable and payload.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PayloadParameters {
+    /// Payload mass m_P \[kg\]; 0 = no payload.
+    pub mass: f64,
+    pub model: PayloadModel,
+    /// Initial swing angles \[rad\] towards +X and +Y.
+    pub initial_angle: [f64; 2],
+    /// Initial swing rates [rad/s].
+    pub initial_rate: [f64; 2],
+}
+
+/// The hoist.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HoistParameters {
+    pub mode: HoistMode,
+    /// Cable length at t = 0 \[m\].
+    pub length0: f64,
+    /// Rate of the constant-rate mode [m/s].
+    pub rate0: f64,
+    /// Length at which the hoist stops \[m\].
+    pub min_length: f64,
+    /// Drum, gearbox and motor inertia reflected to the rope \[kg\] (force mode).
+    pub drive_mass: f64,
+}
+
+/// All parameters of the crane model.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CraneParameters {
+    pub portal: PortalParameters,
+    pub damping: DampingParameters,
+    /// Gravity g [m/s^2].
+    pub gravity: f64,
+    /// Trolley mass m_T \[kg\].
+    pub trolley_mass: f64,
+    pub trolley: DriveProfile,
+    pub gantry: DriveProfile,
+    pub payload: PayloadParameters,
+    pub hoist: HoistParameters,
+    pub options: ModelOptions,
+    pub solver: SolverParameters,
+}
+
+impl Default for CraneParameters {
+    /// The INTERFACE.md defaults: 3D frame, Table 1 V2 trolley, Table 2 gantry, 400 kg payload.
+    fn default() -> Self {
+        let mode = |name, code| MotionMode::from_code(name, code).expect("a mode of the XML");
+        Self {
+            portal: PortalParameters::default(),
+            damping: DampingParameters {
+                ratio: start::DAMPING_RATIO,
+                modes: [start::DAMPING_MODE1 as usize, start::DAMPING_MODE2 as usize],
+                by_frequency: start::DAMPING_BY_FREQUENCY,
+                frequencies: [start::DAMPING_FREQ1, start::DAMPING_FREQ2],
+            },
+            gravity: start::G,
+            trolley_mass: start::TROLLEY_MASS,
+            trolley: DriveProfile {
+                mode: mode(names::TROLLEY_MODE, start::TROLLEY_MODE),
+                start: start::TROLLEY_S0,
+                end: start::TROLLEY_S1,
+                max_speed: start::TROLLEY_VMAX,
+                acceleration: start::TROLLEY_ACCEL,
+                deceleration: start::TROLLEY_DECEL,
+                start_time: start::TROLLEY_T_START,
+            },
+            gantry: DriveProfile {
+                mode: mode(names::GANTRY_MODE, start::GANTRY_MODE),
+                start: start::GANTRY_Y0,
+                end: start::GANTRY_Y1,
+                max_speed: start::GANTRY_VMAX,
+                acceleration: start::GANTRY_ACCEL,
+                deceleration: start::GANTRY_DECEL,
+                start_time: start::GANTRY_T_START,
+            },
+            payload: PayloadParameters {
+                mass: start::PAYLOAD_MASS,
+                model: PayloadModel::from_code(start::PAYLOAD_MODEL).expect("a model of the XML"),
+                initial_angle: [start::PAYLOAD_THETA0_X, start::PAYLOAD_THETA0_Y],
+                initial_rate: [start::PAYLOAD_OMEGA0_X, start::PAYLOAD_OMEGA0_Y],
+            },
+            hoist: HoistParameters {
+                mode: HoistMode::from_code(start::HOIST_MODE).expect("a mode of the XML"),
+                length0: start::HOIST_LENGTH0,
+                rate0: start::HOIST_RATE0,
+                min_length: start::HOIST_MIN_LENGTH,
+                drive_mass: start::HOIST_DRIVE_MASS,
+            },
+            options: ModelOptions {
+                convective_terms: start::OPTIONS_CONVECTIVE_TERMS,
+                gantry_inertia: start::OPTIONS_GANTRY_INERTIA,
+                self_weight: start::OPTIONS_SELF_WEIGHT,
+                initial_equilibrium: start::OPTIONS_INITIAL_EQUILIBRIUM,
+            },
+            solver: SolverParameters {
+                dt: start::SOLVER_DT,
+                max_iterations: start::SOLVER_MAX_ITERATIONS as usize,
+                tolerance: start::SOLVER_TOLERANCE,
+                rho_inf: start::SOLVER_RHO_INF,
+            },
+        }
+    }
+}
+
+/// Smallest internal step accepted \[s\].
+pub const MIN_DT: f64 = 1e-6;
+
+impl DriveProfile {
+    /// Checks the profile; `prefix` is `trolley` or `gantry`, `names` the position names.
+    fn validate(&self, prefix: &str, names: [&str; 2]) -> Result<(), ModelError> {
+        check_finite(&format!("{prefix}.{}", names[0]), self.start)?;
+        check_finite(&format!("{prefix}.{}", names[1]), self.end)?;
+        check_non_negative(&format!("{prefix}.tStart"), self.start_time)?;
+        if matches!(
+            self.mode,
+            MotionMode::Trapezoid | MotionMode::ConstantSpeedThenStop
+        ) {
+            check_positive(&format!("{prefix}.vmax"), self.max_speed)?;
+            check_positive(&format!("{prefix}.decel"), self.deceleration)?;
+        }
+        if self.mode == MotionMode::Trapezoid {
+            check_positive(&format!("{prefix}.accel"), self.acceleration)?;
+        }
+        if self.mode == MotionMode::ConstantSpeedThenStop {
+            if self.start_time != 0.0 {
+                return Err(ModelError::parameter(
+                    format!("{prefix}.tStart"),
+                    self.start_time,
+                    "0 in mode 2 (constant speed then stop)",
+                ));
+            }
+            let braking = self.max_speed.powi(2) / (2.0 * self.deceleration);
+            if braking > (self.end - self.start).abs() {
+                return Err(ModelError::parameter(
+                    format!("{prefix}.decel"),
+                    self.deceleration,
+                    format!(
+                        "a deceleration whose braking distance vmax^2/(2 decel) = {braking} m \
+                         fits within |{0}.{1} - {0}.{2}| = {3} m",
+                        prefix,
+                        names[1],
+                        names[0],
+                        (self.end - self.start).abs()
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+impl CraneParameters {
+    /// Checks every parameter, naming the public variable of the first bad one.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        self.portal.validate()?;
+        let d = &self.damping;
+        check_non_negative(names::DAMPING_RATIO, d.ratio)?;
+        if d.ratio >= 1.0 {
+            return Err(ModelError::parameter(
+                names::DAMPING_RATIO,
+                d.ratio,
+                "a ratio in [0, 1)",
+            ));
+        }
+        for (name, m) in [names::DAMPING_MODE1, names::DAMPING_MODE2]
+            .iter()
+            .zip(d.modes)
+        {
+            let (lowest, highest) = (min::DAMPING_MODE1 as usize, max::DAMPING_MODE1 as usize);
+            if !(lowest..=highest).contains(&m) {
+                return Err(ModelError::parameter(
+                    *name,
+                    m,
+                    format!("a mode number from {lowest} to {highest}"),
+                ));
+            }
+        }
+        if d.modes[0] == d.modes[1] {
+            return Err(ModelError::parameter(
+                names::DAMPING_MODE2,
+                d.modes[1],
+                "a mode other than damping.mode1",
+            ));
+        }
+        if d.by_frequency {
+            check_positive(names::DAMPING_FREQ1, d.frequencies[0])?;
+            check_positive(names::DAMPING_FREQ2, d.frequencies[1])?;
+            if d.frequencies[0] == d.frequencies[1] {
+                return Err(ModelError::parameter(
+                    names::DAMPING_FREQ2,
+                    d.frequencies[1],
+                    "a frequency other than damping.freq1",
+                ));
+            }
+        }
+        check_positive(names::G, self.gravity)?;
+        check_positive(names::TROLLEY_MASS, self.trolley_mass)?;
+        self.trolley.validate("trolley", ["s0", "s1"])?;
+        self.gantry.validate("gantry", ["y0", "y1"])?;
+        let span = self.portal.span;
+        for (name, s) in [
+            (names::TROLLEY_S0, self.trolley.start),
+            (names::TROLLEY_S1, self.trolley.end),
+        ] {
+            if !(0.0..=span).contains(&s) {
+                return Err(ModelError::parameter(
+                    name,
+                    s,
+                    format!("a position on the top beam, 0 to frame.L = {span} m"),
+                ));
+            }
+        }
+        let p = &self.payload;
+        check_non_negative(names::PAYLOAD_MASS, p.mass)?;
+        let names = [names::PAYLOAD_THETA0_X, names::PAYLOAD_THETA0_Y];
+        for (name, a) in names.iter().zip(p.initial_angle) {
+            check_finite(name, a)?;
+            if a.abs() >= std::f64::consts::FRAC_PI_2 {
+                return Err(ModelError::parameter(
+                    *name,
+                    a,
+                    "an angle in (-pi/2, pi/2) rad",
+                ));
+            }
+        }
+        check_finite(names::PAYLOAD_OMEGA0_X, p.initial_rate[0])?;
+        check_finite(names::PAYLOAD_OMEGA0_Y, p.initial_rate[1])?;
+        let h = &self.hoist;
+        check_positive(names::HOIST_LENGTH0, h.length0)?;
+        check_finite(names::HOIST_RATE0, h.rate0)?;
+        check_positive(names::HOIST_MIN_LENGTH, h.min_length)?;
+        check_non_negative(names::HOIST_DRIVE_MASS, h.drive_mass)?;
+        if h.min_length > h.length0 {
+            return Err(ModelError::parameter(
+                names::HOIST_MIN_LENGTH,
+                h.min_length,
+                format!("a length up to hoist.length0 = {} m", h.length0),
+            ));
+        }
+        if h.mode == HoistMode::Force && p.mass == 0.0 {
+            return Err(ModelError::parameter(
+                names::HOIST_MODE,
+                HoistMode::Force as i32,
+                "0 or 1 without a payload (payload.mass = 0): the rope force of mode 2 moves the \
+                 payload",
+            ));
+        }
+        if self.portal.planar {
+            self.check_planar()?;
+        }
+        let s = &self.solver;
+        check_positive(names::SOLVER_DT, s.dt)?;
+        if s.dt < MIN_DT {
+            return Err(ModelError::parameter(
+                names::SOLVER_DT,
+                s.dt,
+                format!("an internal step of at least {MIN_DT} s"),
+            ));
+        }
+        let (fewest, most) = (
+            min::SOLVER_MAX_ITERATIONS as usize,
+            max::SOLVER_MAX_ITERATIONS as usize,
+        );
+        if !(fewest..=most).contains(&s.max_iterations) {
+            return Err(ModelError::parameter(
+                names::SOLVER_MAX_ITERATIONS,
+                s.max_iterations,
+                format!("an integer from {fewest} to {most}"),
+            ));
+        }
+        check_positive(names::SOLVER_TOLERANCE, s.tolerance)?;
+        if !(min::SOLVER_RHO_INF..=max::SOLVER_RHO_INF).contains(&s.rho_inf) {
+            return Err(ModelError::parameter(
+                names::SOLVER_RHO_INF,
+                s.rho_inf,
+                format!(
+                    "a spectral radius from {} to {} (1 = average acceleration, no numerical \
+                     damping)",
+                    min::SOLVER_RHO_INF,
+                    max::SOLVER_RHO_INF
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// MODEL.md §2: in planar mode gantry motion or an out-of-plane swing is an error.
+    fn check_planar(&self) -> Result<(), ModelError> {
+        let moving = match self.gantry.mode {
+            MotionMode::None => false,
+            MotionMode::Input => true,
+            _ => self.gantry.end != self.gantry.start,
+        };
+        if moving {
+            return Err(ModelError::parameter(
+                names::GANTRY_MODE,
+                self.gantry.mode as i32,
+                "0 (none), or a profile with gantry.y1 = gantry.y0, when options.planar is on",
+            ));
+        }
+        let p = &self.payload;
+        if p.initial_angle[1] != 0.0 {
+            return Err(ModelError::parameter(
+                names::PAYLOAD_THETA0_Y,
+                p.initial_angle[1],
+                "0 when options.planar is on",
+            ));
+        }
+        if p.initial_rate[1] != 0.0 {
+            return Err(ModelError::parameter(
+                names::PAYLOAD_OMEGA0_Y,
+                p.initial_rate[1],
+                "0 when options.planar is on",
+            ));
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid() {
+        CraneParameters::default().validate().unwrap();
+    }
+
+    fn error_names(p: CraneParameters) -> String {
+        match p.validate() {
+            Err(ModelError::InvalidParameter { name, .. }) => name,
+            other => panic!("expected an invalid parameter, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn bad_values_name_their_variable() {
+        let d = CraneParameters::default;
+        let mut p = d();
+        p.payload.mass = -1.0;
+        assert_eq!(error_names(p), "payload.mass");
+        let mut p = d();
+        p.portal.top_elements = 0;
+        assert_eq!(error_names(p), "frame.nTop");
+        let mut p = d();
+        p.hoist.length0 = 0.0;
+        assert_eq!(error_names(p), "hoist.length0");
+        let mut p = d();
+        p.trolley_mass = f64::NAN;
+        assert_eq!(error_names(p), "trolley.mass");
+        let mut p = d();
+        p.solver.dt = 1e-9;
+        assert_eq!(error_names(p), "solver.dt");
+        for rho in [-0.1, 1.01, f64::NAN] {
+            let mut p = d();
+            p.solver.rho_inf = rho;
+            assert_eq!(error_names(p), "solver.rhoInf");
+        }
+        assert!(MotionMode::from_code("trolley.mode", 7).is_err());
+    }
+
+    #[test]
+    fn planar_mode_rejects_gantry_motion_and_out_of_plane_swing() {
+        let mut p = CraneParameters::default();
+        p.portal.planar = true;
+        assert_eq!(error_names(p), "gantry.mode");
+        p.gantry.mode = MotionMode::None;
+        p.validate().unwrap();
+        p.payload.initial_angle[1] = 0.1;
+        assert_eq!(error_names(p), "payload.theta0Y");
+    }
+
+    #[test]
+    fn braking_distance_longer_than_the_travel_is_rejected() {
+        let mut p = CraneParameters::default();
+        p.trolley.mode = MotionMode::ConstantSpeedThenStop;
+        p.trolley.max_speed = 9.0;
+        p.trolley.end = 6.0;
+        p.trolley.deceleration = 900.0;
+        p.validate().unwrap();
+        p.trolley.deceleration = 5.0;
+        assert_eq!(error_names(p), "trolley.decel");
+    }
+
+    #[test]
+    fn every_mode_code_of_the_model_description_is_a_mode_and_no_other_is() {
+        use crate::variables::{max, min};
+        let motion = |code| MotionMode::from_code(names::TROLLEY_MODE, code).is_ok();
+        for (lowest, highest) in [
+            (min::TROLLEY_MODE, max::TROLLEY_MODE),
+            (min::GANTRY_MODE, max::GANTRY_MODE),
+        ] {
+            assert!((lowest..=highest).all(motion));
+            assert!(!motion(lowest - 1) && !motion(highest + 1));
+        }
+        let payload = |code| PayloadModel::from_code(code).is_ok();
+        assert!((min::PAYLOAD_MODEL..=max::PAYLOAD_MODEL).all(payload));
+        assert!(!payload(min::PAYLOAD_MODEL - 1) && !payload(max::PAYLOAD_MODEL + 1));
+        let hoist = |code| HoistMode::from_code(code).is_ok();
+        assert!((min::HOIST_MODE..=max::HOIST_MODE).all(hoist));
+        assert!(!hoist(min::HOIST_MODE - 1) && !hoist(max::HOIST_MODE + 1));
+    }
+
+    #[test]
+    fn the_default_frame_is_the_papers_steel_ipe_300_on_upn_200_columns() {
+        // The defaults are the model description's start values; MODEL.md §2 names them.
+        use crate::section::{Material, Section};
+        let portal = CraneParameters::default().portal;
+        assert_eq!(portal.material, Material::STEEL);
+        assert_eq!(portal.top_beam, Section::IPE_300);
+        assert_eq!(portal.legs, Section::UPN_200);
+        assert_eq!((portal.span, portal.height), (12.0, 6.0));
+    }
+}

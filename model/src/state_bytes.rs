@@ -1,0 +1,299 @@
+//! The exact byte form of a [`CraneState`]: little endian, every float by its bits, so that a
+//! restored state reproduces the run bit for bit; a truncated or malformed blob is an error.
+
+use nalgebra::{Vector2, Vector3};
+
+use super::energy::{EnergyAccount, EnergyRates, FrameForms};
+use super::error::ModelError;
+use super::motion::{Drive, Kinematics, Segment};
+use super::newmark::StructuralState;
+use super::outputs::{CraneInputs, CraneOutputs};
+use super::payload::Swing;
+use super::state::{Alarms, CraneState, Forcing, Maxima};
+
+impl CraneState {
+    /// The state as bytes (little endian, floats by their bits; the FMU adds its own header).
+    pub fn to_bytes(&self) -> Vec<u8> {
+        let mut w = Writer::default();
+        w.u64(self.fingerprint);
+        w.f64(self.time);
+        let i = &self.inputs;
+        w.f64s(&[
+            i.trolley_acceleration,
+            i.gantry_acceleration,
+            i.hoist_acceleration,
+            i.hoist_force,
+        ]);
+        w.u64(self.structure.q.len() as u64);
+        let q = &self.structure;
+        for v in [&q.q, &q.q_d, &q.q_dd, &q.pseudo_acceleration] {
+            w.f64s(v);
+        }
+        match self.swing {
+            Swing::Nonlinear { e, e_d } => {
+                w.u64(0);
+                w.f64s(e.as_slice());
+                w.f64s(e_d.as_slice());
+            }
+            Swing::Linear { theta, theta_d } => {
+                w.u64(1);
+                w.f64s(theta.as_slice());
+                w.f64s(theta_d.as_slice());
+            }
+        }
+        for d in [&self.trolley, &self.gantry, &self.hoist] {
+            w.drive(d);
+        }
+        w.f64s(self.contact_acceleration.as_slice());
+        w.f64s(self.contact_force.as_slice());
+        let f = &self.forcing;
+        w.u64(f.element as u64);
+        for k in [f.trolley, f.gantry, f.hoist] {
+            w.f64s(&[k.position, k.velocity, k.acceleration]);
+        }
+        let m = &self.maxima;
+        w.f64s(&[m.midspan_z, m.swing, m.tension, m.stress]);
+        let a = &self.alarms;
+        for b in [
+            a.slack,
+            a.end_stop,
+            a.not_converged,
+            a.min_length,
+            a.slack_reported,
+            a.not_converged_reported,
+            a.min_length_reported,
+            a.coarse_step_reported,
+            a.end_stop_reported,
+        ] {
+            w.u64(b as u64);
+        }
+        let e = &self.energy;
+        let r = &e.rates;
+        w.f64s(&[
+            e.trolley_work,
+            e.gantry_work,
+            e.hoist_work,
+            e.dissipated,
+            r.trolley,
+            r.gantry,
+            r.hoist,
+            r.dissipation,
+            e.forms.velocity_mass,
+            e.forms.velocity_stiffness,
+            e.forms.displacement_stiffness,
+            e.potential_origin,
+        ]);
+        w.bytes
+    }
+
+    /// Reads bytes written by [`to_bytes`](Self::to_bytes); a truncated, overlong or malformed
+    /// blob is an error. Outputs are recomputed when the state is restored.
+    pub fn from_bytes(bytes: &[u8]) -> Result<Self, ModelError> {
+        let mut r = Reader { bytes, at: 0 };
+        let fingerprint = r.u64()?;
+        let time = r.f64()?;
+        let inputs = CraneInputs {
+            trolley_acceleration: r.f64()?,
+            gantry_acceleration: r.f64()?,
+            hoist_acceleration: r.f64()?,
+            hoist_force: r.f64()?,
+        };
+        let n = r.length(4 * 8)?;
+        let structure = StructuralState {
+            q: r.f64s(n)?,
+            q_d: r.f64s(n)?,
+            q_dd: r.f64s(n)?,
+            pseudo_acceleration: r.f64s(n)?,
+        };
+        let swing = match r.u64()? {
+            0 => Swing::Nonlinear {
+                e: Vector3::from_column_slice(&r.f64s(3)?),
+                e_d: Vector3::from_column_slice(&r.f64s(3)?),
+            },
+            1 => Swing::Linear {
+                theta: Vector2::from_column_slice(&r.f64s(2)?),
+                theta_d: Vector2::from_column_slice(&r.f64s(2)?),
+            },
+            _ => return Err(r.malformed()),
+        };
+        let (trolley, gantry, hoist) = (r.drive()?, r.drive()?, r.drive()?);
+        let contact_acceleration = Vector3::from_column_slice(&r.f64s(3)?);
+        let contact_force = Vector3::from_column_slice(&r.f64s(3)?);
+        let element = r.u64()? as usize;
+        let mut kin = || -> Result<Kinematics, ModelError> {
+            let v = r.f64s(3)?;
+            Ok(Kinematics {
+                position: v[0],
+                velocity: v[1],
+                acceleration: v[2],
+            })
+        };
+        let forcing = Forcing {
+            element,
+            trolley: kin()?,
+            gantry: kin()?,
+            hoist: kin()?,
+        };
+        let m = r.f64s(4)?;
+        let maxima = Maxima {
+            midspan_z: m[0],
+            swing: m[1],
+            tension: m[2],
+            stress: m[3],
+        };
+        let mut flag = || -> Result<bool, ModelError> {
+            match r.u64()? {
+                0 => Ok(false),
+                1 => Ok(true),
+                _ => Err(ModelError::parameter("FMU state", "a bad flag", "0 or 1")),
+            }
+        };
+        let alarms = Alarms {
+            slack: flag()?,
+            end_stop: flag()?,
+            not_converged: flag()?,
+            min_length: flag()?,
+            slack_reported: flag()?,
+            not_converged_reported: flag()?,
+            min_length_reported: flag()?,
+            coarse_step_reported: flag()?,
+            end_stop_reported: flag()?,
+        };
+        let e = r.f64s(12)?;
+        let energy = EnergyAccount {
+            trolley_work: e[0],
+            gantry_work: e[1],
+            hoist_work: e[2],
+            dissipated: e[3],
+            rates: EnergyRates {
+                trolley: e[4],
+                gantry: e[5],
+                hoist: e[6],
+                dissipation: e[7],
+            },
+            forms: FrameForms {
+                velocity_mass: e[8],
+                velocity_stiffness: e[9],
+                displacement_stiffness: e[10],
+            },
+            potential_origin: e[11],
+        };
+        if r.at != bytes.len() {
+            return Err(r.malformed());
+        }
+        Ok(Self {
+            fingerprint,
+            time,
+            inputs,
+            structure,
+            swing,
+            trolley,
+            gantry,
+            hoist,
+            contact_acceleration,
+            contact_force,
+            forcing,
+            maxima,
+            alarms,
+            energy,
+            outputs: CraneOutputs::default(),
+        })
+    }
+}
+
+#[derive(Default)]
+struct Writer {
+    bytes: Vec<u8>,
+}
+
+impl Writer {
+    fn u64(&mut self, v: u64) {
+        self.bytes.extend_from_slice(&v.to_le_bytes());
+    }
+    fn f64(&mut self, v: f64) {
+        self.u64(v.to_bits());
+    }
+    fn f64s(&mut self, v: &[f64]) {
+        v.iter().for_each(|&x| self.f64(x));
+    }
+    fn segment(&mut self, s: &Segment) {
+        self.f64s(&[s.start, s.position, s.velocity, s.acceleration]);
+    }
+    /// Profile (count, or u64::MAX in input mode, then segments), limits, current segments.
+    fn drive(&mut self, d: &Drive) {
+        let (profile, lower, upper, segments) = d.parts();
+        self.u64(profile.map_or(u64::MAX, |p| p.len() as u64));
+        profile.into_iter().flatten().for_each(|s| self.segment(s));
+        self.f64s(&[lower, upper]);
+        self.u64(segments.len() as u64);
+        segments.iter().for_each(|s| self.segment(s));
+    }
+}
+
+struct Reader<'a> {
+    bytes: &'a [u8],
+    at: usize,
+}
+
+impl Reader<'_> {
+    fn malformed(&self) -> ModelError {
+        ModelError::parameter(
+            "FMU state",
+            format!(
+                "a malformed blob (at byte {} of {})",
+                self.at,
+                self.bytes.len()
+            ),
+            "a state serialized by this model",
+        )
+    }
+    fn u64(&mut self) -> Result<u64, ModelError> {
+        let chunk = self
+            .bytes
+            .get(self.at..self.at + 8)
+            .ok_or_else(|| self.malformed())?;
+        self.at += 8;
+        Ok(u64::from_le_bytes(chunk.try_into().expect("8 bytes")))
+    }
+    fn f64(&mut self) -> Result<f64, ModelError> {
+        self.u64().map(f64::from_bits)
+    }
+    fn f64s(&mut self, n: usize) -> Result<Vec<f64>, ModelError> {
+        (0..n).map(|_| self.f64()).collect()
+    }
+    /// A count whose items of `item_bytes` each must fit in what is left.
+    fn length(&mut self, item_bytes: usize) -> Result<usize, ModelError> {
+        let n = self.u64()?;
+        let left = (self.bytes.len() - self.at) as u64;
+        if n.checked_mul(item_bytes as u64).is_none_or(|b| b > left) {
+            return Err(self.malformed());
+        }
+        Ok(n as usize)
+    }
+    fn segment(&mut self) -> Result<Segment, ModelError> {
+        let v = self.f64s(4)?;
+        Ok(Segment {
+            start: v[0],
+            position: v[1],
+            velocity: v[2],
+            acceleration: v[3],
+        })
+    }
+    fn segments(&mut self, n: usize) -> Result<Vec<Segment>, ModelError> {
+        (0..n).map(|_| self.segment()).collect()
+    }
+    fn drive(&mut self) -> Result<Drive, ModelError> {
+        let profile = match self.u64()? {
+            u64::MAX => None,
+            _ => {
+                self.at -= 8;
+                let n = self.length(32)?;
+                Some(self.segments(n)?)
+            }
+        };
+        let (lower, upper) = (self.f64()?, self.f64()?);
+        let n = self.length(32)?;
+        let segments = self.segments(n)?;
+        Drive::from_parts(profile, lower, upper, segments).ok_or_else(|| self.malformed())
+    }
+}

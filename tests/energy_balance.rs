@@ -1,0 +1,309 @@
+//! The energy account (INTERFACE.md "Force-causal axes and energy"): in the ground frame the
+//! work of the drives equals the change of kinetic + strain + potential energy plus the energy
+//! the Rayleigh damping dissipated, for every axis alone and together, in profile and
+//! acceleration-input modes, with heavy damping, and through the FMU at a master's 1 ms step.
+//! The tolerance is 1e-4 of the work the drives moved (the integral of |power|).
+
+mod common;
+
+use gantry_crane::model::parameters::{HoistMode, MotionMode};
+use gantry_crane::model::{Crane, CraneInputs, CraneOutputs, CraneParameters};
+
+use common::{vr, LoadCrane, OK};
+
+/// Drive work, energy change plus dissipation, and the work moved, as the outputs report them.
+#[derive(Debug, Default)]
+struct Balance {
+    work: f64,
+    change_plus_dissipated: f64,
+    moved: f64,
+    dissipated: f64,
+}
+
+fn total_energy(o: &CraneOutputs) -> f64 {
+    o.energy_kinetic + o.energy_strain + o.energy_potential
+}
+
+fn work(o: &CraneOutputs) -> f64 {
+    o.trolley_work + o.gantry_work + o.hoist_work
+}
+
+fn power(o: &CraneOutputs) -> f64 {
+    o.trolley_power.abs() + o.gantry_power.abs() + o.hoist_power.abs()
+}
+
+impl Balance {
+    fn error(&self) -> f64 {
+        (self.work - self.change_plus_dissipated).abs() / self.moved
+    }
+}
+
+/// Runs `p` for `duration` at communication step `h`, the inputs at each step from `input(t)`,
+/// and checks the balance at every communication point against the work the whole move
+/// moved; returns it at the end.
+fn run(p: &CraneParameters, duration: f64, h: f64, input: impl Fn(f64) -> CraneInputs) -> Balance {
+    let mut crane = Crane::new(p).unwrap();
+    let o0 = *crane.outputs();
+    assert_eq!(work(&o0), 0.0);
+    assert_eq!(o0.energy_potential, 0.0);
+    let e0 = total_energy(&o0);
+    let mut balance = Balance::default();
+    let mut worst = (0.0, 0.0);
+    let steps = (duration / h).round() as usize;
+    for k in 0..steps {
+        let t = k as f64 * h;
+        crane.set_inputs(input(t)).unwrap();
+        let before = power(crane.outputs());
+        crane.do_step_from(t, h).unwrap();
+        let o = *crane.outputs();
+        balance.moved += 0.5 * h * (before + power(&o));
+        balance.work = work(&o);
+        balance.dissipated = o.energy_dissipated;
+        balance.change_plus_dissipated = total_energy(&o) - e0 + o.energy_dissipated;
+        let residual = (balance.work - balance.change_plus_dissipated).abs();
+        if residual > worst.1 {
+            worst = (t + h, residual);
+        }
+    }
+    assert!(
+        worst.1 < 1e-4 * balance.moved,
+        "at t = {:.3} s the balance is off by {:.3e} J, {:.2e} of the {:.1} J moved",
+        worst.0,
+        worst.1,
+        worst.1 / balance.moved,
+        balance.moved
+    );
+    println!(
+        "W = {:.4} J, dE + D = {:.4} J, D = {:.4} J, moved {:.1} J: error {:.2e}",
+        balance.work,
+        balance.change_plus_dissipated,
+        balance.dissipated,
+        balance.moved,
+        balance.error()
+    );
+    balance
+}
+
+fn still(p: &mut CraneParameters) {
+    p.trolley.mode = MotionMode::None;
+    p.gantry.mode = MotionMode::None;
+    p.hoist.rate0 = 0.0;
+}
+
+fn no_input(_: f64) -> CraneInputs {
+    CraneInputs::default()
+}
+
+#[test]
+fn the_trolley_drives_work_is_the_energy_it_gives_plus_the_damping_s() {
+    let mut p = CraneParameters::default();
+    still(&mut p);
+    p.trolley.mode = MotionMode::Trapezoid;
+    let b = run(&p, 20.0, 0.01, no_input);
+    assert!(b.moved > 1000.0 && b.dissipated > 0.0, "{b:?}");
+}
+
+#[test]
+fn the_gantry_drives_work_moves_the_whole_portal_with_trolley_and_payload() {
+    let mut p = CraneParameters::default();
+    still(&mut p);
+    p.gantry.mode = MotionMode::Trapezoid;
+    let b = run(&p, 20.0, 0.01, no_input);
+    assert!(b.moved > 1000.0, "{b:?}");
+}
+
+#[test]
+fn the_hoists_work_over_a_lowering_and_hoisting_cycle_is_the_payloads_energy_change() {
+    // Lower 1 m and hoist it back: r_dd = +-0.2 m/s^2 for 1 s each way, with rests between.
+    let mut p = CraneParameters::default();
+    still(&mut p);
+    p.hoist.mode = HoistMode::Input;
+    let cycle = |t: f64| {
+        let a = match t {
+            t if t < 1.0 => 0.2,
+            t if t < 4.0 => 0.0,
+            t if t < 5.0 => -0.2,
+            t if t < 7.0 => 0.0,
+            t if t < 8.0 => -0.2,
+            t if t < 11.0 => 0.0,
+            t if t < 12.0 => 0.2,
+            _ => 0.0,
+        };
+        CraneInputs {
+            hoist_acceleration: a,
+            ..CraneInputs::default()
+        }
+    };
+    let b = run(&p, 16.0, 0.01, cycle);
+    assert!(b.moved > 3000.0, "{b:?}");
+    // Back at its start length and at rest, the payload's potential is back too: the cycle's
+    // work is what the frame and the swing still hold plus what the damping took.
+    let crane_work = b.work;
+    assert!(crane_work.abs() < 0.05 * b.moved, "{b:?}");
+}
+
+#[test]
+fn the_default_scenario_balances_with_every_axis_moving() {
+    let b = run(&CraneParameters::default(), 30.0, 0.01, no_input);
+    assert!(b.moved > 3000.0, "{b:?}");
+}
+
+#[test]
+fn acceleration_input_drives_balance_as_profile_drives_do() {
+    let mut p = CraneParameters::default();
+    p.trolley.mode = MotionMode::Input;
+    p.gantry.mode = MotionMode::Input;
+    let input = |t: f64| {
+        let pulse = |from: f64, a: f64| if t >= from && t < from + 2.0 { a } else { 0.0 };
+        CraneInputs {
+            trolley_acceleration: pulse(0.0, 0.8) + pulse(5.0, -0.8),
+            gantry_acceleration: pulse(1.0, 0.3) + pulse(6.0, -0.3),
+            hoist_acceleration: 0.0,
+            ..CraneInputs::default()
+        }
+    };
+    let b = run(&p, 12.0, 0.01, input);
+    assert!(b.moved > 1000.0, "{b:?}");
+}
+
+#[test]
+fn with_twenty_percent_damping_the_dissipated_energy_closes_the_balance() {
+    let mut p = CraneParameters::default();
+    p.damping.ratio = 0.2;
+    let b = run(&p, 30.0, 0.01, no_input);
+    // The damping's share must be far above the tolerance, or this would test nothing.
+    assert!(b.dissipated > 20.0 * 1e-4 * b.moved, "{b:?}");
+}
+
+#[test]
+fn the_powers_are_force_times_speed() {
+    let p = CraneParameters::default();
+    let mut crane = Crane::new(&p).unwrap();
+    for k in 0..600 {
+        crane.do_step_from(k as f64 * 0.01, 0.01).unwrap();
+        let o = crane.outputs();
+        assert_eq!(o.gantry_power, o.drive_gantry_force * o.gantry_v);
+        assert_eq!(o.hoist_power, -o.cable_tension * o.hoist_rate);
+        // Along the deformed beam rather than along X: they differ by the speed times the
+        // contact force's part along the beam's slope (the trolley climbing the deflection),
+        // and the slope of this beam stays below 5e-3.
+        let along_x = o.drive_trolley_force * o.trolley_v;
+        let contact = (o.contact_fx.powi(2) + o.contact_fy.powi(2) + o.contact_fz.powi(2)).sqrt();
+        assert!(
+            (o.trolley_power - along_x).abs() <= o.trolley_v.abs() * 5e-3 * contact,
+            "t = {:.2} s: {} vs {along_x}",
+            (k + 1) as f64 * 0.01,
+            o.trolley_power
+        );
+    }
+}
+
+#[test]
+fn the_account_balances_through_the_fmu_at_a_masters_one_millisecond_step() {
+    let fmu = common::Fmu::load();
+    let inst = fmu.instantiate("energy");
+    inst.initialize();
+    let names = [
+        "trolley.work",
+        "gantry.work",
+        "hoist.work",
+        "energy.kinetic",
+        "energy.strain",
+        "energy.potential",
+        "energy.dissipated",
+        "trolley.power",
+        "gantry.power",
+        "hoist.power",
+    ];
+    let refs: Vec<_> = names.iter().map(|n| vr(n)).collect();
+    let read = || {
+        let (status, v) = inst.get_real(&refs);
+        assert_eq!(status, OK);
+        v
+    };
+    let v0 = read();
+    let e0 = v0[3] + v0[4] + v0[5];
+    let (h, mut t, mut moved) = (0.001, 0.0, 0.0);
+    let mut last = v0;
+    for _ in 0..12_000 {
+        assert_eq!(inst.do_step(t, h), OK);
+        t += h;
+        let v = read();
+        moved += 0.5
+            * h
+            * (last[7..]
+                .iter()
+                .chain(&v[7..])
+                .map(|p| p.abs())
+                .sum::<f64>());
+        last = v;
+    }
+    let work = last[0] + last[1] + last[2];
+    let change_plus_dissipated = last[3] + last[4] + last[5] - e0 + last[6];
+    let error = (work - change_plus_dissipated).abs() / moved;
+    println!("1 ms through the FMU: W = {work:.4} J, dE + D = {change_plus_dissipated:.4} J, error {error:.2e}");
+    assert!(moved > 3000.0 && error < 1e-4, "{error:.2e}");
+}
+
+#[test]
+fn the_account_balances_under_uneven_steps_with_the_masters_own_clock() {
+    // Communication steps from 0.3 ms to 27 ms in a pseudo-random order, the time accumulated
+    // by the master (with its rounding), over the default scenario's first 12 s.
+    let mut crane = Crane::new(&CraneParameters::default()).unwrap();
+    let o0 = *crane.outputs();
+    let e0 = total_energy(&o0);
+    let (mut t, mut seed, mut moved) = (0.0_f64, 0x2545_f491_4f6c_dd1d_u64, 0.0);
+    while t < 12.0 {
+        seed = seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1);
+        let h = 3e-4 + (seed >> 11) as f64 / (1u64 << 53) as f64 * 0.0267;
+        let before = power(crane.outputs());
+        crane.do_step_from(t, h).unwrap();
+        t += h;
+        moved += 0.5 * h * (before + power(crane.outputs()));
+    }
+    let o = crane.outputs();
+    let residual = (work(o) - (total_energy(o) - e0 + o.energy_dissipated)).abs();
+    println!(
+        "uneven steps: W = {:.4} J, error {:.2e}",
+        work(o),
+        residual / moved
+    );
+    assert!(
+        moved > 3000.0 && residual < 1e-4 * moved,
+        "{residual} of {moved}"
+    );
+}
+
+#[test]
+fn a_force_driven_hoist_balances_its_rope_work_with_the_payloads_energy() {
+    // hoist.mode = 2 with the trolley moving: the rope pull swells and eases around the
+    // payload's weight; the swing's centripetal pull then pays the cable out (to 16 m), the
+    // payload's potential energy going to the rope. hoist.power = F (-r_d).
+    let mut p = CraneParameters::default();
+    p.gantry.mode = MotionMode::None;
+    p.hoist.mode = HoistMode::Force;
+    let weight = p.payload.mass * p.gravity;
+    let rope = move |t: f64| CraneInputs {
+        hoist_force: weight * (1.0 + 0.05 * (2.0 * std::f64::consts::PI * t / 4.0).sin()),
+        ..CraneInputs::default()
+    };
+    let b = run(&p, 16.0, 0.01, rope);
+    assert!(b.moved > 2000.0, "{b:?}");
+}
+
+#[test]
+fn with_a_drum_the_rope_work_also_spins_the_drum() {
+    // The force-driven hoist with 1500 kg of drum, gearbox and motor reflected to the rope:
+    // 1/2 m_d r_d^2 is in energy.kinetic, and the pull's work balances it.
+    let mut p = CraneParameters::default();
+    p.gantry.mode = MotionMode::None;
+    p.hoist.mode = HoistMode::Force;
+    p.hoist.drive_mass = 1500.0;
+    let weight = p.payload.mass * p.gravity;
+    let rope = move |t: f64| CraneInputs {
+        hoist_force: weight + if t < 2.0 { 600.0 } else { -200.0 },
+        ..CraneInputs::default()
+    };
+    let b = run(&p, 8.0, 0.01, rope);
+    assert!(b.moved > 2000.0, "{b:?}");
+}
