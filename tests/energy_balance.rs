@@ -307,3 +307,23 @@ fn with_a_drum_the_rope_work_also_spins_the_drum() {
     let b = run(&p, 8.0, 0.01, rope);
     assert!(b.moved > 2000.0, "{b:?}");
 }
+
+#[test]
+fn a_force_driven_trolley_balances_its_drive_work_with_the_energy_it_gives() {
+    // trolley.mode = 4 with 40 kg of drive inertia: the force pushes, then brakes; the
+    // trolley swings with its payload (between 6 and 8.2 m, clear of the end stops, whose
+    // impact the account does not count). trolley.power = F s_d, 1/2 m_d s_d^2 in
+    // energy.kinetic.
+    let mut p = CraneParameters::default();
+    p.gantry.mode = MotionMode::None;
+    p.trolley.mode = MotionMode::Force;
+    p.trolley.start = 6.0;
+    p.trolley_drive_mass = 40.0;
+    p.solver.dt = 0.001;
+    let push = move |t: f64| CraneInputs {
+        trolley_force: if t < 1.0 { 400.0 } else { -100.0 },
+        ..CraneInputs::default()
+    };
+    let b = run(&p, 3.0, 0.001, push);
+    assert!(b.moved > 500.0, "{b:?}");
+}

@@ -310,8 +310,8 @@ fn values_outside_the_model_description_are_refused_at_the_set_naming_the_range(
     }
     assert_eq!(inst.set_integer(&[vr("frame.nTop")], &[0]), ERROR);
     inst.expect_error(&["frame.nTop = 0 is outside its range [1, 10000]"]);
-    assert_eq!(inst.set_integer(&[vr("trolley.mode")], &[4]), ERROR);
-    inst.expect_error(&["trolley.mode = 4 is outside its range [0, 3] (Trolley motion mode"]);
+    assert_eq!(inst.set_integer(&[vr("trolley.mode")], &[5]), ERROR);
+    inst.expect_error(&["trolley.mode = 5 is outside its range [0, 4] (Trolley motion mode"]);
     assert_eq!(inst.set_integer(&[vr("frame.nLeg")], &[-3]), ERROR);
     inst.expect_error(&["frame.nLeg", "-3"]);
     // All or nothing: a good value beside a refused one is not taken either.
@@ -380,8 +380,8 @@ fn out_of_range_mode_codes_are_refused_naming_the_variable_and_the_codes() {
     for (name, code, allowed) in [
         (
             "trolley.mode",
-            4,
-            "[0, 3] (Trolley motion mode: 0 none, 1 trapezoid, 2 constant",
+            5,
+            "[0, 4] (Trolley motion mode: 0 none, 1 trapezoid, 2 constant",
         ),
         ("gantry.mode", -1, "0 none"),
         ("payload.model", 2, "1 linear"),

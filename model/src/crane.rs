@@ -23,10 +23,11 @@ use super::damping::Rayleigh;
 use super::error::ModelError;
 use super::frame::Frame;
 use super::modal::lowest_modes;
-use super::motion::Kinematics;
+use super::motion::{Kinematics, LimitHit};
 use super::newmark::{Newmark, NewmarkParameters};
 use super::observe::ReactionWork;
 use super::outputs::{CalculatedParameters, CraneInputs, CraneOutputs, EventLevel, ModelEvent};
+use super::parameters::MotionMode;
 use super::parameters::{CraneParameters, HoistMode};
 use super::payload::{Cable, Payload, Swing};
 use super::state::{CraneState, Forcing};
@@ -229,6 +230,7 @@ impl Crane {
             (names::GANTRY_ACCELERATION_IN, inputs.gantry_acceleration),
             (names::HOIST_ACCELERATION_IN, inputs.hoist_acceleration),
             (names::HOIST_FORCE_IN, inputs.hoist_force),
+            (names::TROLLEY_FORCE_IN, inputs.trolley_force),
         ];
         for (name, value) in named {
             if !value.is_finite() {
@@ -322,11 +324,28 @@ impl Crane {
         } else {
             inputs.hoist_acceleration
         };
+        let force_driven = self.force_driven_trolley();
         let s = &mut self.state;
-        let hit = s.trolley.plan(t0, t1, inputs.trolley_acceleration);
+        // A force-driven trolley: the acceleration now as the predictor each internal step
+        // corrects (and reports an end stop from).
+        let trolley_acceleration = if force_driven {
+            s.forcing.trolley.acceleration
+        } else {
+            inputs.trolley_acceleration
+        };
+        let hit = s.trolley.plan(t0, t1, trolley_acceleration);
         let held = s.trolley.held_at_limit();
         s.gantry.plan(t0, t1, inputs.gantry_acceleration);
         s.hoist.plan(t0, t1, hoist_acceleration);
+        if !force_driven {
+            self.note_end_stop(hit, held, t0);
+        }
+    }
+
+    /// Raises the end-stop alarm when the trolley reached a stop (`hit`) or stands at one
+    /// (`held`, from time `t0`), with a warning once per episode.
+    fn note_end_stop(&mut self, hit: Option<LimitHit>, held: bool, t0: f64) {
+        let s = &mut self.state;
         if hit.is_none() && !held {
             return;
         }
@@ -340,13 +359,18 @@ impl Crane {
             None => (t0, s.trolley.kinematics(t0, t0).position),
         };
         let (lower, upper) = s.trolley.limits();
+        let input = if self.force_driven_trolley() {
+            names::TROLLEY_FORCE_IN
+        } else {
+            names::TROLLEY_ACCELERATION_IN
+        };
         self.events.push(ModelEvent {
             level: EventLevel::Warning,
             time,
             message: format!(
                 "the trolley reached its end stop at s = {position} m (travel limited to \
                  {lower} m .. frame.L = {upper} m) and stopped there; it stays until the \
-                 trolley.accelerationIn points back"
+                 {input} points back"
             ),
         });
     }
@@ -366,9 +390,15 @@ impl Crane {
     }
 
     /// Drive kinematics and contact element at time t on the segments in force at `inside`.
+    /// A force-driven trolley keeps the acceleration of the last step end (its balance is
+    /// solved in the step) and carries its drive force.
     fn forcing(&self, t: f64, inside: f64) -> Forcing {
         let s = &self.state;
-        let trolley = s.trolley.kinematics(t, inside);
+        let force_driven = self.force_driven_trolley();
+        let mut trolley = s.trolley.kinematics(t, inside);
+        if force_driven {
+            trolley.acceleration = s.forcing.trolley.acceleration;
+        }
         let mid = s.trolley.kinematics(inside, inside);
         let travel = Travel::of_speed(mid.velocity);
         let (element, _) = self.structure.line.locate(mid.position, travel);
@@ -377,6 +407,11 @@ impl Crane {
             trolley,
             gantry: s.gantry.kinematics(t, inside),
             hoist: s.hoist.kinematics(t, inside),
+            trolley_force: if force_driven {
+                s.inputs.trolley_force
+            } else {
+                0.0
+            },
         }
     }
 
@@ -417,24 +452,34 @@ impl Crane {
             slope_rate: cp.slope.interpolate(&q.q_d),
             curvature: cp.curvature.interpolate(&q.q),
         };
-        let motion = CarriageMotion {
+        let mut motion = CarriageMotion {
             trolley: start.trolley,
             gantry: start.gantry,
         };
-        let a_rigid = self.load.rigid_acceleration(&motion, &deformation);
         let swing = self.state.swing;
         let cable = cable_of(&start.hoist);
+        self.free_load(start.gantry.acceleration);
+        self.newmark
+            .prepare_equilibrium(&self.state.structure, &self.external, Some(&cp.shape));
+        if self.force_driven_trolley() {
+            let balanced =
+                self.balanced_trolley_acceleration(&motion, &deformation, &swing, &cable);
+            motion.trolley.acceleration = if self.stop_holds(&start.trolley, balanced) {
+                0.0
+            } else {
+                balanced
+            };
+        }
+        let a_rigid = self.load.rigid_acceleration(&motion, &deformation);
         let inertia = self.point_inertia(&swing);
         let force = self.point_force(&swing, &cable, &a_rigid);
-        self.free_load(start.gantry.acceleration);
-        let response = self.newmark.equilibrate_acceleration(
-            &mut self.state.structure,
-            &self.external,
-            Some((&cp.shape, &inertia, &force)),
-        );
-        self.state.contact_acceleration = a_rigid + response.acceleration;
-        self.state.contact_force = response.force;
+        let (acceleration, total_force) = self.newmark.point_balance(&inertia, &force);
+        self.newmark
+            .finish_equilibrium(&mut self.state.structure, &total_force);
+        self.state.contact_acceleration = a_rigid + acceleration;
+        self.state.contact_force = total_force;
         self.state.forcing = *start;
+        self.state.forcing.trolley = motion.trolley;
         self.statistics.equilibrations += 1;
         self.retake_energy_rates();
     }
@@ -442,9 +487,16 @@ impl Crane {
     /// One internal step [ta, tb] with no jump inside.
     fn internal_step(&mut self, ta: f64, tb: f64) -> Result<(), ModelError> {
         let (dt, mid) = (tb - ta, 0.5 * (ta + tb));
-        let start = self.forcing(ta, mid);
+        let mut start = self.forcing(ta, mid);
         if start.jumps_from(&self.state.forcing) {
             self.equilibrate(&start);
+            start.trolley = self.state.forcing.trolley;
+        }
+        let force_driven_trolley = self.force_driven_trolley();
+        if force_driven_trolley {
+            // The predictor: the acceleration now held over the step (for the contact point's
+            // shape, which the step keeps; the path is corrected below).
+            self.state.trolley.plan(ta, tb, start.trolley.acceleration);
         }
         let mut end = self.forcing(tb, mid);
         let cp = self
@@ -456,10 +508,11 @@ impl Crane {
 
         let mut hoist = *self.state.hoist.segment_at(mid);
         let mut cable = cable_of(&end.hoist);
-        let motion = CarriageMotion {
+        let mut motion = CarriageMotion {
             trolley: end.trolley,
             gantry: end.gantry,
         };
+        let mut trolley_stop = TrolleyStop::default();
         let (a_start, swing_start) = (self.state.contact_acceleration, self.state.swing);
         let payload = self.load.payload;
         let (mut a_c, mut force, mut swing) = (a_start, self.state.contact_force, swing_start);
@@ -497,6 +550,19 @@ impl Crane {
                 swing = payload.advance(&swing_start, &hoist, ta, dt, &a_start, &a_c);
             }
             let guess = deformation(&force);
+            let mut trolley_change = 0.0;
+            if force_driven_trolley {
+                let s_dd = self.trolley_step_acceleration(
+                    (ta, tb),
+                    &start.trolley,
+                    (&motion, &guess),
+                    (&swing, &cable),
+                    &mut trolley_stop,
+                );
+                trolley_change = (s_dd.acceleration - end.trolley.acceleration).abs();
+                end.trolley = s_dd;
+                motion.trolley = s_dd;
+            }
             let a_rigid = self.load.rigid_acceleration(&motion, &guess);
             let (inertia, point_force) = if self.lags_payload_inertia() {
                 // Test switch: the cable force lagged from the last iterate (added-mass scheme).
@@ -522,7 +588,7 @@ impl Crane {
                 a_hoist = mean;
             }
             let scale = solver.tolerance * (a_c.norm() + self.params.gravity);
-            if change <= scale && hoist_change <= scale {
+            if change <= scale && hoist_change <= scale && trolley_change <= scale {
                 converged = true;
                 break;
             }
@@ -537,6 +603,9 @@ impl Crane {
         s.forcing.element = start.element;
         if !converged {
             s.alarms.not_converged = true;
+        }
+        if force_driven_trolley {
+            self.note_end_stop(trolley_stop.hit, trolley_stop.held, ta);
         }
         self.book_internal_step(dt);
         self.track_extremes(&cable);
@@ -593,6 +662,13 @@ impl Crane {
             message,
         });
     }
+}
+
+/// A force-driven trolley at an end stop within an internal step: reached, or held there.
+#[derive(Clone, Copy, Debug, Default)]
+struct TrolleyStop {
+    hit: Option<LimitHit>,
+    held: bool,
 }
 
 /// The cable as the hoist's kinematics.
@@ -777,6 +853,82 @@ impl Crane {
             s.inputs.hoist_force,
             self.params.hoist.drive_mass,
         )
+    }
+
+    /// Whether the trolley moves under its drive force (`trolley.mode = 4`).
+    pub(super) fn force_driven_trolley(&self) -> bool {
+        self.params.trolley.mode == MotionMode::Force
+    }
+
+    /// Force mode: the trolley acceleration s_dd that balances the drive along the beam,
+    /// `F_in - m_d s_dd + f(s_dd) . tau = 0`, with tau = e_X + N'^T q the deformed tangent and
+    /// f the force of trolley and cable on the beam (after the structure's implicit response).
+    /// f is affine in s_dd, so its values at s_dd = 0 and 1 give the root exactly.
+    fn balanced_trolley_acceleration(
+        &self,
+        motion: &CarriageMotion,
+        deformation: &ContactDeformation,
+        swing: &Swing,
+        cable: &Cable,
+    ) -> f64 {
+        let inertia = self.point_inertia(swing);
+        let force_on_beam = |s_dd: f64| {
+            let mut m = *motion;
+            m.trolley.acceleration = s_dd;
+            let a_rigid = self.load.rigid_acceleration(&m, deformation);
+            let force = self.point_force(swing, cable, &a_rigid);
+            self.newmark.point_balance(&inertia, &force).1
+        };
+        let tangent = Vector3::x() + deformation.slope;
+        let (f0, f1) = (force_on_beam(0.0), force_on_beam(1.0));
+        // The trolley's, the drive's and the carried payload's inertia along the beam (> 0).
+        let inertia_along = self.params.trolley_drive_mass - (f1 - f0).dot(&tangent);
+        (self.state.inputs.trolley_force + f0.dot(&tangent)) / inertia_along
+    }
+
+    /// True when the trolley stands at an end stop (`k`) and `s_dd` would push it further
+    /// out: the stop takes the drive's force and the trolley stays.
+    fn stop_holds(&self, k: &Kinematics, s_dd: f64) -> bool {
+        let (lower, upper) = self.state.trolley.limits();
+        (k.position <= lower && k.velocity <= 0.0 && s_dd < 0.0)
+            || (k.position >= upper && k.velocity >= 0.0 && s_dd > 0.0)
+    }
+
+    /// One coupling iteration's trolley motion at the end of [ta, tb] in force mode: the
+    /// balanced acceleration s_dd_end, and the path with the mean acceleration
+    /// (s_dd_start + s_dd_end) / 2 (the average-acceleration rule for the trolley's own DOF).
+    /// A stop reached in the step holds the trolley for the rest of it.
+    fn trolley_step_acceleration(
+        &mut self,
+        (ta, tb): (f64, f64),
+        start: &Kinematics,
+        (motion, deformation): (&CarriageMotion, &ContactDeformation),
+        (swing, cable): (&Swing, &Cable),
+        stop: &mut TrolleyStop,
+    ) -> Kinematics {
+        let at_rest = |k: Kinematics| Kinematics {
+            acceleration: 0.0,
+            ..k
+        };
+        if stop.hit.is_some() {
+            // Kept for the rest of the step: re-planning could lose the stop between iterations.
+            return at_rest(self.state.trolley.kinematics(tb, tb));
+        }
+        let balanced = self.balanced_trolley_acceleration(motion, deformation, swing, cable);
+        stop.held = self.stop_holds(start, balanced);
+        let s_dd = if stop.held { 0.0 } else { balanced };
+        stop.hit = self
+            .state
+            .trolley
+            .plan(ta, tb, 0.5 * (start.acceleration + s_dd));
+        let end = self.state.trolley.kinematics(tb, tb);
+        if stop.hit.is_some() {
+            return at_rest(end);
+        }
+        Kinematics {
+            acceleration: s_dd,
+            ..end
+        }
     }
 
     /// Whether the coupling lags the payload's inertia (only the divergence test sets this).

@@ -141,7 +141,12 @@ impl Crane {
         let contact = self.contact_motion();
         let damping = self.damping();
         EnergyRates {
-            trolley: -f.trolley.velocity * s.contact_force.dot(&contact.tangent),
+            trolley: if self.force_driven_trolley() {
+                // The drive's force times the speed; the wheels' inertia is kinetic energy.
+                f.trolley_force * f.trolley.velocity
+            } else {
+                -f.trolley.velocity * s.contact_force.dot(&contact.tangent)
+            },
             gantry: self.gantry_force(&cable_force) * f.gantry.velocity,
             hoist: -drive_force * cable.rate,
             dissipation: damping.alpha_m * forms.velocity_mass
@@ -169,15 +174,23 @@ impl Crane {
         );
         let payload_position = contact.position + cable.length * s.swing.direction();
         let payload_velocity = contact.velocity + s.swing.relative_velocity(&cable);
-        // A force-driven hoist's drum turns with the rope: 1/2 m_d r_d^2.
+        // A force-driven hoist's drum turns with the rope, a force-driven trolley's wheels
+        // with the trolley: 1/2 m_d r_d^2 and 1/2 m_d s_d^2.
         let drum = if self.force_driven_hoist() {
             0.5 * self.parameters().hoist.drive_mass * cable.rate * cable.rate
+        } else {
+            0.0
+        };
+        let v_t = s.forcing.trolley.velocity;
+        let wheels = if self.force_driven_trolley() {
+            0.5 * self.parameters().trolley_drive_mass * v_t * v_t
         } else {
             0.0
         };
         EnergyLevels {
             kinetic: frame_kinetic
                 + drum
+                + wheels
                 + 0.5 * m_t * (contact.velocity + carried).norm_squared()
                 + 0.5 * m_p * (payload_velocity + carried).norm_squared(),
             strain: 0.5 * forms.displacement_stiffness,

@@ -70,6 +70,7 @@ impl CraneState {
                 trolley: rest,
                 gantry: rest,
                 hoist: rest,
+                trolley_force: 0.0,
             },
             maxima: Maxima::default(),
             alarms: Alarms::default(),

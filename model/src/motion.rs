@@ -142,7 +142,9 @@ impl Drive {
     /// A trolley or gantry drive from its profile, with travel limits.
     pub fn from_profile(p: &DriveProfile, lower: f64, upper: f64) -> Self {
         let law = match p.mode {
-            MotionMode::Input => Law::Input,
+            // A force-driven trolley is planned like an input one, step by step, with the
+            // acceleration the force balance gives.
+            MotionMode::Input | MotionMode::Force => Law::Input,
             _ => Law::Profile(profile_segments(p)),
         };
         let start = Segment {
@@ -365,7 +367,7 @@ fn profile_segments(p: &DriveProfile) -> Vec<Segment> {
         acceleration: 0.0,
     };
     match p.mode {
-        MotionMode::None | MotionMode::Input => vec![rest(0.0, p.start)],
+        MotionMode::None | MotionMode::Input | MotionMode::Force => vec![rest(0.0, p.start)],
         MotionMode::Trapezoid => {
             if distance == 0.0 {
                 return vec![rest(0.0, p.start)];

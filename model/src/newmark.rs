@@ -740,6 +740,26 @@ impl Newmark {
         load: &[f64],
         point: Option<(&PointShape, &Matrix3<f64>, &Vector3<f64>)>,
     ) -> PointResponse {
+        self.prepare_equilibrium(state, load, point.map(|p| p.0));
+        let (inertia, force) = point.map_or((Matrix3::zeros(), Vector3::zeros()), |p| (*p.1, *p.2));
+        let (acceleration, total_force) = self.point_balance(&inertia, &force);
+        self.finish_equilibrium(state, &total_force);
+        PointResponse {
+            displacement: point.map_or(Vector3::zeros(), |p| p.0.interpolate(&state.q)),
+            acceleration,
+            force: total_force,
+        }
+    }
+
+    /// Stage 1 of [`equilibrate_acceleration`](Self::equilibrate_acceleration): the sparse
+    /// solve with M for the point's shape; then [`point_balance`](Self::point_balance) as often
+    /// as a coupled unknown needs, and [`finish_equilibrium`](Self::finish_equilibrium) once.
+    pub fn prepare_equilibrium(
+        &mut self,
+        state: &StructuralState,
+        load: &[f64],
+        point: Option<&PointShape>,
+    ) {
         // b = load - C q_d - K q, in one product.
         self.b.copy_from_slice(load);
         self.restoring.mul_vec_add(
@@ -751,18 +771,34 @@ impl Newmark {
         );
         // M's factor never changes: its influence columns stay valid while the point stays in
         // one element, so a forcing jump costs one solve (input mode has one every step).
-        let coupling = point.map_or(Coupling::None, |p| {
-            self.mass_influence
-                .refresh(MASS_FACTOR_KEY, p.0, &mut self.mass_factor, &self.symbolic)
+        let coupling = point.map_or(Coupling::None, |shape| {
+            self.mass_influence.refresh(
+                MASS_FACTOR_KEY,
+                shape,
+                &mut self.mass_factor,
+                &self.symbolic,
+            )
         });
-        self.solve.load(&mut self.b, point.map(|p| p.0), coupling);
+        self.solve.load(&mut self.b, point, coupling);
         self.mass_factor
             .solve_in_place(&self.symbolic, self.solve.rhs_mut());
         self.solve.finish_solve(&self.mass_influence);
-        let (inertia, force) = point.map_or((Matrix3::zeros(), Vector3::zeros()), |p| (*p.1, *p.2));
-        let (acceleration, total_force) = self.solve.point(&inertia, &force);
+    }
+
+    /// The point's acceleration N^T q_dd and the total force on the structure there for point
+    /// inertia `inertia` and force `force`, in the prepared step or equilibrium (3 x 3 only).
+    pub fn point_balance(
+        &self,
+        inertia: &Matrix3<f64>,
+        force: &Vector3<f64>,
+    ) -> (Vector3<f64>, Vector3<f64>) {
+        self.solve.point(inertia, force)
+    }
+
+    /// Stage 3 of an equilibrium: the accelerations for the total point force `total_force`.
+    pub fn finish_equilibrium(&mut self, state: &mut StructuralState, total_force: &Vector3<f64>) {
         self.solve
-            .solution_into(&total_force, &self.mass_influence, &mut self.b);
+            .solution_into(total_force, &self.mass_influence, &mut self.b);
         let accelerations = state
             .q_dd
             .iter_mut()
@@ -770,11 +806,6 @@ impl Newmark {
         for ((a, pseudo), &a_new) in accelerations.zip(&self.b) {
             *pseudo += a_new - *a;
             *a = a_new;
-        }
-        PointResponse {
-            displacement: point.map_or(Vector3::zeros(), |p| p.0.interpolate(&state.q)),
-            acceleration,
-            force: total_force,
         }
     }
 }

@@ -175,6 +175,12 @@ impl Crane {
         } else {
             cable.acceleration
         };
+        // A force-driven trolley's drive force is its input; else what moves the trolley.
+        let trolley_force = if self.force_driven_trolley() {
+            f.trolley_force
+        } else {
+            m_t * a_c.x - cable_force.x
+        };
         let o = &mut self.state.outputs;
         o.midspan_x = mid.displacement.x;
         o.midspan_y = mid.displacement.y;
@@ -198,7 +204,7 @@ impl Crane {
         o.cable_tension = tension;
         let fc = self.state.contact_force;
         (o.contact_fx, o.contact_fy, o.contact_fz) = (fc.x, fc.y, fc.z);
-        o.drive_trolley_force = m_t * a_c.x - cable_force.x;
+        o.drive_trolley_force = trolley_force;
         o.drive_gantry_force = gantry_force;
         o.drive_hoist_force = hoist_force;
         (o.base_rx, o.base_ry, o.base_rz) = (reactions[0], reactions[1], reactions[2]);

@@ -28,6 +28,8 @@ pub struct CraneInputs {
     pub hoist_acceleration: f64,
     /// Rope pull of the hoist drive \[N\] (`hoist.forceIn`, hoist mode 2).
     pub hoist_force: f64,
+    /// Drive force on the trolley along the beam \[N\] (`trolley.forceIn`, trolley mode 4).
+    pub trolley_force: f64,
 }
 
 impl Default for CraneInputs {
@@ -39,6 +41,7 @@ impl Default for CraneInputs {
             gantry_acceleration: start::GANTRY_ACCELERATION_IN,
             hoist_acceleration: start::HOIST_ACCELERATION_IN,
             hoist_force: start::HOIST_FORCE_IN,
+            trolley_force: start::TROLLEY_FORCE_IN,
         }
     }
 }

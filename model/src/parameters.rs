@@ -17,6 +17,9 @@ pub enum MotionMode {
     ConstantSpeedThenStop = 2,
     /// Acceleration from the FMU input, held over each communication step.
     Input = 3,
+    /// Driven by a force from the FMU input (`trolley.forceIn`): the acceleration follows from
+    /// the force balance along the beam (the trolley only).
+    Force = 4,
 }
 
 impl MotionMode {
@@ -27,10 +30,12 @@ impl MotionMode {
             1 => Ok(MotionMode::Trapezoid),
             2 => Ok(MotionMode::ConstantSpeedThenStop),
             3 => Ok(MotionMode::Input),
+            4 => Ok(MotionMode::Force),
             _ => Err(ModelError::parameter(
                 name,
                 code,
-                "0 (none), 1 (trapezoid), 2 (constant speed then stop) or 3 (input)",
+                "0 (none), 1 (trapezoid), 2 (constant speed then stop), 3 (input) or 4 (force, \
+                 the trolley only)",
             )),
         }
     }
@@ -176,6 +181,9 @@ pub struct CraneParameters {
     pub gravity: f64,
     /// Trolley mass m_T \[kg\].
     pub trolley_mass: f64,
+    /// Wheel, gearbox and motor inertia of the trolley drive reflected to the trolley's travel
+    /// m_d \[kg\] (force mode; `trolley.driveMass`).
+    pub trolley_drive_mass: f64,
     pub trolley: DriveProfile,
     pub gantry: DriveProfile,
     pub payload: PayloadParameters,
@@ -198,6 +206,7 @@ impl Default for CraneParameters {
             },
             gravity: start::G,
             trolley_mass: start::TROLLEY_MASS,
+            trolley_drive_mass: start::TROLLEY_DRIVE_MASS,
             trolley: DriveProfile {
                 mode: mode(names::TROLLEY_MODE, start::TROLLEY_MODE),
                 start: start::TROLLEY_S0,
@@ -338,8 +347,20 @@ impl CraneParameters {
         }
         check_positive(names::G, self.gravity)?;
         check_positive(names::TROLLEY_MASS, self.trolley_mass)?;
+        check_non_negative(names::TROLLEY_DRIVE_MASS, self.trolley_drive_mass)?;
         self.trolley.validate("trolley", ["s0", "s1"])?;
         self.gantry.validate("gantry", ["y0", "y1"])?;
+        if self.gantry.mode == MotionMode::Force {
+            return Err(ModelError::parameter(
+                names::GANTRY_MODE,
+                MotionMode::Force as i32,
+                format!(
+                    "a mode from {} to {} (the force mode 4 drives the trolley only)",
+                    min::GANTRY_MODE,
+                    max::GANTRY_MODE
+                ),
+            ));
+        }
         let span = self.portal.span;
         for (name, s) in [
             (names::TROLLEY_S0, self.trolley.start),
@@ -431,7 +452,7 @@ impl CraneParameters {
     fn check_planar(&self) -> Result<(), ModelError> {
         let moving = match self.gantry.mode {
             MotionMode::None => false,
-            MotionMode::Input => true,
+            MotionMode::Input | MotionMode::Force => true,
             _ => self.gantry.end != self.gantry.start,
         };
         if moving {
@@ -491,6 +512,14 @@ mod tests {
         let mut p = d();
         p.trolley_mass = f64::NAN;
         assert_eq!(error_names(p), "trolley.mass");
+        for m in [-1.0, f64::NAN] {
+            let mut p = d();
+            p.trolley_drive_mass = m;
+            assert_eq!(error_names(p), "trolley.driveMass");
+        }
+        let mut p = d();
+        p.gantry.mode = MotionMode::Force;
+        assert_eq!(error_names(p), "gantry.mode");
         let mut p = d();
         p.solver.dt = 1e-9;
         assert_eq!(error_names(p), "solver.dt");
@@ -529,13 +558,16 @@ mod tests {
     fn every_mode_code_of_the_model_description_is_a_mode_and_no_other_is() {
         use crate::variables::{max, min};
         let motion = |code| MotionMode::from_code(names::TROLLEY_MODE, code).is_ok();
-        for (lowest, highest) in [
-            (min::TROLLEY_MODE, max::TROLLEY_MODE),
-            (min::GANTRY_MODE, max::GANTRY_MODE),
-        ] {
-            assert!((lowest..=highest).all(motion));
-            assert!(!motion(lowest - 1) && !motion(highest + 1));
-        }
+        assert!((min::TROLLEY_MODE..=max::TROLLEY_MODE).all(motion));
+        assert!(!motion(min::TROLLEY_MODE - 1) && !motion(max::TROLLEY_MODE + 1));
+        // The gantry takes the trolley's codes but the force mode, which validation refuses.
+        let gantry = |code| {
+            let mut p = CraneParameters::default();
+            p.gantry.mode = MotionMode::from_code(names::GANTRY_MODE, code)?;
+            p.validate()
+        };
+        assert!((min::GANTRY_MODE..=max::GANTRY_MODE).all(|c| gantry(c).is_ok()));
+        assert!(gantry(min::GANTRY_MODE - 1).is_err() && gantry(max::GANTRY_MODE + 1).is_err());
         let payload = |code| PayloadModel::from_code(code).is_ok();
         assert!((min::PAYLOAD_MODEL..=max::PAYLOAD_MODEL).all(payload));
         assert!(!payload(min::PAYLOAD_MODEL - 1) && !payload(max::PAYLOAD_MODEL + 1));

@@ -21,6 +21,8 @@ pub struct Forcing {
     pub trolley: Kinematics,
     pub gantry: Kinematics,
     pub hoist: Kinematics,
+    /// The trolley's drive force in force mode (0 otherwise): a new force is a jump.
+    pub trolley_force: f64,
 }
 
 impl Forcing {
@@ -31,6 +33,7 @@ impl Forcing {
             (a.velocity - b.velocity).abs() > 1e-12 * (1.0 + a.velocity.abs())
         };
         self.element != previous.element
+            || self.trolley_force != previous.trolley_force
             || self.trolley.acceleration != previous.trolley.acceleration
             || self.gantry.acceleration != previous.gantry.acceleration
             || self.hoist.acceleration != previous.hoist.acceleration

@@ -23,6 +23,7 @@ impl CraneState {
             i.gantry_acceleration,
             i.hoist_acceleration,
             i.hoist_force,
+            i.trolley_force,
         ]);
         w.u64(self.structure.q.len() as u64);
         let q = &self.structure;
@@ -51,6 +52,7 @@ impl CraneState {
         for k in [f.trolley, f.gantry, f.hoist] {
             w.f64s(&[k.position, k.velocity, k.acceleration]);
         }
+        w.f64(f.trolley_force);
         let m = &self.maxima;
         w.f64s(&[m.midspan_z, m.swing, m.tension, m.stress]);
         let a = &self.alarms;
@@ -97,6 +99,7 @@ impl CraneState {
             gantry_acceleration: r.f64()?,
             hoist_acceleration: r.f64()?,
             hoist_force: r.f64()?,
+            trolley_force: r.f64()?,
         };
         let n = r.length(4 * 8)?;
         let structure = StructuralState {
@@ -133,6 +136,7 @@ impl CraneState {
             trolley: kin()?,
             gantry: kin()?,
             hoist: kin()?,
+            trolley_force: r.f64()?,
         };
         let m = r.f64s(4)?;
         let maxima = Maxima {

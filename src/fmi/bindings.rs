@@ -55,6 +55,7 @@ pub fn binding(v: Var) -> Binding {
         Var::LegsJ => P(|p| R(&mut p.portal.legs.torsion_constant)),
         Var::LegsH => P(|p| R(&mut p.portal.legs.depth)),
         Var::LegsB => P(|p| R(&mut p.portal.legs.width)),
+        Var::TrolleyDriveMass => P(|p| R(&mut p.trolley_drive_mass)),
         Var::DampingRatio => P(|p| R(&mut p.damping.ratio)),
         Var::DampingMode1 => P(|p| N(&mut p.damping.modes[0])),
         Var::DampingMode2 => P(|p| N(&mut p.damping.modes[1])),
@@ -107,6 +108,7 @@ pub fn binding(v: Var) -> Binding {
         Var::GantryAccelerationIn => I(|i| &mut i.gantry_acceleration),
         Var::HoistAccelerationIn => I(|i| &mut i.hoist_acceleration),
         Var::HoistForceIn => I(|i| &mut i.hoist_force),
+        Var::TrolleyForceIn => I(|i| &mut i.trolley_force),
         Var::MidspanX => O(|o| OR(o.midspan_x)),
         Var::MidspanY => O(|o| OR(o.midspan_y)),
         Var::MidspanZ => O(|o| OR(o.midspan_z)),
@@ -276,7 +278,7 @@ mod tests {
             }
             checked += 1;
         }
-        assert_eq!(checked, 65, "every parameter and input");
+        assert_eq!(checked, 67, "every parameter and input");
     }
 
     #[test]

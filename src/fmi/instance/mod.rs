@@ -7,7 +7,7 @@ use std::path::PathBuf;
 
 use fmi2::shell::{check_set, lookup, Base, Experiment, Fmu};
 
-use crate::model::parameters::HoistMode;
+use crate::model::parameters::{HoistMode, MotionMode};
 use crate::model::{names, Crane, CraneInputs, CraneParameters, EventLevel};
 
 mod capture;
@@ -38,7 +38,8 @@ pub struct Instance {
     /// variable in initialization mode does not rebuild a failing model for each one.
     build_failure: Option<(CraneParameters, String)>,
     /// Whether the master was told that hoist.forceIn is ignored outside hoist.mode 2 (once).
-    told_force_ignored: bool,
+    /// An ignored hoist.forceIn, trolley.forceIn was reported (once per instance each).
+    told_force_ignored: [bool; 2],
 }
 
 impl Fmu for Instance {
@@ -58,7 +59,7 @@ impl Fmu for Instance {
             crane: None,
             provisional: None,
             build_failure: None,
-            told_force_ignored: false,
+            told_force_ignored: [false; 2],
         }
     }
 
@@ -80,7 +81,7 @@ impl Fmu for Instance {
         self.crane = None;
         self.provisional = None;
         self.build_failure = None;
-        self.told_force_ignored = false;
+        self.told_force_ignored = [false; 2];
     }
 
     /// fmi2SetupExperiment. The tolerance is not used: the model iterates to
@@ -141,14 +142,20 @@ impl Fmu for Instance {
         if params != self.params {
             self.provisional = None;
         }
-        let ignored =
-            inputs.hoist_force != self.inputs.hoist_force && params.hoist.mode != HoistMode::Force;
+        let ignored = [
+            inputs.hoist_force != self.inputs.hoist_force && params.hoist.mode != HoistMode::Force,
+            inputs.trolley_force != self.inputs.trolley_force
+                && params.trolley.mode != MotionMode::Force,
+        ];
         self.params = params;
         self.inputs = inputs;
-        if ignored {
-            return Ok(self.force_ignored(inputs.hoist_force, params.hoist.mode));
+        let mut status = Fmi2Status::Ok;
+        for input in [ForceInput::Hoist, ForceInput::Trolley] {
+            if ignored[input as usize] {
+                status = self.force_ignored(input);
+            }
         }
-        Ok(Fmi2Status::Ok)
+        Ok(status)
     }
 
     /// fmi2DoStep: one communication step, all or nothing. A failed step is an fmi2Error
@@ -198,21 +205,36 @@ impl Fmu for Instance {
 }
 
 impl Instance {
-    /// A rope force set while the hoist does not take one: kept, and an fmi2Warning (logged
-    /// once per instance, so that a master setting it every step is not flooded).
-    fn force_ignored(&mut self, force: f64, mode: HoistMode) -> Fmi2Status {
-        if !self.told_force_ignored {
-            self.told_force_ignored = true;
+    /// A drive force set while its drive does not take one: kept, and an fmi2Warning (logged
+    /// once per instance and input, so that a master setting it every step is not flooded).
+    fn force_ignored(&mut self, input: ForceInput) -> Fmi2Status {
+        let told = &mut self.told_force_ignored[input as usize];
+        if !*told {
+            *told = true;
+            let (name, force, mode_name, mode, driving, drives) = match input {
+                ForceInput::Hoist => (
+                    names::HOIST_FORCE_IN,
+                    self.inputs.hoist_force,
+                    names::HOIST_MODE,
+                    self.params.hoist.mode as i32,
+                    HoistMode::Force as i32,
+                    "the cable by the rope force",
+                ),
+                ForceInput::Trolley => (
+                    names::TROLLEY_FORCE_IN,
+                    self.inputs.trolley_force,
+                    names::TROLLEY_MODE,
+                    self.params.trolley.mode as i32,
+                    MotionMode::Force as i32,
+                    "the trolley by its drive force",
+                ),
+            };
             self.base.logger.log(
                 Fmi2Status::Warning,
                 Category::StatusWarning,
                 &format!(
-                    "{} = {force} is ignored while {} = {} (only mode {} drives the cable by \
-                     the rope force)",
-                    names::HOIST_FORCE_IN,
-                    names::HOIST_MODE,
-                    mode as i32,
-                    HoistMode::Force as i32
+                    "{name} = {force} is ignored while {mode_name} = {mode} (only mode \
+                     {driving} drives {drives})"
                 ),
             );
         }
@@ -290,4 +312,11 @@ fn forward_events(logger: &Logger, crane: &mut Crane) {
             &format!("t = {} s: {}", event.time, event.message),
         );
     }
+}
+
+/// The drive-force inputs that act in one mode only.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum ForceInput {
+    Hoist = 0,
+    Trolley = 1,
 }
