@@ -273,3 +273,44 @@ fn through_the_fmu_the_drive_force_moves_the_trolley_at_a_masters_one_millisecon
     );
     assert_eq!(v[2], 40.0);
 }
+
+#[test]
+fn an_acceleration_runs_drive_work_drives_the_force_mode_along_the_same_path() {
+    // The reverse: the default V2 trapezoid (1 m/s^2 to 2 m/s over 12 m, payload swinging, the
+    // default flexible frame) run with its acceleration prescribed; the mean force of each step
+    // along the beam, its work over its travel (trolley.work / trolley.s), is given to the force
+    // mode, which has no other hold on the trolley: over the 8 s move it must follow the same
+    // path and swing. (drive.trolleyForce is the force's X component, MODEL.md §8; along the
+    // sagging beam the payload's weight adds f . N'^T q, about 4 N at mid-span, which an
+    // open-loop force run would integrate into a drift of 0.6 m in 10 s. At rest at the end
+    // the trolley is in neutral equilibrium: any error of the holding force moves it.)
+    let mut p = CraneParameters::default();
+    p.gantry.mode = MotionMode::None;
+    p.solver.dt = 0.001;
+    let (h, n) = (0.001, 8000);
+    let prescribed = run(&p, h, n, |_| CraneInputs::default());
+    let mut q = p;
+    q.trolley.mode = MotionMode::Force;
+    let traction = |k: usize| {
+        let (a, b) = (&prescribed[k], &prescribed[k + 1]);
+        if b.trolley_s != a.trolley_s {
+            (b.trolley_work - a.trolley_work) / (b.trolley_s - a.trolley_s)
+        } else {
+            0.5 * (a.drive_trolley_force + b.drive_trolley_force)
+        }
+    };
+    let forced = run(&q, h, n, |k| pushed(traction(k)));
+    let (mut ds, mut dx, mut dz): (f64, f64, f64) = (0.0, 0.0, 0.0);
+    for (a, b) in prescribed.iter().zip(&forced) {
+        ds = ds.max((a.trolley_s - b.trolley_s).abs());
+        dx = dx.max((a.payload_x - b.payload_x).abs());
+        dz = dz.max((a.midspan_z - b.midspan_z).abs());
+    }
+    let last = forced.last().unwrap();
+    println!(
+        "acceleration -> force: |ds| {ds:.2e} m, |dx_P| {dx:.2e} m, |dz_C| {dz:.2e} m; the \
+         force run arrives at s = {:.6} m, v = {:.2e} m/s",
+        last.trolley_s, last.trolley_v
+    );
+    assert!(ds < 1e-3 && dx < 1e-3 && dz < 1e-5, "{ds} {dx} {dz}");
+}
