@@ -327,3 +327,44 @@ fn a_force_driven_trolley_balances_its_drive_work_with_the_energy_it_gives() {
     let b = run(&p, 3.0, 0.001, push);
     assert!(b.moved > 500.0, "{b:?}");
 }
+
+#[test]
+fn a_force_driven_gantry_balances_its_drive_work_with_the_energy_it_gives() {
+    // gantry.mode = 4 with 500 kg of drive inertia, the trolley on its V2 move: the force
+    // pushes the portal, then brakes it. gantry.power = F v_G, 1/2 m_dG v_G^2 in
+    // energy.kinetic.
+    let mut p = CraneParameters::default();
+    p.gantry.mode = MotionMode::Force;
+    p.gantry_drive_mass = 500.0;
+    p.solver.dt = 0.001;
+    let push = move |t: f64| CraneInputs {
+        gantry_force: if t < 3.0 { 2000.0 } else { -1000.0 },
+        ..CraneInputs::default()
+    };
+    let b = run(&p, 6.0, 0.001, push);
+    assert!(b.moved > 2000.0, "{b:?}");
+}
+
+#[test]
+fn with_every_axis_force_driven_the_account_still_balances() {
+    // Trolley, gantry and hoist all under their drive forces at once, each with its drive's
+    // inertia: the work of the three forces is the crane's energy change plus the damping's.
+    let mut p = CraneParameters::default();
+    p.trolley.mode = MotionMode::Force;
+    p.trolley.start = 6.0;
+    p.gantry.mode = MotionMode::Force;
+    p.hoist.mode = HoistMode::Force;
+    p.trolley_drive_mass = 40.0;
+    p.gantry_drive_mass = 500.0;
+    p.hoist.drive_mass = 300.0;
+    p.solver.dt = 0.001;
+    let weight = p.payload.mass * p.gravity;
+    let push = move |t: f64| CraneInputs {
+        trolley_force: if t < 1.0 { 300.0 } else { -100.0 },
+        gantry_force: if t < 2.0 { 2000.0 } else { -1000.0 },
+        hoist_force: weight + if t < 1.5 { 300.0 } else { -100.0 },
+        ..CraneInputs::default()
+    };
+    let b = run(&p, 3.0, 0.001, push);
+    assert!(b.moved > 1000.0, "{b:?}");
+}

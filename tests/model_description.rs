@@ -74,15 +74,15 @@ fn a_parameter_without_start_an_unknown_unit_and_an_enumeration_are_rejected() {
     );
     assert!(rejected(&broken).contains("unit furlong"));
     let broken = edit(
-        "<Integer min=\"0\" max=\"3\" start=\"1\"/>",
+        "<Integer min=\"0\" max=\"4\" start=\"1\"/>",
         "<Enumeration declaredType=\"Mode\" start=\"1\"/>",
     );
     assert!(rejected(&broken).contains("Enumeration"));
     let broken = edit(
-        "<Integer min=\"0\" max=\"3\" start=\"1\"/>",
-        "<Integer min=\"0\" max=\"3\" start=\"5\"/>",
+        "<Integer min=\"0\" max=\"4\" start=\"1\"/>",
+        "<Integer min=\"0\" max=\"4\" start=\"5\"/>",
     );
-    assert!(rejected(&broken).contains("start 5 > max 3"));
+    assert!(rejected(&broken).contains("start 5 > max 4"));
 }
 
 #[test]

@@ -243,8 +243,6 @@ fn through_the_fmu_the_drive_force_moves_the_trolley_at_a_masters_one_millisecon
     assert!(inst.log.take().is_empty(), "once per instance");
     assert_eq!(inst.set_integer(&[vr("trolley.mode")], &[5]), ERROR);
     inst.expect_error(&["trolley.mode = 5 is outside its range [0, 4]"]);
-    assert_eq!(inst.set_integer(&[vr("gantry.mode")], &[4]), ERROR);
-    inst.expect_error(&["gantry.mode = 4 is outside its range [0, 3]"]);
     assert_eq!(inst.set_real(&[vr("trolley.driveMass")], &[-1.0]), ERROR);
     inst.expect_error(&["trolley.driveMass = -1 is outside its range"]);
     let modes = [vr("trolley.mode"), vr("gantry.mode")];

@@ -24,7 +24,7 @@ use super::error::ModelError;
 use super::frame::Frame;
 use super::modal::lowest_modes;
 use super::motion::{Kinematics, LimitHit};
-use super::newmark::{Newmark, NewmarkParameters};
+use super::newmark::{Newmark, NewmarkParameters, ScalarFunctional};
 use super::observe::ReactionWork;
 use super::outputs::{CalculatedParameters, CraneInputs, CraneOutputs, EventLevel, ModelEvent};
 use super::parameters::MotionMode;
@@ -136,6 +136,11 @@ impl Crane {
         let mut newmark = Newmark::new(matrices.clone(), damping, method)?;
         newmark.set_nominal_step(params.solver.dt);
         let structure = Structure::new(frame, beam, matrices, params)?;
+        if params.gantry.mode == MotionMode::Force && params.options.gantry_inertia {
+            // The gantry's acceleration is an unknown of each step: its inertial load on the
+            // frame enters the solve as a column of its own.
+            newmark.set_base_load(&structure.gantry_load);
+        }
         let gravity = Vector3::new(0.0, 0.0, -params.gravity);
         let load = ContactLoad {
             trolley_mass: params.trolley_mass,
@@ -231,6 +236,7 @@ impl Crane {
             (names::HOIST_ACCELERATION_IN, inputs.hoist_acceleration),
             (names::HOIST_FORCE_IN, inputs.hoist_force),
             (names::TROLLEY_FORCE_IN, inputs.trolley_force),
+            (names::GANTRY_FORCE_IN, inputs.gantry_force),
         ];
         for (name, value) in named {
             if !value.is_finite() {
@@ -333,9 +339,14 @@ impl Crane {
         } else {
             inputs.trolley_acceleration
         };
+        let gantry_acceleration = if self.params.gantry.mode == MotionMode::Force {
+            s.forcing.gantry.acceleration
+        } else {
+            inputs.gantry_acceleration
+        };
         let hit = s.trolley.plan(t0, t1, trolley_acceleration);
         let held = s.trolley.held_at_limit();
-        s.gantry.plan(t0, t1, inputs.gantry_acceleration);
+        s.gantry.plan(t0, t1, gantry_acceleration);
         s.hoist.plan(t0, t1, hoist_acceleration);
         if !force_driven {
             self.note_end_stop(hit, held, t0);
@@ -390,8 +401,8 @@ impl Crane {
     }
 
     /// Drive kinematics and contact element at time t on the segments in force at `inside`.
-    /// A force-driven trolley keeps the acceleration of the last step end (its balance is
-    /// solved in the step) and carries its drive force.
+    /// A force-driven trolley or gantry keeps the acceleration of the last step end (its
+    /// balance is solved in the step) and carries its drive force.
     fn forcing(&self, t: f64, inside: f64) -> Forcing {
         let s = &self.state;
         let force_driven = self.force_driven_trolley();
@@ -399,16 +410,26 @@ impl Crane {
         if force_driven {
             trolley.acceleration = s.forcing.trolley.acceleration;
         }
+        let base_driven = self.force_driven_gantry();
+        let mut gantry = s.gantry.kinematics(t, inside);
+        if base_driven {
+            gantry.acceleration = s.forcing.gantry.acceleration;
+        }
         let mid = s.trolley.kinematics(inside, inside);
         let travel = Travel::of_speed(mid.velocity);
         let (element, _) = self.structure.line.locate(mid.position, travel);
         Forcing {
             element,
             trolley,
-            gantry: s.gantry.kinematics(t, inside),
+            gantry,
             hoist: s.hoist.kinematics(t, inside),
             trolley_force: if force_driven {
                 s.inputs.trolley_force
+            } else {
+                0.0
+            },
+            gantry_force: if base_driven {
+                s.inputs.gantry_force
             } else {
                 0.0
             },
@@ -458,28 +479,52 @@ impl Crane {
         };
         let swing = self.state.swing;
         let cable = cable_of(&start.hoist);
-        self.free_load(start.gantry.acceleration);
+        let base_driven = self.force_driven_gantry();
+        self.free_load(if base_driven {
+            0.0
+        } else {
+            start.gantry.acceleration
+        });
         self.newmark
             .prepare_equilibrium(&self.state.structure, &self.external, Some(&cp.shape));
-        if self.force_driven_trolley() {
-            let balanced =
-                self.balanced_trolley_acceleration(&motion, &deformation, &swing, &cable);
-            motion.trolley.acceleration = if self.stop_holds(&start.trolley, balanced) {
-                0.0
-            } else {
-                balanced
-            };
+        let momentum = self
+            .newmark
+            .scalar_functional(&self.structure.gantry_momentum);
+        let axes = (self.force_driven_trolley(), base_driven);
+        // The force-driven axes, coupled only through the frame: a few Gauss-Seidel rounds.
+        let rounds = if axes == (true, true) { 4 } else { 1 };
+        for _ in 0..rounds {
+            let base = self.base_amplitude(&motion);
+            if axes.0 {
+                let balanced =
+                    self.balanced_trolley_acceleration(&motion, &deformation, &swing, &cable, base);
+                motion.trolley.acceleration = if self.stop_holds(&start.trolley, balanced) {
+                    0.0
+                } else {
+                    balanced
+                };
+            }
+            if axes.1 {
+                motion.gantry.acceleration = self.balanced_gantry_acceleration(
+                    &motion,
+                    &deformation,
+                    (&swing, &cable),
+                    &momentum,
+                );
+            }
         }
+        let base = self.base_amplitude(&motion);
         let a_rigid = self.load.rigid_acceleration(&motion, &deformation);
         let inertia = self.point_inertia(&swing);
         let force = self.point_force(&swing, &cable, &a_rigid);
-        let (acceleration, total_force) = self.newmark.point_balance(&inertia, &force);
+        let (acceleration, total_force) = self.newmark.point_balance(&inertia, &force, base);
         self.newmark
-            .finish_equilibrium(&mut self.state.structure, &total_force);
+            .finish_equilibrium(&mut self.state.structure, &total_force, base);
         self.state.contact_acceleration = a_rigid + acceleration;
         self.state.contact_force = total_force;
         self.state.forcing = *start;
         self.state.forcing.trolley = motion.trolley;
+        self.state.forcing.gantry = motion.gantry;
         self.statistics.equilibrations += 1;
         self.retake_energy_rates();
     }
@@ -491,6 +536,7 @@ impl Crane {
         if start.jumps_from(&self.state.forcing) {
             self.equilibrate(&start);
             start.trolley = self.state.forcing.trolley;
+            start.gantry = self.state.forcing.gantry;
         }
         let force_driven_trolley = self.force_driven_trolley();
         if force_driven_trolley {
@@ -498,13 +544,24 @@ impl Crane {
             // shape, which the step keeps; the path is corrected below).
             self.state.trolley.plan(ta, tb, start.trolley.acceleration);
         }
+        let base_driven = self.force_driven_gantry();
+        if base_driven {
+            self.state.gantry.plan(ta, tb, start.gantry.acceleration);
+        }
         let mut end = self.forcing(tb, mid);
         let cp = self
             .last_contact
             .at(&self.structure.line, start.element, end.trolley.position);
-        self.free_load(end.gantry.acceleration);
+        self.free_load(if base_driven {
+            0.0
+        } else {
+            end.gantry.acceleration
+        });
         self.newmark
             .prepare(&self.state.structure, dt, &self.external, Some(&cp.shape))?;
+        let momentum = self
+            .newmark
+            .scalar_functional(&self.structure.gantry_momentum);
 
         let mut hoist = *self.state.hoist.segment_at(mid);
         let mut cable = cable_of(&end.hoist);
@@ -518,12 +575,12 @@ impl Crane {
         let (mut a_c, mut force, mut swing) = (a_start, self.state.contact_force, swing_start);
         let slope = self.newmark.functional(&cp.slope);
         let curvature = self.newmark.functional(&cp.curvature);
-        let deformation = |force: &Vector3<f64>| {
-            let (slope, slope_rate, _) = slope.at(force);
+        let deformation = |force: &Vector3<f64>, base: f64| {
+            let (slope, slope_rate, _) = slope.at_base(force, base);
             ContactDeformation {
                 slope,
                 slope_rate,
-                curvature: curvature.at(force).0,
+                curvature: curvature.at_base(force, base).0,
             }
         };
         let solver = self.params.solver;
@@ -549,8 +606,8 @@ impl Crane {
             if payload.is_present() {
                 swing = payload.advance(&swing_start, &hoist, ta, dt, &a_start, &a_c);
             }
-            let guess = deformation(&force);
-            let mut trolley_change = 0.0;
+            let guess = deformation(&force, self.base_amplitude(&motion));
+            let mut axis_change = 0.0;
             if force_driven_trolley {
                 let s_dd = self.trolley_step_acceleration(
                     (ta, tb),
@@ -559,10 +616,23 @@ impl Crane {
                     (&swing, &cable),
                     &mut trolley_stop,
                 );
-                trolley_change = (s_dd.acceleration - end.trolley.acceleration).abs();
+                axis_change = (s_dd.acceleration - end.trolley.acceleration).abs();
                 end.trolley = s_dd;
                 motion.trolley = s_dd;
             }
+            if base_driven {
+                let a_g =
+                    self.balanced_gantry_acceleration(&motion, &guess, (&swing, &cable), &momentum);
+                let mean = 0.5 * (start.gantry.acceleration + a_g);
+                self.state.gantry.plan(ta, tb, mean);
+                axis_change = axis_change.max((a_g - end.gantry.acceleration).abs());
+                end.gantry = Kinematics {
+                    acceleration: a_g,
+                    ..self.state.gantry.kinematics(tb, tb)
+                };
+                motion.gantry = end.gantry;
+            }
+            let base = self.base_amplitude(&motion);
             let a_rigid = self.load.rigid_acceleration(&motion, &guess);
             let (inertia, point_force) = if self.lags_payload_inertia() {
                 // Test switch: the cable force lagged from the last iterate (added-mass scheme).
@@ -574,10 +644,12 @@ impl Crane {
                 let inertia = self.point_inertia(&swing);
                 (inertia, self.point_force(&swing, &cable, &a_rigid))
             };
-            let response = self.newmark.point_response(&inertia, &point_force);
+            let response = self.newmark.point_response_at(&inertia, &point_force, base);
             force = response.force;
-            let a_new =
-                self.load.rigid_acceleration(&motion, &deformation(&force)) + response.acceleration;
+            let a_new = self
+                .load
+                .rigid_acceleration(&motion, &deformation(&force, base))
+                + response.acceleration;
             let change = (a_new - a_c).norm();
             a_c = a_new;
             let mut hoist_change = 0.0;
@@ -588,12 +660,14 @@ impl Crane {
                 a_hoist = mean;
             }
             let scale = solver.tolerance * (a_c.norm() + self.params.gravity);
-            if change <= scale && hoist_change <= scale && trolley_change <= scale {
+            if change <= scale && hoist_change <= scale && axis_change <= scale {
                 converged = true;
                 break;
             }
         }
-        self.newmark.finish(&mut self.state.structure, &force);
+        let base = self.base_amplitude(&end_motion(&end));
+        self.newmark
+            .finish_at(&mut self.state.structure, &force, base);
         self.statistics.internal_steps += 1;
         let s = &mut self.state;
         s.swing = swing;
@@ -669,6 +743,14 @@ impl Crane {
 struct TrolleyStop {
     hit: Option<LimitHit>,
     held: bool,
+}
+
+/// The carriage motion of a step's end forcing.
+fn end_motion(end: &Forcing) -> CarriageMotion {
+    CarriageMotion {
+        trolley: end.trolley,
+        gantry: end.gantry,
+    }
 }
 
 /// The cable as the hoist's kinematics.
@@ -870,6 +952,7 @@ impl Crane {
         deformation: &ContactDeformation,
         swing: &Swing,
         cable: &Cable,
+        base: f64,
     ) -> f64 {
         let inertia = self.point_inertia(swing);
         let force_on_beam = |s_dd: f64| {
@@ -877,13 +960,58 @@ impl Crane {
             m.trolley.acceleration = s_dd;
             let a_rigid = self.load.rigid_acceleration(&m, deformation);
             let force = self.point_force(swing, cable, &a_rigid);
-            self.newmark.point_balance(&inertia, &force).1
+            self.newmark.point_balance(&inertia, &force, base).1
         };
         let tangent = Vector3::x() + deformation.slope;
         let (f0, f1) = (force_on_beam(0.0), force_on_beam(1.0));
         // The trolley's, the drive's and the carried payload's inertia along the beam (> 0).
         let inertia_along = self.params.trolley_drive_mass - (f1 - f0).dot(&tangent);
         (self.state.inputs.trolley_force + f0.dot(&tangent)) / inertia_along
+    }
+
+    /// Whether the gantry moves under its drive force (`gantry.mode = 4`).
+    pub(super) fn force_driven_gantry(&self) -> bool {
+        self.params.gantry.mode == MotionMode::Force
+    }
+
+    /// The amplitude of the structure's base load column: the gantry's acceleration when it is
+    /// an unknown of the step (force mode), else 0 (a prescribed one is in the load).
+    fn base_amplitude(&self, motion: &CarriageMotion) -> f64 {
+        if self.force_driven_gantry() {
+            motion.gantry.acceleration
+        } else {
+            0.0
+        }
+    }
+
+    /// Force mode of the gantry: the acceleration a_G that balances its drive against the Y
+    /// momentum rate of everything it carries, `F_G - m_dG a_G = m^T q_dd + M_s a_G - f_Y`
+    /// (frame, with m the frame's Y momentum per unit free acceleration and M_s its mass;
+    /// trolley and payload through the force f they put on the beam, `m_T a_cY - T_Y = -f_Y`).
+    /// Everything is affine in a_G through the base load column, so two evaluations give it.
+    fn balanced_gantry_acceleration(
+        &self,
+        motion: &CarriageMotion,
+        deformation: &ContactDeformation,
+        (swing, cable): (&Swing, &Cable),
+        momentum: &ScalarFunctional,
+    ) -> f64 {
+        let inertia = self.point_inertia(swing);
+        let (drive, drive_mass) = (
+            self.state.inputs.gantry_force,
+            self.params.gantry_drive_mass,
+        );
+        let structural_mass = self.structure.structural_mass;
+        let residual = |a_g: f64| {
+            let mut m = *motion;
+            m.gantry.acceleration = a_g;
+            let a_rigid = self.load.rigid_acceleration(&m, deformation);
+            let force = self.point_force(swing, cable, &a_rigid);
+            let (_, f) = self.newmark.point_balance(&inertia, &force, a_g);
+            drive - drive_mass * a_g - (momentum.at(&f, a_g) + structural_mass * a_g - f.y)
+        };
+        let (r0, r1) = (residual(0.0), residual(1.0));
+        r0 / (r0 - r1)
     }
 
     /// True when the trolley stands at an end stop (`k`) and `s_dd` would push it further
@@ -914,7 +1042,8 @@ impl Crane {
             // Kept for the rest of the step: re-planning could lose the stop between iterations.
             return at_rest(self.state.trolley.kinematics(tb, tb));
         }
-        let balanced = self.balanced_trolley_acceleration(motion, deformation, swing, cable);
+        let base = self.base_amplitude(motion);
+        let balanced = self.balanced_trolley_acceleration(motion, deformation, swing, cable, base);
         stop.held = self.stop_holds(start, balanced);
         let s_dd = if stop.held { 0.0 } else { balanced };
         stop.hit = self

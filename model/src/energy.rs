@@ -147,7 +147,11 @@ impl Crane {
             } else {
                 -f.trolley.velocity * s.contact_force.dot(&contact.tangent)
             },
-            gantry: self.gantry_force(&cable_force) * f.gantry.velocity,
+            gantry: if self.force_driven_gantry() {
+                f.gantry_force * f.gantry.velocity
+            } else {
+                self.gantry_force(&cable_force) * f.gantry.velocity
+            },
             hoist: -drive_force * cable.rate,
             dissipation: damping.alpha_m * forms.velocity_mass
                 + damping.beta_k * forms.velocity_stiffness,
@@ -174,19 +178,21 @@ impl Crane {
         );
         let payload_position = contact.position + cable.length * s.swing.direction();
         let payload_velocity = contact.velocity + s.swing.relative_velocity(&cable);
-        // A force-driven hoist's drum turns with the rope, a force-driven trolley's wheels
-        // with the trolley: 1/2 m_d r_d^2 and 1/2 m_d s_d^2.
+        // A force-driven hoist's drum turns with the rope, a force-driven trolley's or
+        // gantry's wheels with its travel: 1/2 m_d r_d^2, 1/2 m_d s_d^2, 1/2 m_dG v_G^2.
         let drum = if self.force_driven_hoist() {
             0.5 * self.parameters().hoist.drive_mass * cable.rate * cable.rate
         } else {
             0.0
         };
         let v_t = s.forcing.trolley.velocity;
-        let wheels = if self.force_driven_trolley() {
-            0.5 * self.parameters().trolley_drive_mass * v_t * v_t
-        } else {
-            0.0
-        };
+        let mut wheels = 0.0;
+        if self.force_driven_trolley() {
+            wheels += 0.5 * self.parameters().trolley_drive_mass * v_t * v_t;
+        }
+        if self.force_driven_gantry() {
+            wheels += 0.5 * self.parameters().gantry_drive_mass * v_g * v_g;
+        }
         EnergyLevels {
             kinetic: frame_kinetic
                 + drum

@@ -71,6 +71,7 @@ impl CraneState {
                 gantry: rest,
                 hoist: rest,
                 trolley_force: 0.0,
+                gantry_force: 0.0,
             },
             maxima: Maxima::default(),
             alarms: Alarms::default(),

@@ -261,6 +261,8 @@ pub struct PointFunctional {
     acceleration: Vector3<f64>,
     /// G = L^T A^-1 N.
     gain: Matrix3<f64>,
+    /// L^T A^-1 g of the base load column g (zero without one).
+    base: Vector3<f64>,
     displacement: f64,
     velocity: f64,
 }
@@ -268,13 +270,46 @@ pub struct PointFunctional {
 impl PointFunctional {
     /// Value, rate and second rate of the functional at t_{n+1} for point force `force`.
     pub fn at(&self, force: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
-        let acceleration = self.acceleration + self.gain * force;
+        self.at_base(force, 0.0)
+    }
+
+    /// The same with the base load column at amplitude `base` (see [`Newmark::set_base_load`]).
+    pub fn at_base(
+        &self,
+        force: &Vector3<f64>,
+        base: f64,
+    ) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
+        let acceleration = self.acceleration + self.gain * force + base * self.base;
         (
             self.value + self.displacement * acceleration,
             self.rate + self.velocity * acceleration,
             acceleration,
         )
     }
+}
+
+/// A scalar functional `m^T q_dd` at the end of a prepared step or equilibrium, affine in the
+/// total point force and the base load's amplitude (the structure's Y momentum rate, say).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ScalarFunctional {
+    value: f64,
+    base: f64,
+    gain: Vector3<f64>,
+}
+
+impl ScalarFunctional {
+    /// m^T q_dd for total point force `force` and base amplitude `base`.
+    pub fn at(&self, force: &Vector3<f64>, base: f64) -> f64 {
+        self.value + base * self.base + self.gain.dot(force)
+    }
+}
+
+/// The response `A^-1 g` to the base load column g under one factor (`key` as for the
+/// influence columns), solved once per factor.
+#[derive(Clone, Debug)]
+struct BaseResponse {
+    key: Option<(usize, u64)>,
+    response: Vec<f64>,
 }
 
 /// Solution of `(A + N W N^T) x = b + N h` by Woodbury, from `x0 = A^-1 b` and `Z = A^-1 N`
@@ -288,6 +323,8 @@ struct LowRankSolve {
     n_x0: Vector3<f64>,
     /// S = N^T Z (symmetric positive definite for SPD A).
     s: Matrix3<f64>,
+    /// N^T A^-1 g of the base load column (zero without one).
+    n_base: Vector3<f64>,
     n: usize,
     coupling: Coupling,
 }
@@ -299,6 +336,7 @@ impl LowRankSolve {
             shape: PointShape::default(),
             n_x0: Vector3::zeros(),
             s: Matrix3::zeros(),
+            n_base: Vector3::zeros(),
             n,
             coupling: Coupling::None,
         }
@@ -341,21 +379,33 @@ impl LowRankSolve {
         self.s = 0.5 * (s + s.transpose());
     }
 
-    /// Point value N^T x and the effective point force `h - W N^T x`.
-    fn point(&self, w: &Matrix3<f64>, h: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+    /// Point value N^T x and the effective point force `h - W N^T x`, with the base load
+    /// column at amplitude `base`.
+    fn point(&self, w: &Matrix3<f64>, h: &Vector3<f64>, base: f64) -> (Vector3<f64>, Vector3<f64>) {
         let lhs = Matrix3::identity() + self.s * w;
-        let p = lhs
-            .lu()
-            .solve(&(self.n_x0 + self.s * h))
-            .unwrap_or(self.n_x0);
+        let n_x0 = self.n_x0 + base * self.n_base;
+        let p = lhs.lu().solve(&(n_x0 + self.s * h)).unwrap_or(n_x0);
         (p, h - w * p)
     }
 
     /// x = x0 + Z f: the influence columns of the point's DOFs added four at a time, in the
     /// shape's order (each x_i sums its terms in the same order as one column after another).
-    fn solution_into(&self, f: &Vector3<f64>, influence: &InfluenceColumns, x: &mut [f64]) {
+    fn solution_into(
+        &self,
+        f: &Vector3<f64>,
+        influence: &InfluenceColumns,
+        base: Option<(f64, &[f64])>,
+        x: &mut [f64],
+    ) {
         let n = self.n;
-        x.copy_from_slice(&self.columns[..n]);
+        match base {
+            Some((amplitude, w)) if amplitude != 0.0 => {
+                for ((xi, &x0), &wi) in x.iter_mut().zip(&self.columns[..n]).zip(w) {
+                    *xi = x0 + amplitude * wi;
+                }
+            }
+            _ => x.copy_from_slice(&self.columns[..n]),
+        }
         if self.coupling == Coupling::None {
             return;
         }
@@ -469,6 +519,14 @@ pub struct Newmark {
     step: StepCoefficients,
     /// N^T q̂ of the prepared step's point.
     point_q_hat: Vector3<f64>,
+    /// A load column whose amplitude is an unknown of the coupled step (the gantry's
+    /// acceleration in force mode), empty without one; its responses per factor slot, and M's
+    /// last.
+    base_load: Vec<f64>,
+    base_responses: Vec<BaseResponse>,
+    /// Which response the prepared solve uses, and whether it is an equilibrium (M's factor).
+    active_base: Option<usize>,
+    equilibrium: bool,
     factorisations: usize,
 }
 
@@ -521,6 +579,16 @@ impl Newmark {
             mass_influence: InfluenceColumns::new(n),
             step: params.step(0.0),
             point_q_hat: Vector3::zeros(),
+            base_load: Vec::new(),
+            base_responses: vec![
+                BaseResponse {
+                    key: None,
+                    response: Vec::new(),
+                };
+                FACTOR_CACHE + 1
+            ],
+            active_base: None,
+            equilibrium: false,
             factorisations: 0,
         })
     }
@@ -643,7 +711,73 @@ impl Newmark {
         self.solve.finish_solve(&self.influence);
         self.point_q_hat = point.map_or(Vector3::zeros(), |p| p.interpolate(&self.q_hat));
         self.step = c;
+        let key = (slot, self.factors[slot].generation);
+        self.activate_base(slot, key, point);
+        self.equilibrium = false;
         Ok(())
+    }
+
+    /// Sets the base load column g: its amplitude is then an unknown of each step, given to
+    /// [`point_response_at`](Self::point_response_at), [`PointFunctional::at_base`] and
+    /// [`finish_at`](Self::finish_at) (and their equilibrium forms) instead of being in the load.
+    pub fn set_base_load(&mut self, load: &[f64]) {
+        self.base_load = load.to_vec();
+        self.base_responses.iter_mut().for_each(|r| r.key = None);
+    }
+
+    /// Makes the base response of factor `index` (a slot, or [`FACTOR_CACHE`] for M) current
+    /// for `key`, solving for it on a miss, and N^T of it the solve's.
+    fn activate_base(&mut self, index: usize, key: (usize, u64), point: Option<&PointShape>) {
+        if self.base_load.is_empty() {
+            self.active_base = None;
+            self.solve.n_base = Vector3::zeros();
+            return;
+        }
+        let cached = &mut self.base_responses[index];
+        if cached.key != Some(key) {
+            cached.response.clone_from(&self.base_load);
+            let factor = if index == FACTOR_CACHE {
+                &mut self.mass_factor
+            } else {
+                &mut self.factors[index].factor
+            };
+            factor.solve_in_place(&self.symbolic, &mut cached.response);
+            cached.key = Some(key);
+        }
+        self.active_base = Some(index);
+        self.solve.n_base = point.map_or(Vector3::zeros(), |p| p.interpolate(&cached.response));
+    }
+
+    /// The base response in use with amplitude `base`, for the full solution.
+    fn base_term(&self, base: f64) -> Option<(f64, &[f64])> {
+        self.active_base
+            .map(|i| (base, self.base_responses[i].response.as_slice()))
+    }
+
+    /// `m^T q_dd` at the end of the prepared step or equilibrium as an affine function of the
+    /// total point force and the base amplitude ([`ScalarFunctional::at`]).
+    pub fn scalar_functional(&self, m: &[f64]) -> ScalarFunctional {
+        let n = self.matrices.dim();
+        let dot = |a: &[f64]| a.iter().zip(m).map(|(x, y)| x * y).sum::<f64>();
+        let influence = if self.equilibrium {
+            &self.mass_influence
+        } else {
+            &self.influence
+        };
+        let gain = match self.solve.coupling {
+            Coupling::None => Vector3::zeros(),
+            Coupling::Cached => self
+                .solve
+                .shape
+                .entries()
+                .map(|(d, row)| dot(&influence.columns[influence.index(d) * n..][..n]) * row)
+                .sum(),
+        };
+        ScalarFunctional {
+            value: dot(&self.solve.columns[..n]),
+            base: self.base_term(1.0).map_or(0.0, |(_, w)| dot(w)),
+            gain,
+        }
     }
 
     /// Influence columns for the point's DOFs under the factor in `slot`, built on a miss.
@@ -656,7 +790,17 @@ impl Newmark {
     /// Stage 2: the point's motion at t_{n+1} if it carries inertia `inertia` (M_p, symmetric
     /// positive semi-definite) and force `force` (everything but -M_p N^T q_dd). Cheap: 3 x 3 only.
     pub fn point_response(&self, inertia: &Matrix3<f64>, force: &Vector3<f64>) -> PointResponse {
-        let (acceleration, total_force) = self.solve.point(inertia, force);
+        self.point_response_at(inertia, force, 0.0)
+    }
+
+    /// [`point_response`](Self::point_response) with the base load column at amplitude `base`.
+    pub fn point_response_at(
+        &self,
+        inertia: &Matrix3<f64>,
+        force: &Vector3<f64>,
+        base: f64,
+    ) -> PointResponse {
+        let (acceleration, total_force) = self.solve.point(inertia, force, base);
         PointResponse {
             displacement: self.point_q_hat + self.step.displacement * acceleration,
             acceleration,
@@ -687,6 +831,9 @@ impl Newmark {
             rate: shape.interpolate(&self.v_hat),
             acceleration,
             gain,
+            base: self
+                .base_term(1.0)
+                .map_or(Vector3::zeros(), |(_, w)| shape.interpolate(w)),
             displacement: self.step.displacement,
             velocity: self.step.velocity,
         }
@@ -695,10 +842,22 @@ impl Newmark {
     /// Stage 3: completes the step with the total point force on the structure (from
     /// [`point_response`](Self::point_response); ignored without a point).
     pub fn finish(&mut self, state: &mut StructuralState, point_force: &Vector3<f64>) {
+        self.finish_at(state, point_force, 0.0);
+    }
+
+    /// [`finish`](Self::finish) with the base load column at amplitude `base`.
+    pub fn finish_at(
+        &mut self,
+        state: &mut StructuralState,
+        point_force: &Vector3<f64>,
+        base: f64,
+    ) {
         let c = self.step;
         // New accelerations into b (scratch), then q, q_d and ã from them.
+        let mut b = std::mem::take(&mut self.b);
         self.solve
-            .solution_into(point_force, &self.influence, &mut self.b);
+            .solution_into(point_force, &self.influence, self.base_term(base), &mut b);
+        self.b = b;
         let state_new = (state.q.iter_mut().zip(state.q_d.iter_mut())).zip(
             state
                 .q_dd
@@ -742,8 +901,8 @@ impl Newmark {
     ) -> PointResponse {
         self.prepare_equilibrium(state, load, point.map(|p| p.0));
         let (inertia, force) = point.map_or((Matrix3::zeros(), Vector3::zeros()), |p| (*p.1, *p.2));
-        let (acceleration, total_force) = self.point_balance(&inertia, &force);
-        self.finish_equilibrium(state, &total_force);
+        let (acceleration, total_force) = self.point_balance(&inertia, &force, 0.0);
+        self.finish_equilibrium(state, &total_force, 0.0);
         PointResponse {
             displacement: point.map_or(Vector3::zeros(), |p| p.0.interpolate(&state.q)),
             acceleration,
@@ -783,22 +942,38 @@ impl Newmark {
         self.mass_factor
             .solve_in_place(&self.symbolic, self.solve.rhs_mut());
         self.solve.finish_solve(&self.mass_influence);
+        self.activate_base(FACTOR_CACHE, MASS_FACTOR_KEY, point);
+        self.equilibrium = true;
     }
 
     /// The point's acceleration N^T q_dd and the total force on the structure there for point
-    /// inertia `inertia` and force `force`, in the prepared step or equilibrium (3 x 3 only).
+    /// inertia `inertia` and force `force`, with the base load column at amplitude `base`, in
+    /// the prepared step or equilibrium (3 x 3 only).
     pub fn point_balance(
         &self,
         inertia: &Matrix3<f64>,
         force: &Vector3<f64>,
+        base: f64,
     ) -> (Vector3<f64>, Vector3<f64>) {
-        self.solve.point(inertia, force)
+        self.solve.point(inertia, force, base)
     }
 
-    /// Stage 3 of an equilibrium: the accelerations for the total point force `total_force`.
-    pub fn finish_equilibrium(&mut self, state: &mut StructuralState, total_force: &Vector3<f64>) {
-        self.solve
-            .solution_into(total_force, &self.mass_influence, &mut self.b);
+    /// Stage 3 of an equilibrium: the accelerations for the total point force `total_force`
+    /// and the base amplitude `base`.
+    pub fn finish_equilibrium(
+        &mut self,
+        state: &mut StructuralState,
+        total_force: &Vector3<f64>,
+        base: f64,
+    ) {
+        let mut b = std::mem::take(&mut self.b);
+        self.solve.solution_into(
+            total_force,
+            &self.mass_influence,
+            self.base_term(base),
+            &mut b,
+        );
+        self.b = b;
         let accelerations = state
             .q_dd
             .iter_mut()

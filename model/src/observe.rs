@@ -163,7 +163,12 @@ impl Crane {
         let e = s.swing.direction();
         let payload_position = contact + cable.length * e;
         let angles = s.swing.angles();
-        let gantry_force = self.gantry_force(&cable_force);
+        // A force-driven gantry's drive force is its input; else what the motion needs.
+        let gantry_force = if self.force_driven_gantry() {
+            f.gantry_force
+        } else {
+            self.gantry_force(&cable_force)
+        };
         let levels = self.energy_levels();
         let account = s.energy;
         let alarms = s.alarms;

@@ -30,6 +30,8 @@ pub struct CraneInputs {
     pub hoist_force: f64,
     /// Drive force on the trolley along the beam \[N\] (`trolley.forceIn`, trolley mode 4).
     pub trolley_force: f64,
+    /// Drive force on the gantry along the rails \[N\] (`gantry.forceIn`, gantry mode 4).
+    pub gantry_force: f64,
 }
 
 impl Default for CraneInputs {
@@ -42,6 +44,7 @@ impl Default for CraneInputs {
             hoist_acceleration: start::HOIST_ACCELERATION_IN,
             hoist_force: start::HOIST_FORCE_IN,
             trolley_force: start::TROLLEY_FORCE_IN,
+            gantry_force: start::GANTRY_FORCE_IN,
         }
     }
 }

@@ -17,8 +17,8 @@ pub enum MotionMode {
     ConstantSpeedThenStop = 2,
     /// Acceleration from the FMU input, held over each communication step.
     Input = 3,
-    /// Driven by a force from the FMU input (`trolley.forceIn`): the acceleration follows from
-    /// the force balance along the beam (the trolley only).
+    /// Driven by a force from the FMU input (`trolley.forceIn`, `gantry.forceIn`): the
+    /// acceleration follows from the force balance along the beam or the rails.
     Force = 4,
 }
 
@@ -34,8 +34,7 @@ impl MotionMode {
             _ => Err(ModelError::parameter(
                 name,
                 code,
-                "0 (none), 1 (trapezoid), 2 (constant speed then stop), 3 (input) or 4 (force, \
-                 the trolley only)",
+                "0 (none), 1 (trapezoid), 2 (constant speed then stop), 3 (input) or 4 (force)",
             )),
         }
     }
@@ -184,6 +183,8 @@ pub struct CraneParameters {
     /// Wheel, gearbox and motor inertia of the trolley drive reflected to the trolley's travel
     /// m_d \[kg\] (force mode; `trolley.driveMass`).
     pub trolley_drive_mass: f64,
+    /// The same of the gantry drives, reflected to its travel \[kg\] (`gantry.driveMass`).
+    pub gantry_drive_mass: f64,
     pub trolley: DriveProfile,
     pub gantry: DriveProfile,
     pub payload: PayloadParameters,
@@ -207,6 +208,7 @@ impl Default for CraneParameters {
             gravity: start::G,
             trolley_mass: start::TROLLEY_MASS,
             trolley_drive_mass: start::TROLLEY_DRIVE_MASS,
+            gantry_drive_mass: start::GANTRY_DRIVE_MASS,
             trolley: DriveProfile {
                 mode: mode(names::TROLLEY_MODE, start::TROLLEY_MODE),
                 start: start::TROLLEY_S0,
@@ -348,19 +350,9 @@ impl CraneParameters {
         check_positive(names::G, self.gravity)?;
         check_positive(names::TROLLEY_MASS, self.trolley_mass)?;
         check_non_negative(names::TROLLEY_DRIVE_MASS, self.trolley_drive_mass)?;
+        check_non_negative(names::GANTRY_DRIVE_MASS, self.gantry_drive_mass)?;
         self.trolley.validate("trolley", ["s0", "s1"])?;
         self.gantry.validate("gantry", ["y0", "y1"])?;
-        if self.gantry.mode == MotionMode::Force {
-            return Err(ModelError::parameter(
-                names::GANTRY_MODE,
-                MotionMode::Force as i32,
-                format!(
-                    "a mode from {} to {} (the force mode 4 drives the trolley only)",
-                    min::GANTRY_MODE,
-                    max::GANTRY_MODE
-                ),
-            ));
-        }
         let span = self.portal.span;
         for (name, s) in [
             (names::TROLLEY_S0, self.trolley.start),
@@ -518,8 +510,8 @@ mod tests {
             assert_eq!(error_names(p), "trolley.driveMass");
         }
         let mut p = d();
-        p.gantry.mode = MotionMode::Force;
-        assert_eq!(error_names(p), "gantry.mode");
+        p.gantry_drive_mass = -1.0;
+        assert_eq!(error_names(p), "gantry.driveMass");
         let mut p = d();
         p.solver.dt = 1e-9;
         assert_eq!(error_names(p), "solver.dt");
@@ -558,16 +550,13 @@ mod tests {
     fn every_mode_code_of_the_model_description_is_a_mode_and_no_other_is() {
         use crate::variables::{max, min};
         let motion = |code| MotionMode::from_code(names::TROLLEY_MODE, code).is_ok();
-        assert!((min::TROLLEY_MODE..=max::TROLLEY_MODE).all(motion));
-        assert!(!motion(min::TROLLEY_MODE - 1) && !motion(max::TROLLEY_MODE + 1));
-        // The gantry takes the trolley's codes but the force mode, which validation refuses.
-        let gantry = |code| {
-            let mut p = CraneParameters::default();
-            p.gantry.mode = MotionMode::from_code(names::GANTRY_MODE, code)?;
-            p.validate()
-        };
-        assert!((min::GANTRY_MODE..=max::GANTRY_MODE).all(|c| gantry(c).is_ok()));
-        assert!(gantry(min::GANTRY_MODE - 1).is_err() && gantry(max::GANTRY_MODE + 1).is_err());
+        for (lowest, highest) in [
+            (min::TROLLEY_MODE, max::TROLLEY_MODE),
+            (min::GANTRY_MODE, max::GANTRY_MODE),
+        ] {
+            assert!((lowest..=highest).all(motion));
+            assert!(!motion(lowest - 1) && !motion(highest + 1));
+        }
         let payload = |code| PayloadModel::from_code(code).is_ok();
         assert!((min::PAYLOAD_MODEL..=max::PAYLOAD_MODEL).all(payload));
         assert!(!payload(min::PAYLOAD_MODEL - 1) && !payload(max::PAYLOAD_MODEL + 1));

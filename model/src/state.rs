@@ -21,8 +21,10 @@ pub struct Forcing {
     pub trolley: Kinematics,
     pub gantry: Kinematics,
     pub hoist: Kinematics,
-    /// The trolley's drive force in force mode (0 otherwise): a new force is a jump.
+    /// The trolley's and the gantry's drive forces in force mode (0 otherwise): a new force
+    /// is a jump.
     pub trolley_force: f64,
+    pub gantry_force: f64,
 }
 
 impl Forcing {
@@ -34,6 +36,7 @@ impl Forcing {
         };
         self.element != previous.element
             || self.trolley_force != previous.trolley_force
+            || self.gantry_force != previous.gantry_force
             || self.trolley.acceleration != previous.trolley.acceleration
             || self.gantry.acceleration != previous.gantry.acceleration
             || self.hoist.acceleration != previous.hoist.acceleration

@@ -24,6 +24,7 @@ impl CraneState {
             i.hoist_acceleration,
             i.hoist_force,
             i.trolley_force,
+            i.gantry_force,
         ]);
         w.u64(self.structure.q.len() as u64);
         let q = &self.structure;
@@ -52,7 +53,7 @@ impl CraneState {
         for k in [f.trolley, f.gantry, f.hoist] {
             w.f64s(&[k.position, k.velocity, k.acceleration]);
         }
-        w.f64(f.trolley_force);
+        w.f64s(&[f.trolley_force, f.gantry_force]);
         let m = &self.maxima;
         w.f64s(&[m.midspan_z, m.swing, m.tension, m.stress]);
         let a = &self.alarms;
@@ -100,6 +101,7 @@ impl CraneState {
             hoist_acceleration: r.f64()?,
             hoist_force: r.f64()?,
             trolley_force: r.f64()?,
+            gantry_force: r.f64()?,
         };
         let n = r.length(4 * 8)?;
         let structure = StructuralState {
@@ -137,6 +139,7 @@ impl CraneState {
             gantry: kin()?,
             hoist: kin()?,
             trolley_force: r.f64()?,
+            gantry_force: r.f64()?,
         };
         let m = r.f64s(4)?;
         let maxima = Maxima {

@@ -56,6 +56,7 @@ pub fn binding(v: Var) -> Binding {
         Var::LegsH => P(|p| R(&mut p.portal.legs.depth)),
         Var::LegsB => P(|p| R(&mut p.portal.legs.width)),
         Var::TrolleyDriveMass => P(|p| R(&mut p.trolley_drive_mass)),
+        Var::GantryDriveMass => P(|p| R(&mut p.gantry_drive_mass)),
         Var::DampingRatio => P(|p| R(&mut p.damping.ratio)),
         Var::DampingMode1 => P(|p| N(&mut p.damping.modes[0])),
         Var::DampingMode2 => P(|p| N(&mut p.damping.modes[1])),
@@ -109,6 +110,7 @@ pub fn binding(v: Var) -> Binding {
         Var::HoistAccelerationIn => I(|i| &mut i.hoist_acceleration),
         Var::HoistForceIn => I(|i| &mut i.hoist_force),
         Var::TrolleyForceIn => I(|i| &mut i.trolley_force),
+        Var::GantryForceIn => I(|i| &mut i.gantry_force),
         Var::MidspanX => O(|o| OR(o.midspan_x)),
         Var::MidspanY => O(|o| OR(o.midspan_y)),
         Var::MidspanZ => O(|o| OR(o.midspan_z)),
@@ -278,7 +280,7 @@ mod tests {
             }
             checked += 1;
         }
-        assert_eq!(checked, 67, "every parameter and input");
+        assert_eq!(checked, 69, "every parameter and input");
     }
 
     #[test]

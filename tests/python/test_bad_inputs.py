@@ -32,7 +32,7 @@ CASES = [
     ("negative mass", in_init, lambda f, r: (f.setReal([r("payload.mass")], [-5.0]), f.exitInitializationMode()), ["payload.mass", "-5"]),
     ("zero elements", in_init, lambda f, r: (f.setInteger([r("frame.nTop")], [0]), f.exitInitializationMode()), ["frame.nTop"]),
     ("negative elements", in_init, lambda f, r: f.setInteger([r("frame.nLeg")], [-1]), ["frame.nLeg"]),
-    ("out-of-range trolley mode", in_init, lambda f, r: f.setInteger([r("trolley.mode")], [9]), ["trolley.mode", "[0, 3]", "3 input"]),
+    ("out-of-range trolley mode", in_init, lambda f, r: f.setInteger([r("trolley.mode")], [9]), ["trolley.mode", "[0, 4]", "4 force"]),
     ("out-of-range payload model", in_init, lambda f, r: f.setInteger([r("payload.model")], [2]), ["payload.model", "[0, 1]", "1 linear"]),
     ("cable length 0", in_init, lambda f, r: (f.setReal([r("hoist.length0")], [0.0]), f.exitInitializationMode()), ["hoist.length0"]),
     ("parameter set after init", stepping, lambda f, r: f.setReal([r("frame.L")], [10.0]), ["frame.L", "fmi2ExitInitializationMode"]),

@@ -38,8 +38,9 @@ pub struct Instance {
     /// variable in initialization mode does not rebuild a failing model for each one.
     build_failure: Option<(CraneParameters, String)>,
     /// Whether the master was told that hoist.forceIn is ignored outside hoist.mode 2 (once).
-    /// An ignored hoist.forceIn, trolley.forceIn was reported (once per instance each).
-    told_force_ignored: [bool; 2],
+    /// An ignored hoist.forceIn, trolley.forceIn, gantry.forceIn was reported (once per
+    /// instance each).
+    told_force_ignored: [bool; 3],
 }
 
 impl Fmu for Instance {
@@ -59,7 +60,7 @@ impl Fmu for Instance {
             crane: None,
             provisional: None,
             build_failure: None,
-            told_force_ignored: [false; 2],
+            told_force_ignored: [false; 3],
         }
     }
 
@@ -81,7 +82,7 @@ impl Fmu for Instance {
         self.crane = None;
         self.provisional = None;
         self.build_failure = None;
-        self.told_force_ignored = [false; 2];
+        self.told_force_ignored = [false; 3];
     }
 
     /// fmi2SetupExperiment. The tolerance is not used: the model iterates to
@@ -146,11 +147,13 @@ impl Fmu for Instance {
             inputs.hoist_force != self.inputs.hoist_force && params.hoist.mode != HoistMode::Force,
             inputs.trolley_force != self.inputs.trolley_force
                 && params.trolley.mode != MotionMode::Force,
+            inputs.gantry_force != self.inputs.gantry_force
+                && params.gantry.mode != MotionMode::Force,
         ];
         self.params = params;
         self.inputs = inputs;
         let mut status = Fmi2Status::Ok;
-        for input in [ForceInput::Hoist, ForceInput::Trolley] {
+        for input in [ForceInput::Hoist, ForceInput::Trolley, ForceInput::Gantry] {
             if ignored[input as usize] {
                 status = self.force_ignored(input);
             }
@@ -227,6 +230,14 @@ impl Instance {
                     self.params.trolley.mode as i32,
                     MotionMode::Force as i32,
                     "the trolley by its drive force",
+                ),
+                ForceInput::Gantry => (
+                    names::GANTRY_FORCE_IN,
+                    self.inputs.gantry_force,
+                    names::GANTRY_MODE,
+                    self.params.gantry.mode as i32,
+                    MotionMode::Force as i32,
+                    "the gantry by its drive force",
                 ),
             };
             self.base.logger.log(
@@ -319,4 +330,5 @@ fn forward_events(logger: &Logger, crane: &mut Crane) {
 enum ForceInput {
     Hoist = 0,
     Trolley = 1,
+    Gantry = 2,
 }

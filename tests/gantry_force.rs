@@ -1,0 +1,225 @@
+//! The force-driven gantry (`gantry.mode = 4`, issue 15): the whole portal with trolley and
+//! payload moves along the rails under the drive force `gantry.forceIn`, against its own and
+//! its drives' inertia (`gantry.driveMass`). Checked against Newton's law for the whole crane,
+//! the two-body pendulum along Y, the Y centre of mass when no force drives, and the
+//! acceleration mode both ways round.
+
+mod common;
+
+use common::{vr, LoadCrane, ERROR, OK, WARNING};
+use gantry_crane::model::parameters::{MotionMode, PayloadModel};
+use gantry_crane::model::{Crane, CraneInputs, CraneOutputs, CraneParameters};
+
+/// Gantry mode 4 on a frame `stiffening` times the default stiffness, trolley at mid-span and
+/// hoist still, internal step 1 ms.
+fn force_driven(stiffening: f64) -> CraneParameters {
+    let mut p = CraneParameters::default();
+    p.portal.material.youngs_modulus *= stiffening;
+    p.gantry.mode = MotionMode::Force;
+    p.trolley.mode = MotionMode::None;
+    p.trolley.start = 6.0;
+    p.hoist.rate0 = 0.0;
+    p.solver.dt = 0.001;
+    p
+}
+
+fn pushed(force: f64) -> CraneInputs {
+    CraneInputs {
+        gantry_force: force,
+        ..CraneInputs::default()
+    }
+}
+
+/// The frame's mass, sum of rho A l over its elements [kg].
+fn frame_mass(p: &CraneParameters) -> f64 {
+    let portal = p.portal.build().unwrap();
+    portal
+        .frame
+        .elements
+        .iter()
+        .map(|e| e.element.material.density * e.element.section.area * e.element.length)
+        .sum()
+}
+
+fn run(
+    p: &CraneParameters,
+    h: f64,
+    n: usize,
+    input: impl Fn(usize) -> CraneInputs,
+) -> Vec<CraneOutputs> {
+    let mut crane = Crane::new(p).unwrap();
+    let mut out = vec![*crane.outputs()];
+    for k in 0..n {
+        crane.set_inputs(input(k)).unwrap();
+        crane.do_step_from(k as f64 * h, h).unwrap();
+        out.push(*crane.outputs());
+    }
+    out
+}
+
+#[test]
+fn the_whole_crane_accelerates_as_newton_says_at_one_and_ten_millisecond_steps() {
+    // No payload, a rigid frame: a_G = F / (M_frame + m_T + m_dG); drive.gantryForce is F. At
+    // the force's onset only the base and the drives move at once (the frame's consistent
+    // mass follows through its stiffness, whose modes no internal step resolves on this
+    // frame): a_G rings at the step rate, damped by rho_inf, and the motion settles onto
+    // Newton's within the first tenths of a second; checked from 0.5 s on.
+    for h in [0.001f64, 0.01] {
+        let mut p = force_driven(1e6);
+        p.payload.mass = 0.0;
+        p.gantry_drive_mass = 200.0;
+        let mass = frame_mass(&p) + p.trolley_mass + 200.0;
+        let force = 0.5 * mass;
+        let n = (2.0 / h).round() as usize;
+        let out = run(&p, h, n, |_| pushed(force));
+        let a = force / mass;
+        let mut worst: f64 = 0.0;
+        for (k, o) in out.iter().enumerate().skip(1) {
+            let t = k as f64 * h;
+            assert_eq!(o.drive_gantry_force, force);
+            if t < 0.5 {
+                continue;
+            }
+            worst = worst.max((o.gantry_y - 0.5 * a * t * t).abs() / (0.5 * a * t * t));
+            worst = worst.max((o.gantry_v - a * t).abs() / (a * t));
+        }
+        println!("h = {h}: {mass:.1} kg moved, worst relative error of y_G and v_G {worst:.2e}");
+        assert!(worst < 1e-5, "{worst}");
+    }
+}
+
+/// 20 s of free swing along Y from a 0.02 rad angle (10 ms steps), no drive force.
+fn swing_freely(p: &CraneParameters) -> Vec<CraneOutputs> {
+    let mut p = *p;
+    p.payload.initial_angle = [0.0, 0.02];
+    run(&p, 0.01, 2000, |_| pushed(0.0))
+}
+
+#[test]
+fn a_free_gantry_and_its_payload_swing_at_the_two_body_frequency() {
+    // The portal rolls back and forth under the swinging payload: omega^2 = (g / r)
+    // (1 + m_P / (M_frame + m_T + m_dG)) for small swings.
+    for drive_mass in [0.0, 2000.0] {
+        let mut p = force_driven(1e6);
+        p.payload.model = PayloadModel::Linear;
+        p.gantry_drive_mass = drive_mass;
+        let out = swing_freely(&p);
+        let theta: Vec<f64> = out.iter().map(|o| o.payload_theta_y).collect();
+        let c: Vec<f64> = (1..theta.len())
+            .filter(|&k| theta[k - 1] < 0.0 && theta[k] >= 0.0)
+            .map(|k| 0.01 * ((k - 1) as f64 + theta[k - 1] / (theta[k - 1] - theta[k])))
+            .collect();
+        let measured = (c[c.len() - 1] - c[0]) / (c.len() - 1) as f64;
+        let carried = frame_mass(&p) + p.trolley_mass + drive_mass;
+        let omega2 = p.gravity / p.hoist.length0 * (1.0 + p.payload.mass / carried);
+        let expected = 2.0 * std::f64::consts::PI / omega2.sqrt();
+        println!("m_dG = {drive_mass} kg: period {measured:.6} s, two-body {expected:.6} s");
+        assert!(
+            (measured - expected).abs() < 1e-4 * expected,
+            "{measured} {expected}"
+        );
+    }
+}
+
+#[test]
+fn with_no_drive_force_the_centre_of_mass_of_the_crane_stays_put() {
+    let p = force_driven(1e6);
+    let out = swing_freely(&p);
+    let carried = frame_mass(&p) + p.trolley_mass;
+    let centre = |o: &CraneOutputs| carried * o.gantry_y + p.payload.mass * o.payload_y;
+    let drift = out
+        .iter()
+        .map(|o| (centre(o) - centre(&out[0])).abs())
+        .fold(0.0, f64::max)
+        / (carried + p.payload.mass);
+    let swing = out.iter().map(|o| o.gantry_y.abs()).fold(0.0, f64::max);
+    println!("the gantry swung {swing:.2e} m; the centre of mass moved {drift:.2e} m");
+    assert!(swing > 1e-3 && drift < 1e-3 * swing, "{swing} {drift}");
+}
+
+#[test]
+fn the_two_causalities_of_the_gantry_reproduce_each_other() {
+    // The default flexible frame and payload, the trolley moving too: a force run that pushes
+    // then brakes, its accelerations fed to mode 3 (same path, same drive force), and the
+    // default Table 2 profile's drive force fed to mode 4 (same path).
+    let mut p = force_driven(1.0);
+    p.trolley.mode = MotionMode::Trapezoid;
+    p.gantry_drive_mass = 500.0;
+    let (h, n) = (0.001, 6000);
+    let force = |k: usize| if k < 2000 { 3000.0 } else { -1500.0 };
+    let forced = run(&p, h, n, |k| pushed(force(k)));
+    let mut q = p;
+    q.gantry.mode = MotionMode::Input;
+    let driven = run(&q, h, n, |k| CraneInputs {
+        gantry_acceleration: (forced[k + 1].gantry_v - forced[k].gantry_v) / h,
+        ..CraneInputs::default()
+    });
+    let (mut dy, mut dz, mut df): (f64, f64, f64) = (0.0, 0.0, 0.0);
+    for k in 1..=n {
+        dy = dy.max((forced[k].gantry_y - driven[k].gantry_y).abs());
+        dz = dz.max((forced[k].midspan_y - driven[k].midspan_y).abs());
+        if k > 1 && k != 2000 && k != 2001 {
+            let needed = 0.5 * (driven[k].drive_gantry_force + driven[k - 1].drive_gantry_force);
+            let drive = p.gantry_drive_mass * (forced[k].gantry_v - forced[k - 1].gantry_v) / h;
+            df = df.max((needed + drive - force(k - 1)).abs());
+        }
+    }
+    println!("force -> acceleration: |dy_G| {dy:.2e} m, |dy_C| {dz:.2e} m, |dF| {df:.2e} N");
+    assert!(dy < 1e-6 && dz < 1e-6, "{dy} {dz}");
+    assert!(df < 1e-2 * 3000.0, "{df}");
+
+    // The reverse: Table 2's trapezoid (0.3 m/s^2 to 1.2 m/s over 9.6 m) prescribed; its work
+    // per travel each step drives the force mode.
+    let mut r = force_driven(1.0);
+    r.gantry.mode = MotionMode::Trapezoid;
+    let n = 12_000;
+    let prescribed = run(&r, h, n, |_| CraneInputs::default());
+    r.gantry.mode = MotionMode::Force;
+    let traction = |k: usize| {
+        let (a, b) = (&prescribed[k], &prescribed[k + 1]);
+        if b.gantry_y != a.gantry_y {
+            (b.gantry_work - a.gantry_work) / (b.gantry_y - a.gantry_y)
+        } else {
+            0.5 * (a.drive_gantry_force + b.drive_gantry_force)
+        }
+    };
+    let forced = run(&r, h, n, |k| pushed(traction(k)));
+    let (mut dy, mut dx): (f64, f64) = (0.0, 0.0);
+    for (a, b) in prescribed.iter().zip(&forced) {
+        dy = dy.max((a.gantry_y - b.gantry_y).abs());
+        dx = dx.max((a.payload_y - b.payload_y).abs());
+    }
+    println!("acceleration -> force: |dy_G| {dy:.2e} m, |dy_P| {dx:.2e} m over the 9.6 m move");
+    assert!(dy < 1e-3 && dx < 1e-3, "{dy} {dx}");
+}
+
+#[test]
+fn through_the_fmu_the_drive_force_moves_the_gantry_and_a_misplaced_one_is_warned() {
+    let fmu = common::Fmu::load();
+    let inst = fmu.instantiate("gantry force");
+    let force = vr("gantry.forceIn");
+    assert_eq!(inst.set_real(&[force], &[500.0]), WARNING);
+    let said = inst.log.take();
+    assert!(
+        said.len() == 1
+            && said[0]
+                .text
+                .contains("gantry.forceIn = 500 is ignored while gantry.mode = 1"),
+        "{said:?}"
+    );
+    assert_eq!(inst.set_real(&[vr("gantry.driveMass")], &[-1.0]), ERROR);
+    inst.expect_error(&["gantry.driveMass = -1 is outside its range"]);
+    assert_eq!(inst.set_integer(&[vr("gantry.mode")], &[4]), OK);
+    inst.initialize();
+    assert_eq!(inst.set_real(&[force], &[f64::INFINITY]), ERROR);
+    inst.expect_error(&["gantry.forceIn = inf is not a finite number"]);
+    assert_eq!(inst.set_real(&[force], &[2000.0]), OK);
+    let mut t = 0.0;
+    for _ in 0..1000 {
+        assert_eq!(inst.do_step(t, 0.001), OK);
+        t += 0.001;
+    }
+    let (status, v) = inst.get_real(&[vr("gantry.v"), vr("drive.gantryForce")]);
+    assert_eq!(status, OK);
+    assert!(v[0] > 0.0 && v[1] == 2000.0, "{v:?}");
+}
