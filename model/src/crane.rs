@@ -487,9 +487,11 @@ impl Crane {
         });
         self.newmark
             .prepare_equilibrium(&self.state.structure, &self.external, Some(&cp.shape));
-        let momentum = self
-            .newmark
-            .scalar_functional(&self.structure.gantry_momentum);
+        // The frame's Y momentum rate, only where the gantry's balance needs it.
+        let momentum = base_driven.then(|| {
+            self.newmark
+                .scalar_functional(&self.structure.gantry_momentum)
+        });
         let axes = (self.force_driven_trolley(), base_driven);
         // The force-driven axes, coupled only through the frame: a few Gauss-Seidel rounds.
         let rounds = if axes == (true, true) { 4 } else { 1 };
@@ -504,12 +506,12 @@ impl Crane {
                     balanced
                 };
             }
-            if axes.1 {
+            if let Some(momentum) = &momentum {
                 motion.gantry.acceleration = self.balanced_gantry_acceleration(
                     &motion,
                     &deformation,
                     (&swing, &cable),
-                    &momentum,
+                    momentum,
                 );
             }
         }
@@ -559,9 +561,11 @@ impl Crane {
         });
         self.newmark
             .prepare(&self.state.structure, dt, &self.external, Some(&cp.shape))?;
-        let momentum = self
-            .newmark
-            .scalar_functional(&self.structure.gantry_momentum);
+        // The frame's Y momentum rate, only where the gantry's balance needs it.
+        let momentum = base_driven.then(|| {
+            self.newmark
+                .scalar_functional(&self.structure.gantry_momentum)
+        });
 
         let mut hoist = *self.state.hoist.segment_at(mid);
         let mut cable = cable_of(&end.hoist);
@@ -620,9 +624,9 @@ impl Crane {
                 end.trolley = s_dd;
                 motion.trolley = s_dd;
             }
-            if base_driven {
+            if let Some(momentum) = &momentum {
                 let a_g =
-                    self.balanced_gantry_acceleration(&motion, &guess, (&swing, &cable), &momentum);
+                    self.balanced_gantry_acceleration(&motion, &guess, (&swing, &cable), momentum);
                 let mean = 0.5 * (start.gantry.acceleration + a_g);
                 self.state.gantry.plan(ta, tb, mean);
                 axis_change = axis_change.max((a_g - end.gantry.acceleration).abs());
