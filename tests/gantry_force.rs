@@ -223,3 +223,41 @@ fn through_the_fmu_the_drive_force_moves_the_gantry_and_a_misplaced_one_is_warne
     assert_eq!(status, OK);
     assert!(v[0] > 0.0 && v[1] == 2000.0, "{v:?}");
 }
+
+#[test]
+fn with_every_axis_force_driven_a_saved_state_replays_bit_for_bit() {
+    // Trolley, gantry and hoist under their forces; the state saved mid-run (and through its
+    // bytes) and restored replays the rest of the run exactly, and a force changed after the
+    // restore is a jump like any other.
+    let mut p = force_driven(1.0);
+    p.trolley.mode = MotionMode::Force;
+    p.hoist.mode = gantry_crane::model::parameters::HoistMode::Force;
+    p.trolley_drive_mass = 40.0;
+    p.gantry_drive_mass = 500.0;
+    let weight = p.payload.mass * p.gravity;
+    let input = |k: usize| CraneInputs {
+        trolley_force: if k < 150 { 200.0 } else { -80.0 },
+        gantry_force: 1500.0,
+        hoist_force: weight + 100.0,
+        ..CraneInputs::default()
+    };
+    let h = 0.01;
+    let mut crane = Crane::new(&p).unwrap();
+    let step = |crane: &mut Crane, k: usize| {
+        crane.set_inputs(input(k)).unwrap();
+        crane.do_step_from(k as f64 * h, h).unwrap();
+        *crane.outputs()
+    };
+    for k in 0..100 {
+        step(&mut crane, k);
+    }
+    let saved = crane.save_state();
+    let bytes = saved.to_bytes();
+    let first: Vec<CraneOutputs> = (100..300).map(|k| step(&mut crane, k)).collect();
+    // Outputs are not in the bytes (they are recomputed at the restore).
+    let restored = gantry_crane::model::CraneState::from_bytes(&bytes).unwrap();
+    crane.restore_state(&restored).unwrap();
+    let again: Vec<CraneOutputs> = (100..300).map(|k| step(&mut crane, k)).collect();
+    assert!(first == again, "the replay differs");
+    assert!(first.last().unwrap().gantry_v > 0.1);
+}
