@@ -261,3 +261,58 @@ fn with_every_axis_force_driven_a_saved_state_replays_bit_for_bit() {
     assert!(first == again, "the replay differs");
     assert!(first.last().unwrap().gantry_v > 0.1);
 }
+
+#[test]
+fn force_driven_axes_agree_across_communication_steps_from_a_tenth_of_a_millisecond_to_a_second() {
+    // Constant forces on all three axes: a master stepping at 0.1 ms, 1 ms, 10 ms, 0.1 s, 1 s
+    // or at jittered steps with its own clock's rounding reaches the same state at t = 2 s, to
+    // the integration error of the internal steps (1 ms, or the communication step below it).
+    let mut p = force_driven(1.0);
+    p.trolley.mode = MotionMode::Force;
+    p.hoist.mode = gantry_crane::model::parameters::HoistMode::Force;
+    p.gantry_drive_mass = 500.0;
+    let weight = p.payload.mass * p.gravity;
+    let u = CraneInputs {
+        trolley_force: 150.0,
+        gantry_force: 1200.0,
+        hoist_force: weight + 200.0,
+        ..CraneInputs::default()
+    };
+    let end_state = |steps: &[f64]| {
+        let mut crane = Crane::new(&p).unwrap();
+        crane.set_inputs(u).unwrap();
+        let mut t = 0.0;
+        for &h in steps {
+            crane.do_step_from(t, h).unwrap();
+            t += h;
+        }
+        *crane.outputs()
+    };
+    let reference = end_state(&[0.001; 2000]);
+    let mut jittered = Vec::new();
+    let (mut t, mut k) = (0.0f64, 0u32);
+    while t < 2.0 - 1e-12 {
+        let h = (0.003 + 0.002 * ((k * 7919 % 13) as f64 / 13.0)).min(2.0 - t);
+        jittered.push(h);
+        t += h;
+        k += 1;
+    }
+    for (name, steps) in [
+        ("0.1 ms", vec![1e-4; 20_000]),
+        ("10 ms", vec![0.01; 200]),
+        ("0.1 s", vec![0.1; 20]),
+        ("1 s", vec![1.0; 2]),
+        ("jittered", jittered),
+    ] {
+        let o = end_state(&steps);
+        let d = [
+            (o.trolley_s - reference.trolley_s).abs(),
+            (o.gantry_y - reference.gantry_y).abs(),
+            (o.hoist_length - reference.hoist_length).abs(),
+            (o.payload_x - reference.payload_x).abs(),
+        ];
+        let worst = d.iter().cloned().fold(0.0, f64::max);
+        println!("{name}: worst difference from the 1 ms run {worst:.2e} m {d:?}");
+        assert!(worst < 1e-4, "{name}: {d:?}");
+    }
+}
