@@ -359,106 +359,109 @@
     <!-- 91 --><ScalarVariable name="hoist.acceleration" valueReference="316" causality="output" variability="continuous" description="Cable length acceleration">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 92 --><ScalarVariable name="payload.thetaX" valueReference="317" causality="output" variability="continuous" description="Swing angle from the vertical towards +X">
+    <!-- 92 --><ScalarVariable name="hoist.liftSpeed" valueReference="351" causality="output" variability="continuous" description="Hoisting speed of the payload's cable, positive hoisting up: -hoist.rate (the velocity of the hoist's mechanical port, whose force is hoist.forceIn; hoist.power is their product)">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 93 --><ScalarVariable name="payload.thetaX" valueReference="317" causality="output" variability="continuous" description="Swing angle from the vertical towards +X">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 93 --><ScalarVariable name="payload.thetaY" valueReference="318" causality="output" variability="continuous" description="Swing angle from the vertical towards +Y">
+    <!-- 94 --><ScalarVariable name="payload.thetaY" valueReference="318" causality="output" variability="continuous" description="Swing angle from the vertical towards +Y">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 94 --><ScalarVariable name="payload.x" valueReference="319" causality="output" variability="continuous" description="Payload position X (ground frame)">
+    <!-- 95 --><ScalarVariable name="payload.x" valueReference="319" causality="output" variability="continuous" description="Payload position X (ground frame)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 95 --><ScalarVariable name="payload.y" valueReference="320" causality="output" variability="continuous" description="Payload position Y (ground frame)">
+    <!-- 96 --><ScalarVariable name="payload.y" valueReference="320" causality="output" variability="continuous" description="Payload position Y (ground frame)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 96 --><ScalarVariable name="payload.z" valueReference="321" causality="output" variability="continuous" description="Payload position Z (ground frame)">
+    <!-- 97 --><ScalarVariable name="payload.z" valueReference="321" causality="output" variability="continuous" description="Payload position Z (ground frame)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 97 --><ScalarVariable name="cable.tension" valueReference="322" causality="output" variability="continuous" description="Cable tension">
+    <!-- 98 --><ScalarVariable name="cable.tension" valueReference="322" causality="output" variability="continuous" description="Cable tension">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 98 --><ScalarVariable name="contact.fx" valueReference="323" causality="output" variability="continuous" description="Force of trolley and cable on the beam, X">
+    <!-- 99 --><ScalarVariable name="contact.fx" valueReference="323" causality="output" variability="continuous" description="Force of trolley and cable on the beam, X">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 99 --><ScalarVariable name="contact.fy" valueReference="324" causality="output" variability="continuous" description="Force of trolley and cable on the beam, Y">
+    <!-- 100 --><ScalarVariable name="contact.fy" valueReference="324" causality="output" variability="continuous" description="Force of trolley and cable on the beam, Y">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 100 --><ScalarVariable name="contact.fz" valueReference="325" causality="output" variability="continuous" description="Force of trolley and cable on the beam, Z">
+    <!-- 101 --><ScalarVariable name="contact.fz" valueReference="325" causality="output" variability="continuous" description="Force of trolley and cable on the beam, Z">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 101 --><ScalarVariable name="drive.trolleyForce" valueReference="326" causality="output" variability="continuous" description="Force the trolley drive must deliver">
+    <!-- 102 --><ScalarVariable name="drive.trolleyForce" valueReference="326" causality="output" variability="continuous" description="Force the trolley drive must deliver">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 102 --><ScalarVariable name="drive.gantryForce" valueReference="327" causality="output" variability="continuous" description="Force the gantry drive must deliver">
+    <!-- 103 --><ScalarVariable name="drive.gantryForce" valueReference="327" causality="output" variability="continuous" description="Force the gantry drive must deliver">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 103 --><ScalarVariable name="drive.hoistForce" valueReference="328" causality="output" variability="continuous" description="Force the hoist must deliver">
+    <!-- 104 --><ScalarVariable name="drive.hoistForce" valueReference="328" causality="output" variability="continuous" description="Force the hoist must deliver">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 104 --><ScalarVariable name="base.Rx" valueReference="329" causality="output" variability="continuous" description="Sum of both base reactions, X">
+    <!-- 105 --><ScalarVariable name="base.Rx" valueReference="329" causality="output" variability="continuous" description="Sum of both base reactions, X">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 105 --><ScalarVariable name="base.Ry" valueReference="330" causality="output" variability="continuous" description="Sum of both base reactions, Y">
+    <!-- 106 --><ScalarVariable name="base.Ry" valueReference="330" causality="output" variability="continuous" description="Sum of both base reactions, Y">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 106 --><ScalarVariable name="base.Rz" valueReference="331" causality="output" variability="continuous" description="Sum of both base reactions, Z">
+    <!-- 107 --><ScalarVariable name="base.Rz" valueReference="331" causality="output" variability="continuous" description="Sum of both base reactions, Z">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 107 --><ScalarVariable name="max.midspanZ" valueReference="332" causality="output" variability="continuous" description="Running maximum of |midspan.z| since t = 0">
+    <!-- 108 --><ScalarVariable name="max.midspanZ" valueReference="332" causality="output" variability="continuous" description="Running maximum of |midspan.z| since t = 0">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 108 --><ScalarVariable name="max.swing" valueReference="333" causality="output" variability="continuous" description="Running maximum swing angle since t = 0">
+    <!-- 109 --><ScalarVariable name="max.swing" valueReference="333" causality="output" variability="continuous" description="Running maximum swing angle since t = 0">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 109 --><ScalarVariable name="max.tension" valueReference="334" causality="output" variability="continuous" description="Running maximum of the cable tension since t = 0">
+    <!-- 110 --><ScalarVariable name="max.tension" valueReference="334" causality="output" variability="continuous" description="Running maximum of the cable tension since t = 0">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 110 --><ScalarVariable name="max.stress" valueReference="335" causality="output" variability="continuous" description="Running maximum of |midspan.stress| since t = 0">
+    <!-- 111 --><ScalarVariable name="max.stress" valueReference="335" causality="output" variability="continuous" description="Running maximum of |midspan.stress| since t = 0">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- 111 --><ScalarVariable name="trolley.power" valueReference="341" causality="output" variability="continuous" description="Mechanical power the trolley drive delivers: the force along the deformed beam times the trolley's speed along it">
+    <!-- 112 --><ScalarVariable name="trolley.power" valueReference="341" causality="output" variability="continuous" description="Mechanical power the trolley drive delivers: the force along the deformed beam times the trolley's speed along it">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- 112 --><ScalarVariable name="gantry.power" valueReference="342" causality="output" variability="continuous" description="Mechanical power the gantry drive delivers: drive.gantryForce times gantry.v">
+    <!-- 113 --><ScalarVariable name="gantry.power" valueReference="342" causality="output" variability="continuous" description="Mechanical power the gantry drive delivers: drive.gantryForce times gantry.v">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- 113 --><ScalarVariable name="hoist.power" valueReference="343" causality="output" variability="continuous" description="Mechanical power the hoist delivers to the cable: cable.tension times the hoisting speed (-hoist.rate), positive while hoisting up">
+    <!-- 114 --><ScalarVariable name="hoist.power" valueReference="343" causality="output" variability="continuous" description="Mechanical power the hoist delivers to the cable: cable.tension times the hoisting speed (-hoist.rate), positive while hoisting up">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- 114 --><ScalarVariable name="trolley.work" valueReference="344" causality="output" variability="continuous" description="Work of the trolley drive since t = 0 (trolley.power integrated over every internal step)">
+    <!-- 115 --><ScalarVariable name="trolley.work" valueReference="344" causality="output" variability="continuous" description="Work of the trolley drive since t = 0 (trolley.power integrated over every internal step)">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 115 --><ScalarVariable name="gantry.work" valueReference="345" causality="output" variability="continuous" description="Work of the gantry drive since t = 0">
+    <!-- 116 --><ScalarVariable name="gantry.work" valueReference="345" causality="output" variability="continuous" description="Work of the gantry drive since t = 0">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 116 --><ScalarVariable name="hoist.work" valueReference="346" causality="output" variability="continuous" description="Work of the hoist since t = 0">
+    <!-- 117 --><ScalarVariable name="hoist.work" valueReference="346" causality="output" variability="continuous" description="Work of the hoist since t = 0">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 117 --><ScalarVariable name="energy.kinetic" valueReference="347" causality="output" variability="continuous" description="Kinetic energy of frame, trolley and payload in the ground frame">
+    <!-- 118 --><ScalarVariable name="energy.kinetic" valueReference="347" causality="output" variability="continuous" description="Kinetic energy of frame, trolley and payload in the ground frame">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 118 --><ScalarVariable name="energy.strain" valueReference="348" causality="output" variability="continuous" description="Strain energy of the frame, 1/2 q^T K q">
+    <!-- 119 --><ScalarVariable name="energy.strain" valueReference="348" causality="output" variability="continuous" description="Strain energy of the frame, 1/2 q^T K q">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 119 --><ScalarVariable name="energy.potential" valueReference="349" causality="output" variability="continuous" description="Gravity potential of trolley and payload (and of the frame with options.selfWeight) relative to t = 0">
+    <!-- 120 --><ScalarVariable name="energy.potential" valueReference="349" causality="output" variability="continuous" description="Gravity potential of trolley and payload (and of the frame with options.selfWeight) relative to t = 0">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 120 --><ScalarVariable name="energy.dissipated" valueReference="350" causality="output" variability="continuous" description="Work of the Rayleigh damping since t = 0; drive work = change of kinetic + strain + potential + dissipated">
+    <!-- 121 --><ScalarVariable name="energy.dissipated" valueReference="350" causality="output" variability="continuous" description="Work of the Rayleigh damping since t = 0; drive work = change of kinetic + strain + potential + dissipated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 121 --><ScalarVariable name="flag.slackCable" valueReference="336" causality="output" variability="discrete" description="Alarm: the cable went slack">
+    <!-- 122 --><ScalarVariable name="flag.slackCable" valueReference="336" causality="output" variability="discrete" description="Alarm: the cable went slack">
       <Boolean/>
     </ScalarVariable>
-    <!-- 122 --><ScalarVariable name="flag.endStop" valueReference="337" causality="output" variability="discrete" description="Alarm: a drive reached an end stop">
+    <!-- 123 --><ScalarVariable name="flag.endStop" valueReference="337" causality="output" variability="discrete" description="Alarm: a drive reached an end stop">
       <Boolean/>
     </ScalarVariable>
-    <!-- 123 --><ScalarVariable name="flag.notConverged" valueReference="338" causality="output" variability="discrete" description="Alarm: the coupling iteration did not converge">
+    <!-- 124 --><ScalarVariable name="flag.notConverged" valueReference="338" causality="output" variability="discrete" description="Alarm: the coupling iteration did not converge">
       <Boolean/>
     </ScalarVariable>
-    <!-- 124 --><ScalarVariable name="flag.minLength" valueReference="339" causality="output" variability="discrete" description="Alarm: the cable reached hoist.minLength">
+    <!-- 125 --><ScalarVariable name="flag.minLength" valueReference="339" causality="output" variability="discrete" description="Alarm: the cable reached hoist.minLength">
       <Boolean/>
     </ScalarVariable>
-    <!-- 125 --><ScalarVariable name="flag.coarseStep" valueReference="340" causality="output" variability="discrete" description="Alarm: solver.dt exceeds a tenth of the payload's swing period">
+    <!-- 126 --><ScalarVariable name="flag.coarseStep" valueReference="340" causality="output" variability="discrete" description="Alarm: solver.dt exceeds a tenth of the payload's swing period">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
@@ -514,6 +517,7 @@
       <Unknown index="123"/>
       <Unknown index="124"/>
       <Unknown index="125"/>
+      <Unknown index="126"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="64"/>
@@ -572,6 +576,7 @@
       <Unknown index="123"/>
       <Unknown index="124"/>
       <Unknown index="125"/>
+      <Unknown index="126"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

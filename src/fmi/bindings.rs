@@ -127,6 +127,7 @@ pub fn binding(v: Var) -> Binding {
         Var::HoistLength => O(|o| OR(o.hoist_length)),
         Var::HoistRate => O(|o| OR(o.hoist_rate)),
         Var::HoistAcceleration => O(|o| OR(o.hoist_acceleration)),
+        Var::HoistLiftSpeed => O(|o| OR(-o.hoist_rate)),
         Var::PayloadThetaX => O(|o| OR(o.payload_theta_x)),
         Var::PayloadThetaY => O(|o| OR(o.payload_theta_y)),
         Var::PayloadX => O(|o| OR(o.payload_x)),
