@@ -24,6 +24,7 @@ pub mod description;
 pub mod documentation;
 pub mod guid;
 mod identifiers;
+pub mod osp;
 pub mod rules;
 pub mod table;
 
@@ -106,6 +107,25 @@ impl Fmu {
     /// The modelIdentifier (the binary's name).
     pub fn model_identifier(&self) -> &str {
         &self.description.cosim["modelIdentifier"]
+    }
+
+    /// The OSP interface description beside the model description, if the crate has one:
+    /// its file name (`<modelName>_OspModelDescription.xml`, where libcosim looks for it
+    /// beside the FMU) and text, checked against the model description.
+    pub fn osp_description(&self) -> Result<Option<(String, String)>, String> {
+        let name = format!(
+            "{}_OspModelDescription.xml",
+            self.description.root["modelName"]
+        );
+        let path = self.dir.join("modelDescription").join(&name);
+        if !path.exists() {
+            return Ok(None);
+        }
+        let text =
+            std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let groups = osp::parse(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+        osp::check(&groups, &self.description).map_err(|e| format!("{}: {e}", path.display()))?;
+        Ok(Some((name, text)))
     }
 }
 

@@ -195,6 +195,11 @@ fn package(archive: &Archive, library: &Path, extra: &[Extra], fmu: &Path) -> Re
     }
     binaries.sort_by(|a, b| a.0.cmp(&b.0));
     write_fmu(archive, &binaries, fmu)?;
+    if let Some((name, text)) = &archive.osp {
+        // libcosim reads <modelName>_OspModelDescription.xml beside the FMU.
+        let path = out_dir.join(name);
+        std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))?;
+    }
     eprintln!("packaging: wrote {} (guid {})", fmu.display(), archive.guid);
     Ok(())
 }
@@ -205,6 +210,8 @@ struct Archive {
     guid: String,
     model_description: String,
     documentation: String,
+    /// The OSP interface description (file name, text), written beside the FMU and into it.
+    osp: Option<(String, String)>,
 }
 
 impl Archive {
@@ -215,6 +222,7 @@ impl Archive {
             identifier: fmu.model_identifier().to_string(),
             documentation: documentation::html_page(&fmu.description, &about(fmu, &guid)),
             model_description: fmu.model_description()?,
+            osp: fmu.osp_description()?,
             guid,
         })
     }
@@ -255,6 +263,14 @@ fn write_archive(
     }
     zip.start_file("documentation/index.html", options)?;
     zip.write_all(archive.documentation.as_bytes())?;
+    if let Some((_, text)) = &archive.osp {
+        // FMI 2.0's extra/ folder, under the reverse domain of the specification's owner.
+        zip.start_file(
+            "extra/com.open-simulation-platform/OspModelDescription.xml",
+            options,
+        )?;
+        zip.write_all(text.as_bytes())?;
+    }
     zip.finish()?;
     Ok(())
 }
