@@ -1,0 +1,73 @@
+"""The force-causal crane drive system (gantrycrane.cosim.force, issue 15): controller, drive
+train and crane with every axis force-driven, joined by their OSP ports; loaded and run by
+libcosim from the OSP system structure at communication steps of 10 ms and 1 ms, and by the
+fmpy master from the same file."""
+
+import pathlib
+
+import numpy as np
+import pytest
+
+from gantrycrane.cosim.force import system
+
+START, DISTANCE, LENGTH = 1.0, 12.0, 5.0  # as in OspSystemStructure.xml
+TROLLEY_PEAK_TORQUE = 8.0  # N m, CraneDriveTrain's trolley.peakTorque
+
+
+@pytest.fixture(scope="session")
+def fmu_dir(fmu):
+    d = pathlib.Path(fmu).parent
+    for name in ("GantryCrane", "CraneDriveController", "CraneDriveTrain"):
+        assert (d / f"{name}_OspModelDescription.xml").is_file(), "packaging writes it beside the FMU"
+    return str(d)
+
+
+@pytest.fixture(scope="session", params=[0.01, 0.001], ids=["10ms", "1ms"])
+def libcosim_run(request, fmu_dir):
+    return request.param, system.run_libcosim(stop_time=25.0, step=request.param, fmu_dir=fmu_dir)
+
+
+def test_the_structure_joins_the_ports_force_one_way_and_speed_the_other(fmu_dir, tmp_path):
+    path = system.retarget(system.OSP, tmp_path / "OspSystemStructure.xml", fmu_dir=fmu_dir)
+    _, conns, _ = system.read_structure(path)
+    pairs = {(a, x, b, y) for a, x, b, y, _, _ in conns}
+    for axis, speed in (("trolley", "trolley.v"), ("gantry", "gantry.v"), ("hoist", "hoist.liftSpeed")):
+        assert ("train", f"{axis}.force", "crane", f"{axis}.forceIn") in pairs
+        assert ("crane", speed, "train", f"{axis}.speed") in pairs
+    assert ("crane", "hoist.rate", "drives", "hoist.vMeasured") in pairs
+    torque = [c for c in conns if c[3] == "trolley.torqueDemand"]
+    assert torque == [("drives", "trolley.driveForce", "train", "trolley.torqueDemand", 0.1 / 7.5, 0.0)]
+
+
+def test_under_libcosim_the_trolley_moves_its_12_m_and_the_hoist_and_gantry_hold(libcosim_run):
+    h, run = libcosim_run
+    s, v = run["crane.trolley.s"], run["crane.trolley.v"]
+    print(f"h = {h}: s = {s[-1]:.4f} m, v = {v[-1]:.1e} m/s, cable {run['crane.hoist.length'][-1]:.4f} m, "
+          f"gantry {np.nanmax(np.abs(run['crane.gantry.y'])):.1e} m, "
+          f"swing after 20 s {np.nanmax(np.abs(run['crane.payload.thetaX'][run['time'] > 20])):.4f} rad")
+    assert abs(s[-1] - (START + DISTANCE)) < 0.02 and abs(v[-1]) < 0.01
+    assert np.nanmax(s) < START + DISTANCE + 0.05, "no overshoot past the target"
+    assert np.nanmax(np.abs(run["crane.hoist.length"][1:] - LENGTH)) < 0.03
+    assert np.nanmax(np.abs(run["crane.gantry.y"][1:])) < 1e-3
+    # The ZV shaper leaves a small residual swing, no growing oscillation.
+    late = run["time"] > 20.0
+    assert np.nanmax(np.abs(run["crane.payload.thetaX"][late])) < 0.03
+    assert np.nanmax(np.abs(run["train.trolley.motorTorque"][1:])) <= TROLLEY_PEAK_TORQUE + 1e-9
+
+
+def test_the_energy_drawn_pays_the_cranes_work_and_the_drive_trains_losses(libcosim_run):
+    _, run = libcosim_run
+    work = run["crane.trolley.work"][-1] + run["crane.gantry.work"][-1] + run["crane.hoist.work"][-1]
+    drawn, regenerated = run["train.energy.drawn"][-1], run["train.energy.regenerated"][-1]
+    print(f"drawn {drawn:.1f} J, regenerated {regenerated:.1f} J, crane work {work:.1f} J")
+    assert drawn > 0.0 and regenerated > 0.0
+    assert drawn - regenerated > work, "the drive trains lose energy both ways"
+
+
+def test_the_fmpy_master_reads_the_same_file_and_runs_the_same_system(fmu_dir, libcosim_run):
+    h, cosim = libcosim_run
+    if h != 0.01:
+        pytest.skip("compared at 10 ms")
+    run = system.run_fmpy(stop_time=25.0, step=h, fmu_dir=fmu_dir)
+    for name in ("crane.trolley.s", "crane.hoist.length", "crane.payload.thetaX", "train.energy.drawn"):
+        np.testing.assert_array_equal(run[name][1:], cosim[name][1:], err_msg=name)
