@@ -10,7 +10,9 @@
 //! drive's losses are lumped between the motor shaft and the axis. Electrical power is the
 //! shaft power `P_el = T ω`. Motoring (`T ω ≥ 0`) the axis gets `P_axis = η_m P_el`, so
 //! `F = η_m T N / r`; regenerating (`T ω < 0`) the motor gets `P_el = η_r P_axis`, so
-//! `F = T N / (r η_r)`. Both directions lose power.
+//! `F = T N / (r η_r)`. Both directions lose power. Near standstill (|ω| below 3 % of the base
+//! speed) the efficiency blends to 1 ([`EFFICIENCY_BLEND`]), so the force is continuous in
+//! the speed.
 //!
 //! The model is plain Rust: a [`DriveTrain`] with public [`Parameters`] and [`Inputs`], set
 //! before [`DriveTrain::initialize`] and between [`DriveTrain::do_step`]s, and its outputs read
@@ -41,6 +43,17 @@ use variables::{max, names, start};
 /// mass; for the hoist's defaults (8000 N, 850 kg) that is h < 0.2 ms. README.md: the crane
 /// should take the brake into its implicit solve.
 pub const BRAKE_CREEP_SPEED: f64 = 1e-3;
+
+/// The band of motor speeds, as a fraction of the base speed, over which the gearbox's
+/// efficiency blends linearly from its motoring (η_m) or regenerating (1/η_r) value to 1 at
+/// standstill. Without it the force jumps by the factor 1/(η_m η_r) whenever the speed of a
+/// held load changes sign (a hoist holding its payload: 3400 N and 4600 N from step to step),
+/// which no real gearbox does; inside the band the losses shrink to zero with the speed, so
+/// that both directions still lose power. 3 % keeps the band's slope dF/dv (for the hoist,
+/// 1200 N over 2 x 16 mm/s) soft enough for a master that feeds the speed back every 10 ms:
+/// c h / m = 0.45 with the hoist's 850 kg, where 1 % (c h / m = 1.4, near the explicit
+/// limit 2) still let the force flip from step to step.
+pub const EFFICIENCY_BLEND: f64 = 0.03;
 
 /// The hysteresis of the thermal derating \[-\]: the limit falls to rated torque when the
 /// thermal state reaches 1 and returns to peak only when it has cooled below
@@ -228,6 +241,19 @@ impl AxisParameters {
         speed * self.gear_ratio / self.radius
     }
 
+    /// F / (T N / r) for torque `torque` at motor speed `omega`: η_m motoring, 1/η_r
+    /// regenerating, blended linearly to 1 over |ω| < [`EFFICIENCY_BLEND`] ω_base.
+    pub fn force_ratio(&self, torque: f64, omega: f64) -> f64 {
+        let band = EFFICIENCY_BLEND * self.base_speed;
+        // +1 fully motoring, -1 fully regenerating.
+        let x = (torque.signum() * omega / band).clamp(-1.0, 1.0);
+        if x >= 0.0 {
+            1.0 + x * (self.efficiency_motoring - 1.0)
+        } else {
+            1.0 - x * (1.0 / self.efficiency_regenerating - 1.0)
+        }
+    }
+
     /// The brake's viscous coefficient `c = brakeForce / v_eps` \[N.s/m\].
     pub fn brake_damping(&self) -> f64 {
         self.brake_force / BRAKE_CREEP_SPEED
@@ -277,11 +303,7 @@ impl AxisParameters {
         let torque = demand.clamp(-limit, limit);
         let k = self.gear_ratio / self.radius;
         let electrical_power = torque * omega;
-        let force = if electrical_power >= 0.0 {
-            self.efficiency_motoring * torque * k
-        } else {
-            torque * k / self.efficiency_regenerating
-        };
+        let force = self.force_ratio(torque, omega) * torque * k;
         Operating {
             motor_speed: omega,
             torque,

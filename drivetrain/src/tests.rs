@@ -94,7 +94,6 @@ fn four_quadrants_power_flows_the_right_way() {
         (-3.0, -1.0, true), // reverse motoring
         (-3.0, 1.0, false), // forward braking, regenerating
         (3.0, -1.0, false), // reverse braking, regenerating
-        (3.0, 0.0, true),   // stall: motoring efficiency
     ] {
         let op = p.operate(&at(t, v), false);
         assert_eq!(op.torque, t);
@@ -113,6 +112,33 @@ fn four_quadrants_power_flows_the_right_way() {
             // P_el = η_r P_axis: less comes back than the crane gives.
             assert!(close(op.electrical_power, er * op.mechanical_power, 1e-14));
         }
+    }
+}
+
+#[test]
+fn near_standstill_the_efficiency_blends_so_the_force_is_continuous_in_the_speed() {
+    let p = trolley();
+    let k = p.gear_ratio / p.radius;
+    let band = EFFICIENCY_BLEND * p.base_speed / k; // 0.063 m/s
+    let (em, er) = (p.efficiency_motoring, p.efficiency_regenerating);
+    let force = |v: f64| p.operate(&at(3.0, v), false).force;
+    // The full efficiencies from the band's edges on, no loss at standstill.
+    assert!(close(force(band), em * 3.0 * k, 1e-12));
+    assert!(close(force(-band), 3.0 * k / er, 1e-12));
+    assert!(close(force(0.0), 3.0 * k, 1e-15));
+    assert!(close(force(0.5 * band), 0.5 * (1.0 + em) * 3.0 * k, 1e-12));
+    // Continuous: across the band a small change of speed makes a small change of force.
+    let steps: Vec<f64> = (-200..=200).map(|i| 1.5 * band * i as f64 / 200.0).collect();
+    let worst = steps
+        .windows(2)
+        .map(|w| (force(w[1]) - force(w[0])).abs())
+        .fold(0.0, f64::max);
+    let jump = 3.0 * k * (1.0 / er - em);
+    assert!(worst < 0.02 * jump, "{worst} of {jump}");
+    // Still a loss both ways inside the band.
+    for &v in &steps {
+        let op = p.operate(&at(3.0, v), false);
+        assert!(op.mechanical_power <= op.electrical_power + 1e-12, "{v}");
     }
 }
 
@@ -305,11 +331,16 @@ proptest! {
 
     #[test]
     fn over_any_cycle_the_losses_are_the_efficiency_shares(
-        cycle in prop::collection::vec((-10.0..10.0f64, -3.0..3.0f64, 0.001..0.05f64), 1..40),
+        // Speeds outside the efficiency's blend band (0.063 m/s), where the shares are exact.
+        cycle in prop::collection::vec(
+            (-10.0..10.0f64, (0.07..3.0f64, any::<bool>()), 0.001..0.05f64),
+            1..40,
+        ),
     ) {
         let mut d = DriveTrain::new();
         d.initialize().unwrap();
-        for &(demand, speed, h) in &cycle {
+        for &(demand, (speed, reverse), h) in &cycle {
+            let speed = if reverse { -speed } else { speed };
             d.inputs.trolley = at(demand, speed);
             d.do_step(h).unwrap();
         }

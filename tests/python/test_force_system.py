@@ -47,7 +47,11 @@ def test_under_libcosim_the_trolley_moves_its_12_m_and_the_hoist_and_gantry_hold
           f"swing after 20 s {np.nanmax(np.abs(run['crane.payload.thetaX'][run['time'] > 20])):.4f} rad")
     assert abs(s[-1] - (START + DISTANCE)) < 0.02 and abs(v[-1]) < 0.01
     assert np.nanmax(s) < START + DISTANCE + 0.05, "no overshoot past the target"
-    assert np.nanmax(np.abs(run["crane.hoist.length"][1:] - LENGTH)) < 0.03
+    # The hoist holds the payload's weight; the drive train's efficiency blends near
+    # standstill, so its force does not flip with the sign of a creeping speed.
+    assert np.nanmax(np.abs(run["crane.hoist.length"][1:] - LENGTH)) < 0.01
+    force = run["crane.hoist.forceIn"][run["time"] > 5.0]
+    assert force.max() - force.min() < 100.0
     assert np.nanmax(np.abs(run["crane.gantry.y"][1:])) < 1e-3
     # The ZV shaper leaves a small residual swing, no growing oscillation.
     late = run["time"] > 20.0

@@ -104,7 +104,9 @@ fn bad_values_are_refused_naming_the_variable_and_range() {
 #[test]
 fn a_constant_torque_accelerates_a_rigid_mass_with_the_reflected_mass_through_the_c_abi() {
     // The master's side: a rigid mass (the trolley's 10 kg and the 400 kg payload) with the
-    // drive's reflected mass, integrating the force and feeding the speed back, at 1 ms.
+    // drive's reflected mass, integrating the force and feeding the speed back, at 1 ms. It
+    // starts rolling at 0.1 m/s, above the efficiency's blend band near standstill, so that
+    // the motoring share is exact.
     let fmu = load();
     let inst = fmu.instantiate("drivetrain");
     inst.enter_initialization();
@@ -121,7 +123,8 @@ fn a_constant_torque_accelerates_a_rigid_mass_with_the_reflected_mass_through_th
     ]
     .map(vr);
     let t_demand = 4.0;
-    assert_eq!(inst.set_real(&[demand], &[t_demand]), OK);
+    let v0 = 0.1;
+    assert_eq!(inst.set_real(&[demand, speed], &[t_demand, v0]), OK);
     let (_, c) = inst.get_real(&[
         vr("trolley.reflectedMass"),
         vr("trolley.gearRatio"),
@@ -132,7 +135,7 @@ fn a_constant_torque_accelerates_a_rigid_mass_with_the_reflected_mass_through_th
     assert!((m_refl - 14.0625).abs() < 1e-12);
     assert_eq!(inst.exit(), OK);
     let (m, h, n) = (410.0 + m_refl, 1e-3, 2000);
-    let (mut v, mut e_el) = (0.0, 0.0);
+    let (mut v, mut e_el) = (v0, 0.0);
     for k in 0..n {
         let (_, out) = inst.get_real(&[force, torque, p_el]);
         assert!((out[2] - out[1] * v * ratio / radius).abs() < 1e-9);
@@ -142,7 +145,7 @@ fn a_constant_torque_accelerates_a_rigid_mass_with_the_reflected_mass_through_th
         assert_eq!(inst.set_real(&[speed], &[v]), OK);
     }
     let f = eta * t_demand * ratio / radius; // 270 N
-    let expected = f * n as f64 * h / m; // 1.273 m/s
+    let expected = v0 + f * n as f64 * h / m; // 1.373 m/s
     assert!((v - expected).abs() < 0.01 * expected, "{v} vs {expected}");
     let (_, e) = inst.get_real(&[drawn, regenerated, work, total]);
     // The energy drawn is the integral of the electrical power, more than the work done
@@ -150,7 +153,7 @@ fn a_constant_torque_accelerates_a_rigid_mass_with_the_reflected_mass_through_th
     assert!((e[0] - e_el).abs() < 1e-9 * e_el, "{} vs {e_el}", e[0]);
     assert_eq!(e[1], 0.0);
     assert!(e[0] > e[2] && (e[2] - eta * e[0]).abs() < 1e-9 * e[0]);
-    let kinetic = 0.5 * m * v * v;
+    let kinetic = 0.5 * m * (v * v - v0 * v0);
     assert!(
         (e[2] - kinetic).abs() < 1e-3 * kinetic,
         "{} vs {kinetic}",
