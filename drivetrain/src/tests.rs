@@ -128,7 +128,9 @@ fn near_standstill_the_efficiency_blends_so_the_force_is_continuous_in_the_speed
     assert!(close(force(0.0), 3.0 * k, 1e-15));
     assert!(close(force(0.5 * band), 0.5 * (1.0 + em) * 3.0 * k, 1e-12));
     // Continuous: across the band a small change of speed makes a small change of force.
-    let steps: Vec<f64> = (-200..=200).map(|i| 1.5 * band * i as f64 / 200.0).collect();
+    let steps: Vec<f64> = (-200..=200)
+        .map(|i| 1.5 * band * i as f64 / 200.0)
+        .collect();
     let worst = steps
         .windows(2)
         .map(|w| (force(w[1]) - force(w[0])).abs())
