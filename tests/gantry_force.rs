@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{vr, LoadCrane, ERROR, OK, WARNING};
+use common::{model_run as run, upward_crossings, vr, LoadCrane, ERROR, OK, WARNING};
 use gantry_crane::model::parameters::{MotionMode, PayloadModel};
 use gantry_crane::model::{Crane, CraneInputs, CraneOutputs, CraneParameters};
 
@@ -39,22 +39,6 @@ fn frame_mass(p: &CraneParameters) -> f64 {
         .iter()
         .map(|e| e.element.material.density * e.element.section.area * e.element.length)
         .sum()
-}
-
-fn run(
-    p: &CraneParameters,
-    h: f64,
-    n: usize,
-    input: impl Fn(usize) -> CraneInputs,
-) -> Vec<CraneOutputs> {
-    let mut crane = Crane::new(p).unwrap();
-    let mut out = vec![*crane.outputs()];
-    for k in 0..n {
-        crane.set_inputs(input(k)).unwrap();
-        crane.do_step_from(k as f64 * h, h).unwrap();
-        out.push(*crane.outputs());
-    }
-    out
 }
 
 #[test]
@@ -105,10 +89,7 @@ fn a_free_gantry_and_its_payload_swing_at_the_two_body_frequency() {
         p.gantry_drive_mass = drive_mass;
         let out = swing_freely(&p);
         let theta: Vec<f64> = out.iter().map(|o| o.payload_theta_y).collect();
-        let c: Vec<f64> = (1..theta.len())
-            .filter(|&k| theta[k - 1] < 0.0 && theta[k] >= 0.0)
-            .map(|k| 0.01 * ((k - 1) as f64 + theta[k - 1] / (theta[k - 1] - theta[k])))
-            .collect();
+        let c = upward_crossings(&theta, 0.01);
         let measured = (c[c.len() - 1] - c[0]) / (c.len() - 1) as f64;
         let carried = frame_mass(&p) + p.trolley_mass + drive_mass;
         let omega2 = p.gravity / p.hoist.length0 * (1.0 + p.payload.mass / carried);

@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{vr, LoadCrane, ERROR, OK, WARNING};
+use common::{model_run as run, upward_crossings, vr, LoadCrane, ERROR, OK, WARNING};
 use gantry_crane::model::parameters::{MotionMode, PayloadModel};
 use gantry_crane::model::{Crane, CraneInputs, CraneOutputs, CraneParameters};
 
@@ -28,31 +28,6 @@ fn pushed(force: f64) -> CraneInputs {
         trolley_force: force,
         ..CraneInputs::default()
     }
-}
-
-/// Steps `p` at `h` for `n` steps, the inputs of step k from `input(k)`.
-fn run(
-    p: &CraneParameters,
-    h: f64,
-    n: usize,
-    input: impl Fn(usize) -> CraneInputs,
-) -> Vec<CraneOutputs> {
-    let mut crane = Crane::new(p).unwrap();
-    let mut out = vec![*crane.outputs()];
-    for k in 0..n {
-        crane.set_inputs(input(k)).unwrap();
-        crane.do_step_from(k as f64 * h, h).unwrap();
-        out.push(*crane.outputs());
-    }
-    out
-}
-
-/// Times at which `x` crosses zero upwards (linear interpolation between samples `h` apart).
-fn upward_crossings(x: &[f64], h: f64) -> Vec<f64> {
-    (1..x.len())
-        .filter(|&k| x[k - 1] < 0.0 && x[k] >= 0.0)
-        .map(|k| h * ((k - 1) as f64 + x[k - 1] / (x[k - 1] - x[k])))
-        .collect()
 }
 
 #[test]

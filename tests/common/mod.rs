@@ -89,3 +89,29 @@ pub fn run(inst: &Instance, t0: f64, h: f64, n: usize) -> Vec<Vec<u64>> {
         })
         .collect()
 }
+
+/// The model (no FMI) stepped at `h` for `n` steps from t = 0, the inputs of step k from
+/// `input(k)`: the outputs at t = 0 and after each step.
+pub fn model_run(
+    p: &gantry_crane::model::CraneParameters,
+    h: f64,
+    n: usize,
+    input: impl Fn(usize) -> gantry_crane::model::CraneInputs,
+) -> Vec<gantry_crane::model::CraneOutputs> {
+    let mut crane = gantry_crane::model::Crane::new(p).unwrap();
+    let mut out = vec![*crane.outputs()];
+    for k in 0..n {
+        crane.set_inputs(input(k)).unwrap();
+        crane.do_step_from(k as f64 * h, h).unwrap();
+        out.push(*crane.outputs());
+    }
+    out
+}
+
+/// Times at which `x`, sampled every `h` from t = 0, crosses zero upwards (interpolated).
+pub fn upward_crossings(x: &[f64], h: f64) -> Vec<f64> {
+    (1..x.len())
+        .filter(|&k| x[k - 1] < 0.0 && x[k] >= 0.0)
+        .map(|k| h * ((k - 1) as f64 + x[k - 1] / (x[k - 1] - x[k])))
+        .collect()
+}
