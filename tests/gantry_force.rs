@@ -297,3 +297,55 @@ fn force_driven_axes_agree_across_communication_steps_from_a_tenth_of_a_millisec
         assert!(worst < 1e-4, "{name}: {d:?}");
     }
 }
+
+mod any_forces {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(12))]
+
+        /// Whatever piecewise-constant forces a master sends the trolley and the gantry, at
+        /// whatever communication steps, the drives' work is the crane's energy change plus
+        /// the damping's, to 1e-4 of the work moved (clear of the end stops, whose impact the
+        /// account does not book).
+        #[test]
+        fn the_energy_account_balances_under_any_forces_and_steps(
+            pieces in proptest::collection::vec(
+                (-300.0..300.0f64, -3000.0..3000.0f64, 1e-4..0.05f64, 1usize..40),
+                1..12,
+            ),
+        ) {
+            let mut p = force_driven(1.0);
+            p.trolley.mode = MotionMode::Force;
+            p.trolley_drive_mass = 20.0;
+            p.gantry_drive_mass = 300.0;
+            let mut crane = Crane::new(&p).unwrap();
+            let total = |o: &CraneOutputs| {
+                o.energy_kinetic + o.energy_strain + o.energy_potential + o.energy_dissipated
+                    - o.trolley_work - o.gantry_work - o.hoist_work
+            };
+            let power = |o: &CraneOutputs| o.trolley_power.abs() + o.gantry_power.abs();
+            let start = total(crane.outputs());
+            let (mut t, mut moved, mut stopped) = (0.0, 0.0, false);
+            for (trolley, gantry, h, n) in pieces {
+                crane.set_inputs(CraneInputs {
+                    trolley_force: trolley,
+                    gantry_force: gantry,
+                    ..CraneInputs::default()
+                }).unwrap();
+                for _ in 0..n {
+                    let before = power(crane.outputs());
+                    crane.do_step_from(t, h).unwrap();
+                    t += h;
+                    moved += 0.5 * h * (before + power(crane.outputs()));
+                    stopped |= crane.outputs().flag_end_stop;
+                }
+            }
+            let o = *crane.outputs();
+            prop_assume!(!stopped && moved > 1.0);
+            let residual = (total(&o) - start).abs();
+            prop_assert!(residual < 1e-4 * moved, "{residual} J of {moved} J moved");
+        }
+    }
+}
