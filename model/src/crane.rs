@@ -330,7 +330,7 @@ impl Crane {
         } else {
             inputs.hoist_acceleration
         };
-        let force_driven = self.force_driven_trolley();
+        let (force_driven, base_driven) = (self.force_driven_trolley(), self.force_driven_gantry());
         let s = &mut self.state;
         // A force-driven trolley: the acceleration now as the predictor each internal step
         // corrects (and reports an end stop from).
@@ -339,7 +339,7 @@ impl Crane {
         } else {
             inputs.trolley_acceleration
         };
-        let gantry_acceleration = if self.params.gantry.mode == MotionMode::Force {
+        let gantry_acceleration = if base_driven {
             s.forcing.gantry.acceleration
         } else {
             inputs.gantry_acceleration
@@ -627,13 +627,11 @@ impl Crane {
             if let Some(momentum) = &momentum {
                 let a_g =
                     self.balanced_gantry_acceleration(&motion, &guess, (&swing, &cable), momentum);
-                let mean = 0.5 * (start.gantry.acceleration + a_g);
-                self.state.gantry.plan(ta, tb, mean);
                 axis_change = axis_change.max((a_g - end.gantry.acceleration).abs());
-                end.gantry = Kinematics {
-                    acceleration: a_g,
-                    ..self.state.gantry.kinematics(tb, tb)
-                };
+                (end.gantry, _) =
+                    self.state
+                        .gantry
+                        .plan_average(ta, tb, start.gantry.acceleration, a_g);
                 motion.gantry = end.gantry;
             }
             let base = self.base_amplitude(&motion);
@@ -669,7 +667,7 @@ impl Crane {
                 break;
             }
         }
-        let base = self.base_amplitude(&end_motion(&end));
+        let base = self.base_amplitude(&motion);
         self.newmark
             .finish_at(&mut self.state.structure, &force, base);
         self.statistics.internal_steps += 1;
@@ -747,14 +745,6 @@ impl Crane {
 struct TrolleyStop {
     hit: Option<LimitHit>,
     held: bool,
-}
-
-/// The carriage motion of a step's end forcing.
-fn end_motion(end: &Forcing) -> CarriageMotion {
-    CarriageMotion {
-        trolley: end.trolley,
-        gantry: end.gantry,
-    }
 }
 
 /// The cable as the hoist's kinematics.
@@ -962,15 +952,29 @@ impl Crane {
         let force_on_beam = |s_dd: f64| {
             let mut m = *motion;
             m.trolley.acceleration = s_dd;
-            let a_rigid = self.load.rigid_acceleration(&m, deformation);
-            let force = self.point_force(swing, cable, &a_rigid);
-            self.newmark.point_balance(&inertia, &force, base).1
+            self.total_point_force(&m, deformation, (swing, cable), &inertia, base)
         };
         let tangent = Vector3::x() + deformation.slope;
         let (f0, f1) = (force_on_beam(0.0), force_on_beam(1.0));
         // The trolley's, the drive's and the carried payload's inertia along the beam (> 0).
         let inertia_along = self.params.trolley_drive_mass - (f1 - f0).dot(&tangent);
         (self.state.inputs.trolley_force + f0.dot(&tangent)) / inertia_along
+    }
+
+    /// The total force of trolley and cable on the beam for carriage motion `motion`, after
+    /// the structure's implicit response in the prepared step or equilibrium (base amplitude
+    /// `base`): what the force modes' balances are affine functions of.
+    fn total_point_force(
+        &self,
+        motion: &CarriageMotion,
+        deformation: &ContactDeformation,
+        (swing, cable): (&Swing, &Cable),
+        inertia: &Matrix3<f64>,
+        base: f64,
+    ) -> Vector3<f64> {
+        let a_rigid = self.load.rigid_acceleration(motion, deformation);
+        let force = self.point_force(swing, cable, &a_rigid);
+        self.newmark.point_balance(inertia, &force, base).1
     }
 
     /// Whether the gantry moves under its drive force (`gantry.mode = 4`).
@@ -1009,9 +1013,7 @@ impl Crane {
         let residual = |a_g: f64| {
             let mut m = *motion;
             m.gantry.acceleration = a_g;
-            let a_rigid = self.load.rigid_acceleration(&m, deformation);
-            let force = self.point_force(swing, cable, &a_rigid);
-            let (_, f) = self.newmark.point_balance(&inertia, &force, a_g);
+            let f = self.total_point_force(&m, deformation, (swing, cable), &inertia, a_g);
             drive - drive_mass * a_g - (momentum.at(&f, a_g) + structural_mass * a_g - f.y)
         };
         let (r0, r1) = (residual(0.0), residual(1.0));
@@ -1038,30 +1040,23 @@ impl Crane {
         (swing, cable): (&Swing, &Cable),
         stop: &mut TrolleyStop,
     ) -> Kinematics {
-        let at_rest = |k: Kinematics| Kinematics {
-            acceleration: 0.0,
-            ..k
-        };
         if stop.hit.is_some() {
             // Kept for the rest of the step: re-planning could lose the stop between iterations.
-            return at_rest(self.state.trolley.kinematics(tb, tb));
+            return Kinematics {
+                acceleration: 0.0,
+                ..self.state.trolley.kinematics(tb, tb)
+            };
         }
         let base = self.base_amplitude(motion);
         let balanced = self.balanced_trolley_acceleration(motion, deformation, swing, cable, base);
         stop.held = self.stop_holds(start, balanced);
         let s_dd = if stop.held { 0.0 } else { balanced };
-        stop.hit = self
+        let (end, hit) = self
             .state
             .trolley
-            .plan(ta, tb, 0.5 * (start.acceleration + s_dd));
-        let end = self.state.trolley.kinematics(tb, tb);
-        if stop.hit.is_some() {
-            return at_rest(end);
-        }
-        Kinematics {
-            acceleration: s_dd,
-            ..end
-        }
+            .plan_average(ta, tb, start.acceleration, s_dd);
+        stop.hit = hit;
+        end
     }
 
     /// Whether the coupling lags the payload's inertia (only the divergence test sets this).

@@ -301,6 +301,22 @@ impl Drive {
         hit.filter(|_| !(at_lower || at_upper))
     }
 
+    /// Force mode: plans [t0, t1] with the mean of the accelerations at its ends, `start` and
+    /// `end` (the average-acceleration rule for the drive's own DOF); the kinematics at t1
+    /// carry `end`, or rest at a limit reached in the step.
+    pub fn plan_average(
+        &mut self,
+        t0: f64,
+        t1: f64,
+        start: f64,
+        end: f64,
+    ) -> (Kinematics, Option<LimitHit>) {
+        let hit = self.plan(t0, t1, 0.5 * (start + end));
+        let k = self.kinematics(t1, t1);
+        let acceleration = if hit.is_some() { 0.0 } else { end };
+        (Kinematics { acceleration, ..k }, hit)
+    }
+
     fn segments(&self) -> &[Segment] {
         match &self.law {
             Law::Profile(s) => s,
