@@ -4,7 +4,8 @@ comments (1-based) and the ModelStructure's Unknown indices (and dependencies) t
 
     scripts/xml-insert.py FILE AFTER_NAME SNIPPET_FILE [AFTER_NAME SNIPPET_FILE ...]
 
-A snippet is one `<ScalarVariable ...>...</ScalarVariable>` element without its index comment.
+A snippet is one `<ScalarVariable ...>...</ScalarVariable>` element without its index comment; an
+output is also listed in the ModelStructure's Outputs and InitialUnknowns.
 """
 import re
 import sys
@@ -20,7 +21,6 @@ def variables(text):
 
 def insert(text, after, snippet):
     found = variables(text)
-    old_index = {name: i + 1 for i, (_, _, name) in enumerate(found)}
     position = next(i for i, (_, _, name) in enumerate(found) if name == after)
     end = found[position][1]
     text = text[:end] + "    <!-- 0 -->" + snippet.strip() + "\n" + text[end:]
@@ -35,7 +35,15 @@ def insert(text, after, snippet):
         lambda m: 'dependencies="' + " ".join(str(shift(int(d))) for d in m.group(1).split()) + '"',
         tail,
     )
-    del old_index
+    if 'causality="output"' in snippet:
+        # A new output is listed in Outputs and InitialUnknowns, in index order.
+        new = position + 2
+        def listed(m):
+            indices = sorted([int(i) for i in re.findall(r'index="(\d+)"', m.group(2))] + [new])
+            rows = "".join(f'      <Unknown index="{i}"/>\n' for i in indices)
+            return m.group(1) + rows + m.group(3)
+        tail = re.sub(r"(<(?:Outputs|InitialUnknowns)>\n)((?:      <Unknown index=\"\d+\"/>\n)*)(    </)",
+                      listed, tail)
     return head + sep + tail
 
 

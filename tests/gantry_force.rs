@@ -147,7 +147,8 @@ fn the_two_causalities_of_the_gantry_reproduce_each_other() {
     }
     println!("force -> acceleration: |dy_G| {dy:.2e} m, |dy_C| {dz:.2e} m, |dF| {df:.2e} N");
     assert!(dy < 1e-6 && dz < 1e-6, "{dy} {dz}");
-    assert!(df < 1e-2 * 3000.0, "{df}");
+    // The step means of mode 3's force (measured 0.55 N off, the trapezoid of its end values).
+    assert!(df < 1.0, "{df}");
 
     // The reverse: Table 2's trapezoid (0.3 m/s^2 to 1.2 m/s over 9.6 m) prescribed; its work
     // per travel each step drives the force mode.
@@ -348,4 +349,13 @@ mod any_forces {
             prop_assert!(residual < 1e-4 * moved, "{residual} J of {moved} J moved");
         }
     }
+}
+
+#[test]
+fn a_planar_crane_refuses_a_force_driven_gantry() {
+    let mut p = CraneParameters::default();
+    p.portal.planar = true;
+    p.gantry.mode = MotionMode::Force;
+    let e = Crane::new(&p).unwrap_err().to_string();
+    assert!(e.contains("gantry.mode"), "{e}");
 }

@@ -161,6 +161,10 @@ fn a_force_runs_acceleration_drives_the_acceleration_mode_to_the_same_motion_and
     let furthest = forced.iter().map(|o| o.trolley_s).fold(0.0, f64::max);
     assert!(furthest > 8.0, "it moved: {furthest}");
     assert!(ds < 1e-5 && dx < 1e-4, "{ds} {dx}");
+    // drive.trolleyForce is the X component (MODEL.md §8); the force mode balances along the
+    // sagging beam, and the two differ by f . N'^T q, the payload's weight along the beam's
+    // slope (measured 3.5 N here; work per travel is no better, ill-conditioned where the
+    // trolley turns).
     assert!(df < 0.01 * 400.0, "{df}");
 }
 

@@ -493,9 +493,11 @@ impl Crane {
                 .scalar_functional(&self.structure.gantry_momentum)
         });
         let axes = (self.force_driven_trolley(), base_driven);
-        // The force-driven axes, coupled only through the frame: a few Gauss-Seidel rounds.
-        let rounds = if axes == (true, true) { 4 } else { 1 };
-        for _ in 0..rounds {
+        // The force-driven axes, coupled only through the frame: solved in turn (Gauss-Seidel)
+        // until neither acceleration moves by more than the coupling tolerance.
+        let solver = self.params.solver;
+        for _ in 0..solver.max_iterations {
+            let before = (motion.trolley.acceleration, motion.gantry.acceleration);
             let base = self.base_amplitude(&motion);
             if axes.0 {
                 let balanced =
@@ -513,6 +515,12 @@ impl Crane {
                     (&swing, &cable),
                     momentum,
                 );
+            }
+            let change = (motion.trolley.acceleration - before.0)
+                .abs()
+                .max((motion.gantry.acceleration - before.1).abs());
+            if axes != (true, true) || change <= solver.tolerance * self.params.gravity {
+                break;
             }
         }
         let base = self.base_amplitude(&motion);
