@@ -23,7 +23,7 @@ import numpy as np
 
 HERE = pathlib.Path(__file__).resolve().parent
 OSP = HERE / "OspSystemStructure.xml"
-NS = {"osp": "http://opensimulationplatform.com/MSMI/OSPSystemStructure"}
+from ..osp import NS, read_simulators
 
 # What a run records: (simulator, variable) -> column name.
 RECORD = [
@@ -52,17 +52,7 @@ def read_structure(path=OSP):
     """Simulators {name: (source path, {variable: (type, value)})}, connections
     [(out sim, out var, in sim, in var)], base step."""
     root = ET.parse(path).getroot()
-    sims = {}
-    for s in root.find("osp:Simulators", NS):
-        values = {}
-        iv = s.find("osp:InitialValues", NS)
-        for v in (iv if iv is not None else []):
-            (typed,) = list(v)
-            kind = typed.tag.split("}")[1]
-            text = typed.get("value")
-            value = {"Real": float, "Integer": int, "Boolean": lambda t: t in ("true", "1")}[kind](text)
-            values[v.get("variable")] = (kind, value)
-        sims[s.get("name")] = ((pathlib.Path(path).parent / s.get("source")).resolve(), values)
+    sims = read_simulators(root, pathlib.Path(path).parent)
     conns = []
     for c in root.find("osp:Connections", NS):
         a, b = c.findall("osp:Variable", NS)

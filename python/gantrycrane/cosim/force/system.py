@@ -19,9 +19,10 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
+from ..osp import NS, read_simulators
+
 HERE = pathlib.Path(__file__).resolve().parent
 OSP = HERE / "OspSystemStructure.xml"
-NS = {"osp": "http://opensimulationplatform.com/MSMI/OSPSystemStructure"}
 MD_NS = "https://open-simulation-platform.com/OspModelDescription/1.0.0"
 
 # What a run records: (simulator, variable).
@@ -72,18 +73,9 @@ def read_structure(path=OSP):
     from fmpy import read_model_description
 
     root = ET.parse(path).getroot()
-    base = pathlib.Path(path).parent
     sims, causality, groups = {}, {}, {}
-    for s in root.find("osp:Simulators", NS):
-        source = (base / s.get("source")).resolve()
-        values = {}
-        iv = s.find("osp:InitialValues", NS)
-        for v in (iv if iv is not None else []):
-            (typed,) = list(v)
-            kind = typed.tag.split("}")[1]
-            values[v.get("variable")] = {"Real": float, "Integer": int}[kind](typed.get("value"))
-        name = s.get("name")
-        sims[name] = (source, values)
+    for name, (source, typed) in read_simulators(root, pathlib.Path(path).parent).items():
+        sims[name] = (source, {var: value for var, (_, value) in typed.items()})
         md = read_model_description(str(source))
         causality[name] = {v.name: v.causality for v in md.modelVariables}
         osp = source.parent / f"{md.modelName}_OspModelDescription.xml"
