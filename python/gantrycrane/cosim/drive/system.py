@@ -21,9 +21,10 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
+from ..osp import NS, read_simulators
+
 HERE = pathlib.Path(__file__).resolve().parent
 OSP = HERE / "OspSystemStructure.xml"
-from ..osp import NS, read_simulators
 
 # What a run records: (simulator, variable) -> column name.
 RECORD = [
