@@ -27,13 +27,16 @@
 
 use crate::shaper::Tap;
 
-/// A move profile: trapezoid (or triangle) in speed.
+/// A move profile: trapezoid (or triangle) in speed, and optionally the same move back.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Profile {
     pub distance: f64,
     pub vmax: f64,
     pub amax: f64,
     pub t_start: f64,
+    /// The start of the move back by `-distance` (`tReturn`); 0 for none. A work cycle (hoist
+    /// up, traverse, lower, return) is two such axes.
+    pub t_return: f64,
 }
 
 impl Profile {
@@ -49,8 +52,13 @@ impl Profile {
         }
     }
 
-    /// The move's duration (0 for no move).
-    pub fn duration(&self) -> f64 {
+    /// Whether the move is followed by its return.
+    pub fn returns(&self) -> bool {
+        self.t_return != 0.0 && self.distance != 0.0
+    }
+
+    /// The duration of one move, out or back (0 for no move).
+    pub fn move_duration(&self) -> f64 {
         if self.distance == 0.0 {
             return 0.0;
         }
@@ -58,15 +66,33 @@ impl Profile {
         2.0 * ta + tc
     }
 
+    /// From the start of the move to the end of its return, if any (0 for no move).
+    pub fn duration(&self) -> f64 {
+        if self.returns() {
+            self.t_return - self.t_start + self.move_duration()
+        } else {
+            self.move_duration()
+        }
+    }
+
     /// Position (from the start), speed and acceleration at time `t`.
     pub fn at(&self, t: f64) -> (f64, f64, f64) {
         if self.distance == 0.0 {
             return (0.0, 0.0, 0.0);
         }
+        let (s, v, a) = self.one_move(t - self.t_start);
+        if !self.returns() {
+            return (s, v, a);
+        }
+        let (sb, vb, ab) = self.one_move(t - self.t_return);
+        (s - sb, v - vb, a - ab)
+    }
+
+    /// The move out at `tau` after its start.
+    fn one_move(&self, tau: f64) -> (f64, f64, f64) {
         let sign = self.distance.signum();
         let (ta, tc, vp) = self.phases();
         let a = self.amax;
-        let tau = t - self.t_start;
         let (s, v, acc) = if tau <= 0.0 {
             (0.0, 0.0, 0.0)
         } else if tau < ta {
@@ -80,6 +106,20 @@ impl Profile {
             (self.distance.abs(), 0.0, 0.0)
         };
         (sign * s, sign * v, sign * acc)
+    }
+
+    /// The return, if any, must start after the move has ended: `Err` names `t_return` (the
+    /// variable's name) and the earliest start.
+    pub fn check_return(&self, t_return: &str) -> Result<(), String> {
+        let earliest = self.t_start + self.move_duration();
+        if self.returns() && self.t_return < earliest {
+            return Err(format!(
+                "{t_return} = {} starts the move back before the move out ends at {earliest} s \
+                 ({t_return} = 0 for none, or in [{earliest}, 1e6])",
+                self.t_return
+            ));
+        }
+        Ok(())
     }
 }
 
@@ -190,7 +230,43 @@ mod tests {
             vmax: 1.0,
             amax: 0.5,
             t_start: 1.0,
+            t_return: 0.0,
         }
+    }
+
+    #[test]
+    fn a_move_and_its_return_end_where_they_started() {
+        // Out from t = 1 s (14 s), back from t = 20 s: the same trapezoid mirrored.
+        let p = Profile {
+            t_return: 20.0,
+            ..profile()
+        };
+        assert!(p.check_return("trolley.tReturn").is_ok());
+        assert!((p.duration() - 33.0).abs() < 1e-12);
+        assert_eq!(p.at(17.0), (12.0, 0.0, 0.0));
+        for tau in [0.5, 3.0, 9.0, 13.9] {
+            let (s, v, a) = profile().at(1.0 + tau);
+            let (sb, vb, ab) = p.at(20.0 + tau);
+            assert!((sb - (12.0 - s)).abs() < 1e-12 && (vb + v).abs() < 1e-12 && ab == -a);
+        }
+        assert_eq!(p.at(34.0 + 1e-9), (0.0, 0.0, 0.0));
+        // A return before the move out has ended would overlap it: refused, naming it.
+        let early = Profile {
+            t_return: 14.0,
+            ..profile()
+        };
+        let e = early.check_return("trolley.tReturn").unwrap_err();
+        assert!(
+            e.contains("trolley.tReturn = 14") && e.contains("[15, 1e6]"),
+            "{e}"
+        );
+        // 0 is no return.
+        let none = Profile {
+            t_return: 0.0,
+            ..profile()
+        };
+        assert!(none.check_return("trolley.tReturn").is_ok() && !none.returns());
+        assert_eq!(none.at(100.0).0, 12.0);
     }
 
     #[test]

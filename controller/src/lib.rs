@@ -92,6 +92,7 @@ impl Default for Parameters {
                     vmax: start::TROLLEY_VMAX,
                     amax: start::TROLLEY_AMAX,
                     t_start: start::TROLLEY_T_START,
+                    t_return: start::TROLLEY_T_RETURN,
                 },
                 mass: start::TROLLEY_MASS,
                 kp: start::TROLLEY_KP,
@@ -107,6 +108,7 @@ impl Default for Parameters {
                     vmax: start::GANTRY_VMAX,
                     amax: start::GANTRY_AMAX,
                     t_start: start::GANTRY_T_START,
+                    t_return: start::GANTRY_T_RETURN,
                 },
                 mass: start::GANTRY_MASS,
                 kp: start::GANTRY_KP,
@@ -122,6 +124,7 @@ impl Default for Parameters {
                     vmax: start::HOIST_VMAX,
                     amax: start::HOIST_AMAX,
                     t_start: start::HOIST_T_START,
+                    t_return: start::HOIST_T_RETURN,
                 },
                 mass: start::HOIST_MASS,
                 kp: start::HOIST_KP,
@@ -280,6 +283,10 @@ impl Controller {
     /// starts at t = 0; an error names the variable and its allowed range. (The range of
     /// each single variable is its own: the FMU checks it when the variable is set.)
     pub fn initialize(&mut self) -> Result<(), String> {
+        let p = &self.parameters;
+        p.trolley.profile.check_return(names::TROLLEY_T_RETURN)?;
+        p.gantry.profile.check_return(names::GANTRY_T_RETURN)?;
+        p.hoist.profile.check_return(names::HOIST_T_RETURN)?;
         let shaper = self.design_shaper()?;
         self.clock = self.design_clock()?;
         self.design_length = Some(self.inputs.hoist_length);

@@ -333,6 +333,7 @@ mod phase_tests {
             vmax: 0.2,
             amax: 0.2,
             t_start: 1.0,
+            t_return: 0.0,
         }
     }
 
@@ -343,6 +344,7 @@ mod phase_tests {
                 vmax: 1.0,
                 amax: 0.5,
                 t_start: 1.0,
+                t_return: 0.0,
             },
             mass: 200.0,
             kp: 4.0,
@@ -371,6 +373,26 @@ mod phase_tests {
         assert!((w(0.5) - (G / 5.0).sqrt()).abs() < 1e-9);
         assert!((w(6.0) - (G / clock.length(6.0)).sqrt()).abs() < 1e-6);
         assert!((w(15.0) - (G / 7.0).sqrt()).abs() < 1e-9);
+    }
+
+    #[test]
+    fn the_clock_follows_a_hoist_move_and_its_return() {
+        // 5 m -> 7 m over [1, 12] s, back to 5 m over [20, 31] s.
+        let cycle = Profile {
+            t_return: 20.0,
+            ..lowering()
+        };
+        let clock = PhaseClock::new(G, 0.0, 5.0, cycle).unwrap();
+        let w = |t: f64| (clock.phase(t + 1e-4) - clock.phase(t - 1e-4)) / 2e-4;
+        assert!((clock.length(16.0) - 7.0).abs() < 1e-12);
+        assert!((w(16.0) - (G / 7.0).sqrt()).abs() < 1e-9);
+        assert!((w(40.0) - (G / 5.0).sqrt()).abs() < 1e-9);
+        // Both moves take the same phase (the return is the move mirrored in time).
+        let out = clock.phase(12.0) - clock.phase(1.0);
+        let back = clock.phase(31.0) - clock.phase(20.0);
+        assert!((out - back).abs() < 1e-9, "{out} {back}");
+        let back_in_time = clock.time_at(clock.phase(25.0));
+        assert!((back_in_time - 25.0).abs() < 1e-9);
     }
 
     #[test]

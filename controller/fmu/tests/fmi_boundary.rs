@@ -158,6 +158,22 @@ fn bad_hoist_values_are_refused_naming_the_variable() {
 }
 
 #[test]
+fn a_return_that_overlaps_the_move_out_is_refused_naming_it() {
+    // The trolley's default move: 12 m from t = 1 s, 14 s long.
+    let fmu = load();
+    let inst = fmu.instantiate("drives");
+    assert_eq!(inst.set_real(&[vr("trolley.tReturn")], &[-1.0]), ERROR);
+    inst.expect_error(&["trolley.tReturn = -1 is outside its range [0, "]);
+    assert_eq!(inst.set_real(&[vr("trolley.tReturn")], &[10.0]), OK);
+    inst.enter_initialization();
+    assert_eq!(inst.exit(), ERROR);
+    inst.expect_error(&[
+        "trolley.tReturn = 10 starts the move back before the move out ends at 15 s",
+        "in [15, 1e6]",
+    ]);
+}
+
+#[test]
 fn the_hoist_loop_lowers_the_payload_through_the_c_abi_and_holds_its_weight() {
     // The crane's hoist with the payload hanging still: tension m_P (g - r''), r'' the
     // command held over the step.
