@@ -113,10 +113,11 @@ def read_structure(path=OSP):
     return sims, conns, step
 
 
-def retarget(path, out, step=None, fmu_dir=None):
-    """A copy of the structure at `path` written to `out`: with base step `step` if given, and
-    its sources absolute, taken from `fmu_dir` if given (another build of the FMUs, with
-    their OSP model descriptions beside them)."""
+def retarget(path, out, step=None, fmu_dir=None, values=None):
+    """A copy of the structure at `path` written to `out`: with base step `step` if given, its
+    sources absolute, taken from `fmu_dir` if given (another build of the FMUs, with their
+    OSP model descriptions beside them), and the initial values `values` ({simulator:
+    {variable: value}}: a new one is Real, an existing one keeps its type) set."""
     ET.register_namespace("", NS["osp"])
     tree = ET.parse(path)
     root = tree.getroot()
@@ -127,18 +128,38 @@ def retarget(path, out, step=None, fmu_dir=None):
         if fmu_dir is not None:
             source = pathlib.Path(fmu_dir).resolve() / source.name
         s.set("source", str(source))
+        _set_initial_values(s, (values or {}).get(s.get("name"), {}))
     tree.write(out, encoding="utf-8", xml_declaration=True)
     return out
 
 
-def run_fmpy(stop_time=30.0, step=None, structure=OSP, fmu_dir=None):
-    """Steps the system with fmpy as libcosim's fixed-step algorithm does; {column: array}."""
+def _set_initial_values(simulator, values):
+    if not values:
+        return
+    q = f"{{{NS['osp']}}}"
+    block = simulator.find("osp:InitialValues", NS)
+    if block is None:
+        block = ET.SubElement(simulator, q + "InitialValues")
+    existing = {v.get("variable"): v for v in block}
+    for name, value in values.items():
+        if name in existing:
+            (typed,) = list(existing[name])
+        else:
+            element = ET.SubElement(block, q + "InitialValue", variable=name)
+            typed = ET.SubElement(element, q + "Real")
+        typed.set("value", str(value).lower() if isinstance(value, bool) else repr(value))
+
+
+def run_fmpy(stop_time=30.0, step=None, structure=OSP, fmu_dir=None, values=None, record=RECORD):
+    """Steps the system with fmpy as libcosim's fixed-step algorithm does, recording `record`
+    [(simulator, variable)] at every step; {column: array}."""
     import tempfile
 
     from ...fmu import Model
 
     with tempfile.TemporaryDirectory() as tmp:
-        path = retarget(structure, pathlib.Path(tmp) / "OspSystemStructure.xml", fmu_dir=fmu_dir)
+        path = retarget(structure, pathlib.Path(tmp) / "OspSystemStructure.xml", fmu_dir=fmu_dir,
+                        values=values)
         sims, conns, base = read_structure(path)
     h = step or base
     with contextlib.ExitStack() as stack:
@@ -162,21 +183,26 @@ def run_fmpy(stop_time=30.0, step=None, structure=OSP, fmu_dir=None):
         for f in slaves.values():
             f.exitInitializationMode()
         n = int(round(stop_time / h))
-        rows = np.empty((n + 1, len(RECORD) + 1))
+        rows = np.empty((n + 1, len(record) + 1))
         h_ns = int(round(h * 1e9))
-        rows[0] = [0.0] + [get(s, v) for s, v in RECORD]
+        rows[0] = [0.0] + [get(s, v) for s, v in record]
         for k in range(n):
             t, t_next = k * h_ns / 1e9, (k + 1) * h_ns / 1e9
             for f in slaves.values():
                 f.doStep(currentCommunicationPoint=t, communicationStepSize=t_next - t)
+            # Recorded before the new inputs are set, as libcosim's observers see it (an
+            # output that depends on an input directly, such as the drive train's torque,
+            # shows the input of the step just taken).
+            rows[k + 1] = [t_next] + [get(s, v) for s, v in record]
             transfer()
-            rows[k + 1] = [t_next] + [get(s, v) for s, v in RECORD]
-    return _columns(rows)
+    return _columns(rows, record)
 
 
-def run_libcosim(stop_time=30.0, step=None, structure=OSP, fmu_dir=None):
-    """Runs the system in libcosim from the structure file; {column: array} (row 0 is NaN but
-    the time: libcosim's last-value observer has values only after a step)."""
+def run_libcosim(stop_time=30.0, step=None, structure=OSP, fmu_dir=None, values=None,
+                 record=RECORD):
+    """Runs the system in libcosim from the structure file, recording `record` at every step;
+    {column: array} (row 0 is NaN but the time: libcosim's last-value observer has values
+    only after a step)."""
     import tempfile
 
     from libcosimpy.CosimExecution import CosimExecution
@@ -185,7 +211,8 @@ def run_libcosim(stop_time=30.0, step=None, structure=OSP, fmu_dir=None):
 
     log_output_level(CosimLogLevel.WARNING)
     with tempfile.TemporaryDirectory() as tmp:
-        path = retarget(structure, pathlib.Path(tmp) / "OspSystemStructure.xml", step, fmu_dir)
+        path = retarget(structure, pathlib.Path(tmp) / "OspSystemStructure.xml", step, fmu_dir,
+                        values)
         sims, _, base = read_structure(path)
         h = step or base
         execution = CosimExecution.from_osp_config_file(osp_path=str(path))
@@ -194,20 +221,24 @@ def run_libcosim(stop_time=30.0, step=None, structure=OSP, fmu_dir=None):
         index = {s: execution.slave_index_from_instance_name(s) for s in sims}
         refs = {s: {v.name.decode(): v.reference for v in execution.slave_variables(slave_index=index[s])}
                 for s in sims}
+        # One observer call per simulator and step: its variables and their columns.
+        batches = [(index[sim], [refs[sim][v] for s, v in record if s == sim],
+                    [1 + j for j, (s, _) in enumerate(record) if s == sim]) for sim in sims]
+        batches = [b for b in batches if b[1]]
         n = int(round(stop_time / h))
-        rows = np.full((n + 1, len(RECORD) + 1), np.nan)
+        rows = np.full((n + 1, len(record) + 1), np.nan)
         rows[:, 0] = np.arange(n + 1) * h
         for k in range(1, n + 1):
             if not execution.step(step_count=1):
                 raise RuntimeError(f"libcosim failed the step to t = {k * h} s")
-            rows[k, 1:] = [observer.last_real_values(slave_index=index[s],
-                                                     variable_references=[refs[s][v]])[0]
-                           for s, v in RECORD]
-    return _columns(rows)
+            for slave, references, columns in batches:
+                rows[k, columns] = observer.last_real_values(
+                    slave_index=slave, variable_references=references)
+    return _columns(rows, record)
 
 
-def _columns(rows):
+def _columns(rows, record):
     out = {"time": rows[:, 0]}
-    for j, (s, v) in enumerate(RECORD):
+    for j, (s, v) in enumerate(record):
         out[f"{s}.{v}"] = rows[:, j + 1]
     return out

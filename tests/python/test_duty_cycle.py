@@ -1,0 +1,119 @@
+"""The duty cycle of the force-causal drive system (gantrycrane.cosim.force.duty, issue 15):
+hoist 2 m up, traverse 12 m with the ZV shaper, lower 2 m, return; run by libcosim at 10 ms
+and 1 ms and by the fmpy master from the same structure file. The numbers are those of
+docs/drive-system.md."""
+
+import functools
+
+import numpy as np
+import pytest
+
+from gantrycrane.cosim.force import duty
+
+G = 9.81
+PAYLOAD, LIFT = 400.0, 2.0  # kg, m: OspSystemStructure.xml and duty.VALUES
+HOIST_RATIO = 0.1 / 30.0  # r / N of CraneDriveTrain's hoist [m]
+ETA_M, ETA_R = 0.88, 0.85  # its hoist gearbox, motoring and regenerating
+
+
+@pytest.fixture(scope="session")
+def fmu_dir(fmu):
+    import pathlib
+
+    return str(pathlib.Path(fmu).parent)
+
+
+@pytest.fixture(scope="session")
+def rating(fmu_dir):
+    return duty.ratings(fmu_dir)
+
+
+@functools.lru_cache(maxsize=None)
+def libcosim_cycle(h, fmu_dir):
+    """The cycle in libcosim at step h: (run, metrics), once per session."""
+    run = duty.run("libcosim", h, fmu_dir)
+    return run, duty.metrics(run, duty.ratings(fmu_dir))
+
+
+@pytest.fixture(scope="session", params=[0.01, 0.001], ids=["10ms", "1ms"])
+def cycle(request, fmu_dir):
+    return (request.param, *libcosim_cycle(request.param, fmu_dir))
+
+
+def test_the_cycle_hoists_traverses_lowers_and_returns_on_target(cycle):
+    h, run, m = cycle
+    print(f"h = {h}: trolley {m['trolley_far']:.4f} -> {m['trolley_end']:.4f} m, "
+          f"cable {m['cable_short']:.4f} -> {m['cable_end']:.4f} m")
+    t, s, r = run["time"], run["crane.trolley.s"], run["crane.hoist.length"]
+    assert abs(m["trolley_far"] - 13.0) < 0.005 and abs(m["trolley_end"] - 1.0) < 0.005
+    assert abs(m["cable_short"] - 3.0) < 0.005 and abs(m["cable_end"] - 5.0) < 0.001
+    # The order of the cycle: up before the traverse, down before the return.
+    at = lambda x, t0: x[np.searchsorted(t, t0)]  # noqa: E731
+    assert abs(at(r, duty.TRAVERSE) - 3.0) < 0.03 and abs(at(s, duty.TRAVERSE) - 1.0) < 0.005
+    assert abs(at(s, duty.HOIST_DOWN[0]) - 13.0) < 0.005 and abs(at(r, duty.RETURN) - 5.0) < 0.03
+    assert m["gantry_drift"] < 1e-3
+
+
+def test_the_motors_stay_inside_their_rating_and_the_hoist_carries_the_payloads_weight(cycle):
+    _, _, m = cycle
+    for axis, a in m["axes"].items():
+        assert a["peak_torque"] <= a["peak_rating"] + 1e-9, axis
+        assert a["rms_torque"] <= a["rated_torque"], f"{axis} runs hotter than its continuous rating"
+    # Most of the cycle the hoist holds the payload: its RMS torque is m_P g r / N (efficiency
+    # 1 at standstill), the lift and the lowering taking more and less by 1/eta_m and eta_r.
+    holding = PAYLOAD * G * HOIST_RATIO
+    assert abs(m["axes"]["hoist"]["rms_torque"] / holding - 1.0) < 0.01
+    assert m["axes"]["hoist"]["peak_torque"] > holding / ETA_M
+
+
+def test_the_hoist_draws_the_lift_over_its_efficiency_and_gets_it_back_times_the_other(cycle):
+    _, _, m = cycle
+    hoist = m["axes"]["hoist"]
+    lift = PAYLOAD * G * LIFT
+    print(f"hoist drawn {hoist['drawn']:.0f} J (m g dh / eta_m = {lift / ETA_M:.0f}), "
+          f"regenerated {hoist['regenerated']:.0f} J (m g dh eta_r = {lift * ETA_R:.0f})")
+    assert abs(hoist["drawn"] / (lift / ETA_M) - 1.0) < 0.01
+    assert abs(hoist["regenerated"] / (lift * ETA_R) - 1.0) < 0.01
+    # The traverse and its return: the trolley's kinetic energy is drawn and mostly given back.
+    trolley = m["axes"]["trolley"]
+    assert 0.0 < trolley["regenerated"] < trolley["drawn"]
+    # Over the whole cycle the drives lose energy both ways; the crane ends where it started.
+    assert m["drive_losses"] > 0.2 * lift
+    assert abs(m["crane_stored"]) < 5.0
+
+
+def test_the_cranes_energy_account_closes_over_the_cycle(cycle):
+    h, _, m = cycle
+    print(f"h = {h}: residual {m['balance_residual']:.3e} J of {m['work_moved']:.0f} J moved")
+    assert abs(m["balance_residual"]) < 1e-4 * m["work_moved"]
+
+
+def test_the_shaper_leaves_little_swing_after_each_move_at_both_lengths(cycle, fmu_dir, rating):
+    h, _, m = cycle
+    if h != 0.01:
+        pytest.skip("the unshaped run at 10 ms")
+    values = {sim: dict(v) for sim, v in duty.VALUES.items()}
+    values["drives"]["shaper.type"] = 0
+    unshaped = duty.metrics(duty.system.run_libcosim(
+        stop_time=duty.CYCLE_TIME, step=h, fmu_dir=fmu_dir, values=values, record=duty.RECORD), rating)
+    print(f"swing after the traverse / return: ZV {m['swing_after_traverse']:.4f} / "
+          f"{m['swing_after_return']:.4f}, unshaped {unshaped['swing_after_traverse']:.4f} / "
+          f"{unshaped['swing_after_return']:.4f} rad")
+    for after in ("swing_after_traverse", "swing_after_return"):
+        assert m[after] < 0.25 * unshaped[after], after
+
+
+def test_10_ms_and_1_ms_agree(fmu_dir):
+    a, b = (libcosim_cycle(h, fmu_dir)[1] for h in (0.01, 0.001))
+    assert abs(a["net"] / b["net"] - 1.0) < 0.01
+    for axis in ("trolley", "hoist"):
+        assert abs(a["axes"][axis]["rms_torque"] / b["axes"][axis]["rms_torque"] - 1.0) < 0.03
+    assert abs(a["trolley_end"] - b["trolley_end"]) < 1e-3
+
+
+@pytest.mark.parametrize("h", [0.01, pytest.param(0.001, marks=pytest.mark.deep)], ids=["10ms", "1ms"])
+def test_the_fmpy_master_runs_the_same_cycle_bit_for_bit(h, fmu_dir):
+    cosim, run = libcosim_cycle(h, fmu_dir)[0], duty.run("fmpy", h, fmu_dir)
+    for name in ("crane.trolley.s", "crane.hoist.length", "crane.payload.thetaX",
+                 "train.hoist.motorTorque", "train.energy.drawn"):
+        np.testing.assert_array_equal(run[name][1:], cosim[name][1:], err_msg=name)
