@@ -100,7 +100,8 @@ def test_the_shaper_leaves_little_swing_after_each_move_at_both_lengths(cycle, f
           f"{m['swing_after_return']:.4f}, unshaped {unshaped['swing_after_traverse']:.4f} / "
           f"{unshaped['swing_after_return']:.4f} rad")
     for after in ("swing_after_traverse", "swing_after_return"):
-        assert m[after] < 0.25 * unshaped[after], after
+        # Measured: 0.044 and 0.083 of the unshaped swing.
+        assert m[after] < 0.15 * unshaped[after], after
 
 
 def test_10_ms_and_1_ms_agree(fmu_dir):

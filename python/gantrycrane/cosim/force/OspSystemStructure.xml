@@ -51,6 +51,8 @@
         <InitialValue variable="hoist.tStart"><Real value="1"/></InitialValue>
         <InitialValue variable="hoist.mass"><Real value="850"/></InitialValue>
         <InitialValue variable="hoist.forceMax"><Real value="10000"/></InitialValue>
+        <!-- no load filter: force-causal, the hoist loop is stable without it -->
+        <InitialValue variable="hoist.tauLoad"><Real value="0"/></InitialValue>
       </InitialValues>
     </Simulator>
   </Simulators>
