@@ -34,15 +34,24 @@ pub mod variables {
 
 use variables::{max, names, start};
 
-/// The speed at which the holding brake reaches its full force (`v_eps`) \[m/s\]: the brake is
-/// a viscous band `F = -c v`, `c = brakeForce / v_eps`, saturated at ±brakeForce. A load
-/// `W` below the capacity makes the axis creep at `W / c`.
-///
-/// The band is stiff: a master that feeds the speed back over a communication step `h` (an
-/// explicit coupling) is stable only while `c h / m < 2`, m the moving mass with the reflected
-/// mass; for the hoist's defaults (8000 N, 850 kg) that is h < 0.2 ms. README.md: the crane
-/// should take the brake into its implicit solve.
-pub const BRAKE_CREEP_SPEED: f64 = 1e-3;
+/// The holding brake's travel at full capacity \[m\]: the compliance between the brake disc and
+/// the axis (shoes, shaft, gear teeth, wheel or rope), so its stiffness is at most
+/// `k = brakeForce / BRAKE_HOLD_TRAVEL`. Engaged, the brake grips where the axis is and holds
+/// it with a spring `k` and a damper `c` saturated at its capacity (an elasto-plastic
+/// friction: [`AxisParameters::brake_gains`]); it does not creep.
+pub const BRAKE_HOLD_TRAVEL: f64 = 1e-3;
+
+/// The brake's stiffness as a fraction of what a communication step `h` can carry: `k h² /
+/// m_r` at most this, `m_r` the reflected mass. A master feeds the axis speed back over one or
+/// two steps (Gauss-Seidel or Jacobi); on a rigid mass of at least 0.7 m_r (the crane carries
+/// m_r with the axis, so the mass is more) the brake's loop with 0.1 and
+/// [`BRAKE_COUPLING_DAMPING`] settles in both. The brake is then as stiff as the coupling
+/// allows: at h = 10 ms the hoist's brake holds 400 kg 8.7 mm below where it gripped, at
+/// h = 1 ms 0.49 mm (its [`BRAKE_HOLD_TRAVEL`] bound).
+pub const BRAKE_COUPLING_STIFFNESS: f64 = 0.1;
+
+/// The brake's damping `c h / m_r` at most this (and at most critical, `2 sqrt(k m_r)`).
+pub const BRAKE_COUPLING_DAMPING: f64 = 0.5;
 
 /// The band of motor speeds, as a fraction of the base speed, over which the gearbox's
 /// efficiency blends linearly from its motoring (η_m) or regenerating (1/η_r) value to 1 at
@@ -114,6 +123,32 @@ pub struct AxisInputs {
     pub speed: f64,
     /// The brake command in \[0, 1\]: 0 released, 1 engaged (`brake`).
     pub brake: f64,
+}
+
+/// The holding brake's state: where it is against where it gripped, and the master's
+/// communication step its gains are made for.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct BrakeState {
+    /// The axis's travel since the brake gripped, within ±capacity / k (beyond, it slips
+    /// and grips anew) \[m\].
+    pub deflection: f64,
+    /// The last communication step \[s\]; 0 before the first.
+    pub step: f64,
+}
+
+impl BrakeState {
+    /// Advances by `dt` at axis speed `v` with the brake at `inputs`: the deflection
+    /// integrates the speed, bounded where the spring's force reaches the capacity; a
+    /// released brake lets go.
+    fn advance(&mut self, p: &AxisParameters, inputs: &AxisInputs, dt: f64) {
+        if inputs.brake > 0.0 {
+            let (k, _) = p.brake_gains(self.step);
+            let slip = inputs.brake * p.brake_force / k;
+            self.deflection = (self.deflection + inputs.speed * dt).clamp(-slip, slip);
+        } else {
+            self.deflection = 0.0;
+        }
+    }
 }
 
 /// How one drive train operates at given inputs and thermal derating.
@@ -254,9 +289,23 @@ impl AxisParameters {
         }
     }
 
-    /// The brake's viscous coefficient `c = brakeForce / v_eps` \[N.s/m\].
-    pub fn brake_damping(&self) -> f64 {
-        self.brake_force / BRAKE_CREEP_SPEED
+    /// The brake's stiffness \[N/m\] and damping \[N.s/m\] for a master's communication step
+    /// `h` (0: none yet): `k = min(F_b / x_hold, β m / h²)`, `c = min(α m / h, 2 sqrt(k m))`,
+    /// `m` the reflected mass (or, without one, the mass the brake holds against gravity,
+    /// `F_b / g`). [`BRAKE_COUPLING_STIFFNESS`] says why.
+    pub fn brake_gains(&self, h: f64) -> (f64, f64) {
+        let m = if self.reflected_mass() > 0.0 {
+            self.reflected_mass()
+        } else {
+            self.brake_force / 9.81
+        };
+        let mut k = self.brake_force / BRAKE_HOLD_TRAVEL;
+        let mut c = 2.0 * (k * m).sqrt();
+        if h > 0.0 {
+            k = k.min(BRAKE_COUPLING_STIFFNESS * m / (h * h));
+            c = (2.0 * (k * m).sqrt()).min(BRAKE_COUPLING_DAMPING * m / h);
+        }
+        (k, c)
     }
 
     /// The torque limit at motor speed `omega` for a demand `demand`: `T_lim min(1, ω_base /
@@ -279,17 +328,19 @@ impl AxisParameters {
         }
     }
 
-    /// The drive train at `inputs` with the limit `derated` or not.
-    pub fn operate(&self, inputs: &AxisInputs, derated: bool) -> Operating {
+    /// The drive train at `inputs` with the limit `derated` or not and, if the brake is
+    /// engaged, its `brake` state.
+    pub fn operate(&self, inputs: &AxisInputs, derated: bool, brake: &BrakeState) -> Operating {
         let v = inputs.speed;
         let omega = self.motor_speed(v);
         let demand = inputs.torque_demand;
         let limit = self.torque_limit(omega, demand, derated);
         if inputs.brake > 0.0 {
-            // The brake holds: a viscous band saturated at the applied capacity; the motor
-            // is off.
+            // The brake holds: spring and damper from where it gripped, saturated at the
+            // applied capacity; the motor is off.
             let capacity = inputs.brake * self.brake_force;
-            let force = -(self.brake_damping() * v).clamp(-capacity, capacity);
+            let (k, c) = self.brake_gains(brake.step);
+            let force = -(k * brake.deflection + c * v).clamp(-capacity, capacity);
             return Operating {
                 motor_speed: omega,
                 torque: 0.0,
@@ -439,6 +490,8 @@ pub struct AxisState {
     pub energy_regenerated: f64,
     /// ∫ F v dt \[J\].
     pub work: f64,
+    /// The holding brake.
+    pub brake: BrakeState,
 }
 
 /// The outputs of one axis (`<axis>.*`).
@@ -534,8 +587,10 @@ impl DriveTrain {
             let inputs = *self.inputs.axis(axis);
             let state = &mut self.states[axis as usize];
             let decay = (-dt / p.thermal_time_constant).exp();
+            state.brake.step = h;
             for _ in 0..n {
-                let op = p.operate(&inputs, state.derated);
+                let op = p.operate(&inputs, state.derated, &state.brake);
+                state.brake.advance(&p, &inputs, dt);
                 state.energy_drawn += op.electrical_power.max(0.0) * dt;
                 state.energy_regenerated += (-op.electrical_power).max(0.0) * dt;
                 state.work += op.mechanical_power * dt;
@@ -570,7 +625,7 @@ impl DriveTrain {
         let op = self
             .parameters
             .axis(axis)
-            .operate(self.inputs.axis(axis), s.derated);
+            .operate(self.inputs.axis(axis), s.derated, &s.brake);
         AxisOutputs {
             force: op.force,
             motor_speed: op.motor_speed,

@@ -79,7 +79,7 @@ fn the_envelope_is_constant_torque_then_constant_power_and_no_motoring_past_max_
     ));
     // The demand is clamped to the envelope.
     let speed = 300.0 * p.radius / p.gear_ratio; // 300 rad/s
-    let op = p.operate(&at(100.0, speed), false);
+    let op = p.operate(&at(100.0, speed), false, &BrakeState::default());
     assert!(op.limited && close(op.torque * 300.0, peak * base, 1e-12));
 }
 
@@ -95,7 +95,7 @@ fn four_quadrants_power_flows_the_right_way() {
         (-3.0, 1.0, false), // forward braking, regenerating
         (3.0, -1.0, false), // reverse braking, regenerating
     ] {
-        let op = p.operate(&at(t, v), false);
+        let op = p.operate(&at(t, v), false, &BrakeState::default());
         assert_eq!(op.torque, t);
         assert!(op.force.signum() == t.signum(), "{t} {v}");
         assert!(close(op.motor_speed, v * k, 1e-15));
@@ -121,7 +121,7 @@ fn near_standstill_the_efficiency_blends_so_the_force_is_continuous_in_the_speed
     let k = p.gear_ratio / p.radius;
     let band = EFFICIENCY_BLEND * p.base_speed / k; // 0.063 m/s
     let (em, er) = (p.efficiency_motoring, p.efficiency_regenerating);
-    let force = |v: f64| p.operate(&at(3.0, v), false).force;
+    let force = |v: f64| p.operate(&at(3.0, v), false, &BrakeState::default()).force;
     // The full efficiencies from the band's edges on, no loss at standstill.
     assert!(close(force(band), em * 3.0 * k, 1e-12));
     assert!(close(force(-band), 3.0 * k / er, 1e-12));
@@ -139,7 +139,7 @@ fn near_standstill_the_efficiency_blends_so_the_force_is_continuous_in_the_speed
     assert!(worst < 0.02 * jump, "{worst} of {jump}");
     // Still a loss both ways inside the band.
     for &v in &steps {
-        let op = p.operate(&at(3.0, v), false);
+        let op = p.operate(&at(3.0, v), false, &BrakeState::default());
         assert!(op.mechanical_power <= op.electrical_power + 1e-12, "{v}");
     }
 }
@@ -214,48 +214,121 @@ fn the_reflected_mass_stores_the_rotating_parts_kinetic_energy() {
 }
 
 /// A mass `m` (with the reflected mass) under a constant load `-w` (the payload's weight,
-/// hoisting up positive) and the hoist's force, integrated at `h` with the force of the speed
-/// at the step's start (an explicit coupling, as a master does). Returns the final speed.
-fn hoist_on_load(d: &mut DriveTrain, m: f64, w: f64, h: f64, steps: usize) -> f64 {
-    let mut v = 0.0;
+/// hoisting up positive) and the hoist's force, stepped at `h` as a Jacobi master couples them:
+/// the force the mass feels over a step is the drive train's output after its previous step,
+/// made from the speed of the step before (two steps late). Returns (position, speed).
+fn hoist_on_load(d: &mut DriveTrain, m: f64, w: f64, h: f64, steps: usize) -> (f64, f64) {
+    hoist_on_load_from(d, m, w, h, steps, 0.0)
+}
+
+/// [`hoist_on_load`] from speed `v0`.
+fn hoist_on_load_from(
+    d: &mut DriveTrain,
+    m: f64,
+    w: f64,
+    h: f64,
+    steps: usize,
+    v0: f64,
+) -> (f64, f64) {
+    let (mut x, mut v) = (0.0, v0);
+    let mut force = d.axis_outputs(Axis::Hoist).force;
     for _ in 0..steps {
         d.inputs.hoist.speed = v;
-        let f = d.axis_outputs(Axis::Hoist).force;
+        let a = (force - w) / m;
+        x += v * h + 0.5 * a * h * h;
+        v += a * h;
         d.do_step(h).unwrap();
-        v += (f - w) / m * h;
+        force = d.axis_outputs(Axis::Hoist).force;
     }
-    v
+    (x, v)
 }
 
 #[test]
-fn the_brake_holds_a_load_below_its_capacity_creeping_at_w_over_c() {
-    let mut d = DriveTrain::new();
-    d.inputs.hoist.brake = 1.0;
-    d.inputs.hoist.torque_demand = 20.0; // ignored while braked
-    d.initialize().unwrap();
-    let p = d.parameters.hoist;
+fn the_brake_holds_a_load_below_its_capacity_at_the_stiffness_the_step_allows() {
+    let p = AxisParameters::default_of(Axis::Hoist);
     let m = 400.0 + p.reflected_mass();
     let w = 400.0 * 9.81;
-    let c = p.brake_damping();
-    assert!(close(c, 8000.0 / 1e-3, 1e-15));
-    // The band's time constant m / c = 0.1 ms: stable explicitly at 10 us.
-    let v = hoist_on_load(&mut d, m, w, 1e-5, 2000);
-    assert!(close(v, -w / c, 1e-9), "{v} vs {}", -w / c); // -0.49 mm/s
-    let o = d.axis_outputs(Axis::Hoist);
-    assert!(close(o.force, w, 1e-9) && o.motor_torque == 0.0 && !o.torque_limited);
-    assert_eq!(o.electrical_power, 0.0);
-    // The brake only dissipates.
-    assert!(o.mechanical_power < 0.0 && d.state(Axis::Hoist).work < 0.0);
-    assert_eq!(d.state(Axis::Hoist).energy_drawn, 0.0);
+    for (h, travel) in [(1e-2, 8.72e-3), (1e-3, 0.4905e-3), (1e-4, 0.4905e-3)] {
+        let mut d = DriveTrain::new();
+        d.inputs.hoist.brake = 1.0;
+        d.inputs.hoist.torque_demand = 20.0; // ignored while braked
+        d.initialize().unwrap();
+        let (k, c) = p.brake_gains(h);
+        // 20 s: settled, held W / k below where it gripped, and not creeping.
+        let (x, v) = hoist_on_load(&mut d, m, w, h, (20.0 / h) as usize);
+        assert!(close(x, -w / k, 1e-6), "h = {h}: {x} vs {}", -w / k);
+        assert!((x + travel).abs() < 1e-3 * travel, "h = {h}: {x}");
+        assert!(v.abs() < 1e-9, "h = {h}: creeps at {v}");
+        assert!(c <= 2.0 * (k * p.reflected_mass()).sqrt() * (1.0 + 1e-12));
+        let o = d.axis_outputs(Axis::Hoist);
+        assert!(close(o.force, w, 1e-6) && o.motor_torque == 0.0 && !o.torque_limited);
+        assert_eq!(o.electrical_power, 0.0);
+        assert_eq!(d.state(Axis::Hoist).energy_drawn, 0.0);
+        // What the brake took is the load's fall W x (its spring keeps ½ k x², its damper
+        // the rest), up to the coupling's delay: its work counts its force on the speed it
+        // was given, which the mass felt two steps later: first order in h (measured 19 %,
+        // 2.6 % and 0.17 % at 10, 1 and 0.1 ms).
+        let work = d.state(Axis::Hoist).work;
+        let error = (work / (w * x) - 1.0).abs();
+        assert!(
+            work < 0.0 && error < 30.0 * h,
+            "h = {h}: work {work} vs W x = {}",
+            w * x
+        );
+    }
+}
+
+#[test]
+fn a_brake_below_the_load_slides_at_its_capacity_and_releasing_lets_go() {
+    let p = AxisParameters::default_of(Axis::Hoist);
+    let m = 400.0 + p.reflected_mass();
+    let w = 400.0 * 9.81;
     // Applied at 0.4 its capacity (3200 N) is less than the weight: the load slides down at
-    // (W - 3200 N) / m.
-    let mut d = DriveTrain::new();
-    d.inputs.hoist.brake = 0.4;
-    d.initialize().unwrap();
-    let v = hoist_on_load(&mut d, m, w, 1e-3, 1000);
-    // (The first step, from rest, starts with no brake force: one step's W h / m more.)
-    assert!((v + (w - 3200.0) / m).abs() < w / m * 1e-3, "{v}");
-    assert!(close(d.axis_outputs(Axis::Hoist).force, 3200.0, 1e-12));
+    // (W - 3200 N) / m against the capacity, at 1 ms and at 10 ms.
+    for h in [1e-3, 1e-2] {
+        let mut d = DriveTrain::new();
+        d.inputs.hoist.brake = 0.4;
+        d.initialize().unwrap();
+        // (The spring first takes up its travel to the capacity, 3200 N / k.)
+        let (_, v1) = hoist_on_load(&mut d, m, w, h, (0.5 / h) as usize);
+        let (_, v2) = hoist_on_load_from(&mut d, m, w, h, (0.5 / h) as usize, v1);
+        let slide = (v2 - v1) / 0.5;
+        let expected = -(w - 3200.0) / m;
+        assert!(
+            (slide - expected).abs() < 1e-6 * expected.abs(),
+            "h = {h}: {slide} vs {expected}"
+        );
+        assert!(close(d.axis_outputs(Axis::Hoist).force, 3200.0, 1e-12));
+        // Released, the brake lets go: no force, no deflection kept.
+        d.inputs.hoist.brake = 0.0;
+        d.do_step(h).unwrap();
+        assert_eq!(d.state(Axis::Hoist).brake.deflection, 0.0);
+    }
+}
+
+#[test]
+fn the_brakes_gains_are_bounded_by_its_travel_and_by_the_step() {
+    let p = AxisParameters::default_of(Axis::Hoist);
+    let m = p.reflected_mass();
+    // Small steps: the physical travel (8000 N over 1 mm) and critical damping.
+    let (k, c) = p.brake_gains(1e-4);
+    assert!(close(k, 8e6, 1e-15) && close(c, 2.0 * (k * m).sqrt(), 1e-15));
+    // 10 ms: what the coupling carries.
+    let (k, c) = p.brake_gains(1e-2);
+    assert!(close(k * 1e-4 / m, BRAKE_COUPLING_STIFFNESS, 1e-12));
+    assert!(close(c * 1e-2 / m, BRAKE_COUPLING_DAMPING, 1e-12));
+    // No reflected mass: the mass the brake holds against gravity instead.
+    let bare = AxisParameters {
+        rotor_inertia: 0.0,
+        gear_inertia: 0.0,
+        ..p
+    };
+    let (k, _) = bare.brake_gains(1e-2);
+    assert!(close(
+        k * 1e-4 / (8000.0 / 9.81),
+        BRAKE_COUPLING_STIFFNESS,
+        1e-12
+    ));
 }
 
 #[test]
@@ -317,7 +390,7 @@ proptest! {
         derated: bool,
     ) {
         let p = trolley();
-        let op = p.operate(&at(demand, speed), derated);
+        let op = p.operate(&at(demand, speed), derated, &BrakeState::default());
         let t_lim = if derated { p.rated_torque } else { p.peak_torque };
         let w = op.motor_speed.abs();
         prop_assert!(op.torque.abs() <= op.limit && op.limit <= t_lim);

@@ -75,3 +75,24 @@ def test_the_fmpy_master_reads_the_same_file_and_runs_the_same_system(fmu_dir, l
     run = system.run_fmpy(stop_time=25.0, step=h, fmu_dir=fmu_dir)
     for name in ("crane.trolley.s", "crane.hoist.length", "crane.payload.thetaX", "train.energy.drawn"):
         np.testing.assert_array_equal(run[name][1:], cosim[name][1:], err_msg=name)
+
+
+@pytest.mark.parametrize("h", [0.01, 0.001], ids=["10ms", "1ms"])
+def test_the_hoists_brake_holds_the_payload_through_the_move(h, fmu_dir):
+    # The drive train's brake engaged, its motor off: the brake's spring holds the 400 kg
+    # W / k below where it gripped, k = 0.1 m_r / h^2 at 10 ms and 8000 N / 1 mm at 1 ms
+    # (drivetrain::BRAKE_COUPLING_STIFFNESS): 8.72 mm and 0.49 mm; the swing's tension
+    # changes move it by less than 1 mm. No creep, no oscillation growing over the coupling.
+    run = system.run_libcosim(stop_time=25.0, step=h, fmu_dir=fmu_dir,
+                              values={"train": {"hoist.brake": 1.0}})
+    reflected = 450.0  # kg, the drive train's hoist.reflectedMass
+    k = min(8000.0 / 1e-3, 0.1 * reflected / h**2)
+    sag = 400.0 * 9.81 / k
+    length, t = run["crane.hoist.length"][1:], run["time"][1:]
+    print(f"h = {h}: cable {length.min():.6f} .. {length.max():.6f} m, end {length[-1]:.6f} m")
+    assert abs(length[-1] - (LENGTH + sag)) < 0.1 * sag + 1e-4
+    # (At 10 ms the grip overshoots the sag by 1.1 mm, the damper being 0.5 m_r / h.)
+    assert length.max() < LENGTH + sag + 2e-3 and length.min() > LENGTH - 1e-3
+    assert np.max(np.abs(run["crane.hoist.liftSpeed"][1:][t > 20.0])) < 1e-4
+    assert np.max(np.abs(run["train.hoist.motorTorque"][1:])) == 0.0
+    assert abs(run["crane.trolley.s"][-1] - (START + DISTANCE)) < 0.02

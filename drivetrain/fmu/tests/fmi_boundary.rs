@@ -199,9 +199,8 @@ fn the_hoist_lifts_then_lowers_regenerating_and_its_brake_holds() {
     assert!(v < 0.0, "{v}");
     let (_, e) = inst.get_real(&[vr("hoist.energyRegenerated"), vr("hoist.energyDrawn")]);
     assert!(e[0] > 0.0 && e[1] > e[0], "{e:?}");
-    run(0.0, 1.0, 10_000, &mut v); // the brake catches and holds it
-    let creep = -m_p * g / (8000.0 / 1e-3);
-    assert!((v - creep).abs() < 1e-9, "{v} vs {creep}");
+    run(0.0, 1.0, 10_000, &mut v); // the brake catches and holds it: no creep
+    assert!(v.abs() < 1e-9, "{v}");
     let (_, f) = inst.get_real(&[force, vr("hoist.motorTorque")]);
     assert!((f[0] - m_p * g).abs() < 1e-6 && f[1] == 0.0, "{f:?}");
     assert_eq!(inst.terminate(), OK);

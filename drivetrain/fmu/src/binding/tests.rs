@@ -117,8 +117,14 @@ fn calculated_parameters_and_outputs_cannot_be_set_and_are_the_models() {
     let gantry = m.axis_outputs(Axis::Gantry);
     assert!((gantry.force - 0.9 * 10.0 * 25.0 / 0.2).abs() < 1e-9);
     assert!((gantry.energy_drawn - 10.0 * 0.5 * 125.0).abs() < 1e-6);
-    // The hoist's brake: creeping down at 0.1 mm/s it holds 800 N.
-    assert!((get(&d, Var::HoistForce) - 800.0).abs() < 1e-9);
+    // The hoist's brake: 0.1 mm below where it gripped after 1 s at 0.1 mm/s, its spring and
+    // damper push up.
+    let (k, c) = m.parameters.hoist.brake_gains(0.01);
+    let held = k * 1e-4 + c * 1e-4;
+    assert!(
+        (get(&d, Var::HoistForce) - held).abs() < 1e-9 * held,
+        "{held}"
+    );
     assert_eq!(
         d.get(Var::GantryTorqueLimited.variable()),
         Value::Boolean(false)
