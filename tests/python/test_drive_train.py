@@ -41,7 +41,9 @@ def test_the_drive_train_fmu_passes_fmpys_validation_and_has_its_binary(drive_tr
 def test_held_demands_give_the_forces_and_energies_of_the_equations(drive_train):
     # Trolley motoring forward: F = eta_m T N / r = 0.9 * 4 * 7.5 / 0.1 = 270 N.
     # Hoist lowering on a holding torque (T omega < 0, regenerating): F = T N / (r eta_r).
-    # Gantry on its brake, creeping at 1e-4 m/s: F = -c v = -3000 / 1e-3 * 1e-4 = -300 N.
+    # Gantry on its brake, pushed along at 1e-4 m/s: its spring and damper from where it gripped,
+    # F = -(k v t + c v), with the gains of a 10 ms step on the 93.75 kg reflected mass:
+    # k = 0.1 m_r / h^2 = 93 750 N/m, c = 0.5 m_r / h = 4687.5 N s/m (CraneDriveTrain's README).
     t_end = 2.0
     result = simulate_fmu(
         drive_train,
@@ -73,7 +75,9 @@ def test_held_demands_give_the_forces_and_energies_of_the_equations(drive_train)
     omega_hoist = -0.2 * 45.0 / 0.15
     assert last["hoist.electricalPower"] == pytest.approx(10.0 * omega_hoist, rel=1e-12)
     assert last["hoist.energyRegenerated"] == pytest.approx(-10.0 * omega_hoist * t_end, rel=1e-9)
-    assert result["gantry.force"] == pytest.approx(-300.0, rel=1e-12)
+    k, c, v = 0.1 * 93.75 / 0.01**2, 0.5 * 93.75 / 0.01, 1e-4
+    later = result["time"] > 0.0
+    assert result["gantry.force"][later] == pytest.approx(-(k * v * result["time"][later] + c * v), rel=1e-9)
     assert (result["gantry.motorTorque"] == 0.0).all()
     assert last["energy.drawn"] == pytest.approx(drawn, rel=1e-9)
     assert last["energy.regenerated"] == pytest.approx(last["hoist.energyRegenerated"], rel=1e-12)
