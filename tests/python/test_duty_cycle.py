@@ -118,3 +118,14 @@ def test_the_fmpy_master_runs_the_same_cycle_bit_for_bit(h, fmu_dir):
     for name in ("crane.trolley.s", "crane.hoist.length", "crane.payload.thetaX",
                  "train.hoist.motorTorque", "train.energy.drawn"):
         np.testing.assert_array_equal(run[name][1:], cosim[name][1:], err_msg=name)
+
+
+def test_the_coupling_error_is_first_order_in_the_step(fmu_dir):
+    # A Jacobi coupling holds every input over a step: its error is first order in h, so the
+    # 5 ms run lies 4/9 of the way from the 1 ms run to the 10 ms one (measured: the residual
+    # swing after the return 0.0063, 0.0076 and 0.0095 rad).
+    s1, s10 = (libcosim_cycle(h, fmu_dir)[1]["swing_after_return"] for h in (0.001, 0.01))
+    rating = duty.ratings(fmu_dir)
+    s5 = duty.metrics(duty.run("libcosim", 0.005, fmu_dir), rating)["swing_after_return"]
+    print(f"swing after the return: {s1:.5f} (1 ms), {s5:.5f} (5 ms), {s10:.5f} (10 ms)")
+    assert abs(s5 - (s1 + (s10 - s1) * 4.0 / 9.0)) < 0.1 * (s10 - s1)

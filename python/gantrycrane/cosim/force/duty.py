@@ -3,6 +3,7 @@ traverse 12 m with the ZV shaper, lower it 2 m, return, on the system of
 OspSystemStructure.xml (controller, drive train and crane, every axis force-driven).
 
     python -m gantrycrane.cosim.force.duty [--fmu-dir DIR] [--out out/duty] [--figures DIR]
+    python -m gantrycrane.cosim.force.duty --steps 0.001,0.01,0.02   # the step-size table
 
 runs it in libcosim at communication steps of 10 ms and 1 ms and in the fmpy master at 10 ms
 (which must agree with libcosim bit for bit), prints the table of docs/drive-system.md,
@@ -224,6 +225,25 @@ def figures(runs, rating, out_dir):
     plt.close(fig)
 
 
+def step_study(steps, fmu_dir=None):
+    """The cycle in libcosim at each communication step of `steps`: the markdown table of
+    docs/drive-system.md's *Communication steps* (a run that fails is a row saying so)."""
+    rating = ratings(fmu_dir)
+    rows = ["| h | trolley end [m] | cable end [m] | swing after the return [rad] | hoist peak / RMS "
+            "torque [N m] | net energy [J] | account residual / work moved |", "|---|---|---|---|---|---|---|"]
+    for h in steps:
+        try:
+            m = metrics(run("libcosim", h, fmu_dir), rating)
+        except RuntimeError as error:
+            rows.append(f"| {1e3 * h:g} ms | {error} | | | | | |")
+            continue
+        hoist = m["axes"]["hoist"]
+        rows.append(f"| {1e3 * h:g} ms | {m['trolley_end']:.4f} | {m['cable_end']:.4f} | "
+                    f"{m['swing_after_return']:.4f} | {hoist['peak_torque']:.2f} / {hoist['rms_torque']:.2f} | "
+                    f"{m['net']:.0f} | {m['balance_residual'] / m['work_moved']:.1e} |")
+    return "\n".join(rows)
+
+
 def write_csv(run, path):
     names = list(run)
     data = np.column_stack([run[n] for n in names])
@@ -235,7 +255,12 @@ def main(argv=None):
     parser.add_argument("--fmu-dir", help="the FMUs and their OSP descriptions (default: target/fmu)")
     parser.add_argument("--out", default="out/duty", help="CSVs and summary.json")
     parser.add_argument("--figures", default="docs/figures", help="where the figures go")
+    parser.add_argument("--steps", help="instead: the cycle in libcosim at these communication "
+                        "steps [s], comma-separated (docs/drive-system.md, Communication steps)")
     args = parser.parse_args(argv)
+    if args.steps:
+        print(step_study([float(h) for h in args.steps.split(",")], args.fmu_dir))
+        return
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     rating = ratings(args.fmu_dir)
