@@ -125,28 +125,29 @@ pub struct AxisInputs {
     pub brake: f64,
 }
 
-/// The holding brake's state: where it is against where it gripped, and the master's
-/// communication step its gains are made for.
+/// The holding brake's state: the force its compliance carries since it gripped, and the
+/// master's communication step its gains are made for.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct BrakeState {
-    /// The axis's travel since the brake gripped, within ±capacity / k (beyond, it slips
-    /// and grips anew) \[m\].
-    pub deflection: f64,
-    /// The last communication step \[s\]; 0 before the first.
+    /// The spring's force `F_s`, `dF_s/dt = -k v`, within ±capacity (beyond, the brake slips
+    /// and grips anew) \[N\]. Kept as a force, not a deflection, so that a stiffness that
+    /// changes with an uneven communication step changes the spring's rate, not its force.
+    pub spring_force: f64,
+    /// The longest communication step so far \[s\]; 0 before the first.
     pub step: f64,
 }
 
 impl BrakeState {
-    /// Advances by `dt` at axis speed `v` with the brake at `inputs`: the deflection
-    /// integrates the speed, bounded where the spring's force reaches the capacity; a
-    /// released brake lets go.
+    /// Advances by `dt` at axis speed `v` with the brake at `inputs`; a released brake lets
+    /// go.
     fn advance(&mut self, p: &AxisParameters, inputs: &AxisInputs, dt: f64) {
         if inputs.brake > 0.0 {
             let (k, _) = p.brake_gains(self.step);
-            let slip = inputs.brake * p.brake_force / k;
-            self.deflection = (self.deflection + inputs.speed * dt).clamp(-slip, slip);
+            let capacity = inputs.brake * p.brake_force;
+            self.spring_force =
+                (self.spring_force - k * inputs.speed * dt).clamp(-capacity, capacity);
         } else {
-            self.deflection = 0.0;
+            self.spring_force = 0.0;
         }
     }
 }
@@ -339,8 +340,8 @@ impl AxisParameters {
             // The brake holds: spring and damper from where it gripped, saturated at the
             // applied capacity; the motor is off.
             let capacity = inputs.brake * self.brake_force;
-            let (k, c) = self.brake_gains(brake.step);
-            let force = -(k * brake.deflection + c * v).clamp(-capacity, capacity);
+            let (_, c) = self.brake_gains(brake.step);
+            let force = (brake.spring_force - c * v).clamp(-capacity, capacity);
             return Operating {
                 motor_speed: omega,
                 torque: 0.0,
@@ -587,7 +588,9 @@ impl DriveTrain {
             let inputs = *self.inputs.axis(axis);
             let state = &mut self.states[axis as usize];
             let decay = (-dt / p.thermal_time_constant).exp();
-            state.brake.step = h;
+            // The gains of the longest step so far: a force made for a short step is held by
+            // the master over the next, which may be longer.
+            state.brake.step = state.brake.step.max(h);
             for _ in 0..n {
                 let op = p.operate(&inputs, state.derated, &state.brake);
                 state.brake.advance(&p, &inputs, dt);

@@ -230,9 +230,20 @@ fn hoist_on_load_from(
     steps: usize,
     v0: f64,
 ) -> (f64, f64) {
+    hoist_on_load_stepped(d, m, w, std::iter::repeat_n(h, steps), v0)
+}
+
+/// [`hoist_on_load`] over the communication steps `steps`, from speed `v0`.
+fn hoist_on_load_stepped(
+    d: &mut DriveTrain,
+    m: f64,
+    w: f64,
+    steps: impl Iterator<Item = f64>,
+    v0: f64,
+) -> (f64, f64) {
     let (mut x, mut v) = (0.0, v0);
     let mut force = d.axis_outputs(Axis::Hoist).force;
-    for _ in 0..steps {
+    for h in steps {
         d.inputs.hoist.speed = v;
         let a = (force - w) / m;
         x += v * h + 0.5 * a * h * h;
@@ -279,6 +290,29 @@ fn the_brake_holds_a_load_below_its_capacity_at_the_stiffness_the_step_allows() 
 }
 
 #[test]
+fn the_brake_holds_through_uneven_communication_steps() {
+    // Steps jittered between 2 and 18 ms, short and long in turn. A force made with the gains
+    // of a short step but held over a long one would be too stiff (the brake let the load
+    // fall 2.9 m so); the brake keeps the gains of the longest step so far, and holds still.
+    // Its spring carries W, built up at the stiffnesses of the steps on the way: the load
+    // sits at most W / k(h_max) below where the brake gripped (measured 27.8 of 28.3 mm).
+    let p = AxisParameters::default_of(Axis::Hoist);
+    let (m, w) = (400.0 + p.reflected_mass(), 400.0 * 9.81);
+    let mut d = DriveTrain::new();
+    d.inputs.hoist.brake = 1.0;
+    d.initialize().unwrap();
+    let jitter: Vec<f64> = (0..4000)
+        .map(|k| 0.01 + 0.008 * (0.7 * k as f64).sin())
+        .collect();
+    let longest = jitter.iter().cloned().fold(0.0, f64::max);
+    let (x, v) = hoist_on_load_stepped(&mut d, m, w, jitter.into_iter(), 0.0);
+    let sag = w / p.brake_gains(longest).0;
+    assert!(x < 0.0 && x >= -sag * (1.0 + 1e-9), "{x} vs {}", -sag);
+    assert!(v.abs() < 1e-9, "{v}");
+    assert!(close(d.axis_outputs(Axis::Hoist).force, w, 1e-6));
+}
+
+#[test]
 fn a_brake_below_the_load_slides_at_its_capacity_and_releasing_lets_go() {
     let p = AxisParameters::default_of(Axis::Hoist);
     let m = 400.0 + p.reflected_mass();
@@ -299,10 +333,10 @@ fn a_brake_below_the_load_slides_at_its_capacity_and_releasing_lets_go() {
             "h = {h}: {slide} vs {expected}"
         );
         assert!(close(d.axis_outputs(Axis::Hoist).force, 3200.0, 1e-12));
-        // Released, the brake lets go: no force, no deflection kept.
+        // Released, the brake lets go: its spring keeps no force.
         d.inputs.hoist.brake = 0.0;
         d.do_step(h).unwrap();
-        assert_eq!(d.state(Axis::Hoist).brake.deflection, 0.0);
+        assert_eq!(d.state(Axis::Hoist).brake.spring_force, 0.0);
     }
 }
 
