@@ -12,8 +12,6 @@ from gantrycrane.cosim.force import duty
 
 G = 9.81
 PAYLOAD, LIFT = 400.0, 2.0  # kg, m: OspSystemStructure.xml and duty.VALUES
-HOIST_RATIO = 0.1 / 30.0  # r / N of CraneDriveTrain's hoist [m]
-ETA_M, ETA_R = 0.88, 0.85  # its hoist gearbox, motoring and regenerating
 
 
 @pytest.fixture(scope="session")
@@ -26,6 +24,14 @@ def fmu_dir(fmu):
 @pytest.fixture(scope="session")
 def rating(fmu_dir):
     return duty.ratings(fmu_dir)
+
+
+@pytest.fixture(scope="session")
+def hoist(fmu_dir):
+    """CraneDriveTrain's hoist: r / N [m], eta_m, eta_r."""
+    start = duty.drive_train_start(fmu_dir)
+    return (start["hoist.radius"] / start["hoist.gearRatio"], start["hoist.efficiencyMotoring"],
+            start["hoist.efficiencyRegenerating"])
 
 
 @functools.lru_cache(maxsize=None)
@@ -54,26 +60,30 @@ def test_the_cycle_hoists_traverses_lowers_and_returns_on_target(cycle):
     assert m["gantry_drift"] < 1e-3
 
 
-def test_the_motors_stay_inside_their_rating_and_the_hoist_carries_the_payloads_weight(cycle):
+def test_the_motors_stay_inside_their_rating_and_the_hoist_carries_the_payloads_weight(cycle, hoist):
     _, _, m = cycle
+    ratio, eta_m, _ = hoist
     for axis, a in m["axes"].items():
-        assert a["peak_torque"] <= a["peak_rating"] + 1e-9, axis
+        # The drive train clamps at the peak torque: below it by a margin, the envelope
+        # never bound.
+        assert a["peak_torque"] < 0.9 * a["peak_rating"], f"{axis} reached its torque limit"
         assert a["rms_torque"] <= a["rated_torque"], f"{axis} runs hotter than its continuous rating"
     # Most of the cycle the hoist holds the payload: its RMS torque is m_P g r / N (efficiency
     # 1 at standstill), the lift and the lowering taking more and less by 1/eta_m and eta_r.
-    holding = PAYLOAD * G * HOIST_RATIO
+    holding = PAYLOAD * G * ratio
     assert abs(m["axes"]["hoist"]["rms_torque"] / holding - 1.0) < 0.01
-    assert m["axes"]["hoist"]["peak_torque"] > holding / ETA_M
+    assert m["axes"]["hoist"]["peak_torque"] > holding / eta_m
 
 
-def test_the_hoist_draws_the_lift_over_its_efficiency_and_gets_it_back_times_the_other(cycle):
+def test_the_hoist_draws_the_lift_over_its_efficiency_and_gets_it_back_times_the_other(cycle, hoist):
     _, _, m = cycle
+    _, eta_m, eta_r = hoist
     hoist = m["axes"]["hoist"]
     lift = PAYLOAD * G * LIFT
-    print(f"hoist drawn {hoist['drawn']:.0f} J (m g dh / eta_m = {lift / ETA_M:.0f}), "
-          f"regenerated {hoist['regenerated']:.0f} J (m g dh eta_r = {lift * ETA_R:.0f})")
-    assert abs(hoist["drawn"] / (lift / ETA_M) - 1.0) < 0.01
-    assert abs(hoist["regenerated"] / (lift * ETA_R) - 1.0) < 0.01
+    print(f"hoist drawn {hoist['drawn']:.0f} J (m g dh / eta_m = {lift / eta_m:.0f}), "
+          f"regenerated {hoist['regenerated']:.0f} J (m g dh eta_r = {lift * eta_r:.0f})")
+    assert abs(hoist["drawn"] / (lift / eta_m) - 1.0) < 0.01
+    assert abs(hoist["regenerated"] / (lift * eta_r) - 1.0) < 0.01
     # The traverse and its return: the trolley's kinetic energy is drawn and mostly given back.
     trolley = m["axes"]["trolley"]
     assert 0.0 < trolley["regenerated"] < trolley["drawn"]

@@ -8,10 +8,9 @@ import pathlib
 import numpy as np
 import pytest
 
-from gantrycrane.cosim.force import system
+from gantrycrane.cosim.force import duty, system
 
 START, DISTANCE, LENGTH = 1.0, 12.0, 5.0  # as in OspSystemStructure.xml
-TROLLEY_PEAK_TORQUE = 8.0  # N m, CraneDriveTrain's trolley.peakTorque
 
 
 @pytest.fixture(scope="session")
@@ -39,7 +38,7 @@ def test_the_structure_joins_the_ports_force_one_way_and_speed_the_other(fmu_dir
     assert torque == [("drives", "trolley.driveForce", "train", "trolley.torqueDemand", 0.1 / 7.5, 0.0)]
 
 
-def test_under_libcosim_the_trolley_moves_its_12_m_and_the_hoist_and_gantry_hold(libcosim_run):
+def test_under_libcosim_the_trolley_moves_its_12_m_and_the_hoist_and_gantry_hold(libcosim_run, fmu_dir):
     h, run = libcosim_run
     s, v = run["crane.trolley.s"], run["crane.trolley.v"]
     print(f"h = {h}: s = {s[-1]:.4f} m, v = {v[-1]:.1e} m/s, cable {run['crane.hoist.length'][-1]:.4f} m, "
@@ -56,7 +55,9 @@ def test_under_libcosim_the_trolley_moves_its_12_m_and_the_hoist_and_gantry_hold
     # The ZV shaper leaves a small residual swing, no growing oscillation.
     late = run["time"] > 20.0
     assert np.nanmax(np.abs(run["crane.payload.thetaX"][late])) < 0.03
-    assert np.nanmax(np.abs(run["train.trolley.motorTorque"][1:])) <= TROLLEY_PEAK_TORQUE + 1e-9
+    # The drive train clamps at the peak torque: below it by a margin, the envelope never bound.
+    peak = duty.ratings(fmu_dir)["trolley"][1]
+    assert np.nanmax(np.abs(run["train.trolley.motorTorque"][1:])) < 0.9 * peak
 
 
 def test_the_energy_drawn_pays_the_cranes_work_and_the_drive_trains_losses(libcosim_run):
@@ -85,7 +86,9 @@ def test_the_hoists_brake_holds_the_payload_through_the_move(h, fmu_dir):
     # changes move it by less than 1 mm. No creep, no oscillation growing over the coupling.
     run = system.run_libcosim(stop_time=25.0, step=h, fmu_dir=fmu_dir,
                               values={"train": {"hoist.brake": 1.0}})
-    reflected = 450.0  # kg, the drive train's hoist.reflectedMass
+    start = duty.drive_train_start(fmu_dir)
+    reflected = ((start["hoist.rotorInertia"] + start["hoist.gearInertia"])
+                 * (start["hoist.gearRatio"] / start["hoist.radius"]) ** 2)  # 450 kg
     k = min(8000.0 / 1e-3, 0.1 * reflected / h**2)
     sag = 400.0 * 9.81 / k
     length, t = run["crane.hoist.length"][1:], run["time"][1:]

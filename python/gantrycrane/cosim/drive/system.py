@@ -21,7 +21,7 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
-from ..osp import NS, read_simulators
+from ..osp import NS, read_simulators, retarget
 
 HERE = pathlib.Path(__file__).resolve().parent
 OSP = HERE / "OspSystemStructure.xml"
@@ -163,30 +163,6 @@ def to_columns(rows):
 # libcosim
 
 
-def write_structure(sims, conns, step, path):
-    """An OspSystemStructure.xml for `sims` (absolute sources) and `conns` at `path`."""
-    ET.register_namespace("", NS["osp"])
-    q = lambda tag: f"{{{NS['osp']}}}{tag}"
-    root = ET.Element(q("OspSystemStructure"), version="0.1")
-    ET.SubElement(root, q("StartTime")).text = "0.0"
-    ET.SubElement(root, q("BaseStepSize")).text = repr(step)
-    ET.SubElement(root, q("Algorithm")).text = "fixedStep"
-    ss = ET.SubElement(root, q("Simulators"))
-    for name, (source, values) in sims.items():
-        s = ET.SubElement(ss, q("Simulator"), name=name, source=str(source))
-        iv = ET.SubElement(s, q("InitialValues"))
-        for var, (kind, value) in values.items():
-            v = ET.SubElement(iv, q("InitialValue"), variable=var)
-            text = ("true" if value else "false") if kind == "Boolean" else repr(value)
-            ET.SubElement(v, q(kind), value=text)
-    cs = ET.SubElement(root, q("Connections"))
-    for a_sim, a_var, b_sim, b_var in conns:
-        c = ET.SubElement(cs, q("VariableConnection"))
-        ET.SubElement(c, q("Variable"), simulator=a_sim, name=a_var)
-        ET.SubElement(c, q("Variable"), simulator=b_sim, name=b_var)
-    ET.ElementTree(root).write(path, encoding="utf-8", xml_declaration=True)
-
-
 def run_libcosim(stop_time=30.0, step=None, overrides=None, fmu_dir=None, structure=OSP):
     """Runs the system in libcosim (libcosimpy) from an OSP system structure; returns
     {column: np.array} with "time". Overrides and another step size are written into a
@@ -196,12 +172,13 @@ def run_libcosim(stop_time=30.0, step=None, overrides=None, fmu_dir=None, struct
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 
     log_output_level(CosimLogLevel.WARNING)
-    sims, conns, base = read_structure(structure)
-    sims = with_overrides(sims, overrides, fmu_dir)
+    sims, _, base = read_structure(structure)
     h = step or base
+    values = {}
+    for (sim, var), typed in (overrides or {}).items():
+        values.setdefault(sim, {})[var] = typed
     with tempfile.TemporaryDirectory() as tmp:
-        path = pathlib.Path(tmp) / "OspSystemStructure.xml"
-        write_structure(sims, conns, h, path)
+        path = retarget(structure, pathlib.Path(tmp) / "OspSystemStructure.xml", h, fmu_dir, values)
         execution = CosimExecution.from_osp_config_file(osp_path=str(path))
         observer = CosimObserver.create_last_value()
         execution.add_observer(observer=observer)

@@ -69,14 +69,18 @@ def run(master="libcosim", step=0.01, fmu_dir=None):
     return runner(stop_time=CYCLE_TIME, step=step, fmu_dir=fmu_dir, values=VALUES, record=RECORD)
 
 
-def ratings(fmu_dir=None):
-    """{axis: (rated torque, peak torque)} [N m] of the drive train (its start values, which
-    the structure does not change)."""
+def drive_train_start(fmu_dir=None):
+    """{variable: start value} of CraneDriveTrain.fmu's parameters (the structure keeps them)."""
     from fmpy import read_model_description
 
     source = pathlib.Path(fmu_dir) if fmu_dir else (system.HERE / "../../../../target/fmu").resolve()
     md = read_model_description(str(source / "CraneDriveTrain.fmu"))
-    start = {v.name: float(v.start) for v in md.modelVariables if v.start is not None}
+    return {v.name: float(v.start) for v in md.modelVariables if v.start is not None}
+
+
+def ratings(fmu_dir=None):
+    """{axis: (rated torque, peak torque)} [N m] of the drive train."""
+    start = drive_train_start(fmu_dir)
     return {a: (start[f"{a}.ratedTorque"], start[f"{a}.peakTorque"]) for a in AXES}
 
 

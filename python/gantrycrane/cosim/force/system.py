@@ -19,7 +19,7 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
-from ..osp import NS, read_simulators
+from ..osp import NS, read_simulators, retarget
 
 HERE = pathlib.Path(__file__).resolve().parent
 OSP = HERE / "OspSystemStructure.xml"
@@ -111,43 +111,6 @@ def read_structure(path=OSP):
         conns.append((*ends["in"], *ends["out"], factor, offset))
     step = float(root.find("osp:BaseStepSize", NS).text)
     return sims, conns, step
-
-
-def retarget(path, out, step=None, fmu_dir=None, values=None):
-    """A copy of the structure at `path` written to `out`: with base step `step` if given, its
-    sources absolute, taken from `fmu_dir` if given (another build of the FMUs, with their
-    OSP model descriptions beside them), and the initial values `values` ({simulator:
-    {variable: value}}: a new one is Real, an existing one keeps its type) set."""
-    ET.register_namespace("", NS["osp"])
-    tree = ET.parse(path)
-    root = tree.getroot()
-    if step is not None:
-        root.find("osp:BaseStepSize", NS).text = repr(step)
-    for s in root.find("osp:Simulators", NS):
-        source = (pathlib.Path(path).parent / s.get("source")).resolve()
-        if fmu_dir is not None:
-            source = pathlib.Path(fmu_dir).resolve() / source.name
-        s.set("source", str(source))
-        _set_initial_values(s, (values or {}).get(s.get("name"), {}))
-    tree.write(out, encoding="utf-8", xml_declaration=True)
-    return out
-
-
-def _set_initial_values(simulator, values):
-    if not values:
-        return
-    q = f"{{{NS['osp']}}}"
-    block = simulator.find("osp:InitialValues", NS)
-    if block is None:
-        block = ET.SubElement(simulator, q + "InitialValues")
-    existing = {v.get("variable"): v for v in block}
-    for name, value in values.items():
-        if name in existing:
-            (typed,) = list(existing[name])
-        else:
-            element = ET.SubElement(block, q + "InitialValue", variable=name)
-            typed = ET.SubElement(element, q + "Real")
-        typed.set("value", str(value).lower() if isinstance(value, bool) else repr(value))
 
 
 def run_fmpy(stop_time=30.0, step=None, structure=OSP, fmu_dir=None, values=None, record=RECORD):
