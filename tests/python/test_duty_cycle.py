@@ -41,7 +41,10 @@ def libcosim_cycle(h, fmu_dir):
     return run, duty.metrics(run, duty.ratings(fmu_dir))
 
 
-@pytest.fixture(scope="session", params=[0.01, 0.001], ids=["10ms", "1ms"])
+# The 1 ms runs (10 s of libcosim) are in the deep tier, which .ci/run runs too: the first tier
+# stays within its 10 minutes.
+@pytest.fixture(scope="session", params=[0.01, pytest.param(0.001, marks=pytest.mark.deep)],
+                ids=["10ms", "1ms"])
 def cycle(request, fmu_dir):
     return (request.param, *libcosim_cycle(request.param, fmu_dir))
 
@@ -114,6 +117,7 @@ def test_the_shaper_leaves_little_swing_after_each_move_at_both_lengths(cycle, f
         assert m[after] < 0.15 * unshaped[after], after
 
 
+@pytest.mark.deep
 def test_10_ms_and_1_ms_agree(fmu_dir):
     a, b = (libcosim_cycle(h, fmu_dir)[1] for h in (0.01, 0.001))
     assert abs(a["net"] / b["net"] - 1.0) < 0.01
@@ -130,6 +134,7 @@ def test_the_fmpy_master_runs_the_same_cycle_bit_for_bit(h, fmu_dir):
         np.testing.assert_array_equal(run[name][1:], cosim[name][1:], err_msg=name)
 
 
+@pytest.mark.deep
 def test_the_coupling_error_is_first_order_in_the_step(fmu_dir):
     # A Jacobi coupling holds every input over a step: its error is first order in h, so the
     # 5 ms run lies 4/9 of the way from the 1 ms run to the 10 ms one (measured: the residual
