@@ -24,6 +24,7 @@ pub mod description;
 pub mod documentation;
 pub mod guid;
 mod identifiers;
+pub mod link;
 pub mod osp;
 pub mod rules;
 pub mod table;
@@ -155,6 +156,9 @@ pub fn fmu_table() {
         &out.join("fmu_table.rs"),
         &table::generate(&fmu.description, &guid, &xml),
     );
+    for arg in link::cdylib_link_args(fmu.model_identifier(), &out) {
+        println!("cargo:rustc-cdylib-link-arg={arg}");
+    }
 }
 
 /// For a model crate's `build.rs`: writes `$OUT_DIR/constants.rs` from the model description

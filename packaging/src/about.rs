@@ -142,3 +142,12 @@ are not provided.</li>
         outputs = count(fmu, "output"),
     )
 }
+
+/// The prose of the FMU `identifier`'s page.
+pub fn of(identifier: &str) -> fn(&Fmu, &str) -> String {
+    match identifier {
+        "GantryCrane" => gantry_crane,
+        "CraneDriveController" => crane_drive_controller,
+        _ => crane_drive_train,
+    }
+}

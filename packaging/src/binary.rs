@@ -1,22 +1,23 @@
-//! The binaries that go into the FMUs: the portable linux64 build (cargo-zigbuild against
-//! glibc 2.17), its stripping with the debug info split off, and the checks every binary of an
-//! archive passes, whatever system built it: the right format for its platform directory, the
-//! 34 fmi2 functions exported, the build's guid inside, and for linux64 no symbol version past
-//! the baseline.
+//! The binaries that go into the FMUs: the build for every platform (platforms.rs), the
+//! linux64 binary's stripping with the debug info split off, the darwin64 slices joined
+//! (macho.rs), and the checks every binary of an archive passes, whatever system built it: the
+//! right format for its platform folder, exactly the 34 fmi2 functions exported, only the
+//! system's own libraries imported, the build's guid inside, and for linux64 no symbol
+//! version past the glibc baseline.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use fmi2::FUNCTIONS;
 use object::read::elf::{ElfFile64, FileHeader};
-use object::{BinaryFormat, Endianness, Object, ObjectSymbol};
+use object::read::macho::{FatArch, MachOFatFile32, MachOFile64};
+use object::{macho, BinaryFormat, Endianness, FileKind, Object, ObjectSymbol};
 
-/// The Rust target the linux64 binaries are built for, and the glibc they are linked against
-/// (cargo-zigbuild's `<triple>.<glibc>` form): manylinux2014's baseline.
-pub const TRIPLE: &str = "x86_64-unknown-linux-gnu";
-pub const GLIBC: &str = "2.17";
-/// Set to 1 for a developer build linked the plain way, against this machine's glibc: the
-/// archive then loads only on systems at least as new, and the tests of the package fail.
+use crate::platforms::{self, Platform, Zigbuild, GLIBC, LINUX};
+
+/// Set to 1 for a developer build linked the plain way, against this machine's glibc, for
+/// linux64 only: the archive then loads only on systems at least as new, and the tests of the
+/// package fail.
 pub const PLAIN_ENV: &str = "GANTRY_CRANE_PLAIN_BUILD";
 
 /// manylinux2014 (PEP 599): the newest version a binary may need in each version namespace.
@@ -27,81 +28,134 @@ const BASELINE: [(&str, &[u32]); 4] = [
     ("CXXABI", &[1, 3, 7]),
 ];
 
+/// The DLLs a win64 binary may import (docs/fmi.md says why each): Windows' own, present on
+/// every Windows 10 and later. The UCRT's `api-ms-win-crt-*` API sets replace a C runtime DLL
+/// to ship (MinGW's msvcrt or MSVC's vcruntime140).
+const WINDOWS_DLLS: [&str; 6] = [
+    "kernel32.dll",
+    "ntdll.dll",
+    "ws2_32.dll",
+    "userenv.dll",
+    "bcryptprimitives.dll",
+    "api-ms-win-core-synch-l1-2-0.dll",
+];
+const UCRT_API_SETS: &str = "api-ms-win-crt-";
+
+/// The one library a darwin64 slice may load: libSystem (libc, libm, pthreads, dyld).
+const LIBSYSTEM: &str = "/usr/lib/libSystem.B.dylib";
+
 /// Whether the developer asked for the plain, non-portable build.
 pub fn plain() -> bool {
     std::env::var_os(PLAIN_ENV).is_some_and(|v| v == "1")
 }
 
-/// Builds the cdylibs of the FMUs and returns the directory holding them.
-pub fn build(root: &Path, target: &Path) -> Result<PathBuf, String> {
+/// The crates of the FMUs' cdylibs.
+const PACKAGES: [&str; 3] = [
+    "gantry-crane",
+    "crane-drive-controller-fmu",
+    "crane-drive-train-fmu",
+];
+
+/// Where cargo wrote the cdylibs of one Rust target.
+pub struct Built {
+    target_dir: PathBuf,
+    plain: bool,
+}
+
+impl Built {
+    /// The cdylib of crate `lib` (say `gantry_crane`) built for `triple`.
+    pub fn file(&self, platform: &Platform, triple: &str, lib: &str) -> PathBuf {
+        let dir = if self.plain {
+            self.target_dir.join("release")
+        } else if platform.lto {
+            self.target_dir
+                .join(platforms::LTO_DIR)
+                .join(triple)
+                .join("release")
+        } else {
+            self.target_dir.join(triple).join("release")
+        };
+        dir.join(platforms::cargo_file(triple, lib))
+    }
+}
+
+/// Builds the cdylibs of the FMUs for `platforms`.
+pub fn build(root: &Path, target: &Path, platforms: &[&Platform]) -> Result<Built, String> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    let packages = [
-        "--release",
-        "-p",
-        "gantry-crane",
-        "-p",
-        "crane-drive-controller-fmu",
-        "-p",
-        "crane-drive-train-fmu",
-        "--lib",
-    ];
     if plain() {
+        if platforms.iter().any(|p| p.folder != "linux64") {
+            return Err(format!(
+                "{PLAIN_ENV}=1 builds linux64 only: add --platforms linux64"
+            ));
+        }
         eprintln!(
             "packaging: {PLAIN_ENV}=1: building the plain way, against this machine's glibc; \
              the FMUs will NOT load on older Linux systems (not for release)"
         );
-        let status = Command::new(&cargo)
+        let mut command = Command::new(&cargo);
+        command
             .current_dir(root)
-            .arg("build")
-            .args(packages)
+            .args(["build", "--release", "--lib"]);
+        for package in PACKAGES {
+            command.args(["-p", package]);
+        }
+        let status = command
             .status()
             .map_err(|e| format!("cannot run cargo: {e}"))?;
         if !status.success() {
             return Err(format!("cargo build failed ({status})"));
         }
-        return Ok(target.join("release"));
+    } else {
+        platforms::build(root, target, platforms, &PACKAGES, &zigbuild(root)?)?;
     }
-    let (zigbuild, python) = zigbuild(root)?;
-    eprintln!(
-        "packaging: building the cdylibs for {TRIPLE} against glibc {GLIBC} ({})",
-        zigbuild.display()
-    );
-    let mut command = Command::new(&zigbuild);
-    command
-        .current_dir(root)
-        .env("CARGO", &cargo)
-        .args(["zigbuild", "--target", &format!("{TRIPLE}.{GLIBC}")])
-        .args(packages);
-    // The pinned zig of the project's venv (PyPI's ziglang), not whatever zig is on PATH.
-    if let Some(python) = python {
-        if std::env::var_os("CARGO_ZIGBUILD_ZIG_PATH").is_none() {
-            command.env("CARGO_ZIGBUILD_ZIG_PATH", zig_of(&python)?);
-        }
-    }
-    let status = command
-        .status()
-        .map_err(|e| format!("cannot run {}: {e}", zigbuild.display()))?;
-    if !status.success() {
-        return Err(format!("cargo zigbuild failed ({status})"));
-    }
-    Ok(target.join(TRIPLE).join("release"))
+    Ok(Built {
+        target_dir: target.to_path_buf(),
+        plain: plain(),
+    })
 }
 
-/// cargo-zigbuild, and the Python whose ziglang it uses: $CARGO_ZIGBUILD, else the project's
+/// The archived binary of `platform` for crate `lib`: linux64 stripped (`stripped` and `debug`
+/// beside the FMU, see [`strip`]), win64 as linked, darwin64 its slices joined.
+pub fn archived(
+    built: &Built,
+    platform: &Platform,
+    lib: &str,
+    stripped: &Path,
+    debug: &Path,
+) -> Result<Vec<u8>, String> {
+    let read = |triple: &str| {
+        let path = built.file(platform, triple, lib);
+        std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))
+    };
+    match platform.folder {
+        "linux64" => strip(&built.file(platform, LINUX, lib), stripped, debug),
+        "darwin64" => {
+            let slices: Result<Vec<_>, _> = platform.triples.iter().map(|t| read(t)).collect();
+            crate::macho::universal(&slices?)
+        }
+        _ => read(platform.triples[0]),
+    }
+}
+
+/// cargo-zigbuild, and the zig it uses: $CARGO_ZIGBUILD (zig from PATH), else the project's
 /// .venv (scripts/python-env installs both from requirements.txt). Missing: a loud error.
-fn zigbuild(root: &Path) -> Result<(PathBuf, Option<PathBuf>), String> {
+fn zigbuild(root: &Path) -> Result<Zigbuild, String> {
     if let Some(path) = std::env::var_os("CARGO_ZIGBUILD") {
-        return Ok((PathBuf::from(path), None));
+        return Ok(Zigbuild {
+            tool: PathBuf::from(path),
+            zig: None,
+        });
     }
     let venv = root.join(".venv").join("bin");
     let (tool, python) = (venv.join("cargo-zigbuild"), venv.join("python"));
     if tool.is_file() && python.is_file() {
-        return Ok((tool, Some(python)));
+        let zig = Some(zig_of(&python)?);
+        return Ok(Zigbuild { tool, zig });
     }
     Err(format!(
-        "{} not found: the portable linux64 build needs cargo-zigbuild and zig, pinned in \
+        "{} not found: the portable build needs cargo-zigbuild and zig, pinned in \
          requirements.txt; run ./scripts/python-env (or set CARGO_ZIGBUILD to a cargo-zigbuild \
-         with zig on PATH; {PLAIN_ENV}=1 builds a non-portable developer FMU instead)",
+         with zig on PATH; {PLAIN_ENV}=1 builds a non-portable linux64 developer FMU instead)",
         tool.display()
     ))
 }
@@ -157,16 +211,14 @@ pub fn strip(library: &Path, stripped: &Path, debug: &Path) -> Result<Vec<u8>, S
     std::fs::read(stripped).map_err(|e| format!("{}: {e}", stripped.display()))
 }
 
-/// An FMI 2.0 platform directory and the file name its binaries have.
+/// An FMI 2.0 platform folder and the file name its binaries have.
 pub fn file_name(platform: &str, identifier: &str) -> Result<String, String> {
-    match platform {
-        "linux64" => Ok(format!("{identifier}.so")),
-        "win64" => Ok(format!("{identifier}.dll")),
-        "darwin64" => Ok(format!("{identifier}.dylib")),
-        _ => Err(format!(
-            "unknown platform {platform:?} (linux64, win64 or darwin64)"
-        )),
-    }
+    let extension = match platforms::platform(platform)?.folder {
+        "linux64" => "so",
+        "win64" => "dll",
+        _ => "dylib",
+    };
+    Ok(format!("{identifier}.{extension}"))
 }
 
 /// Checks that `binary` can go into binaries/`platform`/ of the FMU with `guid`. `baseline`:
@@ -178,43 +230,80 @@ pub fn check(
     what: &str,
     baseline: bool,
 ) -> Result<(), String> {
-    let file = object::File::parse(binary).map_err(|e| format!("{what}: not a binary: {e}"))?;
-    let (format, bits64) = (file.format(), file.is_64());
+    platforms::platform(platform).map_err(|e| format!("{what}: {e}"))?;
+    let kind = FileKind::parse(binary).map_err(|e| format!("{what}: not a binary: {e}"))?;
     let expected = match platform {
-        "linux64" => BinaryFormat::Elf,
-        "win64" => BinaryFormat::Pe,
-        "darwin64" => BinaryFormat::MachO,
-        _ => return Err(format!("{what}: unknown platform {platform}")),
+        "linux64" => FileKind::Elf64,
+        "win64" => FileKind::Pe64,
+        _ => FileKind::MachOFat32,
     };
-    if format != expected || !bits64 {
+    if kind != expected {
         return Err(format!(
-            "{what}: a {}-bit {format:?} binary cannot go into binaries/{platform} \
-             (a 64-bit {expected:?} shared library can)",
-            if bits64 { 64 } else { 32 }
+            "{what}: a {kind:?} file cannot go into binaries/{platform} (a {} can)",
+            match platform {
+                "linux64" => "64-bit ELF shared object",
+                "win64" => "64-bit PE DLL",
+                _ => "universal Mach-O dylib with an x86_64 and an arm64 slice (lipo -create)",
+            }
         ));
     }
-    let exported: Vec<String> = match format {
+    match platform {
+        "darwin64" => check_universal(binary, guid, what),
+        _ => check_thin(binary, guid, what, baseline),
+    }
+}
+
+/// One linux64 or win64 binary, or one darwin64 slice.
+fn check_thin(binary: &[u8], guid: &str, what: &str, baseline: bool) -> Result<(), String> {
+    let file = object::File::parse(binary).map_err(|e| format!("{what}: not a binary: {e}"))?;
+    if file.architecture() != object::Architecture::X86_64
+        && file.architecture() != object::Architecture::Aarch64
+    {
+        return Err(format!("{what}: built for {:?}", file.architecture()));
+    }
+    exports_exactly_fmi2(&file, what)?;
+    if !binary.windows(guid.len()).any(|w| w == guid.as_bytes()) {
+        return Err(format!(
+            "{what}: does not contain guid {guid}: it was built from other sources than this \
+             model description"
+        ));
+    }
+    match file.format() {
+        BinaryFormat::Elf => check_glibc(binary, what, baseline),
+        BinaryFormat::Pe => check_dlls(&file, what),
+        _ => check_dylibs(binary, what),
+    }
+}
+
+/// The defined, global function names a binary exports, without Mach-O's leading `_`.
+fn exports(file: &object::File, what: &str) -> Result<Vec<String>, String> {
+    Ok(match file.format() {
         // The dynamic symbols defined here (an ELF's exports() includes only those too).
         BinaryFormat::Elf => file
             .dynamic_symbols()
             .filter(|s| s.is_definition() && s.is_global())
             .filter_map(|s| s.name().ok().map(str::to_string))
             .collect(),
-        _ => file
+        format => file
             .exports()
             .map_err(|e| format!("{what}: cannot read its exports: {e}"))?
             .iter()
             .map(|e| String::from_utf8_lossy(e.name()).into_owned())
+            .map(|name| match (format, name.strip_prefix('_')) {
+                (BinaryFormat::MachO, Some(bare)) => bare.to_string(),
+                _ => name,
+            })
             .collect(),
-    };
+    })
+}
+
+/// The 34 fmi2 functions, each once, and nothing else (no Rust internals).
+fn exports_exactly_fmi2(file: &object::File, what: &str) -> Result<(), String> {
+    let exported = exports(file, what)?;
     let missing: Vec<&str> = FUNCTIONS
         .iter()
         .copied()
-        .filter(|f| {
-            !exported
-                .iter()
-                .any(|e| e == f || e.strip_prefix('_') == Some(f))
-        })
+        .filter(|f| !exported.iter().any(|e| e == f))
         .collect();
     if !missing.is_empty() {
         return Err(format!(
@@ -223,25 +312,112 @@ pub fn check(
             missing.join(", ")
         ));
     }
-    if !binary.windows(guid.len()).any(|w| w == guid.as_bytes()) {
+    let extra: Vec<&str> = exported
+        .iter()
+        .map(String::as_str)
+        .filter(|e| !FUNCTIONS.contains(e))
+        .collect();
+    if !extra.is_empty() {
         return Err(format!(
-            "{what}: does not contain guid {guid}: it was built from other sources than this \
-             model description"
+            "{what}: exports {} symbols besides the 34 fmi2 functions, such as {} (an export \
+             list that did not reach the linker)",
+            extra.len(),
+            extra[..extra.len().min(3)].join(", ")
         ));
     }
-    if platform == "linux64" {
-        let too_new = too_new(&version_needs(binary).map_err(|e| format!("{what}: {e}"))?);
-        if !too_new.is_empty() {
-            let message = format!(
-                "{what}: needs {}, newer than the baseline glibc {GLIBC} (manylinux2014)",
-                too_new.join(", ")
-            );
-            if !baseline {
-                eprintln!("packaging: WARNING: {message}: this FMU is NOT portable");
-            } else {
-                return Err(message);
-            }
+    Ok(())
+}
+
+/// No symbol version past the glibc baseline.
+fn check_glibc(binary: &[u8], what: &str, baseline: bool) -> Result<(), String> {
+    let too_new = too_new(&version_needs(binary).map_err(|e| format!("{what}: {e}"))?);
+    if too_new.is_empty() {
+        return Ok(());
+    }
+    let message = format!(
+        "{what}: needs {}, newer than the baseline glibc {GLIBC} (manylinux2014)",
+        too_new.join(", ")
+    );
+    if baseline {
+        return Err(message);
+    }
+    eprintln!("packaging: WARNING: {message}: this FMU is NOT portable");
+    Ok(())
+}
+
+/// The DLLs a win64 binary imports: Windows' own only.
+fn check_dlls(file: &object::File, what: &str) -> Result<(), String> {
+    let imports = file
+        .imports()
+        .map_err(|e| format!("{what}: cannot read its imports: {e}"))?;
+    let mut foreign: Vec<String> = imports
+        .iter()
+        .map(|i| String::from_utf8_lossy(i.library()).to_ascii_lowercase())
+        .filter(|dll| !WINDOWS_DLLS.contains(&dll.as_str()) && !dll.starts_with(UCRT_API_SETS))
+        .collect();
+    foreign.dedup();
+    if foreign.is_empty() {
+        return Ok(());
+    }
+    Err(format!(
+        "{what}: imports {}, which Windows does not ship (link the C runtime statically: \
+         -C target-feature=+crt-static)",
+        foreign.join(", ")
+    ))
+}
+
+/// The libraries a darwin64 slice loads (libSystem only), and on arm64 the ad-hoc code
+/// signature without which Apple Silicon refuses to map the code.
+fn check_dylibs(binary: &[u8], what: &str) -> Result<(), String> {
+    let file = MachOFile64::<Endianness>::parse(binary).map_err(|e| format!("{what}: {e}"))?;
+    let endian = file.endian();
+    let (mut loaded, mut signed) = (Vec::new(), false);
+    let mut commands = file.macho_load_commands().map_err(|e| e.to_string())?;
+    while let Some(command) = commands.next().map_err(|e| e.to_string())? {
+        signed |= command.cmd() == macho::LC_CODE_SIGNATURE;
+        if let Some(dylib) = command.dylib().map_err(|e| e.to_string())? {
+            let name = command
+                .string(endian, dylib.dylib.name)
+                .map_err(|e| e.to_string())?;
+            loaded.push(String::from_utf8_lossy(name).into_owned());
         }
+    }
+    loaded.retain(|l| l != LIBSYSTEM);
+    if !loaded.is_empty() {
+        return Err(format!(
+            "{what}: loads {} besides {LIBSYSTEM}",
+            loaded.join(", ")
+        ));
+    }
+    if file.architecture() == object::Architecture::Aarch64 && !signed {
+        return Err(format!(
+            "{what}: its arm64 slice has no code signature (macOS on Apple Silicon refuses \
+             unsigned code; ld64 signs ad hoc)"
+        ));
+    }
+    Ok(())
+}
+
+/// A darwin64 binary: universal, an x86_64 and an arm64 slice, each checked.
+fn check_universal(binary: &[u8], guid: &str, what: &str) -> Result<(), String> {
+    let fat = MachOFatFile32::parse(binary).map_err(|e| format!("{what}: {e}"))?;
+    let mut cpus = Vec::new();
+    for arch in fat.arches() {
+        let slice = arch.data(binary).map_err(|e| format!("{what}: {e}"))?;
+        let name = match arch.cputype() {
+            macho::CPU_TYPE_X86_64 => "x86_64",
+            macho::CPU_TYPE_ARM64 => "arm64",
+            other => return Err(format!("{what}: a slice for CPU type {other:#x}")),
+        };
+        check_thin(slice, guid, &format!("{what} ({name})"), true)?;
+        cpus.push(name);
+    }
+    cpus.sort_unstable();
+    if cpus != ["arm64", "x86_64"] {
+        return Err(format!(
+            "{what}: holds {cpus:?}; binaries/darwin64 needs one x86_64 and one arm64 slice, so \
+             that Intel and Apple Silicon Macs load it"
+        ));
     }
     Ok(())
 }
@@ -324,15 +500,15 @@ mod tests {
         let this = std::fs::read(std::env::current_exe().unwrap()).unwrap();
         let err = check(&this, "win64", "x", "this test", true).unwrap_err();
         assert!(err.contains("cannot go into binaries/win64"), "{err}");
-        // An ELF executable in linux64 is refused too. Which check refuses it first depends on
-        // the build: a plain one exports no fmi2 function, but an AddressSanitizer build
+        // An ELF executable in linux64 is refused too. Which check refuses it depends on the
+        // build: a plain one exports no fmi2 function, but an AddressSanitizer build
         // (scripts/asan) exports every symbol of the executable, the fmi2 functions linked in
-        // from the crane's library included, and is then refused for its glibc versions.
-        // (The exports check itself is tested on stand-in libraries in test_portable.py.)
+        // from the crane's library included, and is then refused for the rest. (The checks
+        // on real archives and their refusals are tested in test_portable.py.)
         let err = check(&this, "linux64", "x", "this test", true).unwrap_err();
         assert!(
             err.contains("does not export 34 of the 34 fmi2")
-                || err.contains("newer than the baseline glibc 2.17"),
+                || err.contains("besides the 34 fmi2 functions"),
             "{err}"
         );
     }

@@ -1,13 +1,16 @@
-//! `cargo run --release -p packaging`: builds the release cdylibs (portable: linked by
-//! cargo-zigbuild against glibc 2.17, see binary.rs), strips them (debug info split
-//! off beside the FMU) and writes `target/fmu/GantryCrane.fmu` (modelDescription.xml with this
-//! build's guid, binaries/linux64/GantryCrane.so, documentation/index.html) and, beside it,
-//! `target/fmu/CraneDriveController.fmu` (the drive controller) and
+//! `cargo run --release -p packaging`: builds the release cdylibs of the three FMUs for every
+//! platform (platforms.rs: linux64 linked by zig against glibc 2.17, win64 by zig against the
+//! UCRT, darwin64 a universal x86_64 + arm64 file linked by rust-lld), strips the linux64 ones
+//! (debug info split off beside the FMU), checks every binary (binary.rs) and writes
+//! `target/fmu/GantryCrane.fmu` (modelDescription.xml with this build's guid,
+//! binaries/{linux64,win64,darwin64}/GantryCrane.{so,dll,dylib}, documentation/index.html)
+//! and, beside it, `target/fmu/CraneDriveController.fmu` (the drive controller) and
 //! `target/fmu/CraneDriveTrain.fmu` (the drive trains), same layout. Only the crane's path is
 //! printed on stdout (scripts rely on it); the others go to stderr.
+//! `--platforms linux64,win64` builds only those (a developer's quicker build);
 //! `--binary GantryCrane:win64=FILE` (or darwin64, linux64; CraneDriveController and
-//! CraneDriveTrain too) adds a
-//! binary built elsewhere, checked first; `--out DIR` writes the archives there instead.
+//! CraneDriveTrain too) puts a binary built elsewhere (say by MSVC) in place of the one built
+//! here, checked first; `--out DIR` writes the archives there instead.
 //! `cargo run -p packaging -- --variable-table` prints the variable table for README.md.
 
 use std::io::Write;
@@ -16,11 +19,14 @@ use std::process::ExitCode;
 
 use fmi2_build::documentation;
 use fmi2_build::Fmu;
+use platforms::Platform;
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
 mod about;
 mod binary;
+mod macho;
+mod platforms;
 
 fn main() -> ExitCode {
     // `--variable-table`: print the Markdown variable table (README.md holds a copy).
@@ -57,44 +63,39 @@ fn workspace() -> PathBuf {
 }
 
 fn run() -> Result<PathBuf, String> {
-    let Options { extra, out } = options(std::env::args().skip(1))?;
+    let Options {
+        extra,
+        out,
+        platforms,
+    } = options(std::env::args().skip(1))?;
     let root = workspace();
     let target = std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join("target"));
-    let built = binary::build(&root, &target)?;
+    let built = binary::build(&root, &target, &platforms)?;
     let out_dir = out.unwrap_or_else(|| target.join("fmu"));
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
-
-    let crane = Archive::of(&Fmu::at(&root)?, about::gantry_crane)?;
-    let fmu = out_dir.join("GantryCrane.fmu");
-    package(&crane, &built.join("libgantry_crane.so"), &extra, &fmu)?;
-
-    let controller = Archive::of(
-        &Fmu::at(&root.join("controller/fmu"))?,
-        about::crane_drive_controller,
-    )?;
-    let path = out_dir.join("CraneDriveController.fmu");
-    package(
-        &controller,
-        &built.join("libcrane_drive_controller_fmu.so"),
-        &extra,
-        &path,
-    )?;
-
-    let drive_train = Archive::of(
-        &Fmu::at(&root.join("drivetrain/fmu"))?,
-        about::crane_drive_train,
-    )?;
-    let path = out_dir.join("CraneDriveTrain.fmu");
-    package(
-        &drive_train,
-        &built.join("libcrane_drive_train_fmu.so"),
-        &extra,
-        &path,
-    )?;
-    Ok(fmu)
+    let mut crane = None;
+    for (identifier, dir, lib) in FMUS {
+        let archive = Archive::of(&Fmu::at(&root.join(dir))?, about::of(identifier))?;
+        let fmu = out_dir.join(format!("{identifier}.fmu"));
+        let binaries = archived_binaries(&archive, &built, &platforms, lib, &extra, &out_dir)?;
+        package(&archive, &binaries, &fmu)?;
+        crane.get_or_insert(fmu);
+    }
+    crane.ok_or_else(|| "no FMU".to_string())
 }
+
+/// Each FMU: its modelIdentifier, its crate's folder and the crate's library name.
+const FMUS: [(&str, &str, &str); 3] = [
+    ("GantryCrane", ".", "gantry_crane"),
+    (
+        "CraneDriveController",
+        "controller/fmu",
+        "crane_drive_controller_fmu",
+    ),
+    ("CraneDriveTrain", "drivetrain/fmu", "crane_drive_train_fmu"),
+];
 
 /// A binary built elsewhere: `--binary IDENTIFIER:PLATFORM=FILE`.
 struct Extra {
@@ -103,23 +104,33 @@ struct Extra {
     file: PathBuf,
 }
 
-/// The modelIdentifiers of the FMUs this tool writes.
-const IDENTIFIERS: [&str; 3] = ["GantryCrane", "CraneDriveController", "CraneDriveTrain"];
-
 /// The command line: `--binary IDENTIFIER:PLATFORM=FILE` (repeated), `--out DIR` (instead of
-/// target/fmu).
+/// target/fmu), `--platforms LIST` (comma-separated folders; all of them unless given).
 struct Options {
     extra: Vec<Extra>,
     out: Option<PathBuf>,
+    platforms: Vec<&'static Platform>,
 }
 
 fn options(args: impl Iterator<Item = String>) -> Result<Options, String> {
     let mut extra = Vec::new();
     let mut out = None;
+    let mut platforms: Vec<&Platform> = platforms::PLATFORMS.iter().collect();
     let mut args = args.peekable();
     while let Some(arg) = args.next() {
         if arg == "--out" {
             out = Some(PathBuf::from(args.next().ok_or("--out needs a directory")?));
+            continue;
+        }
+        if arg == "--platforms" {
+            let list = args
+                .next()
+                .ok_or("--platforms needs a list (linux64,win64,darwin64)")?;
+            platforms = list
+                .split(',')
+                .map(platforms::platform)
+                .collect::<Result<_, _>>()
+                .map_err(|e| format!("--platforms {list}: {e}"))?;
             continue;
         }
         let spec = match arg.strip_prefix("--binary=") {
@@ -130,7 +141,7 @@ fn options(args: impl Iterator<Item = String>) -> Result<Options, String> {
             None => {
                 return Err(format!(
                     "unknown argument {arg:?} (--binary IDENTIFIER:PLATFORM=FILE, --out DIR, \
-                 --variable-table)"
+                     --platforms LIST, --variable-table)"
                 ))
             }
         };
@@ -140,10 +151,11 @@ fn options(args: impl Iterator<Item = String>) -> Result<Options, String> {
         let (identifier, platform) = name
             .split_once(':')
             .ok_or_else(|| format!("--binary {spec}: expected IDENTIFIER:PLATFORM=FILE"))?;
-        if !IDENTIFIERS.contains(&identifier) {
+        if !FMUS.iter().any(|(id, _, _)| *id == identifier) {
+            let known: Vec<&str> = FMUS.iter().map(|(id, _, _)| *id).collect();
             return Err(format!(
                 "--binary {spec}: no FMU {identifier:?} ({})",
-                IDENTIFIERS.join(", ")
+                known.join(", ")
             ));
         }
         binary::file_name(platform, identifier).map_err(|e| format!("--binary {spec}: {e}"))?;
@@ -153,37 +165,38 @@ fn options(args: impl Iterator<Item = String>) -> Result<Options, String> {
             file: PathBuf::from(file),
         });
     }
-    Ok(Options { extra, out })
+    Ok(Options {
+        extra,
+        out,
+        platforms,
+    })
 }
 
-/// Strips and checks the binary built here, checks the binaries given for other platforms,
-/// and writes the archive.
-fn package(archive: &Archive, library: &Path, extra: &[Extra], fmu: &Path) -> Result<(), String> {
-    let out_dir = fmu.parent().ok_or("the FMU has no directory")?;
-    let so = binary::file_name("linux64", &archive.identifier)?;
-    // Beside the FMU: the archived binary as it is in the archive, and its debug info.
-    let stripped = out_dir.join(&so);
-    let debug = out_dir.join(format!("{so}.debug"));
-    let mut binaries = vec![(
-        "linux64".to_string(),
-        binary::strip(library, &stripped, &debug)?,
-    )];
-    binary::check(
-        &binaries[0].1,
-        "linux64",
-        &archive.guid,
-        &library.display().to_string(),
-        !binary::plain(),
-    )?;
+/// The binaries of one archive, by platform folder: those built here (linux64 stripped, its
+/// stripped copy and debug info left beside the FMU), replaced by any given with `--binary`,
+/// every one checked.
+fn archived_binaries(
+    archive: &Archive,
+    built: &binary::Built,
+    platforms: &[&Platform],
+    lib: &str,
+    extra: &[Extra],
+    out_dir: &Path,
+) -> Result<Vec<(String, Vec<u8>)>, String> {
+    let mut binaries = Vec::new();
+    for platform in platforms {
+        let name = binary::file_name(platform.folder, &archive.identifier)?;
+        let (stripped, debug) = (out_dir.join(&name), out_dir.join(format!("{name}.debug")));
+        let data = binary::archived(built, platform, lib, &stripped, &debug)?;
+        let what = format!("{} ({}, built here)", name, platform.folder);
+        let baseline = !(binary::plain() && platform.folder == "linux64");
+        binary::check(&data, platform.folder, &archive.guid, &what, baseline)?;
+        binaries.push((platform.folder.to_string(), data));
+    }
     for e in extra.iter().filter(|e| e.identifier == archive.identifier) {
         let data = std::fs::read(&e.file).map_err(|err| format!("{}: {err}", e.file.display()))?;
-        binary::check(
-            &data,
-            &e.platform,
-            &archive.guid,
-            &e.file.display().to_string(),
-            true,
-        )?;
+        let what = e.file.display().to_string();
+        binary::check(&data, &e.platform, &archive.guid, &what, true)?;
         eprintln!(
             "packaging: {}: binaries/{}/ from {}",
             archive.identifier,
@@ -194,7 +207,13 @@ fn package(archive: &Archive, library: &Path, extra: &[Extra], fmu: &Path) -> Re
         binaries.push((e.platform.clone(), data));
     }
     binaries.sort_by(|a, b| a.0.cmp(&b.0));
-    write_fmu(archive, &binaries, fmu)?;
+    Ok(binaries)
+}
+
+/// Writes the archive `fmu` with `binaries`, and libcosim's copy of its OSP description.
+fn package(archive: &Archive, binaries: &[(String, Vec<u8>)], fmu: &Path) -> Result<(), String> {
+    let out_dir = fmu.parent().ok_or("the FMU has no directory")?;
+    write_fmu(archive, binaries, fmu)?;
     if let Some((name, text)) = &archive.osp {
         // libcosim reads <modelName>_OspModelDescription.xml beside the FMU.
         let path = out_dir.join(name);
