@@ -151,3 +151,14 @@ pub fn of(identifier: &str) -> fn(&Fmu, &str) -> String {
         _ => crane_drive_train,
     }
 }
+
+/// Where every FMU's binaries run (the same for all three).
+pub const SYSTEMS: &str = r#"<h2>Systems</h2>
+<ul>
+<li><code>binaries/linux64</code>: x86-64 Linux with glibc 2.17 or newer.</li>
+<li><code>binaries/win64</code>: 64-bit Windows 10 or later (it imports only Windows' own DLLs
+and the Universal C Runtime).</li>
+<li><code>binaries/darwin64</code>: macOS 11 or later, one universal file for Intel (from 10.12)
+and Apple Silicon.</li>
+</ul>
+"#;

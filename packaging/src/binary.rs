@@ -83,14 +83,10 @@ impl Built {
 pub fn build(root: &Path, target: &Path, platforms: &[&Platform]) -> Result<Built, String> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     if plain() {
-        if platforms.iter().any(|p| p.folder != "linux64") {
-            return Err(format!(
-                "{PLAIN_ENV}=1 builds linux64 only: add --platforms linux64"
-            ));
-        }
         eprintln!(
-            "packaging: {PLAIN_ENV}=1: building the plain way, against this machine's glibc; \
-             the FMUs will NOT load on older Linux systems (not for release)"
+            "packaging: {PLAIN_ENV}=1: building linux64 only, the plain way, against this \
+             machine's glibc; the FMUs will NOT load on older Linux systems nor on Windows or \
+             macOS (not for release)"
         );
         let mut command = Command::new(&cargo);
         command

@@ -165,6 +165,10 @@ fn options(args: impl Iterator<Item = String>) -> Result<Options, String> {
             file: PathBuf::from(file),
         });
     }
+    if binary::plain() {
+        // The plain build is this machine's linux64 only.
+        platforms.retain(|p| p.folder == "linux64");
+    }
     Ok(Options {
         extra,
         out,
@@ -239,7 +243,10 @@ impl Archive {
         let guid = fmu.guid()?;
         Ok(Self {
             identifier: fmu.model_identifier().to_string(),
-            documentation: documentation::html_page(&fmu.description, &about(fmu, &guid)),
+            documentation: documentation::html_page(
+                &fmu.description,
+                &(about(fmu, &guid) + about::SYSTEMS),
+            ),
             model_description: fmu.model_description()?,
             osp: fmu.osp_description()?,
             guid,
