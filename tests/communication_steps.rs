@@ -403,9 +403,18 @@ fn input_mode_with_new_inputs_at_every_step_converges_without_spikes() {
 #[test]
 fn masters_that_name_the_same_times_up_to_rounding_agree() {
     // fmpy (t = k h), libcosim (integer nanoseconds) and Ecos or fmuCheck (t += h) name the
-    // same times up to rounding; every output must agree within 1e-6 of its peak at every step.
+    // same times up to rounding. Measured: 5.5e-11 to 1.4e-10 of the peaks (default, 1 ms to
+    // 0.1 s; 1.7e-10 at 0.1 ms), 8.5e-12 to 9.9e-12 (planar V3): times a rounding apart start
+    // the coupling iteration a rounding apart, and it stops anywhere within solver.tolerance =
+    // 1e-10 of its fixed point. Held to 4e-10, between 2 and 3 times the largest.
     let fmu = Fmu::load();
-    for (scenario, h) in [(&DEFAULT, 1e-3), (&DEFAULT, 0.01), (&PLANAR_V3, 5e-4)] {
+    for (scenario, h) in [
+        (&DEFAULT, 1e-3),
+        (&DEFAULT, 0.01),
+        (&DEFAULT, 0.0125),
+        (&DEFAULT, 0.1),
+        (&PLANAR_V3, 5e-4),
+    ] {
         let runs: Vec<Run> = [Clock::Multiplied, Clock::Accumulated, Clock::Nanoseconds]
             .iter()
             .map(|&clock| {
@@ -429,7 +438,7 @@ fn masters_that_name_the_same_times_up_to_rounding_agree() {
                 "{} at h = {h:e}: masters differ by {worst:.1e} of the peaks",
                 scenario.name
             );
-            assert!(worst < 1e-6, "{} at h = {h:e}: {worst:e}", scenario.name);
+            assert!(worst < 4e-10, "{} at h = {h:e}: {worst:e}", scenario.name);
         }
     }
 }

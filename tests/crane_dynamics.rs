@@ -59,13 +59,15 @@ fn a_slow_trolley_follows_the_static_influence_line() {
         "largest departure from the influence line: {:.3e} of the peak",
         worst / peak
     );
-    assert!(worst < 5e-3 * peak);
+    // Measured 5.6e-5 of the peak (what the slow move's inertia leaves): held to 2e-4.
+    assert!(worst < 2e-4 * peak);
 }
 
 #[test]
 fn after_the_braking_mass_stops_z_c_settles_to_the_static_deflection() {
     // Paper fig. 8 (500 kg at 9 m/s, braking to rest at L/2): 10 s after the stop z_C is the
-    // static mid-span deflection within 0.1 %.
+    // static mid-span deflection: measured within 1.6e-5 (what the damping leaves of the
+    // vibration after 10 s), held to 5e-5.
     let p = braking_mass(500.0);
     let mut crane = Crane::new(&p).unwrap();
     let target = crane.calculated().static_midspan_z;
@@ -75,7 +77,7 @@ fn after_the_braking_mass_stops_z_c_settles_to_the_static_deflection() {
     }
     let z = crane.outputs().midspan_z;
     println!("z_C after 11 s: {z:.6e}, static {target:.6e}");
-    assert!(((z - target) / target).abs() < 1e-3);
+    assert!(((z - target) / target).abs() < 5e-5, "{z} vs {target}");
 }
 
 /// Mid-span dynamic amplification of a mass crossing a simply supported beam at speed
@@ -123,14 +125,94 @@ fn moving_mass_amplification(convective: bool) -> f64 {
     peak / w_static
 }
 
+/// The same crossing by an independent method: the beam's first `modes` sine modes (a
+/// Galerkin solution of the Euler-Bernoulli beam under a moving mass), integrated by RK4. With the
+/// convective terms, the mass's vertical acceleration is the total derivative of w(vt, t):
+/// w_tt + 2 v w_xt + v^2 w_xx; without, w_tt only. Returns the mid-span peak over the static
+/// deflection of the mass at mid-span, as `moving_mass_amplification`. The beam is weightless
+/// (mass without weight), as the FE beam of `straight_beam` is loaded by the moving mass alone.
+fn modal_moving_mass_amplification(convective: bool, modes: usize) -> f64 {
+    use std::f64::consts::PI;
+    let (l, e, s, rho, g) = (12.0, 2.06e11, Section::IPE_300, 7820.0, 9.81);
+    let (ei, rho_a) = (e * s.inertia_in_plane, rho * s.area);
+    let f1 = PI / (2.0 * l * l) * (ei / rho_a).sqrt();
+    let (v, mass) = (0.5 * 2.0 * f1 * l, 0.5 * rho_a * l);
+    let m0 = rho_a * l / 2.0;
+    let k = |n: usize| (n + 1) as f64 * PI / l;
+    let omega2: Vec<f64> = (0..modes).map(|n| ei / rho_a * k(n).powi(4)).collect();
+    let mut q = vec![0.0; modes];
+    let mut qd = vec![0.0; modes];
+    let crossing = (l - 0.001) / v;
+    let steps = 40_000;
+    let dt = crossing / steps as f64;
+    let midspan = |q: &[f64]| (0..modes).map(|n| q[n] * (k(n) * l / 2.0).sin()).sum::<f64>();
+    // q'' at time t from (q, q'): (M0 I + m phi phi^T) q'' = f, by Sherman-Morrison.
+    let accel = |t: f64, q: &[f64], qd: &[f64]| -> Vec<f64> {
+        let x = v * t;
+        let phi: Vec<f64> = (0..modes).map(|n| (k(n) * x).sin()).collect();
+        let convected = if convective {
+            (0..modes)
+                .map(|n| {
+                    2.0 * v * k(n) * (k(n) * x).cos() * qd[n] - v * v * k(n).powi(2) * phi[n] * q[n]
+                })
+                .sum::<f64>()
+        } else {
+            0.0
+        };
+        let f: Vec<f64> = (0..modes)
+            .map(|n| mass * phi[n] * (g - convected) - m0 * omega2[n] * q[n])
+            .collect();
+        let pf: f64 = phi.iter().zip(&f).map(|(p, f)| p * f).sum();
+        let pp: f64 = phi.iter().map(|p| p * p).sum();
+        let c = mass * pf / (m0 + mass * pp);
+        (0..modes).map(|n| (f[n] - c * phi[n]) / m0).collect()
+    };
+    let mut peak = midspan(&q);
+    for step in 0..steps {
+        let t = step as f64 * dt;
+        let axpy = |a: &[f64], b: &[f64], h: f64| -> Vec<f64> {
+            a.iter().zip(b).map(|(a, b)| a + h * b).collect()
+        };
+        let k1 = (qd.clone(), accel(t, &q, &qd));
+        let (q2, qd2) = (axpy(&q, &k1.0, dt / 2.0), axpy(&qd, &k1.1, dt / 2.0));
+        let k2 = (qd2.clone(), accel(t + dt / 2.0, &q2, &qd2));
+        let (q3, qd3) = (axpy(&q, &k2.0, dt / 2.0), axpy(&qd, &k2.1, dt / 2.0));
+        let k3 = (qd3.clone(), accel(t + dt / 2.0, &q3, &qd3));
+        let (q4, qd4) = (axpy(&q, &k3.0, dt), axpy(&qd, &k3.1, dt));
+        let k4 = (qd4.clone(), accel(t + dt, &q4, &qd4));
+        for n in 0..modes {
+            q[n] += dt / 6.0 * (k1.0[n] + 2.0 * k2.0[n] + 2.0 * k3.0[n] + k4.0[n]);
+            qd[n] += dt / 6.0 * (k1.1[n] + 2.0 * k2.1[n] + 2.0 * k3.1[n] + k4.1[n]);
+        }
+        peak = peak.max(midspan(&q));
+    }
+    peak / (mass * g * l.powi(3) / (48.0 * ei))
+}
+
 #[test]
-fn a_moving_mass_amplifies_more_than_a_moving_force_and_more_with_convective_terms() {
+fn a_moving_mass_amplifies_as_the_modal_solution_and_more_with_convective_terms() {
     // Speed parameter 0.5, mass ratio m / (rho A l) = 0.5. The moving force gives 1.705
-    // (Fryba's series; tests/moving_force.rs checks it).
+    // (Fryba's series; tests/moving_force.rs checks it); the moving mass more, the more with the
+    // convective terms (the mass follows the beam's curvature at speed v).
+    //
+    // The modal reference: with the convective terms 48 modes agree with 96 to 1e-6. Without
+    // them the series converges as 1/N (1.8805, 1.8904, 1.8954, 1.8980 at 12, 24, 48, 96
+    // modes: the mass feels the beam only through w_tt, a point load's slowly converging
+    // series), so its limit is extrapolated from 48 and 96 modes. Measured: the FE beam (20
+    // elements) within 1.5e-5 with and 4.3e-3 without (its own 1/N error): held to 1e-4 and
+    // 1e-2.
     let with = moving_mass_amplification(true);
     let without = moving_mass_amplification(false);
-    println!("mid-span amplification: moving mass {with:.4} with convective terms, {without:.4} without; moving force 1.705");
+    let modal_with = modal_moving_mass_amplification(true, 48);
+    let modal_without = 2.0 * modal_moving_mass_amplification(false, 96)
+        - modal_moving_mass_amplification(false, 48);
+    println!(
+        "mid-span amplification: moving mass {with:.5} with convective terms (modal {modal_with:.5}), \
+         {without:.5} without (modal, extrapolated {modal_without:.5}); moving force 1.705"
+    );
     assert!(without > 1.705 && with > without, "{with} {without}");
+    assert!((with / modal_with - 1.0).abs() < 1e-4, "{with} vs {modal_with}");
+    assert!((without / modal_without - 1.0).abs() < 1e-2, "{without} vs {modal_without}");
 }
 
 #[test]
@@ -152,7 +234,9 @@ fn ten_times_heavier_trolley_and_payload_stay_stable_and_converge() {
     }
     let statics = crane.calculated().static_midspan_z.abs();
     println!("10x masses, 60 s: peak |z_C| {peak:.4e} (static at mid-span {statics:.4e})");
-    assert!(peak < 3.0 * statics);
+    // The move is slow against the frame's periods: the peak is the static deflection, with no
+    // dynamic amplification (measured 0.9987 of it). Held within 5 %.
+    assert!((peak / statics - 1.0).abs() < 0.05, "peak {peak} vs static {statics}");
 }
 
 #[test]

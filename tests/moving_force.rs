@@ -125,8 +125,15 @@ fn midspan_history_follows_frybas_series() {
              history error {:.2e} of the peak",
             worst / series_peak
         );
-        assert!(peak_error < 5e-3);
-        assert!(worst < 1e-2 * series_peak);
+        // Measured: the peak within 1.4e-6 to 5.5e-6, the history within 1.0e-5 to 2.8e-5 of
+        // the peak (the mesh's and the step's discretization error, the same at every run):
+        // held to about 3.5 times the largest.
+        assert!(peak_error < 2e-5, "peak error {peak_error:e}");
+        assert!(
+            worst < 1e-4 * series_peak,
+            "history error {:e} of the peak",
+            worst / series_peak
+        );
     }
 }
 

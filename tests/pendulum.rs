@@ -15,7 +15,8 @@
 //! |theta_d| ~ w theta0 at the crossing that is a timing error of w^3 h^4 / 384 ~ 6e-11 s for
 //! w = sqrt(g / 5 m) = 1.4 rad/s (and still < 1e-9 s at the larger slopes of the 60 degree swing),
 //! against periods of ~4.5 s measured over ~10 periods: a relative period error below 1e-10,
-//! far below the 1e-4 the tests assert. The period is the least-squares slope of the crossing
+//! below the 1.4e-9 to 1.9e-9 measured (the integrator's own error) that the tests hold to
+//! 5e-9. The period is the least-squares slope of the crossing
 //! times against their index (half periods), which averages any residual jitter.
 //!
 //! A defect these tests found, now fixed: released from an angle, the 400 kg payload's cable
@@ -414,8 +415,9 @@ fn rigid_support_nonlinear_and_linear_periods() {
         let exact = pendulum_period(r, g, theta0);
         let error = measured / exact - 1.0;
         println!("nonlinear {deg:>4} deg: period {measured:.9} s, exact {exact:.9} s, rel. error {error:.2e}");
+        // Measured 1.4e-9, 1.5e-9, 1.9e-9: held to 5e-9.
         assert!(
-            error.abs() < 1e-4,
+            error.abs() < 5e-9,
             "nonlinear period at {deg} deg off by {error:e}"
         );
     }
@@ -432,18 +434,20 @@ fn rigid_support_nonlinear_and_linear_periods() {
     let measured = period(&zero_crossings(&run(&p, t_end), 0.0));
     let error = measured / pendulum_period(r, g, f64::to_radians(60.0)) - 1.0;
     println!("nonlinear   60 deg, 0.01 kg payload: period {measured:.9} s, rel. error {error:.2e}");
+    // Measured 2.1e-10.
     assert!(
-        error.abs() < 1e-8,
+        error.abs() < 1e-9,
         "light-payload period at 60 deg off by {error:e}"
     );
     // Linear model: T = 2 pi sqrt(r/g) whatever the amplitude.
-    for deg in [5.0, 30.0] {
+    for deg in [5.0, 30.0, 60.0] {
         let measured = measured_period(PayloadModel::Linear, f64::to_radians(deg), t_end);
         let exact = 2.0 * PI * (r / g).sqrt();
         let error = measured / exact - 1.0;
         println!("linear    {deg:>4} deg: period {measured:.9} s, exact {exact:.9} s, rel. error {error:.2e}");
+        // Measured 1.4e-9 at every amplitude.
         assert!(
-            error.abs() < 1e-4,
+            error.abs() < 5e-9,
             "linear period at {deg} deg off by {error:e}"
         );
     }
@@ -507,24 +511,24 @@ fn spherical_pendulum_conserves_energy_and_vertical_angular_momentum() {
     // drifts ~ w t (w dt)^4 / 100 ~ 5e-8 over 100 s.
     //
     // The support is made rigid by a light payload (0.01 kg: the frame's load, and with it its
-    // motion, is 4e4 times smaller than with 400 kg): see the ignored test below for why the
-    // 400 kg payload is not used.
+    // motion, is 4e4 times smaller than with 400 kg): the next test says why the 400 kg payload
+    // is not used. Measured: 1.1e-9 (E) and 1.1e-9 (L_z), held to 5e-9.
     let (energy, momentum) = spherical_drifts(0.01, 100.0);
-    assert!(energy < 1e-6, "energy drift {energy:e}");
-    assert!(momentum < 1e-6, "angular momentum drift {momentum:e}");
+    assert!(energy < 5e-9, "energy drift {energy:e}");
+    assert!(momentum < 5e-9, "angular momentum drift {momentum:e}");
 }
 
 #[test]
 fn spherical_pendulum_with_the_default_payload_exchanges_energy_only_with_the_flexible_frame() {
     // The default 400 kg payload. The payload alone conserves E and L_z only on a rigid
     // support; the frame at E x 1e6 still gives a few nanometres under the varying cable force,
-    // and the exchange with it shows as a drift of 2.9e-7 (E) and 1.2e-6 (L_z) over 100 s. It is
-    // physical: it falls as 1/E (E x 1e8: 3e-9 and 1.1e-8). (Before the initial equilibrium
+    // and the exchange with it shows as a drift of 1.9e-7 (E) and 1.1e-6 (L_z) over 100 s. It is
+    // physical: it falls as 1/E (E x 1e8: 2.5e-9 and 1.1e-8, held to 1e-8 and 4e-8). (Before the initial equilibrium
     // carried the released swing's cable force, a Nyquist ringing of the frame drove it to
     // 1.2e-3 and 1.4e-3.)
     let flexible = spherical_drifts_on(400.0, 100.0, 1e6);
     let stiffer = spherical_drifts_on(400.0, 100.0, 1e8);
-    assert!(stiffer.0 < 1e-6 && stiffer.1 < 1e-6, "{stiffer:?}");
+    assert!(stiffer.0 < 1e-8 && stiffer.1 < 4e-8, "{stiffer:?}");
     let ratio = flexible.1 / stiffer.1;
     assert!(
         (30.0..300.0).contains(&ratio),
@@ -567,11 +571,12 @@ fn hoisting_at_constant_speed_follows_the_bessel_solution() {
     //
     // The swing starts from the hanging position with a rate (a push): then the linear model's
     // cable force at t = 0, (m g theta, -m g), equals the weight the frame is in equilibrium
-    // under, so the stiff frame does not ring (see the ignored tests for a release from an angle).
+    // under, so the stiff frame does not ring (the next test releases it from an angle).
     let w0 = (9.81f64 / 5.0).sqrt();
     let linear = hoisting_deviation(PayloadModel::Linear, 0.0, f64::to_radians(4.0) * w0, 80.0);
+    // Measured 6.8e-7 of the amplitude: held to 3e-6.
     assert!(
-        linear < 1e-4,
+        linear < 3e-6,
         "linear model off the Bessel solution by {linear:e} of the amplitude"
     );
 
@@ -600,8 +605,9 @@ fn hoisting_released_from_an_angle_follows_the_bessel_solution() {
     // of the payload's RK4 turned that into a swing-angle zigzag A dt^2 / (6 r): 7.8e-4 of the
     // amplitude. The initial equilibrium now carries the initial cable force: 6.4e-7.
     let linear = hoisting_deviation(PayloadModel::Linear, f64::to_radians(5.0), 0.0, 80.0);
+    // Measured 6.4e-7: held to 3e-6.
     assert!(
-        linear < 1e-4,
+        linear < 3e-6,
         "linear model off the Bessel solution by {linear:e} of the amplitude"
     );
 }
@@ -654,8 +660,9 @@ fn linear_and_nonlinear_models_agree_for_small_swings_and_part_by_the_elliptic_a
         exact - ratio
     );
     assert!(ratio > 1.0);
+    // Measured 2.2e-11.
     assert!(
-        (exact - ratio).abs() < 1e-4 * ratio,
+        (exact - ratio).abs() < 1e-10 * ratio,
         "ratio {ratio} vs {exact}"
     );
 }

@@ -1,9 +1,10 @@
 """The FMU under the communication steps real masters use, through fmpy and libcosim: the
 issue's own reproduction (fmpy's FMU2Slave, the master accumulating t += h), the planar V3 case
 that returned garbage, libcosim at 1 ms against fmpy, and every scenario of the paper study
-(gantrycrane.paper) at a 1 ms step against its 10 ms run. The convergence order and the agreement of the
-masters to 1e-10 are checked through the C ABI in tests/communication_steps.rs; here the point
-is that real importers reach the end of every run with no alarm the physics does not raise."""
+(gantrycrane.paper) at a 1 ms step against its 10 ms run. The convergence order and the agreement of
+three clocks to 4e-10 are checked through the C ABI in tests/communication_steps.rs; here the
+point is that real importers reach the end of every run with no alarm the physics does not
+raise, and that libcosim and fmpy agree as closely."""
 
 
 import numpy as np
@@ -83,7 +84,9 @@ def test_the_planar_frame_on_profile_v3_keeps_its_tension_in_range_at_half_a_mil
 
 def test_libcosim_at_one_millisecond_agrees_with_fmpy(fmu, md, unzipdir):
     # libcosim names integer nanoseconds; fmpy here accumulates t += h. Same times up to
-    # rounding, so every watched output agrees to far better than 1e-6 of its peak.
+    # rounding: measured 1.7e-11 of the peaks at most over 9 s. Held to 1e-10, the coupling
+    # iteration's tolerance (solver.tolerance), within which two runs started a rounding apart
+    # may stop.
     n, h_ns = 9000, 1_000_000
     vr = {v.name: v.valueReference for v in md.modelVariables}
     execution = CosimExecution.from_step_size(step_size=h_ns)
@@ -103,7 +106,7 @@ def test_libcosim_at_one_millisecond_agrees_with_fmpy(fmu, md, unzipdir):
         peak = np.abs(rows[:, k]).max()
         difference = np.abs(values - rows[:, k]).max() / peak
         print(f"libcosim vs fmpy at 1 ms, {name}: {difference:.1e} of the peak")
-        assert difference < 1e-6, (name, difference)
+        assert difference < 1e-10, (name, difference)
 
 
 class Recorder(common.Crane):
