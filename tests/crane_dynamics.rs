@@ -145,7 +145,11 @@ fn modal_moving_mass_amplification(convective: bool, modes: usize) -> f64 {
     let crossing = (l - 0.001) / v;
     let steps = 40_000;
     let dt = crossing / steps as f64;
-    let midspan = |q: &[f64]| (0..modes).map(|n| q[n] * (k(n) * l / 2.0).sin()).sum::<f64>();
+    let midspan = |q: &[f64]| {
+        (0..modes)
+            .map(|n| q[n] * (k(n) * l / 2.0).sin())
+            .sum::<f64>()
+    };
     // q'' at time t from (q, q'): (M0 I + m phi phi^T) q'' = f, by Sherman-Morrison.
     let accel = |t: f64, q: &[f64], qd: &[f64]| -> Vec<f64> {
         let x = v * t;
@@ -211,8 +215,14 @@ fn a_moving_mass_amplifies_as_the_modal_solution_and_more_with_convective_terms(
          {without:.5} without (modal, extrapolated {modal_without:.5}); moving force 1.705"
     );
     assert!(without > 1.705 && with > without, "{with} {without}");
-    assert!((with / modal_with - 1.0).abs() < 1e-4, "{with} vs {modal_with}");
-    assert!((without / modal_without - 1.0).abs() < 1e-2, "{without} vs {modal_without}");
+    assert!(
+        (with / modal_with - 1.0).abs() < 1e-4,
+        "{with} vs {modal_with}"
+    );
+    assert!(
+        (without / modal_without - 1.0).abs() < 1e-2,
+        "{without} vs {modal_without}"
+    );
 }
 
 #[test]
@@ -236,7 +246,10 @@ fn ten_times_heavier_trolley_and_payload_stay_stable_and_converge() {
     println!("10x masses, 60 s: peak |z_C| {peak:.4e} (static at mid-span {statics:.4e})");
     // The move is slow against the frame's periods: the peak is the static deflection, with no
     // dynamic amplification (measured 0.9987 of it). Held within 5 %.
-    assert!((peak / statics - 1.0).abs() < 0.05, "peak {peak} vs static {statics}");
+    assert!(
+        (peak / statics - 1.0).abs() < 0.05,
+        "peak {peak} vs static {statics}"
+    );
 }
 
 #[test]
