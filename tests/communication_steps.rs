@@ -389,7 +389,13 @@ fn input_mode_with_new_inputs_at_every_step_converges_without_spikes() {
     let coarse = distance(&runs[0].1, finest);
     let medium = distance(&runs[1].1, finest);
     println!("input mode: {coarse:.2e} at 10 ms, {medium:.2e} at 1 ms from the 0.1 ms run");
-    assert!(coarse / medium > 5.0, "{coarse:e} then {medium:e}");
+    // First order against the 0.1 ms run: (10 - 0.1) / (1 - 0.1) = 11 (second order would give
+    // 101). Measured 1.12e-2 / 1.02e-3 = 11.0; held within 8 to 14.
+    let ratio = coarse / medium;
+    assert!(
+        (8.0..14.0).contains(&ratio),
+        "{coarse:e} then {medium:e}: ratio {ratio}"
+    );
     for (h, run) in &runs {
         for ((name, peak), fine_peak) in COMPARED.iter().zip(&run.peaks).zip(&finest.peaks) {
             assert!(

@@ -113,7 +113,7 @@ fn the_gantry_drives_work_moves_the_whole_portal_with_trolley_and_payload() {
 }
 
 #[test]
-fn the_hoists_work_over_a_lowering_and_hoisting_cycle_is_the_payloads_energy_change() {
+fn over_a_lowering_and_hoisting_cycle_the_hoist_gets_the_payloads_energy_back() {
     // Lower 1 m and hoist it back: r_dd = +-0.2 m/s^2 for 1 s each way, with rests between.
     let mut p = CraneParameters::default();
     still(&mut p);
@@ -136,10 +136,17 @@ fn the_hoists_work_over_a_lowering_and_hoisting_cycle_is_the_payloads_energy_cha
     };
     let b = run(&p, 16.0, 0.01, cycle);
     assert!(b.moved > 3000.0, "{b:?}");
-    // Back at its start length and at rest, the payload's potential is back too: the cycle's
-    // work is what the frame and the swing still hold plus what the damping took.
-    let crane_work = b.work;
-    assert!(crane_work.abs() < 0.05 * b.moved, "{b:?}");
+    // Back at its start length and at rest, the payload's potential (m g 1 m = 3924 J down and
+    // up again) is back too: the cycle's net work is only what the frame and the swing still
+    // hold plus what the damping took, never negative. Measured: 0.0018 J of the 6278 J moved
+    // (2.9e-7), 0.0017 J of it dissipated; held below 1e-5 of the work moved.
+    let net = b.work;
+    println!(
+        "hoist cycle: net work {net:.4} J of {:.1} J moved; dissipated {:.4} J",
+        b.moved, b.dissipated
+    );
+    assert!(net > 0.0, "{b:?}");
+    assert!(net < 1e-5 * b.moved, "{b:?}");
 }
 
 #[test]
@@ -175,15 +182,68 @@ fn with_twenty_percent_damping_the_dissipated_energy_closes_the_balance() {
     assert!(b.dissipated > 20.0 * 1e-4 * b.moved, "{b:?}");
 }
 
+/// The largest gap, over a 6 s default run at step h, between each axis' work output and the
+/// test's own trapezoid integral of its power output, relative to the work that axis moved.
+fn work_against_integrated_power(h: f64) -> [f64; 3] {
+    let p = CraneParameters::default();
+    let mut crane = Crane::new(&p).unwrap();
+    let read = |o: &CraneOutputs| {
+        [
+            (o.trolley_work, o.trolley_power),
+            (o.gantry_work, o.gantry_power),
+            (o.hoist_work, o.hoist_power),
+        ]
+    };
+    let mut before = read(crane.outputs());
+    let start = before.map(|(w, _)| w);
+    let (mut integral, mut moved, mut gap) = ([0.0; 3], [0.0; 3], [0.0f64; 3]);
+    let steps = (6.0 / h).round() as usize;
+    for k in 0..steps {
+        crane.do_step_from(k as f64 * h, h).unwrap();
+        let now = read(crane.outputs());
+        for axis in 0..3 {
+            integral[axis] += 0.5 * h * (before[axis].1 + now[axis].1);
+            moved[axis] += (now[axis].0 - before[axis].0).abs();
+            gap[axis] = gap[axis].max((now[axis].0 - start[axis] - integral[axis]).abs());
+        }
+        before = now;
+    }
+    assert!(
+        moved.iter().all(|&m| m > 100.0),
+        "an axis did not move: {moved:?}"
+    );
+    [0, 1, 2].map(|axis| gap[axis] / moved[axis])
+}
+
 #[test]
-fn the_powers_are_force_times_speed() {
+fn the_powers_are_the_rate_of_the_drive_work() {
+    // The work outputs are what the energy balance above closes against the crane's energy;
+    // the power outputs must be their rate. The test integrates each power by the trapezoid
+    // over the communication points; the model integrates it over its internal steps, split at
+    // the profiles' corners, where the drive force jumps with the acceleration and so does the
+    // power: a trapezoid across a jump is off by O(h), so the gap is first order in h.
+    // Measured: 1.0e-5, 5.7e-6, 3.9e-7 of the work moved at 10 ms, each halved at 5 ms
+    // (a wrong power would leave a gap of order 1).
+    let coarse = work_against_integrated_power(0.01);
+    let fine = work_against_integrated_power(0.005);
+    println!(
+        "work against the integrated power (trolley, gantry, hoist): {coarse:?} at 10 ms, \
+         {fine:?} at 5 ms"
+    );
+    for axis in 0..3 {
+        assert!(coarse[axis] < 3e-5, "{coarse:?}");
+        let ratio = coarse[axis] / fine[axis];
+        assert!((1.6..2.5).contains(&ratio), "{coarse:?} then {fine:?}");
+    }
+}
+
+#[test]
+fn the_trolley_power_is_along_the_deformed_beam() {
     let p = CraneParameters::default();
     let mut crane = Crane::new(&p).unwrap();
     for k in 0..600 {
         crane.do_step_from(k as f64 * 0.01, 0.01).unwrap();
         let o = crane.outputs();
-        assert_eq!(o.gantry_power, o.drive_gantry_force * o.gantry_v);
-        assert_eq!(o.hoist_power, -o.cable_tension * o.hoist_rate);
         // Along the deformed beam rather than along X: they differ by the speed times the
         // contact force's part along the beam's slope (the trolley climbing the deflection),
         // and the slope of this beam stays below 5e-3.

@@ -176,8 +176,14 @@ def test_every_study_scenario_runs_at_one_millisecond_and_converges_to_it(study_
             e5 = np.abs(runs[0.005][name][::2] - reference) / peak
             assert e10.max() < 0.1, (label, name, e10.max())
             d10, d5 = e10[keep].max(), e5[keep].max()
-            # Mostly 2 to 4 (second order); 1.3 for the contact force after the 900 m/s^2
-            # braking pulse, whose 20-150 Hz response neither 10 nor 5 ms resolves.
-            assert d10 < 1e-5 or d5 < d10 / 1.2, (label, name, d10, d5)
+            # Second order gives 4. Measured over the 24 scenarios: displacements and angles
+            # 3.2 to 5.2 (held above 2.5 where the 10 ms error is above round-off, 1e-9); the
+            # forces 1.26 to 4 (1.26 for the contact force after fig. 8's 900 m/s^2 braking
+            # pulse, 1.5 in fig. 9 and 12: the ringing after corners that neither 10 nor 5 ms
+            # resolves, issue 22), held above 1.2 where their error is above 1e-5.
+            if name in ("contact.fz", "cable.tension"):
+                assert d10 < 1e-5 or d5 < d10 / 1.2, (label, name, d10, d5)
+            else:
+                assert d10 < 1e-9 or d5 < d10 / 2.5, (label, name, d10, d5)
         warnings = [m for (s, _, m) in fine.messages if s >= 1 and "slack" in m]
         assert not warnings or runs[0.01].flag("flag.slackCable"), (label, warnings[:2])

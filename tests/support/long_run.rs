@@ -473,6 +473,13 @@ pub fn run(
     report.simulated = total as f64 * H;
     report.positive_work = positive_work;
     report.dissipated = e0 + work - crane.energy().total();
+    // Rayleigh damping and the integrator's numerical damping take energy, never give it: what
+    // the drives put in and the crane no longer holds was dissipated.
+    assert!(
+        report.dissipated > 0.0,
+        "dissipated energy {} J < 0: the crane made energy (work {work} J)",
+        report.dissipated
+    );
     report.end_stop_episodes = end_stop.episodes;
     report.end_stop_steps = end_stop.steps;
     report.slack_episodes = slack.episodes;
