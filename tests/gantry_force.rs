@@ -43,7 +43,7 @@ fn frame_mass(p: &CraneParameters) -> f64 {
 
 #[test]
 fn the_whole_crane_accelerates_as_newton_says_at_one_and_ten_millisecond_steps() {
-    // No payload, a rigid frame: a_G = F / (M_frame + m_T + m_dG); drive.gantryForce is F. At
+    // No payload, a rigid frame: a_G = F / (M_frame + m_T + m_dG). At
     // the force's onset only the base and the drives move at once (the frame's consistent
     // mass follows through its stiffness, whose modes no internal step resolves on this
     // frame): a_G rings at the step rate, damped by rho_inf, and the motion settles onto
@@ -60,7 +60,6 @@ fn the_whole_crane_accelerates_as_newton_says_at_one_and_ten_millisecond_steps()
         let mut worst: f64 = 0.0;
         for (k, o) in out.iter().enumerate().skip(1) {
             let t = k as f64 * h;
-            assert_eq!(o.drive_gantry_force, force);
             if t < 0.5 {
                 continue;
             }

@@ -51,7 +51,6 @@ fn a_trolley_alone_accelerates_as_newton_says_at_a_masters_one_and_ten_milliseco
             let t = k as f64 * h;
             worst = worst.max((o.trolley_s - (1.0 + 0.5 * a * t * t)).abs() / (0.5 * a * t * t));
             worst = worst.max((o.trolley_v - a * t).abs() / (a * t));
-            assert_eq!(o.drive_trolley_force, force);
         }
         println!("h = {h}: worst relative error of s and s_d {worst:.2e} (s_dd = {a} m/s^2)");
         assert!(worst < 1e-3, "{worst}");
