@@ -145,20 +145,27 @@ def test_the_coupling_error_is_first_order_in_the_communication_step(runs, fmu_d
     assert diffs[0]["crane.trolley.s"] < 0.02  # m, on a 12 m move
 
 
-def test_the_shaped_move_leaves_at_least_five_times_less_residual_swing(runs):
+def test_zv_and_zvd_cut_the_residual_swing_30_and_700_fold_for_half_and_one_period_more(runs):
     m = {name: system.metrics(runs[name]) for name in ("unshaped", "ZV", "ZVD")}
     for name in m:
         assert abs(m[name]["final_position_m"] - 13.0) < 0.1, (name, m[name])
         assert not m[name]["end_stop"]
     unshaped = m["unshaped"]["residual_swing_rad"]
     assert unshaped > 0.05, "the unshaped move must leave a real swing to cut"
-    assert unshaped >= 5 * m["ZV"]["residual_swing_rad"], m
-    assert m["ZV"]["residual_swing_rad"] >= m["ZVD"]["residual_swing_rad"]
-    assert unshaped >= 5 * m["ZVD"]["residual_swing_rad"], m
-    # The shaper's price: the move takes half a swing period (ZV) or one (ZVD) longer.
+    # Measured: 13.15 degrees unshaped, 0.445 after ZV, 0.0186 after ZVD (what the flexible
+    # frame and the pendulum's nonlinearity leave of a shaper tuned to the rigid linear
+    # pendulum). Held to about twice those: 0.9 and 0.04 degrees.
+    zv, zvd = m["ZV"]["residual_swing_rad"], m["ZVD"]["residual_swing_rad"]
+    assert math.degrees(unshaped) > 12, m
+    assert math.degrees(zv) < 0.9, m
+    assert math.degrees(zvd) < 0.04, m
+    # The shaper's price: the move takes half a swing period (ZV) or one (ZVD) longer
+    # (measured 2.25 s and 4.49 s; the period 4.487 s).
     period = runs["ZV"]["drives.shaper.period"][-1]
     assert abs(period - 2 * math.pi * math.sqrt(5.0 / 9.81)) < 1e-12
-    assert abs(m["ZV"]["reference_time"] - m["unshaped"]["reference_time"] - period / 2) < 0.02
+    unshaped_time = m["unshaped"]["reference_time"]
+    assert abs(m["ZV"]["reference_time"] - unshaped_time - period / 2) < 0.02
+    assert abs(m["ZVD"]["reference_time"] - unshaped_time - period) < 0.02
 
 
 def test_a_binding_force_limit_is_what_the_crane_feels_and_caps_the_acceleration(runs):
@@ -267,16 +274,19 @@ def test_a_binding_hoist_force_limit_caps_the_hoisting_acceleration(runs):
     assert abs(u["crane.hoist.length"][-1] - 3.0) < 1e-3
 
 
-def test_the_shaped_combined_move_leaves_at_least_five_times_less_swing(runs):
+def test_the_tracking_shaper_cuts_the_combined_moves_swing_25_and_100_fold(runs):
     """Trolley move while lowering 5 -> 7 m: the pendulum's frequency falls by 15 %. The
     shaper that follows the cable length (impulses in the pendulum's phase) cuts the residual
-    swing at least 5x, and by more than the shaper fixed at the initial 5 m."""
+    swing from 11.7 degrees to 0.455 (ZV) and 0.113 (ZVD), held below 0.9 and 0.25; fixed at
+    the initial 5 m they leave 1.90 and 0.301."""
     m = {name: system.metrics(runs[f"combined-{name}"])
          for name in ("unshaped", "ZV", "ZVD", "ZV-fixed", "ZVD-fixed")}
     unshaped = m["unshaped"]["residual_swing_rad"]
     assert unshaped > 0.05
+    assert math.degrees(unshaped) > 10, m
+    assert math.degrees(m["ZV"]["residual_swing_rad"]) < 0.9, m
+    assert math.degrees(m["ZVD"]["residual_swing_rad"]) < 0.25, m
     for name in ("ZV", "ZVD"):
-        assert unshaped >= 5 * m[name]["residual_swing_rad"], m
         assert m[name]["residual_swing_rad"] < 0.5 * m[f"{name}-fixed"]["residual_swing_rad"], m
     # Fixed at 5 m, the ZV shaper is off by the lengthening and leaves much more.
     assert m["ZV-fixed"]["residual_swing_rad"] > 2 * m["ZV"]["residual_swing_rad"]
