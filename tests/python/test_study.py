@@ -115,8 +115,8 @@ def test_fig15_linear_and_nonlinear_agree_on_small_swings(crane, out):
     assert v3["rel_diff"] < 0.05
 
 
-def test_threshold_sweep_follows_the_elliptic_pendulum(crane, out):
-    s = threshold.run(crane, out, reduced=True)
+def test_threshold_sweep_follows_the_elliptic_pendulum_and_parts_as_the_amplitude_cubed(crane, out):
+    s = threshold.run(crane, out, reduced=True, amplitudes=[2.0, 4.0, 6.0, 10.0, 20.0])
     outputs_exist(out, "threshold")
     rows = {r["A_deg"]: r for r in s["rows"]}
     for r in rows.values():
@@ -126,6 +126,14 @@ def test_threshold_sweep_follows_the_elliptic_pendulum(crane, out):
         assert r["ratio"] - 1 == pytest.approx(r["ratio_theory"] - 1, rel=0.05)
         # the linear period: 2 pi sqrt(r/g) lengthened by the frame's sway compliance
         assert r["T_lin"] == pytest.approx(r["T_linear_series"], rel=1e-4)
+    # No threshold: the difference is the phase drift of the lengthened period, 2 pi N A^2 / 16
+    # after N periods, times the amplitude A: max |theta_nl - theta_lin| grows as A^3 (relative
+    # to A, as A^2) while the drift is small. The log-log slope of the relative difference over
+    # 2 to 10 degrees must be 2.
+    small = [a for a in rows if a <= 10.0]
+    slope = np.polyfit(np.log(small), np.log([rows[a]["rel_diff"] for a in small]), 1)[0]
+    print(f"linear-nonlinear difference / A against A, 2 to 10 deg: slope {slope:.3f}")
+    assert slope == pytest.approx(2.0, abs=0.05), slope
     assert rows[6.0]["rel_diff"] < rows[20.0]["rel_diff"]
 
 

@@ -40,9 +40,9 @@ def mean_period(run):
     return float((tc[-1] - tc[0]) / (len(tc) - 1))
 
 
-def run(crane, out, reduced=False, stop=None):
+def run(crane, out, reduced=False, stop=None, amplitudes=None):
     stop = stop or (10.0 if reduced else STOP)
-    amps = [6.0, 20.0] if reduced else AMPLITUDES
+    amps = amplitudes or ([6.0, 20.0] if reduced else AMPLITUDES)
     rows, runs = [], []
     for a in amps:
         rn = crane.run(f"A={a:g} deg nonlinear", params(a, NONLINEAR), stop, tag=NAME)
