@@ -47,6 +47,8 @@ pub struct Report {
     pub min_margin_time: f64,
     /// E0 + W - E at the end: the energy damping took out (W the signed drive work) [J].
     pub dissipated: f64,
+    /// Smallest E0 + W - E over the run [J] (the dissipation so far).
+    pub min_dissipated: f64,
     /// Positive drive work over the run [J].
     pub positive_work: f64,
     /// Rising edges (episodes) of each flag and the steps it was raised.
@@ -345,6 +347,7 @@ pub fn run(
     let mut signal = Signal::new(seed, span);
     let mut report = Report {
         min_margin: f64::INFINITY,
+        min_dissipated: f64::INFINITY,
         min_tension: f64::INFINITY,
         ..Report::default()
     };
@@ -457,6 +460,16 @@ pub fn run(
                 "t = {t}: energy rise {rise} J above the drives' positive work {positive_work} J"
             ));
         }
+        // The tighter bound, by the signed work: what the drives put in less what the crane
+        // holds is what was dissipated so far, which never falls below zero (up to the
+        // trapezoid's error of the work over one step).
+        let dissipated_so_far = work - rise;
+        report.min_dissipated = report.min_dissipated.min(dissipated_so_far);
+        if dissipated_so_far < -1e-9 * positive_work.max(1.0) {
+            report.mismatches.push(format!(
+                "t = {t}: energy rise {rise} J above the drives' signed work {work} J"
+            ));
+        }
         report.max_swing = report.max_swing.max(o.payload_theta_x.abs());
         report.min_tension = report.min_tension.min(o.cable_tension);
         report.max_tension = report.max_tension.max(o.cable_tension);
@@ -527,13 +540,15 @@ impl Report {
         );
         println!(
             "energy               max rise {:.1} J over E(0); positive drive work then {:.1} J; \
-             smallest margin {:.2} J (t = {} s); drive work {:.1} J in all; dissipated {:.1} J",
+             smallest margin {:.2} J (t = {} s); drive work {:.1} J in all; dissipated {:.1} J \
+             (smallest on the way {:.3e} J)",
             self.max_energy_rise,
             self.bound_at_max,
             self.min_margin,
             self.min_margin_time,
             self.positive_work,
-            self.dissipated
+            self.dissipated,
+            self.min_dissipated
         );
         println!(
             "swing, tension       max |thetaX| {:.4} rad; tension {:.1} .. {:.1} N",
