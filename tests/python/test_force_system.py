@@ -60,13 +60,27 @@ def test_under_libcosim_the_trolley_moves_its_12_m_and_the_hoist_and_gantry_hold
     assert np.nanmax(np.abs(run["train.trolley.motorTorque"][1:])) < 0.9 * peak
 
 
-def test_the_energy_drawn_pays_the_cranes_work_and_the_drive_trains_losses(libcosim_run):
-    _, run = libcosim_run
+def test_the_energy_drawn_pays_the_cranes_work_and_the_drive_trains_losses(libcosim_run, fmu_dir):
+    h, run = libcosim_run
     work = run["crane.trolley.work"][-1] + run["crane.gantry.work"][-1] + run["crane.hoist.work"][-1]
     drawn, regenerated = run["train.energy.drawn"][-1], run["train.energy.regenerated"][-1]
     print(f"drawn {drawn:.1f} J, regenerated {regenerated:.1f} J, crane work {work:.1f} J")
     assert drawn > 0.0 and regenerated > 0.0
     assert drawn - regenerated > work, "the drive trains lose energy both ways"
+    # Each axis' crane work, split by the test into what the motor gave (work rising) and got
+    # back (falling), over the gearbox's efficiencies: the energy drawn and regenerated.
+    # Measured: within 1.1 % and 1.9 % at 10 ms, 0.1 % at 1 ms (the coupling's delay, first
+    # order in h, and the efficiency's blend to 1 near standstill): held to 3 % and 0.5 %.
+    start = duty.drive_train_start(fmu_dir)
+    expected_drawn = expected_regenerated = 0.0
+    for axis in ("trolley", "gantry", "hoist"):
+        steps = np.diff(run[f"crane.{axis}.work"][1:])
+        expected_drawn += steps[steps > 0].sum() / start[f"{axis}.efficiencyMotoring"]
+        expected_regenerated += -steps[steps < 0].sum() * start[f"{axis}.efficiencyRegenerating"]
+    print(f"from the crane's work: drawn {expected_drawn:.1f} J, regenerated {expected_regenerated:.1f} J")
+    rel = 0.03 if h == 0.01 else 0.005
+    assert drawn == pytest.approx(expected_drawn, rel=rel)
+    assert regenerated == pytest.approx(expected_regenerated, rel=rel)
 
 
 def test_the_fmpy_master_reads_the_same_file_and_runs_the_same_system(fmu_dir, libcosim_run):
