@@ -7,7 +7,8 @@
 //! and, beside it, `target/fmu/CraneDriveController.fmu` (the drive controller) and
 //! `target/fmu/CraneDriveTrain.fmu` (the drive trains), same layout. Only the crane's path is
 //! printed on stdout (scripts rely on it); the others go to stderr.
-//! `--platforms linux64,win64` builds only those (a developer's quicker build);
+//! `--platforms linux64,win64` (or `GANTRY_CRANE_PLATFORMS=...`) builds only those (a
+//! developer's quicker build, the test suite's first tier);
 //! `--binary GantryCrane:win64=FILE` (or darwin64, linux64; CraneDriveController and
 //! CraneDriveTrain too) puts a binary built elsewhere (say by MSVC) in place of the one built
 //! here, checked first; `--out DIR` writes the archives there instead.
@@ -104,6 +105,14 @@ struct Extra {
     file: PathBuf,
 }
 
+/// The platforms to build when neither this nor `--platforms` says: all (the test suite's
+/// first tier sets linux64, scripts/test).
+const PLATFORMS_ENV: &str = "GANTRY_CRANE_PLATFORMS";
+
+fn parse_platforms(list: &str) -> Result<Vec<&'static Platform>, String> {
+    list.split(',').map(platforms::platform).collect()
+}
+
 /// The command line: `--binary IDENTIFIER:PLATFORM=FILE` (repeated), `--out DIR` (instead of
 /// target/fmu), `--platforms LIST` (comma-separated folders; all of them unless given).
 struct Options {
@@ -115,7 +124,12 @@ struct Options {
 fn options(args: impl Iterator<Item = String>) -> Result<Options, String> {
     let mut extra = Vec::new();
     let mut out = None;
-    let mut platforms: Vec<&Platform> = platforms::PLATFORMS.iter().collect();
+    // $GANTRY_CRANE_PLATFORMS, else all; --platforms overrides both.
+    let mut platforms: Vec<&Platform> = match std::env::var(PLATFORMS_ENV) {
+        Ok(list) if !list.is_empty() => parse_platforms(&list)
+            .map_err(|e| format!("{PLATFORMS_ENV}={list}: {e}"))?,
+        _ => platforms::PLATFORMS.iter().collect(),
+    };
     let mut args = args.peekable();
     while let Some(arg) = args.next() {
         if arg == "--out" {

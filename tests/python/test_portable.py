@@ -10,6 +10,7 @@ Reads each archive's binaries as a user's importer would find them and checks:
   only libSystem, named @rpath/<modelIdentifier>.dylib, the arm64 slice signed (Apple Silicon
   maps no unsigned code).
 - every binary: exactly the 34 fmi2 functions exported, at most 1 MiB compressed.
+The win64 and darwin64 checks are in the deep tier, which builds those binaries.
 PE and Mach-O are read with LIEF, not with the `object` crate that packaging checks them with,
 so neither check rests on the other's reader.
 """
@@ -302,6 +303,8 @@ def test_each_fmu_is_within_its_size_budget(fmu):
             f"{path.name} is {size} bytes, over its budget of {BUDGET[identifier]}"
 
 
+# The win64 and darwin64 binaries are built in the deep tier (scripts/test builds linux64 only).
+@pytest.mark.deep
 def test_every_archive_holds_binaries_for_linux_windows_and_macos(fmu):
     for path, identifier in archives(fmu):
         assert archive_problems(path, identifier) == []
@@ -315,6 +318,7 @@ def rewritten(path, out, replace):
     return out
 
 
+@pytest.mark.deep
 def test_the_checker_refuses_wrong_binaries(fmu, tmp_path):
     """The checks can fail: each wrong archive a release could plausibly hold is refused,
     naming what is wrong."""
