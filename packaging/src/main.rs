@@ -126,8 +126,9 @@ fn options(args: impl Iterator<Item = String>) -> Result<Options, String> {
     let mut out = None;
     // $GANTRY_CRANE_PLATFORMS, else all; --platforms overrides both.
     let mut platforms: Vec<&Platform> = match std::env::var(PLATFORMS_ENV) {
-        Ok(list) if !list.is_empty() => parse_platforms(&list)
-            .map_err(|e| format!("{PLATFORMS_ENV}={list}: {e}"))?,
+        Ok(list) if !list.is_empty() => {
+            parse_platforms(&list).map_err(|e| format!("{PLATFORMS_ENV}={list}: {e}"))?
+        }
         _ => platforms::PLATFORMS.iter().collect(),
     };
     let mut args = args.peekable();
