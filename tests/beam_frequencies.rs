@@ -34,8 +34,10 @@ fn euler_bernoulli(beta_l: [f64; 3]) -> Vec<f64> {
 
 const PI: f64 = std::f64::consts::PI;
 const SIMPLY_SUPPORTED: [f64; 3] = [PI, 2.0 * PI, 3.0 * PI];
-const CLAMPED_CLAMPED: [f64; 3] = [4.730041, 7.853205, 10.995608];
-const CANTILEVER: [f64; 3] = [1.875104, 4.694091, 7.854757];
+// Roots of cos(bL) cosh(bL) = 1 and cos(bL) cosh(bL) = -1 to 11 digits (Blevins' table
+// rounds them to 7, which alone moves the cantilever's first frequency by 7.5e-8).
+const CLAMPED_CLAMPED: [f64; 3] = [4.730_040_744_9, 7.853_204_624_1, 10.995_607_838_0];
+const CANTILEVER: [f64; 3] = [1.875_104_068_7, 4.694_091_132_97, 7.854_757_438_2];
 
 fn relative_errors(supports: BeamSupports, beta_l: [f64; 3], elements: usize) -> Vec<f64> {
     let exact = euler_bernoulli(beta_l);
@@ -46,15 +48,36 @@ fn relative_errors(supports: BeamSupports, beta_l: [f64; 3], elements: usize) ->
         .collect()
 }
 
+/// The leading term of the discretisation error of cubic Hermite elements with consistent mass:
+/// omega_h / omega - 1 = (beta_n h)^4 / 1440 (Strang & Fix, §6.3: the eigenvalue error is
+/// (beta_n h)^4 / 720), the same for every support condition once h is small.
+fn leading_error(beta_l: f64, elements: usize) -> f64 {
+    (beta_l / elements as f64).powi(4) / 1440.0
+}
+
 fn check_case(supports: BeamSupports, beta_l: [f64; 3]) {
     let errors = relative_errors(supports, beta_l, 20);
     println!("{supports:?}, 20 elements: relative errors {errors:?}");
     for (n, e) in errors.iter().enumerate() {
-        assert!(e.abs() < 1e-4, "{supports:?} mode {}: error {e}", n + 1);
-        // The consistent mass matrix bounds the frequencies from above (Rayleigh–Ritz).
-        // The tabulated beta_n L are rounded to 7 digits, so allow that much below.
+        let expected = leading_error(beta_l[n], 20);
+        // The next term is O((beta h)^6): a fraction of order (beta h)^2 of the leading one.
+        // Measured: 0.04 % (cantilever, mode 1) to 0.9 % (mode 3) below it, 0.016 (clamped)
+        // to 0.083 (cantilever, mode 2) of (beta h)^2; allowed 0.15 (beta h)^2.
+        let beta_h = beta_l[n] / 20.0;
+        let deviation = e / expected - 1.0;
+        println!(
+            "  mode {}: {e:.3e} = leading term x (1 {deviation:+.4}), {:.3} (beta h)^2",
+            n + 1,
+            deviation / beta_h.powi(2)
+        );
         assert!(
-            *e > -2e-7,
+            deviation.abs() < 0.15 * beta_h.powi(2),
+            "{supports:?} mode {}: error {e:.3e}, leading term {expected:.3e}",
+            n + 1
+        );
+        // The consistent mass bounds the frequencies from above (Rayleigh–Ritz).
+        assert!(
+            *e > 0.0,
             "{supports:?} mode {}: below the exact value, {e}",
             n + 1
         );
@@ -62,17 +85,17 @@ fn check_case(supports: BeamSupports, beta_l: [f64; 3]) {
 }
 
 #[test]
-fn simply_supported_beam_frequencies_within_0_01_percent() {
+fn simply_supported_frequency_errors_are_the_leading_discretisation_term() {
     check_case(BeamSupports::SimplySupported, SIMPLY_SUPPORTED);
 }
 
 #[test]
-fn clamped_clamped_beam_frequencies_within_0_01_percent() {
+fn clamped_clamped_frequency_errors_are_the_leading_discretisation_term() {
     check_case(BeamSupports::ClampedClamped, CLAMPED_CLAMPED);
 }
 
 #[test]
-fn cantilever_frequencies_within_0_01_percent() {
+fn cantilever_frequency_errors_are_the_leading_discretisation_term() {
     check_case(BeamSupports::Cantilever, CANTILEVER);
 }
 

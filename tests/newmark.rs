@@ -55,7 +55,8 @@ fn undamped_free_vibration_conserves_energy_over_10000_steps() {
         drift = drift.max((state.mechanical_energy(&matrices) - e0).abs() / e0);
     }
     println!("largest relative energy drift over 10 000 steps: {drift:.2e}");
-    assert!(drift < 1e-9);
+    // Measured 1.1e-10: round-off accumulated over 10 000 steps; three times that allowed.
+    assert!(drift < 3e-10);
     assert_eq!(
         newmark.factorisation_count(),
         1,
@@ -152,11 +153,11 @@ fn damped_oscillator_converges_at_second_order_for_every_spectral_radius() {
             println!("rhoInf {rho_inf}: {what} orders {orders:?}");
             let last = *orders.last().unwrap();
             assert!(
-                (last - 2.0).abs() < 0.1,
+                (last - 2.0).abs() < 0.01, // measured within 1.5e-3 (rhoInf 0)
                 "rhoInf {rho_inf} {what}: {orders:?}"
             );
             assert!(
-                orders.iter().all(|&p| p > 1.8),
+                orders.iter().all(|&p| p > 1.95), // measured 1.971 and up
                 "rhoInf {rho_inf} {what}: {orders:?}"
             );
         }
@@ -202,7 +203,9 @@ fn an_unresolved_mode_decays_by_rho_inf_per_step() {
         println!(
             "rhoInf {rho_inf}: amplitude ratio per step {per_step:.4}, {sign_changes} sign changes"
         );
-        assert!((per_step - rho_inf).abs() < 0.01, "{per_step}");
+        // Measured 0.0039 above rho_inf at most: the double root gives n rho^n, whose n adds
+        // to the fitted ratio.
+        assert!((per_step - rho_inf).abs() < 0.005, "{per_step}");
         // Period 2, but for where the n^2 factor's polynomial itself changes sign.
         assert!(
             sign_changes >= 298,
@@ -254,7 +257,8 @@ fn a_picosecond_step_is_as_exact_as_an_equilibrium_solve() {
             newmark.equilibrate_acceleration(&mut equilibrium, &jumped, None);
             let residual =
                 max_difference(&state.q_dd, &equilibrium.q_dd) / scale(&equilibrium.q_dd);
-            assert!(residual < 1e-9, "h = {h:e}: {residual:e}");
+            // Measured 2e-12 to 4e-12: round-off of the 414-DOF residual.
+            assert!(residual < 2e-11, "h = {h:e}: {residual:e}");
             // q and q_d move by h q_d and h q_dd: continuous in h.
             let dq = max_difference(&state.q, &before.q);
             assert!(
@@ -383,7 +387,8 @@ fn woodbury_point_inertia_equals_the_mass_assembled_into_m() {
     let scale = b.q.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     let diff = max_difference(&a.q, &b.q);
     println!("after 200 steps: largest difference {diff:.2e} of {scale:.2e}");
-    assert!(diff < 1e-10 * scale);
+    // Measured 2.2e-11 of the peak: the two factorisations round differently.
+    assert!(diff < 5e-11 * scale);
     assert_eq!(
         with_point.factorisation_count(),
         2,

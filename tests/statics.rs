@@ -35,25 +35,32 @@ fn cantilever_tip_deflection_is_pl3_over_3ei_and_twist_tl_over_gj() {
 
     let (e, s) = (Material::STEEL.youngs_modulus, Section::IPE_300);
     let g = Material::STEEL.shear_modulus();
-    // Cubic Hermite elements are exact for a tip-loaded cantilever.
+    // Cubic Hermite elements are exact for a tip-loaded cantilever: what remains is the
+    // round-off of the solve (measured 1e-11 in bending, 1e-14 in torsion), allowed 5e-11.
     let w = nodal_value(&frame, &sol.q, tip, Dof::Uz);
     let v = nodal_value(&frame, &sol.q, tip, Dof::Uy);
     let phi = nodal_value(&frame, &sol.q, tip, Dof::RotX);
+    println!(
+        "tip w, v, twist: relative errors {:.1e} {:.1e} {:.1e}",
+        rel(w, -p * l.powi(3) / (3.0 * e * s.inertia_in_plane)),
+        rel(v, p * l.powi(3) / (3.0 * e * s.inertia_out_of_plane)),
+        rel(phi, t * l / (g * s.torsion_constant))
+    );
     assert!(
-        rel(w, -p * l.powi(3) / (3.0 * e * s.inertia_in_plane)) < 1e-9,
+        rel(w, -p * l.powi(3) / (3.0 * e * s.inertia_in_plane)) < 5e-11,
         "w = {w}"
     );
     assert!(
-        rel(v, p * l.powi(3) / (3.0 * e * s.inertia_out_of_plane)) < 1e-9,
+        rel(v, p * l.powi(3) / (3.0 * e * s.inertia_out_of_plane)) < 5e-11,
         "v = {v}"
     );
     assert!(
-        rel(phi, t * l / (g * s.torsion_constant)) < 1e-9,
+        rel(phi, t * l / (g * s.torsion_constant)) < 5e-11,
         "twist = {phi}"
     );
     // Tip slope P L^2 / (2 E I), dw/dx = -theta_Y.
     let slope = -nodal_value(&frame, &sol.q, tip, Dof::RotY);
-    assert!(rel(slope, -p * l * l / (2.0 * e * s.inertia_in_plane)) < 1e-9);
+    assert!(rel(slope, -p * l * l / (2.0 * e * s.inertia_in_plane)) < 5e-11);
     // The support carries the load: R_Z = +P, R_Y = -P, and the fixed-end moment.
     let r = matrices.supports.resultant_force(&sol.reactions);
     assert!(
@@ -71,9 +78,14 @@ struct Portal {
 }
 
 fn portal(axial_stiffening: f64) -> Portal {
+    portal_with(axial_stiffening, axial_stiffening)
+}
+
+/// The default portal with the top beam's and the legs' EA multiplied by the factors.
+fn portal_with(beam_axial_stiffening: f64, legs_axial_stiffening: f64) -> Portal {
     let mut params = PortalParameters::default();
-    params.top_beam.area *= axial_stiffening;
-    params.legs.area *= axial_stiffening;
+    params.top_beam.area *= beam_axial_stiffening;
+    params.legs.area *= legs_axial_stiffening;
     let portal = params.build().unwrap();
     let matrices = StructuralMatrices::assemble(&portal.frame);
     let line = BeamLine::new(&portal.frame, &portal.top_beam).unwrap();
@@ -93,10 +105,12 @@ fn stiffness_ratio() -> f64 {
     (p.legs.inertia_in_plane / p.height) / (p.top_beam.inertia_in_plane / p.span)
 }
 
-#[test]
-fn portal_midspan_deflection_matches_the_closed_form_with_column_shortening() {
-    // delta = P L^3 / (96 E I_b) (2 + k) / (1 + 2 k) + P H / (2 E A_c).
-    let pf = portal(1.0);
+/// The mid-span deflection under a point load P and its closed form
+/// delta = P L^3 / (96 E I_b) (2 + k) / (1 + 2 k) + P H / (2 E A_c), with the top beam's EA
+/// multiplied by `beam_axial_stiffening`.
+/// Returns the portal, the load vector, the displacements, the deflection and the closed form.
+fn midspan_deflection(beam_axial_stiffening: f64) -> (Portal, Vec<f64>, Vec<f64>, f64, f64) {
+    let pf = portal_with(beam_axial_stiffening, 1.0);
     let p = 10_000.0;
     let d = PortalParameters::default();
     let e = d.material.youngs_modulus;
@@ -110,11 +124,23 @@ fn portal_midspan_deflection_matches_the_closed_form_with_column_shortening() {
     let sol = solve_static(&pf.matrices, &load).unwrap();
     let w = -nodal_value(&pf.frame, &sol.q, pf.midspan, Dof::Uz);
     println!(
-        "mid-span deflection {w:.6e}, closed form {:.6e} (shortening {:.2e})",
+        "top beam EA x {beam_axial_stiffening}: mid-span deflection {w:.6e}, closed form {:.6e} \
+         (shortening {shortening:.2e}), relative {:.2e}",
         bending + shortening,
-        shortening
+        rel(w, bending + shortening)
     );
-    assert!(rel(w, bending + shortening) < 1e-3);
+    (pf, load, sol.q, w, bending + shortening)
+}
+
+#[test]
+fn portal_midspan_deflection_matches_the_closed_form_with_column_shortening() {
+    let (pf, load, q, w, closed) = midspan_deflection(1.0);
+    // Measured 2.6e-4: the closed form neglects the top beam's axial strain under the frame's
+    // thrust; with that beam axially near-rigid it agrees to round-off (below).
+    assert!(rel(w, closed) < 1e-3);
+    let (_, _, _, w_rigid, closed_rigid) = midspan_deflection(1e3);
+    assert!(rel(w_rigid, closed_rigid) < 1e-6);
+    let (p, d) = (10_000.0, PortalParameters::default());
 
     // The same load applied through the contact shape functions at s = L/2 is the nodal load.
     let cp = pf.line.contact_point(d.span / 2.0, Travel::Forward);
@@ -126,9 +152,12 @@ fn portal_midspan_deflection_matches_the_closed_form_with_column_shortening() {
         .zip(&load)
         .all(|(a, b)| (a - b).abs() < 1e-9 * p));
     // and the contact interpolation reads the same deflection.
-    assert!(rel(-cp.shape.interpolate(&sol.q)[2], w) < 1e-12);
+    assert!(rel(-cp.shape.interpolate(&q)[2], w) < 1e-12);
 
-    let r = pf.matrices.supports.resultant_force(&sol.reactions);
+    let r = pf
+        .matrices
+        .supports
+        .resultant_force(&solve_static(&pf.matrices, &load).unwrap().reactions);
     assert!(rel(r[2], p) < 1e-10, "{r:?}");
 }
 
@@ -167,10 +196,11 @@ fn portal_sway_matches_the_closed_form_and_axial_strain_explains_the_rest() {
         rel(fe100, closed100)
     );
     assert!(
-        (ratio - 100.0).abs() < 2.0,
+        (ratio - 100.0).abs() < 0.3, // measured 99.94: the O(1/EA^2) remainder
         "discrepancy is not axial: ratio {ratio}"
     );
-    // ... and an axially near-rigid frame, as the formula assumes, agrees to better than 1e-5.
+    // ... and an axially near-rigid frame, as the formula assumes, agrees to better than 1e-6
+    // (measured 6.2e-7, the round-off floor: 2.1e-7 before faer summed in another order).
     // EA x 1e5 is used, not 1e6: at 1e6 the agreement stops at 1.2e-5, the round-off floor of
     // the solve (eps x cond(K), with cond(K) ~ 1e13 once EA/l is 1e6 x the bending stiffness).
     let (fe, closed) = sway(1e5);
