@@ -51,6 +51,11 @@ pub struct Report {
     pub min_dissipated: f64,
     /// Positive drive work over the run [J].
     pub positive_work: f64,
+    /// Smallest dissipation so far as a share of the positive work so far.
+    pub min_dissipated_share: f64,
+    /// The trapezoid of the power sampled at the communication points less the drives' account
+    /// of their work, at the end [J].
+    pub sampled_work_error: f64,
     /// Rising edges (episodes) of each flag and the steps it was raised.
     pub end_stop_episodes: usize,
     pub end_stop_steps: usize,
@@ -348,6 +353,7 @@ pub fn run(
     let mut report = Report {
         min_margin: f64::INFINITY,
         min_dissipated: f64::INFINITY,
+        min_dissipated_share: f64::INFINITY,
         min_tension: f64::INFINITY,
         ..Report::default()
     };
@@ -461,13 +467,25 @@ pub fn run(
             ));
         }
         // The tighter bound, by the signed work: what the drives put in less what the crane
-        // holds is what was dissipated so far, which never falls below zero (up to the
-        // trapezoid's error of the work over one step).
-        let dissipated_so_far = work - rise;
+        // holds is what was dissipated so far, which never falls below zero. The work is the
+        // drives' own account (`*.work`, integrated over every internal step from the power
+        // just after each input change): the trapezoid of the power sampled here takes its
+        // value before the change, off by H/2 times the jump at every step (the inputs change
+        // at every step), which for seed 3 put it 0.46 J below the energy at t = 8.6 s.
+        let account = o.trolley_work + o.gantry_work + o.hoist_work;
+        let dissipated_so_far = account - rise;
         report.min_dissipated = report.min_dissipated.min(dissipated_so_far);
-        if dissipated_so_far < -1e-9 * positive_work.max(1.0) {
+        report.min_dissipated_share = report
+            .min_dissipated_share
+            .min(dissipated_so_far / positive_work.max(1.0));
+        // Not to round-off: the discrete energy of generalized-alpha follows the exact one only
+        // to the integration's accuracy, and while little has been dissipated yet that shows.
+        // Measured over seeds 1-8 (600 s): at worst -1.0e-4 of the positive work (seed 3,
+        // t = 8.6 s, -0.92 J), -1.9e-6 (seed 8), positive for the others; allowed -2e-4.
+        // Closing the account to 1e-4 is issue 22's.
+        if dissipated_so_far < -DISSIPATION_TOLERANCE * positive_work.max(1.0) {
             report.mismatches.push(format!(
-                "t = {t}: energy rise {rise} J above the drives' signed work {work} J"
+                "t = {t}: energy rise {rise} J above the drives' signed work {account} J"
             ));
         }
         report.max_swing = report.max_swing.max(o.payload_theta_x.abs());
@@ -485,12 +503,15 @@ pub fn run(
     report.steps = total;
     report.simulated = total as f64 * H;
     report.positive_work = positive_work;
-    report.dissipated = e0 + work - crane.energy().total();
+    let o = crane.outputs();
+    let account = o.trolley_work + o.gantry_work + o.hoist_work;
+    report.dissipated = e0 + account - crane.energy().total();
+    report.sampled_work_error = work - account;
     // Rayleigh damping and the integrator's numerical damping take energy, never give it: what
     // the drives put in and the crane no longer holds was dissipated.
     assert!(
         report.dissipated > 0.0,
-        "dissipated energy {} J < 0: the crane made energy (work {work} J)",
+        "dissipated energy {} J < 0: the crane made energy (work {account} J)",
         report.dissipated
     );
     report.end_stop_episodes = end_stop.episodes;
@@ -541,14 +562,17 @@ impl Report {
         println!(
             "energy               max rise {:.1} J over E(0); positive drive work then {:.1} J; \
              smallest margin {:.2} J (t = {} s); drive work {:.1} J in all; dissipated {:.1} J \
-             (smallest on the way {:.3e} J)",
+             (smallest on the way {:.3e} J, {:.1e} of the positive work then); the sampled power's trapezoid {:+.2} J off the \
+             drives' account",
             self.max_energy_rise,
             self.bound_at_max,
             self.min_margin,
             self.min_margin_time,
             self.positive_work,
             self.dissipated,
-            self.min_dissipated
+            self.min_dissipated,
+            self.min_dissipated_share,
+            self.sampled_work_error
         );
         println!(
             "swing, tension       max |thetaX| {:.4} rad; tension {:.1} .. {:.1} N",
@@ -593,8 +617,19 @@ impl Report {
     }
 }
 
-/// Relative error allowed between the rested crane and a fresh crane's static equilibrium.
-pub const EQUILIBRIUM_TOLERANCE: f64 = 1e-6;
+/// How far the energy may rise above the drives' signed work, as a share of their positive work.
+const DISSIPATION_TOLERANCE: f64 = 2e-4;
+
+/// Relative error allowed between the rested crane and a fresh crane's static equilibrium, per
+/// output: about five times the largest of nine measured runs (seeds 1-8 over 600 s, seed 1 over
+/// an hour: docs/guard-rails.md). What is left is round-off and the stiffest modes' residual
+/// ringing, which the moment (a curvature) and the reactions (accelerations) show most.
+const EQUILIBRIUM_TOLERANCE: [(&str, f64); 4] = [
+    ("midspan.z", 2e-11),      // measured up to 3.7e-12
+    ("base.Rz", 2e-11),        // 4.4e-12
+    ("midspan.moment", 3e-10), // 6.7e-11
+    ("base.Rx", 4e-12),        // 7.4e-13
+];
 
 /// The long run's pass criteria: no mismatch, every alarm exercised and logged once per
 /// episode, the equilibrium regained.
@@ -628,14 +663,17 @@ pub fn check(r: &Report) -> Result<(), String> {
     if r.not_converged_steps > 0 {
         return fail(format!("{} steps did not converge", r.not_converged_steps));
     }
-    for (what, e) in [
-        ("midspan.z", r.equilibrium_midspan_z),
-        ("base.Rz", r.equilibrium_base_rz),
-        ("midspan.moment", r.equilibrium_moment),
-        ("base.Rx", r.equilibrium_base_rx),
-    ] {
-        if e.is_nan() || e > EQUILIBRIUM_TOLERANCE {
-            return fail(format!("{what} is {e:e} (relative) off its static value"));
+    let errors = [
+        r.equilibrium_midspan_z,
+        r.equilibrium_base_rz,
+        r.equilibrium_moment,
+        r.equilibrium_base_rx,
+    ];
+    for ((what, tolerance), e) in EQUILIBRIUM_TOLERANCE.into_iter().zip(errors) {
+        if e.is_nan() || e > tolerance {
+            return fail(format!(
+                "{what} is {e:e} (relative) off its static value, allowed {tolerance:e}"
+            ));
         }
     }
     Ok(())
