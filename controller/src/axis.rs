@@ -370,7 +370,8 @@ mod tests {
         let p = axis(50.0); // m amax = 100 N would be needed
         let run = rigid_mass(&p, &[(1.0, 0.0)], 8.0);
         let max_force = run.iter().map(|r| r.3.abs()).fold(0.0, f64::max);
-        assert!(max_force <= 50.0 + 1e-9, "{max_force}");
+        // The limit is reached, and held to: the force peaks at it, not below.
+        assert!((max_force - 50.0).abs() < 1e-9, "{max_force}");
         // After the lag has settled the mass accelerates at F_max / m = 0.25 m/s^2.
         let at = |t: f64| run[(t / 1e-3).round() as usize - 1];
         let a = (at(3.0).2 - at(2.0).2) / 1.0;

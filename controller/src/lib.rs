@@ -624,7 +624,8 @@ mod tests {
         c.parameters.hoist.force_max = 4024.0;
         let run = hoist_rig(&mut c, 30.0);
         let max_force = run.iter().map(|r| r.4).fold(0.0, f64::max);
-        assert!(max_force <= 4024.0 + 1e-9, "{max_force}");
+        // The limit is reached, and held to: the force peaks at it, not below.
+        assert!((max_force - 4024.0).abs() < 1e-9, "{max_force}");
         let (a, b) = (150, 190); // t = 1.5 .. 1.9 s: limited, past the lag's rise
         assert!(run[a..b].iter().all(|r| r.5));
         let accel = (run[b].2 - run[a].2) / (run[b].0 - run[a].0);

@@ -418,7 +418,7 @@ fn a_step_splits_into_internal_steps_and_integrates_held_inputs_exactly() {
 
 proptest! {
     #[test]
-    fn the_torque_never_leaves_the_envelope(
+    fn the_torque_is_the_demand_cut_to_the_envelope(
         demand in -100.0..100.0f64,
         speed in -6.0..6.0f64,
         derated: bool,
@@ -427,11 +427,20 @@ proptest! {
         let op = p.operate(&at(demand, speed), derated, &BrakeState::default());
         let t_lim = if derated { p.rated_torque } else { p.peak_torque };
         let w = op.motor_speed.abs();
-        prop_assert!(op.torque.abs() <= op.limit && op.limit <= t_lim);
-        prop_assert!(op.limit * w <= t_lim * p.base_speed * (1.0 + 1e-12) || w <= p.base_speed);
-        if w > p.max_speed && op.torque * op.motor_speed > 0.0 {
-            prop_assert!(false, "motoring past max speed");
-        }
+        // The envelope as the data sheet states it: constant torque to base speed, constant
+        // power above, nothing that pushes further past max speed; the torque is the demand
+        // where the envelope allows it and the envelope's value where it does not.
+        let motoring = demand * op.motor_speed > 0.0;
+        let envelope = if w > p.max_speed && motoring {
+            0.0
+        } else if w <= p.base_speed {
+            t_lim
+        } else {
+            t_lim * p.base_speed / w
+        };
+        let expected = demand.signum() * demand.abs().min(envelope);
+        prop_assert!((op.torque - expected).abs() <= 1e-12 * t_lim, "{} vs {expected}", op.torque);
+        prop_assert!((op.limit - envelope).abs() <= 1e-12 * t_lim);
         prop_assert_eq!(op.limited, demand.abs() > op.limit);
         // Losses both ways: motoring P_mech = η_m P_el <= P_el, regenerating
         // P_el = η_r P_mech >= P_mech (both negative).
