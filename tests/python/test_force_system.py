@@ -44,14 +44,19 @@ def test_under_libcosim_the_trolley_moves_its_12_m_and_the_hoist_and_gantry_hold
     print(f"h = {h}: s = {s[-1]:.4f} m, v = {v[-1]:.1e} m/s, cable {run['crane.hoist.length'][-1]:.4f} m, "
           f"gantry {np.nanmax(np.abs(run['crane.gantry.y'])):.1e} m, "
           f"swing after 20 s {np.nanmax(np.abs(run['crane.payload.thetaX'][run['time'] > 20])):.4f} rad")
-    assert abs(s[-1] - (START + DISTANCE)) < 0.02 and abs(v[-1]) < 0.01
+    print(f"  max cable error {np.nanmax(np.abs(run['crane.hoist.length'][1:] - LENGTH)):.1e} m, hoist force "
+          f"range after 5 s {np.ptp(run['crane.hoist.forceIn'][run['time'] > 5.0]):.1f} N, v {v[-1]:.1e} m/s")
+    # measured (10 ms / 1 ms): 0.2 / 2.3 mm short, creeping at 2.3e-3 / 1.7e-3 m/s (the speed
+    # loop, kpos = 0); 2x
+    assert abs(s[-1] - (START + DISTANCE)) < 5e-3 and abs(v[-1]) < 5e-3
     assert np.nanmax(s) < START + DISTANCE + 0.05, "no overshoot past the target"
     # The hoist holds the payload's weight; the drive train's efficiency blends near
     # standstill, so its force does not flip with the sign of a creeping speed.
     assert np.nanmax(np.abs(run["crane.hoist.length"][1:] - LENGTH)) < 0.01
     force = run["crane.hoist.forceIn"][run["time"] > 5.0]
-    assert force.max() - force.min() < 100.0
-    assert np.nanmax(np.abs(run["crane.gantry.y"][1:])) < 1e-3
+    assert force.max() - force.min() < 40.0  # measured 12.9 / 11.3 N (the swing's pull); 3x
+    # measured 4.3 / 0.16 mm for the cable (above, 2.3x at 10 ms), 0 for the held gantry
+    assert np.nanmax(np.abs(run["crane.gantry.y"][1:])) < 1e-6
     # The ZV shaper leaves a small residual swing, no growing oscillation.
     late = run["time"] > 20.0
     assert np.nanmax(np.abs(run["crane.payload.thetaX"][late])) < 0.03
