@@ -130,17 +130,31 @@ def test_libcosim_and_the_fmpy_master_step_the_same_system_identically(runs, fmu
 
 def test_the_coupling_error_is_first_order_in_the_communication_step(runs, fmu_dir):
     """Jacobi and Gauss-Seidel differ by one communication step of delay on the drives'
-    inputs: their difference is O(h), and small against the signals at h = 0.01 s."""
+    inputs: their difference is O(h), about h times the signal's largest rate (a time shift
+    of one step), and small against the signals at h = 0.01 s."""
     ov = {("drives", "shaper.type"): ("Integer", 1)}
     diffs = []
     for h, cosim in ((0.01, runs["ZV"]), (0.005, runs["ZV-h0.005"])):
         gs = system.run_fmpy(step=h, overrides=ov, fmu_dir=fmu_dir, algorithm="gauss-seidel")
         diffs.append({k: np.nanmax(np.abs(cosim[k][1:] - gs[k][1:]))
                       for k in ("crane.trolley.s", "crane.payload.thetaX")})
+    zv = runs["ZV"]
+    t = zv["time"][1:]
+    rates = {"crane.trolley.s": np.nanmax(np.abs(zv["crane.trolley.v"])),
+             "crane.payload.thetaX": np.nanmax(np.abs(np.gradient(zv["crane.payload.thetaX"][1:], t)))}
+    peak = np.nanmax(np.abs(zv["crane.payload.thetaX"]))
     for k in diffs[0]:
         ratio = diffs[1][k] / diffs[0][k]
-        assert 0.4 < ratio < 0.6, (k, diffs)
-    peak = np.nanmax(np.abs(runs["ZV"]["crane.payload.thetaX"]))
+        delay = diffs[0][k] / (0.01 * rates[k])
+        print(f"{k}: Jacobi - Gauss-Seidel {diffs[0][k]:.4g} at 10 ms, 5 ms / 10 ms {ratio:.5f}, "
+              f"/ (h max rate) {delay:.3f}")
+        # First order: measured 0.4996 (s) and 0.4997 (theta); 2e-3 is 5x the O(h) remainder.
+        assert abs(ratio - 0.5) < 2e-3, (k, diffs)
+        # One step of delay shifts a signal by h times its rate at most; the closed loop's
+        # response to the shift adds to it: measured 1.04 (s) and 1.14 (theta).
+        assert 0.8 < delay < 1.5, (k, delay)
+    print(f"theta_X difference / peak swing {diffs[0]['crane.payload.thetaX'] / peak:.4f}")
+    # Measured 0.86 % of the peak swing (4.7e-4 of 0.0547 rad) and 1.05 cm: about 2x.
     assert diffs[0]["crane.payload.thetaX"] < 0.02 * peak
     assert diffs[0]["crane.trolley.s"] < 0.02  # m, on a 12 m move
 
@@ -148,7 +162,10 @@ def test_the_coupling_error_is_first_order_in_the_communication_step(runs, fmu_d
 def test_zv_and_zvd_cut_the_residual_swing_30_and_700_fold_for_half_and_one_period_more(runs):
     m = {name: system.metrics(runs[name]) for name in ("unshaped", "ZV", "ZVD")}
     for name in m:
-        assert abs(m[name]["final_position_m"] - 13.0) < 0.1, (name, m[name])
+        # At 30 s, measured 3.2 cm short unshaped (the 13 degree swing's pull on the trolley's
+        # speed loop), 0.7 mm (ZV) and 0.05 mm (ZVD) shaped: about 3x.
+        tolerance = 0.1 if name == "unshaped" else 2e-3
+        assert abs(m[name]["final_position_m"] - 13.0) < tolerance, (name, m[name])
         assert not m[name]["end_stop"]
     unshaped = m["unshaped"]["residual_swing_rad"]
     assert unshaped > 0.05, "the unshaped move must leave a real swing to cut"
@@ -160,7 +177,8 @@ def test_zv_and_zvd_cut_the_residual_swing_30_and_700_fold_for_half_and_one_peri
     assert math.degrees(zv) < 0.9, m
     assert math.degrees(zvd) < 0.04, m
     # The shaper's price: the move takes half a swing period (ZV) or one (ZVD) longer
-    # (measured 2.25 s and 4.49 s; the period 4.487 s).
+    # (measured 2.25 s and 4.49 s; the period 4.487 s: off by 6.7 and 3.4 ms, the reference
+    # ending on the 10 ms grid; the bound is two steps).
     period = runs["ZV"]["drives.shaper.period"][-1]
     assert abs(period - 2 * math.pi * math.sqrt(5.0 / 9.81)) < 1e-12
     unshaped_time = m["unshaped"]["reference_time"]
@@ -182,22 +200,25 @@ def test_a_binding_force_limit_is_what_the_crane_feels_and_caps_the_acceleration
     # at every step within the change of the cable's pull over the coupling delay and the
     # frame's own acceleration at the trolley (neglected by the drive model).
     force = r["crane.drive.trolleyForce"][a:b]
-    assert abs(force.mean() - LIMIT) < 0.01 * LIMIT, force.mean()
+    # (measured: mean 0.41 N below the limit, 9.5 N at worst; 2.4x and 1.6x)
+    assert abs(force.mean() - LIMIT) < 1.0, force.mean()
     assert np.max(np.abs(force - LIMIT)) < 0.1 * LIMIT
     # Newton for trolley + payload: their momentum grows at the limit force, so the system
     # accelerates at limit / (m_T + m_P), half the profile's amax.
     v_payload = np.gradient(r["crane.payload.x"], t)
     momentum = M_TROLLEY * r["crane.trolley.v"] + M_PAYLOAD * v_payload
     rate = np.polyfit(t[a:b], momentum[a:b], 1)[0]
-    assert abs(rate - LIMIT) < 0.03 * LIMIT, rate
+    # (measured 1.04 N below the limit, the mean force's 0.41 N and the frame's share; 3x)
+    assert abs(rate - LIMIT) < 0.02 * LIMIT, rate
     achieved = rate / (M_TROLLEY + M_PAYLOAD)
-    assert abs(achieved - LIMIT / (M_TROLLEY + M_PAYLOAD)) < 0.01
+    assert abs(achieved - LIMIT / (M_TROLLEY + M_PAYLOAD)) < 5e-3  # the same, 3 N / 600 kg
     assert achieved < 0.6 * AMAX
     # Unlimited, the same move accelerates the system at the profile's amax.
     u = runs["unshaped"]
     v_payload = np.gradient(u["crane.payload.x"], t)
     momentum = M_TROLLEY * u["crane.trolley.v"] + M_PAYLOAD * v_payload
     window = (t > 1.2) & (t < 2.9)
+    # (measured 0.03 m/s^2 below amax: the drive lag's rise within the window)
     assert abs(np.polyfit(t[window], momentum[window], 1)[0] / (M_TROLLEY + M_PAYLOAD) - AMAX) < 0.05
 
 
@@ -209,36 +230,52 @@ def test_the_hoist_follows_its_profile_while_the_trolley_moves(runs):
         r = runs[name]
         m = system.metrics(r)
         assert abs(m["hoist_reference_final_m"] - 7.0) < 1e-12
+        # (measured 3.0-3.5 mm and 0.0112-0.0115 m/s in the three moves)
         assert m["hoist_max_length_error_m"] < 5e-3, (name, m)
         assert m["hoist_max_speed_error"] < 0.015, (name, m)
         assert not m["min_length_reached"]
-        # Shaped, the payload comes to rest and the length with it: within 1 mm. Unshaped,
-        # the 12 degree swing pulls on the cable (m_P r theta'^2, m_P g (1 - cos theta):
-        # +-160 N) and the speed loop gives a few mm.
-        tolerance = 1e-2 if name == "combined-unshaped" else 1e-3
+        # Shaped, the payload comes to rest and the length with it: measured 4.4e-6 m (ZV)
+        # and 3.6e-7 m (ZVD), held to 2e-5 (4.5x the ZV's). Unshaped, the 12 degree swing
+        # pulls on the cable (m_P r theta'^2, m_P g (1 - cos theta): +-160 N) and the speed
+        # loop gives a few mm: measured 3.2 mm, held to 1 cm (3x).
+        tolerance = 1e-2 if name == "combined-unshaped" else 2e-5
         assert abs(m["hoist_final_length_m"] - 7.0) < tolerance, (name, m)
-        assert abs(m["final_position_m"] - 13.0) < 0.1, (name, m)
-    # The default example's hoist holds its 5 m within the swing's pull.
+        # the trolley at 40 s: measured 3.2 cm short unshaped, 1.4 mm (ZV), 0.3 mm (ZVD)
+        tolerance = 0.1 if name == "combined-unshaped" else 5e-3
+        assert abs(m["final_position_m"] - 13.0) < tolerance, (name, m)
+    # The default example's hoist holds its 5 m within the swing's pull: measured 0.13 mm
+    # (ZV) and 0.03 mm (ZVD); 4x the ZV's.
     for name in ("ZV", "ZVD"):
         r = runs[name]["crane.hoist.length"][1:]
-        assert np.max(np.abs(r - 5.0)) < 1e-3, name
+        assert np.max(np.abs(r - 5.0)) < 5e-4, name
 
 
 def test_the_hoist_force_balances_the_payloads_weight_at_rest(runs):
     """The crane's drive.hoistForce is the cable tension; with the payload hanging still and
     the frame at rest it is m_P g. After the hoisting move and at the end of the ZVD move
-    the payload is (nearly) still: the tolerance, 1 N of 3924 N, covers the frame's residual
-    vertical vibration at the trolley (m_P a_cZ) and the ZVD's 0.02 degree of swing."""
+    the payload is (nearly) still: a pendulum swinging at theta0 pulls m_P g (3 cos theta - 2
+    cos theta0), within m_P g theta0^2 of the weight (0.015 N for the combined ZVD's 0.113
+    degree, 4e-4 N for the ZVD's 0.019 degree); the frame's residual vertical vibration at the
+    trolley (m_P a_cZ) adds a little (1.3e-5 N measured after the hoisting, no swing)."""
     weight = M_PAYLOAD * G
     for name in ("hoisting", "ZVD", "combined-ZVD"):
         r = runs[name]
+        theta0 = system.metrics(r).get("residual_swing_rad", 0.0)  # no trolley move: no swing
+        # twice the pendulum's range, for the frame and the drive's lag; measured 1.3e-5,
+        # 2.2e-4 and 0.0145 N (0.95 of m_P g theta0^2)
+        tolerance = 2 * weight * theta0**2 + 5e-5
         force = r["crane.drive.hoistForce"]
-        assert abs(force[-1] - weight) < 1.0, (name, force[-1])
-        # The drive holds the weight from the first step: the cable does not drop.
-        assert abs(force[1] - weight) < 1.0, (name, force[1])
-        assert abs(r["drives.hoist.driveForce"][-1] - weight) < 1.0
+        print(f"{name}: hoist force - m_P g at the end {force[-1] - weight:.3g} N "
+              f"(m_P g theta0^2 = {weight * theta0**2:.3g} N), at the first step {force[1] - weight:.3g} N")
+        assert abs(force[-1] - weight) < tolerance, (name, force[-1])
+        # The drive holds the weight from the first step: the cable does not drop (measured
+        # 1.6e-9 N, 4e-13 of the weight, inside the coupling iteration's solver.tolerance of
+        # 1e-10 (4e-7 N); 6x).
+        assert abs(force[1] - weight) < 1e-8, (name, force[1])
+        assert abs(r["drives.hoist.driveForce"][-1] - weight) < tolerance
     # During the unlimited hoisting move the tension is m_P (g - r''): 0.5 m/s^2 up adds
-    # m_P amax = 200 N, plus the speed loop's catching up after the drive lag.
+    # m_P amax = 200 N, plus the speed loop's catching up after the drive lag (measured 1.18
+    # m_P amax at the peak).
     f = runs["hoisting"]["crane.drive.hoistForce"]
     assert weight + 0.9 * M_PAYLOAD * HOIST_AMAX < np.nanmax(f) < weight + 1.3 * M_PAYLOAD * HOIST_AMAX
 
@@ -256,22 +293,25 @@ def test_a_binding_hoist_force_limit_caps_the_hoisting_acceleration(runs):
     assert t[b] - t[a] > 1.0
     assert np.nanmax(r["drives.hoist.driveForce"]) <= HOIST_LIMIT * (1 + 1e-12)
     force = r["crane.drive.hoistForce"][a:b]
+    # (measured: mean 0.56 N below the limit, 11.9 N = 0.3 % at worst; 1.8x and 3.4x)
     assert abs(force.mean() - HOIST_LIMIT) < 0.01 * 100.0, force.mean()  # 1 N
     assert np.max(np.abs(force - HOIST_LIMIT)) < 0.01 * HOIST_LIMIT
     achieved = np.polyfit(t[a:b], r["crane.hoist.rate"][a:b], 1)[0]
     expected = (M_PAYLOAD * G - HOIST_LIMIT) / M_PAYLOAD
-    assert abs(achieved - expected) < 0.01, achieved
+    assert abs(achieved - expected) < 2e-3, achieved  # measured 4e-4 m/s^2; 5x
     assert abs(achieved) < 0.6 * HOIST_AMAX
     # Unlimited, the same move accelerates the payload at the profile's amax.
     u = runs["hoisting"]
     w = (t > 1.2) & (t < 1.9)
     unlimited = np.polyfit(t[w], u["crane.hoist.rate"][w], 1)[0]
-    assert abs(unlimited + HOIST_AMAX) < 0.05, unlimited
+    assert abs(unlimited + HOIST_AMAX) < 0.05, unlimited  # measured 0.031 (the drive lag's rise)
     assert np.nanmax(u["drives.hoist.limited"]) == 0
     # Pure speed control does not make up the length lost at the limit (anti-windup):
-    # it stops short of 3 m, below where it started; unlimited it arrives.
+    # it stops short of 3 m, below where it started (measured 3.27 m); unlimited it arrives
+    # (measured 1.7e-8 m: the PI's integral of the speed error is the length error, zero at
+    # rest; what is left of its decay at 15 s, held to 3x).
     assert 3.05 < r["crane.hoist.length"][-1] < 5.0
-    assert abs(u["crane.hoist.length"][-1] - 3.0) < 1e-3
+    assert abs(u["crane.hoist.length"][-1] - 3.0) < 5e-8
 
 
 def test_the_tracking_shaper_cuts_the_combined_moves_swing_25_and_100_fold(runs):
@@ -286,7 +326,7 @@ def test_the_tracking_shaper_cuts_the_combined_moves_swing_25_and_100_fold(runs)
     assert math.degrees(unshaped) > 10, m
     assert math.degrees(m["ZV"]["residual_swing_rad"]) < 0.9, m
     assert math.degrees(m["ZVD"]["residual_swing_rad"]) < 0.25, m
-    for name in ("ZV", "ZVD"):
+    for name in ("ZV", "ZVD"):  # (measured 0.24 and 0.38 of the fixed shaper's)
         assert m[name]["residual_swing_rad"] < 0.5 * m[f"{name}-fixed"]["residual_swing_rad"], m
     # Fixed at 5 m, the ZV shaper is off by the lengthening and leaves much more.
     assert m["ZV-fixed"]["residual_swing_rad"] > 2 * m["ZV"]["residual_swing_rad"]
