@@ -222,6 +222,67 @@ def test_serial_results_equal_an_independent_fmpy_run(fmu, serial_small, variabl
     assert row["settling_zC"] == summaries.window_mean(run.t, run["midspan.z"], s.settle_window)
 
 
+def test_the_paper_study_shows_the_pendulums_physics(fmu, tmp_path):
+    """The paper's parametric study (python/gantrycrane/sweep/studies/paper.toml, 60 cases of
+    30 s, about 4 s serially) and the physics docs/sweeps.md reads from its table; the bounds
+    are 2-3x the measured deviation from the physics (the FMU is deterministic: a rerun gives
+    the same digits)."""
+    prep, stats = driver.run_study(ROOT / "python" / "gantrycrane" / "sweep" / "studies" / "paper.toml",
+                                   fmu, tmp_path, serial=True, progress=False)
+    assert stats["ok"] == 60
+    rows = store.read(tmp_path).to_pylist()
+    for r in rows:  # no slack cable, no end stop, the coupling always converged
+        assert not any(r[f] for f in ("flag.slackCable", "flag.endStop", "flag.notConverged", "flag.minLength")), r
+    G, M_TROLLEY = 9.81, 10.0
+    key = lambda r: (r["profile"], r["payload.mass"], r["gantry"])  # noqa: E731
+    nl = {key(r): r for r in rows if r["payload.model"] == 0}
+    lin = {key(r): r for r in rows if r["payload.model"] == 1}
+    swing = [lin[k][x] / nl[k][x] - 1 for k in nl for x in ("peak_swing", "residual_swing")]
+    tension_lin = [lin[k]["peak_tension"] / (k[1] * G) - 1 for k in lin]
+    free = [nl[k]["peak_tension"] / (k[1] * G * (3 - 2 * math.cos(math.radians(nl[k]["peak_swing"])))) - 1
+            for k in nl if k[0] in ("V1", "V2")]
+    print(f"paper study: linear / nonlinear swing - 1 {min(swing):.4f} .. {max(swing):.4f}; linear peak "
+          f"tension / m_P g - 1 up to {max(tension_lin):.2e}; V1, V2 nonlinear peak tension / "
+          f"m_P g (3 - 2 cos theta) - 1 {min(free):.4f} .. {max(free):.4f}")
+    # Swings up to 27 deg: the two payload models agree on the angle (measured within 1.56 %).
+    assert max(abs(x) for x in swing) < 0.03
+    # The linear model has no centripetal term: its tension stays at the weight (measured
+    # within 0.16 %: the trolley's and the frame's accelerations), 3x.
+    assert max(abs(x) for x in tension_lin) < 5e-3
+    # V1 and V2 reach their peak swing after the stop, swinging freely: the nonlinear peak
+    # tension is a pendulum's at the bottom, m_P g (3 - 2 cos theta0) (measured within 0.44 %,
+    # the hoisting and the frame), 2x.
+    assert max(abs(x) for x in free) < 0.01
+    for k in nl:
+        if k[0] == "V2":  # the braking adds in phase: the peak is the residual swing
+            assert nl[k]["residual_swing"] == pytest.approx(nl[k]["peak_swing"], rel=1e-3)
+        if k[0] == "V3":  # braking about one period after the start cancels part (measured 0.66-0.70)
+            assert nl[k]["residual_swing"] < 0.8 * nl[k]["peak_swing"]
+    for k in lin:  # without the tension's swing term z_C is quasi-static (measured DAF <= 1.0017)
+        assert 1.0 < lin[k]["daf_zC"] < 1.005, k
+    for k in nl:
+        if k[0] == "V3":
+            # the nonlinear peak z_C above static is the tension's excess, carried by the beam
+            # with the trolley's mass: measured 0.86-0.92 of (T_max / m_P g - 1) m_P / (m_P + m_T)
+            # (the tension peaks near, not at, mid-span); held within 0.7 .. 1.02
+            m = k[1]
+            excess = (nl[k]["peak_tension"] / (m * G) - 1) * m / (m + M_TROLLEY)
+            assert 0.7 < (nl[k]["daf_zC"] - 1) / excess < 1.02, (k, nl[k]["daf_zC"], excess)
+    # Linear statics: static.midspanZ proportional to m_T + m_P (measured to 1e-12, rounding)
+    static = {r["payload.mass"]: r["static.midspanZ"] for r in rows}
+    for m, z in static.items():
+        assert z / static[100.0] == pytest.approx((m + M_TROLLEY) / (100.0 + M_TROLLEY), rel=1e-10)
+    # The gantry's motion bends the top beam laterally: the peak stress rises (measured 1.19x at
+    # least) and the mid-span sways along Y (measured 56 mm at least), which it does not at all
+    # with the gantry at rest (no force out of the plane: 0).
+    for r in rows:
+        if r["gantry"] == "table2":
+            rest = next(x for x in rows if x["gantry"] == "at_rest" and x["profile"] == r["profile"]
+                        and x["payload.mass"] == r["payload.mass"] and x["payload.model"] == r["payload.model"])
+            assert r["peak_stress"] > 1.1 * rest["peak_stress"]
+            assert r["peak:midspan.y"] > 0.02 and rest["peak:midspan.y"] < 1e-9
+
+
 def test_limit_then_resume_runs_only_the_missing_cases(fmu, tmp_path, serial_small):
     _, first = driver.run_study(SMALL, fmu, tmp_path, serial=True, progress=False, limit=5)
     assert first["ran"] == 5
