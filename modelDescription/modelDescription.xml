@@ -464,6 +464,1071 @@
     <!-- 126 --><ScalarVariable name="flag.coarseStep" valueReference="340" causality="output" variability="discrete" description="Alarm: solver.dt exceeds a tenth of the payload's swing period">
       <Boolean/>
     </ScalarVariable>
+    <!-- 127 --><ScalarVariable name="frame.x0[1]" valueReference="1301" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 128 --><ScalarVariable name="frame.x0[2]" valueReference="1302" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 129 --><ScalarVariable name="frame.x0[3]" valueReference="1303" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 130 --><ScalarVariable name="frame.x0[4]" valueReference="1304" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 131 --><ScalarVariable name="frame.x0[5]" valueReference="1305" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 132 --><ScalarVariable name="frame.x0[6]" valueReference="1306" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 133 --><ScalarVariable name="frame.x0[7]" valueReference="1307" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 134 --><ScalarVariable name="frame.x0[8]" valueReference="1308" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 135 --><ScalarVariable name="frame.x0[9]" valueReference="1309" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 136 --><ScalarVariable name="frame.x0[10]" valueReference="1310" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 137 --><ScalarVariable name="frame.x0[11]" valueReference="1311" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 138 --><ScalarVariable name="frame.x0[12]" valueReference="1312" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 139 --><ScalarVariable name="frame.x0[13]" valueReference="1313" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 140 --><ScalarVariable name="frame.x0[14]" valueReference="1314" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 141 --><ScalarVariable name="frame.x0[15]" valueReference="1315" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 142 --><ScalarVariable name="frame.x0[16]" valueReference="1316" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 143 --><ScalarVariable name="frame.x0[17]" valueReference="1317" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 144 --><ScalarVariable name="frame.x0[18]" valueReference="1318" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 145 --><ScalarVariable name="frame.x0[19]" valueReference="1319" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 146 --><ScalarVariable name="frame.x0[20]" valueReference="1320" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 147 --><ScalarVariable name="frame.x0[21]" valueReference="1321" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 148 --><ScalarVariable name="frame.x0[22]" valueReference="1322" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 149 --><ScalarVariable name="frame.x0[23]" valueReference="1323" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 150 --><ScalarVariable name="frame.x0[24]" valueReference="1324" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 151 --><ScalarVariable name="frame.x0[25]" valueReference="1325" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 152 --><ScalarVariable name="frame.x0[26]" valueReference="1326" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 153 --><ScalarVariable name="frame.x0[27]" valueReference="1327" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 154 --><ScalarVariable name="frame.x0[28]" valueReference="1328" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 155 --><ScalarVariable name="frame.x0[29]" valueReference="1329" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 156 --><ScalarVariable name="frame.x0[30]" valueReference="1330" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 157 --><ScalarVariable name="frame.x0[31]" valueReference="1331" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 158 --><ScalarVariable name="frame.x0[32]" valueReference="1332" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 159 --><ScalarVariable name="frame.x0[33]" valueReference="1333" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 160 --><ScalarVariable name="frame.x0[34]" valueReference="1334" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 161 --><ScalarVariable name="frame.x0[35]" valueReference="1335" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 162 --><ScalarVariable name="frame.x0[36]" valueReference="1336" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 163 --><ScalarVariable name="frame.x0[37]" valueReference="1337" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 164 --><ScalarVariable name="frame.x0[38]" valueReference="1338" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 165 --><ScalarVariable name="frame.x0[39]" valueReference="1339" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 166 --><ScalarVariable name="frame.x0[40]" valueReference="1340" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 167 --><ScalarVariable name="frame.x0[41]" valueReference="1341" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 168 --><ScalarVariable name="frame.x0[42]" valueReference="1342" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 169 --><ScalarVariable name="frame.x0[43]" valueReference="1343" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 170 --><ScalarVariable name="frame.x0[44]" valueReference="1344" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 171 --><ScalarVariable name="frame.x0[45]" valueReference="1345" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 172 --><ScalarVariable name="frame.x0[46]" valueReference="1346" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 173 --><ScalarVariable name="frame.x0[47]" valueReference="1347" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 174 --><ScalarVariable name="frame.x0[48]" valueReference="1348" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 175 --><ScalarVariable name="frame.x0[49]" valueReference="1349" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 176 --><ScalarVariable name="frame.x0[50]" valueReference="1350" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 177 --><ScalarVariable name="frame.x0[51]" valueReference="1351" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 178 --><ScalarVariable name="frame.x0[52]" valueReference="1352" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 179 --><ScalarVariable name="frame.x0[53]" valueReference="1353" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 180 --><ScalarVariable name="frame.x0[54]" valueReference="1354" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 181 --><ScalarVariable name="frame.x0[55]" valueReference="1355" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 182 --><ScalarVariable name="frame.x0[56]" valueReference="1356" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 183 --><ScalarVariable name="frame.x0[57]" valueReference="1357" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 184 --><ScalarVariable name="frame.x0[58]" valueReference="1358" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 185 --><ScalarVariable name="frame.x0[59]" valueReference="1359" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 186 --><ScalarVariable name="frame.x0[60]" valueReference="1360" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 187 --><ScalarVariable name="frame.x0[61]" valueReference="1361" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 188 --><ScalarVariable name="frame.x0[62]" valueReference="1362" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 189 --><ScalarVariable name="frame.x0[63]" valueReference="1363" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 190 --><ScalarVariable name="frame.x0[64]" valueReference="1364" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 191 --><ScalarVariable name="frame.x0[65]" valueReference="1365" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 192 --><ScalarVariable name="frame.x0[66]" valueReference="1366" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 193 --><ScalarVariable name="frame.x0[67]" valueReference="1367" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 194 --><ScalarVariable name="frame.x0[68]" valueReference="1368" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 195 --><ScalarVariable name="frame.x0[69]" valueReference="1369" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 196 --><ScalarVariable name="frame.x0[70]" valueReference="1370" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 197 --><ScalarVariable name="frame.x0[71]" valueReference="1371" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 198 --><ScalarVariable name="frame.z0[1]" valueReference="1401" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 199 --><ScalarVariable name="frame.z0[2]" valueReference="1402" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 200 --><ScalarVariable name="frame.z0[3]" valueReference="1403" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 201 --><ScalarVariable name="frame.z0[4]" valueReference="1404" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 202 --><ScalarVariable name="frame.z0[5]" valueReference="1405" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 203 --><ScalarVariable name="frame.z0[6]" valueReference="1406" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 204 --><ScalarVariable name="frame.z0[7]" valueReference="1407" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 205 --><ScalarVariable name="frame.z0[8]" valueReference="1408" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 206 --><ScalarVariable name="frame.z0[9]" valueReference="1409" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 207 --><ScalarVariable name="frame.z0[10]" valueReference="1410" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 208 --><ScalarVariable name="frame.z0[11]" valueReference="1411" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 209 --><ScalarVariable name="frame.z0[12]" valueReference="1412" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 210 --><ScalarVariable name="frame.z0[13]" valueReference="1413" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 211 --><ScalarVariable name="frame.z0[14]" valueReference="1414" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 212 --><ScalarVariable name="frame.z0[15]" valueReference="1415" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 213 --><ScalarVariable name="frame.z0[16]" valueReference="1416" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 214 --><ScalarVariable name="frame.z0[17]" valueReference="1417" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 215 --><ScalarVariable name="frame.z0[18]" valueReference="1418" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 216 --><ScalarVariable name="frame.z0[19]" valueReference="1419" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 217 --><ScalarVariable name="frame.z0[20]" valueReference="1420" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 218 --><ScalarVariable name="frame.z0[21]" valueReference="1421" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 219 --><ScalarVariable name="frame.z0[22]" valueReference="1422" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 220 --><ScalarVariable name="frame.z0[23]" valueReference="1423" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 221 --><ScalarVariable name="frame.z0[24]" valueReference="1424" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 222 --><ScalarVariable name="frame.z0[25]" valueReference="1425" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 223 --><ScalarVariable name="frame.z0[26]" valueReference="1426" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 224 --><ScalarVariable name="frame.z0[27]" valueReference="1427" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 225 --><ScalarVariable name="frame.z0[28]" valueReference="1428" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 226 --><ScalarVariable name="frame.z0[29]" valueReference="1429" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 227 --><ScalarVariable name="frame.z0[30]" valueReference="1430" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 228 --><ScalarVariable name="frame.z0[31]" valueReference="1431" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 229 --><ScalarVariable name="frame.z0[32]" valueReference="1432" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 230 --><ScalarVariable name="frame.z0[33]" valueReference="1433" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 231 --><ScalarVariable name="frame.z0[34]" valueReference="1434" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 232 --><ScalarVariable name="frame.z0[35]" valueReference="1435" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 233 --><ScalarVariable name="frame.z0[36]" valueReference="1436" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 234 --><ScalarVariable name="frame.z0[37]" valueReference="1437" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 235 --><ScalarVariable name="frame.z0[38]" valueReference="1438" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 236 --><ScalarVariable name="frame.z0[39]" valueReference="1439" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 237 --><ScalarVariable name="frame.z0[40]" valueReference="1440" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 238 --><ScalarVariable name="frame.z0[41]" valueReference="1441" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 239 --><ScalarVariable name="frame.z0[42]" valueReference="1442" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 240 --><ScalarVariable name="frame.z0[43]" valueReference="1443" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 241 --><ScalarVariable name="frame.z0[44]" valueReference="1444" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 242 --><ScalarVariable name="frame.z0[45]" valueReference="1445" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 243 --><ScalarVariable name="frame.z0[46]" valueReference="1446" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 244 --><ScalarVariable name="frame.z0[47]" valueReference="1447" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 245 --><ScalarVariable name="frame.z0[48]" valueReference="1448" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 246 --><ScalarVariable name="frame.z0[49]" valueReference="1449" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 247 --><ScalarVariable name="frame.z0[50]" valueReference="1450" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 248 --><ScalarVariable name="frame.z0[51]" valueReference="1451" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 249 --><ScalarVariable name="frame.z0[52]" valueReference="1452" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 250 --><ScalarVariable name="frame.z0[53]" valueReference="1453" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 251 --><ScalarVariable name="frame.z0[54]" valueReference="1454" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 252 --><ScalarVariable name="frame.z0[55]" valueReference="1455" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 253 --><ScalarVariable name="frame.z0[56]" valueReference="1456" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 254 --><ScalarVariable name="frame.z0[57]" valueReference="1457" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 255 --><ScalarVariable name="frame.z0[58]" valueReference="1458" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 256 --><ScalarVariable name="frame.z0[59]" valueReference="1459" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 257 --><ScalarVariable name="frame.z0[60]" valueReference="1460" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 258 --><ScalarVariable name="frame.z0[61]" valueReference="1461" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 259 --><ScalarVariable name="frame.z0[62]" valueReference="1462" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 260 --><ScalarVariable name="frame.z0[63]" valueReference="1463" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 261 --><ScalarVariable name="frame.z0[64]" valueReference="1464" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 262 --><ScalarVariable name="frame.z0[65]" valueReference="1465" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 263 --><ScalarVariable name="frame.z0[66]" valueReference="1466" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 264 --><ScalarVariable name="frame.z0[67]" valueReference="1467" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 265 --><ScalarVariable name="frame.z0[68]" valueReference="1468" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 266 --><ScalarVariable name="frame.z0[69]" valueReference="1469" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 267 --><ScalarVariable name="frame.z0[70]" valueReference="1470" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 268 --><ScalarVariable name="frame.z0[71]" valueReference="1471" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 269 --><ScalarVariable name="frame.ux[1]" valueReference="1001" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 270 --><ScalarVariable name="frame.ux[2]" valueReference="1002" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 271 --><ScalarVariable name="frame.ux[3]" valueReference="1003" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 272 --><ScalarVariable name="frame.ux[4]" valueReference="1004" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 273 --><ScalarVariable name="frame.ux[5]" valueReference="1005" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 274 --><ScalarVariable name="frame.ux[6]" valueReference="1006" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 275 --><ScalarVariable name="frame.ux[7]" valueReference="1007" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 276 --><ScalarVariable name="frame.ux[8]" valueReference="1008" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 277 --><ScalarVariable name="frame.ux[9]" valueReference="1009" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 278 --><ScalarVariable name="frame.ux[10]" valueReference="1010" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 279 --><ScalarVariable name="frame.ux[11]" valueReference="1011" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 280 --><ScalarVariable name="frame.ux[12]" valueReference="1012" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 281 --><ScalarVariable name="frame.ux[13]" valueReference="1013" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 282 --><ScalarVariable name="frame.ux[14]" valueReference="1014" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 283 --><ScalarVariable name="frame.ux[15]" valueReference="1015" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 284 --><ScalarVariable name="frame.ux[16]" valueReference="1016" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 285 --><ScalarVariable name="frame.ux[17]" valueReference="1017" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 286 --><ScalarVariable name="frame.ux[18]" valueReference="1018" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 287 --><ScalarVariable name="frame.ux[19]" valueReference="1019" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 288 --><ScalarVariable name="frame.ux[20]" valueReference="1020" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 289 --><ScalarVariable name="frame.ux[21]" valueReference="1021" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 290 --><ScalarVariable name="frame.ux[22]" valueReference="1022" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 291 --><ScalarVariable name="frame.ux[23]" valueReference="1023" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 292 --><ScalarVariable name="frame.ux[24]" valueReference="1024" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 293 --><ScalarVariable name="frame.ux[25]" valueReference="1025" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 294 --><ScalarVariable name="frame.ux[26]" valueReference="1026" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 295 --><ScalarVariable name="frame.ux[27]" valueReference="1027" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 296 --><ScalarVariable name="frame.ux[28]" valueReference="1028" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 297 --><ScalarVariable name="frame.ux[29]" valueReference="1029" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 298 --><ScalarVariable name="frame.ux[30]" valueReference="1030" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 299 --><ScalarVariable name="frame.ux[31]" valueReference="1031" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 300 --><ScalarVariable name="frame.ux[32]" valueReference="1032" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 301 --><ScalarVariable name="frame.ux[33]" valueReference="1033" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 302 --><ScalarVariable name="frame.ux[34]" valueReference="1034" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 303 --><ScalarVariable name="frame.ux[35]" valueReference="1035" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 304 --><ScalarVariable name="frame.ux[36]" valueReference="1036" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 305 --><ScalarVariable name="frame.ux[37]" valueReference="1037" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 306 --><ScalarVariable name="frame.ux[38]" valueReference="1038" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 307 --><ScalarVariable name="frame.ux[39]" valueReference="1039" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 308 --><ScalarVariable name="frame.ux[40]" valueReference="1040" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 309 --><ScalarVariable name="frame.ux[41]" valueReference="1041" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 310 --><ScalarVariable name="frame.ux[42]" valueReference="1042" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 311 --><ScalarVariable name="frame.ux[43]" valueReference="1043" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 312 --><ScalarVariable name="frame.ux[44]" valueReference="1044" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 313 --><ScalarVariable name="frame.ux[45]" valueReference="1045" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 314 --><ScalarVariable name="frame.ux[46]" valueReference="1046" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 315 --><ScalarVariable name="frame.ux[47]" valueReference="1047" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 316 --><ScalarVariable name="frame.ux[48]" valueReference="1048" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 317 --><ScalarVariable name="frame.ux[49]" valueReference="1049" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 318 --><ScalarVariable name="frame.ux[50]" valueReference="1050" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 319 --><ScalarVariable name="frame.ux[51]" valueReference="1051" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 320 --><ScalarVariable name="frame.ux[52]" valueReference="1052" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 321 --><ScalarVariable name="frame.ux[53]" valueReference="1053" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 322 --><ScalarVariable name="frame.ux[54]" valueReference="1054" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 323 --><ScalarVariable name="frame.ux[55]" valueReference="1055" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 324 --><ScalarVariable name="frame.ux[56]" valueReference="1056" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 325 --><ScalarVariable name="frame.ux[57]" valueReference="1057" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 326 --><ScalarVariable name="frame.ux[58]" valueReference="1058" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 327 --><ScalarVariable name="frame.ux[59]" valueReference="1059" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 328 --><ScalarVariable name="frame.ux[60]" valueReference="1060" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 329 --><ScalarVariable name="frame.ux[61]" valueReference="1061" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 330 --><ScalarVariable name="frame.ux[62]" valueReference="1062" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 331 --><ScalarVariable name="frame.ux[63]" valueReference="1063" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 332 --><ScalarVariable name="frame.ux[64]" valueReference="1064" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 333 --><ScalarVariable name="frame.ux[65]" valueReference="1065" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 334 --><ScalarVariable name="frame.ux[66]" valueReference="1066" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 335 --><ScalarVariable name="frame.ux[67]" valueReference="1067" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 336 --><ScalarVariable name="frame.ux[68]" valueReference="1068" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 337 --><ScalarVariable name="frame.ux[69]" valueReference="1069" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 338 --><ScalarVariable name="frame.ux[70]" valueReference="1070" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 339 --><ScalarVariable name="frame.ux[71]" valueReference="1071" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 340 --><ScalarVariable name="frame.uy[1]" valueReference="1101" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 341 --><ScalarVariable name="frame.uy[2]" valueReference="1102" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 342 --><ScalarVariable name="frame.uy[3]" valueReference="1103" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 343 --><ScalarVariable name="frame.uy[4]" valueReference="1104" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 344 --><ScalarVariable name="frame.uy[5]" valueReference="1105" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 345 --><ScalarVariable name="frame.uy[6]" valueReference="1106" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 346 --><ScalarVariable name="frame.uy[7]" valueReference="1107" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 347 --><ScalarVariable name="frame.uy[8]" valueReference="1108" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 348 --><ScalarVariable name="frame.uy[9]" valueReference="1109" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 349 --><ScalarVariable name="frame.uy[10]" valueReference="1110" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 350 --><ScalarVariable name="frame.uy[11]" valueReference="1111" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 351 --><ScalarVariable name="frame.uy[12]" valueReference="1112" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 352 --><ScalarVariable name="frame.uy[13]" valueReference="1113" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 353 --><ScalarVariable name="frame.uy[14]" valueReference="1114" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 354 --><ScalarVariable name="frame.uy[15]" valueReference="1115" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 355 --><ScalarVariable name="frame.uy[16]" valueReference="1116" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 356 --><ScalarVariable name="frame.uy[17]" valueReference="1117" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 357 --><ScalarVariable name="frame.uy[18]" valueReference="1118" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 358 --><ScalarVariable name="frame.uy[19]" valueReference="1119" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 359 --><ScalarVariable name="frame.uy[20]" valueReference="1120" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 360 --><ScalarVariable name="frame.uy[21]" valueReference="1121" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 361 --><ScalarVariable name="frame.uy[22]" valueReference="1122" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 362 --><ScalarVariable name="frame.uy[23]" valueReference="1123" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 363 --><ScalarVariable name="frame.uy[24]" valueReference="1124" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 364 --><ScalarVariable name="frame.uy[25]" valueReference="1125" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 365 --><ScalarVariable name="frame.uy[26]" valueReference="1126" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 366 --><ScalarVariable name="frame.uy[27]" valueReference="1127" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 367 --><ScalarVariable name="frame.uy[28]" valueReference="1128" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 368 --><ScalarVariable name="frame.uy[29]" valueReference="1129" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 369 --><ScalarVariable name="frame.uy[30]" valueReference="1130" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 370 --><ScalarVariable name="frame.uy[31]" valueReference="1131" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 371 --><ScalarVariable name="frame.uy[32]" valueReference="1132" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 372 --><ScalarVariable name="frame.uy[33]" valueReference="1133" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 373 --><ScalarVariable name="frame.uy[34]" valueReference="1134" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 374 --><ScalarVariable name="frame.uy[35]" valueReference="1135" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 375 --><ScalarVariable name="frame.uy[36]" valueReference="1136" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 376 --><ScalarVariable name="frame.uy[37]" valueReference="1137" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 377 --><ScalarVariable name="frame.uy[38]" valueReference="1138" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 378 --><ScalarVariable name="frame.uy[39]" valueReference="1139" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 379 --><ScalarVariable name="frame.uy[40]" valueReference="1140" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 380 --><ScalarVariable name="frame.uy[41]" valueReference="1141" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 381 --><ScalarVariable name="frame.uy[42]" valueReference="1142" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 382 --><ScalarVariable name="frame.uy[43]" valueReference="1143" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 383 --><ScalarVariable name="frame.uy[44]" valueReference="1144" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 384 --><ScalarVariable name="frame.uy[45]" valueReference="1145" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 385 --><ScalarVariable name="frame.uy[46]" valueReference="1146" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 386 --><ScalarVariable name="frame.uy[47]" valueReference="1147" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 387 --><ScalarVariable name="frame.uy[48]" valueReference="1148" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 388 --><ScalarVariable name="frame.uy[49]" valueReference="1149" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 389 --><ScalarVariable name="frame.uy[50]" valueReference="1150" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 390 --><ScalarVariable name="frame.uy[51]" valueReference="1151" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 391 --><ScalarVariable name="frame.uy[52]" valueReference="1152" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 392 --><ScalarVariable name="frame.uy[53]" valueReference="1153" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 393 --><ScalarVariable name="frame.uy[54]" valueReference="1154" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 394 --><ScalarVariable name="frame.uy[55]" valueReference="1155" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 395 --><ScalarVariable name="frame.uy[56]" valueReference="1156" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 396 --><ScalarVariable name="frame.uy[57]" valueReference="1157" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 397 --><ScalarVariable name="frame.uy[58]" valueReference="1158" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 398 --><ScalarVariable name="frame.uy[59]" valueReference="1159" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 399 --><ScalarVariable name="frame.uy[60]" valueReference="1160" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 400 --><ScalarVariable name="frame.uy[61]" valueReference="1161" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 401 --><ScalarVariable name="frame.uy[62]" valueReference="1162" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 402 --><ScalarVariable name="frame.uy[63]" valueReference="1163" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 403 --><ScalarVariable name="frame.uy[64]" valueReference="1164" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 404 --><ScalarVariable name="frame.uy[65]" valueReference="1165" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 405 --><ScalarVariable name="frame.uy[66]" valueReference="1166" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 406 --><ScalarVariable name="frame.uy[67]" valueReference="1167" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 407 --><ScalarVariable name="frame.uy[68]" valueReference="1168" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 408 --><ScalarVariable name="frame.uy[69]" valueReference="1169" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 409 --><ScalarVariable name="frame.uy[70]" valueReference="1170" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 410 --><ScalarVariable name="frame.uy[71]" valueReference="1171" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 411 --><ScalarVariable name="frame.uz[1]" valueReference="1201" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 412 --><ScalarVariable name="frame.uz[2]" valueReference="1202" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 413 --><ScalarVariable name="frame.uz[3]" valueReference="1203" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 414 --><ScalarVariable name="frame.uz[4]" valueReference="1204" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 415 --><ScalarVariable name="frame.uz[5]" valueReference="1205" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 416 --><ScalarVariable name="frame.uz[6]" valueReference="1206" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 417 --><ScalarVariable name="frame.uz[7]" valueReference="1207" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 418 --><ScalarVariable name="frame.uz[8]" valueReference="1208" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 419 --><ScalarVariable name="frame.uz[9]" valueReference="1209" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 420 --><ScalarVariable name="frame.uz[10]" valueReference="1210" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 421 --><ScalarVariable name="frame.uz[11]" valueReference="1211" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 422 --><ScalarVariable name="frame.uz[12]" valueReference="1212" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 423 --><ScalarVariable name="frame.uz[13]" valueReference="1213" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 424 --><ScalarVariable name="frame.uz[14]" valueReference="1214" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 425 --><ScalarVariable name="frame.uz[15]" valueReference="1215" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 426 --><ScalarVariable name="frame.uz[16]" valueReference="1216" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 427 --><ScalarVariable name="frame.uz[17]" valueReference="1217" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 428 --><ScalarVariable name="frame.uz[18]" valueReference="1218" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 429 --><ScalarVariable name="frame.uz[19]" valueReference="1219" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 430 --><ScalarVariable name="frame.uz[20]" valueReference="1220" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 431 --><ScalarVariable name="frame.uz[21]" valueReference="1221" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 432 --><ScalarVariable name="frame.uz[22]" valueReference="1222" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 433 --><ScalarVariable name="frame.uz[23]" valueReference="1223" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 434 --><ScalarVariable name="frame.uz[24]" valueReference="1224" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 435 --><ScalarVariable name="frame.uz[25]" valueReference="1225" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 436 --><ScalarVariable name="frame.uz[26]" valueReference="1226" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 437 --><ScalarVariable name="frame.uz[27]" valueReference="1227" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 438 --><ScalarVariable name="frame.uz[28]" valueReference="1228" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 439 --><ScalarVariable name="frame.uz[29]" valueReference="1229" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 440 --><ScalarVariable name="frame.uz[30]" valueReference="1230" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 441 --><ScalarVariable name="frame.uz[31]" valueReference="1231" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 442 --><ScalarVariable name="frame.uz[32]" valueReference="1232" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 443 --><ScalarVariable name="frame.uz[33]" valueReference="1233" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 444 --><ScalarVariable name="frame.uz[34]" valueReference="1234" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 445 --><ScalarVariable name="frame.uz[35]" valueReference="1235" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 446 --><ScalarVariable name="frame.uz[36]" valueReference="1236" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 447 --><ScalarVariable name="frame.uz[37]" valueReference="1237" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 448 --><ScalarVariable name="frame.uz[38]" valueReference="1238" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 449 --><ScalarVariable name="frame.uz[39]" valueReference="1239" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 450 --><ScalarVariable name="frame.uz[40]" valueReference="1240" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 451 --><ScalarVariable name="frame.uz[41]" valueReference="1241" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 452 --><ScalarVariable name="frame.uz[42]" valueReference="1242" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 453 --><ScalarVariable name="frame.uz[43]" valueReference="1243" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 454 --><ScalarVariable name="frame.uz[44]" valueReference="1244" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 455 --><ScalarVariable name="frame.uz[45]" valueReference="1245" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 456 --><ScalarVariable name="frame.uz[46]" valueReference="1246" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 457 --><ScalarVariable name="frame.uz[47]" valueReference="1247" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 458 --><ScalarVariable name="frame.uz[48]" valueReference="1248" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 459 --><ScalarVariable name="frame.uz[49]" valueReference="1249" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 460 --><ScalarVariable name="frame.uz[50]" valueReference="1250" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 461 --><ScalarVariable name="frame.uz[51]" valueReference="1251" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 462 --><ScalarVariable name="frame.uz[52]" valueReference="1252" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 463 --><ScalarVariable name="frame.uz[53]" valueReference="1253" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 464 --><ScalarVariable name="frame.uz[54]" valueReference="1254" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 465 --><ScalarVariable name="frame.uz[55]" valueReference="1255" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 466 --><ScalarVariable name="frame.uz[56]" valueReference="1256" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 467 --><ScalarVariable name="frame.uz[57]" valueReference="1257" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 468 --><ScalarVariable name="frame.uz[58]" valueReference="1258" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 469 --><ScalarVariable name="frame.uz[59]" valueReference="1259" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 470 --><ScalarVariable name="frame.uz[60]" valueReference="1260" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 471 --><ScalarVariable name="frame.uz[61]" valueReference="1261" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 472 --><ScalarVariable name="frame.uz[62]" valueReference="1262" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 473 --><ScalarVariable name="frame.uz[63]" valueReference="1263" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 474 --><ScalarVariable name="frame.uz[64]" valueReference="1264" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 475 --><ScalarVariable name="frame.uz[65]" valueReference="1265" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 476 --><ScalarVariable name="frame.uz[66]" valueReference="1266" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 477 --><ScalarVariable name="frame.uz[67]" valueReference="1267" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 478 --><ScalarVariable name="frame.uz[68]" valueReference="1268" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 479 --><ScalarVariable name="frame.uz[69]" valueReference="1269" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 480 --><ScalarVariable name="frame.uz[70]" valueReference="1270" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 481 --><ScalarVariable name="frame.uz[71]" valueReference="1271" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+      <Real unit="m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -518,6 +1583,219 @@
       <Unknown index="124"/>
       <Unknown index="125"/>
       <Unknown index="126"/>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
+      <Unknown index="293"/>
+      <Unknown index="294"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
+      <Unknown index="297"/>
+      <Unknown index="298"/>
+      <Unknown index="299"/>
+      <Unknown index="300"/>
+      <Unknown index="301"/>
+      <Unknown index="302"/>
+      <Unknown index="303"/>
+      <Unknown index="304"/>
+      <Unknown index="305"/>
+      <Unknown index="306"/>
+      <Unknown index="307"/>
+      <Unknown index="308"/>
+      <Unknown index="309"/>
+      <Unknown index="310"/>
+      <Unknown index="311"/>
+      <Unknown index="312"/>
+      <Unknown index="313"/>
+      <Unknown index="314"/>
+      <Unknown index="315"/>
+      <Unknown index="316"/>
+      <Unknown index="317"/>
+      <Unknown index="318"/>
+      <Unknown index="319"/>
+      <Unknown index="320"/>
+      <Unknown index="321"/>
+      <Unknown index="322"/>
+      <Unknown index="323"/>
+      <Unknown index="324"/>
+      <Unknown index="325"/>
+      <Unknown index="326"/>
+      <Unknown index="327"/>
+      <Unknown index="328"/>
+      <Unknown index="329"/>
+      <Unknown index="330"/>
+      <Unknown index="331"/>
+      <Unknown index="332"/>
+      <Unknown index="333"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="336"/>
+      <Unknown index="337"/>
+      <Unknown index="338"/>
+      <Unknown index="339"/>
+      <Unknown index="340"/>
+      <Unknown index="341"/>
+      <Unknown index="342"/>
+      <Unknown index="343"/>
+      <Unknown index="344"/>
+      <Unknown index="345"/>
+      <Unknown index="346"/>
+      <Unknown index="347"/>
+      <Unknown index="348"/>
+      <Unknown index="349"/>
+      <Unknown index="350"/>
+      <Unknown index="351"/>
+      <Unknown index="352"/>
+      <Unknown index="353"/>
+      <Unknown index="354"/>
+      <Unknown index="355"/>
+      <Unknown index="356"/>
+      <Unknown index="357"/>
+      <Unknown index="358"/>
+      <Unknown index="359"/>
+      <Unknown index="360"/>
+      <Unknown index="361"/>
+      <Unknown index="362"/>
+      <Unknown index="363"/>
+      <Unknown index="364"/>
+      <Unknown index="365"/>
+      <Unknown index="366"/>
+      <Unknown index="367"/>
+      <Unknown index="368"/>
+      <Unknown index="369"/>
+      <Unknown index="370"/>
+      <Unknown index="371"/>
+      <Unknown index="372"/>
+      <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
+      <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
+      <Unknown index="385"/>
+      <Unknown index="386"/>
+      <Unknown index="387"/>
+      <Unknown index="388"/>
+      <Unknown index="389"/>
+      <Unknown index="390"/>
+      <Unknown index="391"/>
+      <Unknown index="392"/>
+      <Unknown index="393"/>
+      <Unknown index="394"/>
+      <Unknown index="395"/>
+      <Unknown index="396"/>
+      <Unknown index="397"/>
+      <Unknown index="398"/>
+      <Unknown index="399"/>
+      <Unknown index="400"/>
+      <Unknown index="401"/>
+      <Unknown index="402"/>
+      <Unknown index="403"/>
+      <Unknown index="404"/>
+      <Unknown index="405"/>
+      <Unknown index="406"/>
+      <Unknown index="407"/>
+      <Unknown index="408"/>
+      <Unknown index="409"/>
+      <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
+      <Unknown index="413"/>
+      <Unknown index="414"/>
+      <Unknown index="415"/>
+      <Unknown index="416"/>
+      <Unknown index="417"/>
+      <Unknown index="418"/>
+      <Unknown index="419"/>
+      <Unknown index="420"/>
+      <Unknown index="421"/>
+      <Unknown index="422"/>
+      <Unknown index="423"/>
+      <Unknown index="424"/>
+      <Unknown index="425"/>
+      <Unknown index="426"/>
+      <Unknown index="427"/>
+      <Unknown index="428"/>
+      <Unknown index="429"/>
+      <Unknown index="430"/>
+      <Unknown index="431"/>
+      <Unknown index="432"/>
+      <Unknown index="433"/>
+      <Unknown index="434"/>
+      <Unknown index="435"/>
+      <Unknown index="436"/>
+      <Unknown index="437"/>
+      <Unknown index="438"/>
+      <Unknown index="439"/>
+      <Unknown index="440"/>
+      <Unknown index="441"/>
+      <Unknown index="442"/>
+      <Unknown index="443"/>
+      <Unknown index="444"/>
+      <Unknown index="445"/>
+      <Unknown index="446"/>
+      <Unknown index="447"/>
+      <Unknown index="448"/>
+      <Unknown index="449"/>
+      <Unknown index="450"/>
+      <Unknown index="451"/>
+      <Unknown index="452"/>
+      <Unknown index="453"/>
+      <Unknown index="454"/>
+      <Unknown index="455"/>
+      <Unknown index="456"/>
+      <Unknown index="457"/>
+      <Unknown index="458"/>
+      <Unknown index="459"/>
+      <Unknown index="460"/>
+      <Unknown index="461"/>
+      <Unknown index="462"/>
+      <Unknown index="463"/>
+      <Unknown index="464"/>
+      <Unknown index="465"/>
+      <Unknown index="466"/>
+      <Unknown index="467"/>
+      <Unknown index="468"/>
+      <Unknown index="469"/>
+      <Unknown index="470"/>
+      <Unknown index="471"/>
+      <Unknown index="472"/>
+      <Unknown index="473"/>
+      <Unknown index="474"/>
+      <Unknown index="475"/>
+      <Unknown index="476"/>
+      <Unknown index="477"/>
+      <Unknown index="478"/>
+      <Unknown index="479"/>
+      <Unknown index="480"/>
+      <Unknown index="481"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="64"/>
@@ -577,6 +1855,361 @@
       <Unknown index="124"/>
       <Unknown index="125"/>
       <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
+      <Unknown index="228"/>
+      <Unknown index="229"/>
+      <Unknown index="230"/>
+      <Unknown index="231"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
+      <Unknown index="234"/>
+      <Unknown index="235"/>
+      <Unknown index="236"/>
+      <Unknown index="237"/>
+      <Unknown index="238"/>
+      <Unknown index="239"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="244"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="249"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
+      <Unknown index="293"/>
+      <Unknown index="294"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
+      <Unknown index="297"/>
+      <Unknown index="298"/>
+      <Unknown index="299"/>
+      <Unknown index="300"/>
+      <Unknown index="301"/>
+      <Unknown index="302"/>
+      <Unknown index="303"/>
+      <Unknown index="304"/>
+      <Unknown index="305"/>
+      <Unknown index="306"/>
+      <Unknown index="307"/>
+      <Unknown index="308"/>
+      <Unknown index="309"/>
+      <Unknown index="310"/>
+      <Unknown index="311"/>
+      <Unknown index="312"/>
+      <Unknown index="313"/>
+      <Unknown index="314"/>
+      <Unknown index="315"/>
+      <Unknown index="316"/>
+      <Unknown index="317"/>
+      <Unknown index="318"/>
+      <Unknown index="319"/>
+      <Unknown index="320"/>
+      <Unknown index="321"/>
+      <Unknown index="322"/>
+      <Unknown index="323"/>
+      <Unknown index="324"/>
+      <Unknown index="325"/>
+      <Unknown index="326"/>
+      <Unknown index="327"/>
+      <Unknown index="328"/>
+      <Unknown index="329"/>
+      <Unknown index="330"/>
+      <Unknown index="331"/>
+      <Unknown index="332"/>
+      <Unknown index="333"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="336"/>
+      <Unknown index="337"/>
+      <Unknown index="338"/>
+      <Unknown index="339"/>
+      <Unknown index="340"/>
+      <Unknown index="341"/>
+      <Unknown index="342"/>
+      <Unknown index="343"/>
+      <Unknown index="344"/>
+      <Unknown index="345"/>
+      <Unknown index="346"/>
+      <Unknown index="347"/>
+      <Unknown index="348"/>
+      <Unknown index="349"/>
+      <Unknown index="350"/>
+      <Unknown index="351"/>
+      <Unknown index="352"/>
+      <Unknown index="353"/>
+      <Unknown index="354"/>
+      <Unknown index="355"/>
+      <Unknown index="356"/>
+      <Unknown index="357"/>
+      <Unknown index="358"/>
+      <Unknown index="359"/>
+      <Unknown index="360"/>
+      <Unknown index="361"/>
+      <Unknown index="362"/>
+      <Unknown index="363"/>
+      <Unknown index="364"/>
+      <Unknown index="365"/>
+      <Unknown index="366"/>
+      <Unknown index="367"/>
+      <Unknown index="368"/>
+      <Unknown index="369"/>
+      <Unknown index="370"/>
+      <Unknown index="371"/>
+      <Unknown index="372"/>
+      <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
+      <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
+      <Unknown index="385"/>
+      <Unknown index="386"/>
+      <Unknown index="387"/>
+      <Unknown index="388"/>
+      <Unknown index="389"/>
+      <Unknown index="390"/>
+      <Unknown index="391"/>
+      <Unknown index="392"/>
+      <Unknown index="393"/>
+      <Unknown index="394"/>
+      <Unknown index="395"/>
+      <Unknown index="396"/>
+      <Unknown index="397"/>
+      <Unknown index="398"/>
+      <Unknown index="399"/>
+      <Unknown index="400"/>
+      <Unknown index="401"/>
+      <Unknown index="402"/>
+      <Unknown index="403"/>
+      <Unknown index="404"/>
+      <Unknown index="405"/>
+      <Unknown index="406"/>
+      <Unknown index="407"/>
+      <Unknown index="408"/>
+      <Unknown index="409"/>
+      <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
+      <Unknown index="413"/>
+      <Unknown index="414"/>
+      <Unknown index="415"/>
+      <Unknown index="416"/>
+      <Unknown index="417"/>
+      <Unknown index="418"/>
+      <Unknown index="419"/>
+      <Unknown index="420"/>
+      <Unknown index="421"/>
+      <Unknown index="422"/>
+      <Unknown index="423"/>
+      <Unknown index="424"/>
+      <Unknown index="425"/>
+      <Unknown index="426"/>
+      <Unknown index="427"/>
+      <Unknown index="428"/>
+      <Unknown index="429"/>
+      <Unknown index="430"/>
+      <Unknown index="431"/>
+      <Unknown index="432"/>
+      <Unknown index="433"/>
+      <Unknown index="434"/>
+      <Unknown index="435"/>
+      <Unknown index="436"/>
+      <Unknown index="437"/>
+      <Unknown index="438"/>
+      <Unknown index="439"/>
+      <Unknown index="440"/>
+      <Unknown index="441"/>
+      <Unknown index="442"/>
+      <Unknown index="443"/>
+      <Unknown index="444"/>
+      <Unknown index="445"/>
+      <Unknown index="446"/>
+      <Unknown index="447"/>
+      <Unknown index="448"/>
+      <Unknown index="449"/>
+      <Unknown index="450"/>
+      <Unknown index="451"/>
+      <Unknown index="452"/>
+      <Unknown index="453"/>
+      <Unknown index="454"/>
+      <Unknown index="455"/>
+      <Unknown index="456"/>
+      <Unknown index="457"/>
+      <Unknown index="458"/>
+      <Unknown index="459"/>
+      <Unknown index="460"/>
+      <Unknown index="461"/>
+      <Unknown index="462"/>
+      <Unknown index="463"/>
+      <Unknown index="464"/>
+      <Unknown index="465"/>
+      <Unknown index="466"/>
+      <Unknown index="467"/>
+      <Unknown index="468"/>
+      <Unknown index="469"/>
+      <Unknown index="470"/>
+      <Unknown index="471"/>
+      <Unknown index="472"/>
+      <Unknown index="473"/>
+      <Unknown index="474"/>
+      <Unknown index="475"/>
+      <Unknown index="476"/>
+      <Unknown index="477"/>
+      <Unknown index="478"/>
+      <Unknown index="479"/>
+      <Unknown index="480"/>
+      <Unknown index="481"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -13,14 +13,14 @@ use support::long_run;
 /// outputs after each.
 fn recorded(seed: u64, n: usize) -> (Vec<[f64; 3]>, Vec<gantry_crane::model::CraneOutputs>) {
     let (mut inputs, mut outputs) = (Vec::new(), Vec::new());
-    long_run::run(seed, n as f64 * long_run::H, |k, u, o| {
+    long_run::run(seed, n as f64 * long_run::H, |k, u, crane| {
         if k < n {
             inputs.push([
                 u.trolley_acceleration,
                 u.gantry_acceleration,
                 u.hoist_acceleration,
             ]);
-            outputs.push(*o);
+            outputs.push(*crane.outputs());
         }
     });
     (inputs, outputs)

@@ -7,29 +7,7 @@ mod common;
 mod support;
 
 use common::*;
-use gantry_crane::fmi::bindings::{binding, Binding, Value};
-use gantry_crane::fmi::{Causality, Var, VARIABLES};
-use gantry_crane::model::CraneOutputs;
 use support::long_run;
-
-fn model_bits(o: &CraneOutputs) -> Vec<u64> {
-    let mut reals = Vec::new();
-    let mut bools = Vec::new();
-    for v in VARIABLES
-        .iter()
-        .filter(|v| v.causality == Causality::Output)
-    {
-        let Binding::Output(f) = binding(Var::of(v)) else {
-            unreachable!()
-        };
-        match f(o) {
-            Value::Real(x) => reals.push(x.to_bits()),
-            Value::Boolean(b) => bools.push(u64::from(b)),
-            _ => unreachable!(),
-        }
-    }
-    reals.into_iter().chain(bools).collect()
-}
 
 #[test]
 fn ten_minutes_of_random_drive_keep_flags_energy_and_equilibrium_and_the_fmu_agrees() {
@@ -58,7 +36,7 @@ fn ten_minutes_of_random_drive_keep_flags_energy_and_equilibrium_and_the_fmu_agr
     ];
     let mut fmu_messages = 0;
     let start = std::time::Instant::now();
-    let report = long_run::run(7, 600.0, |k, u, o| {
+    let report = long_run::run(7, 600.0, |k, u, crane| {
         let values = [
             u.trolley_acceleration,
             u.gantry_acceleration,
@@ -66,7 +44,7 @@ fn ten_minutes_of_random_drive_keep_flags_energy_and_equilibrium_and_the_fmu_agr
         ];
         assert_eq!(inst.set_real(&inputs, &values), OK);
         assert_eq!(inst.do_step(k as f64 * long_run::H, long_run::H), OK);
-        assert_eq!(output_bits(&inst), model_bits(o), "step {k}");
+        assert_eq!(output_bits(&inst), model_output_bits(crane), "step {k}");
         fmu_messages += inst.log.take().len();
     });
     report.print(start.elapsed());

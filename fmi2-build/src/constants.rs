@@ -6,7 +6,7 @@
 use std::fmt::Write as _;
 
 use crate::description::{ModelDescription, ScalarVariable};
-use crate::identifiers::constant;
+use crate::identifiers::{array_element, constant};
 
 fn rust_type(v: &ScalarVariable) -> &'static str {
     match v.ty.as_str() {
@@ -30,14 +30,14 @@ pub fn generate(d: &ModelDescription, source: &str) -> String {
     writeln!(w, "/// The name of every variable.").unwrap();
     writeln!(w, "pub mod names {{").unwrap();
     for v in &d.variables {
+        // An array by its name, once (`frame.ux[1]` → FRAME_UX = "frame.ux").
+        let name = match array_element(&v.name) {
+            Some((array, 1)) => array,
+            Some(_) => continue,
+            None => v.name.as_str(),
+        };
         writeln!(w, "    /// {}", v.description.replace('`', "'")).unwrap();
-        writeln!(
-            w,
-            "    pub const {}: &str = {:?};",
-            constant(&v.name),
-            v.name
-        )
-        .unwrap();
+        writeln!(w, "    pub const {}: &str = {name:?};", constant(name)).unwrap();
     }
     writeln!(w, "}}").unwrap();
     let section =

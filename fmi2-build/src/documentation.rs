@@ -2,6 +2,7 @@
 //! README's copy) and HTML (the archive's documentation/index.html).
 
 use crate::description::{ModelDescription, ScalarVariable};
+use crate::identifiers::array_element;
 
 /// A start value or bound as the documentation writes it (Reals in their shortest form).
 fn number(v: &ScalarVariable, text: &Option<String>) -> String {
@@ -32,9 +33,22 @@ pub fn markdown_table(d: &ModelDescription) -> String {
         "| name | causality | type | start | unit | description |\n|---|---|---|---|---|---|\n",
     );
     for v in &d.variables {
+        // An array in one row: `frame.ux[k]`, k = 1 … N.
+        let name = match array_element(&v.name) {
+            Some((array, 1)) => {
+                let n = d
+                    .variables
+                    .iter()
+                    .filter(|w| array_element(&w.name).is_some_and(|(a, _)| a == array))
+                    .count();
+                format!("`{array}[k]`, k = 1 … {n}")
+            }
+            Some(_) => continue,
+            None => format!("`{}`", v.name),
+        };
         table.push_str(&format!(
-            "| `{}` | {} | {} | {} | {} | {} |\n",
-            v.name,
+            "| {} | {} | {} | {} | {} | {} |\n",
+            name,
             v.causality,
             v.ty,
             number(v, &v.start),

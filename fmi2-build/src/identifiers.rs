@@ -1,7 +1,17 @@
 //! Rust names of model variables: an enum variant and a constant per variable.
 
-/// `topBeam.Ivertical` → `TopBeamIvertical`: the generated enum variant of a variable.
+/// `frame.ux[12]` → `("frame.ux", 12)`: an element of an array variable (FMI 2.0 structured
+/// naming, one index from 1).
+pub fn array_element(name: &str) -> Option<(&str, usize)> {
+    let open = name.strip_suffix(']')?.rfind('[')?;
+    let index = name[open + 1..name.len() - 1].parse().ok()?;
+    Some((&name[..open], index))
+}
+
+/// `topBeam.Ivertical` → `TopBeamIvertical`: the generated enum variant of a variable; every
+/// element of an array shares its array's (`frame.ux[3]` → `FrameUx`).
 pub fn variant(name: &str) -> String {
+    let name = array_element(name).map_or(name, |(array, _)| array);
     words(name)
         .map(|s| {
             let mut c = s.chars();
@@ -51,5 +61,9 @@ mod tests {
         assert_eq!(constant("payload.theta0x"), "PAYLOAD_THETA0X");
         assert_eq!(constant("damping.alphaM"), "DAMPING_ALPHA_M");
         assert_eq!(constant("trolley.s"), "TROLLEY_S");
+        assert_eq!(variant("frame.ux[12]"), "FrameUx");
+        assert_eq!(array_element("frame.ux[12]"), Some(("frame.ux", 12)));
+        assert_eq!(array_element("frame.ux"), None);
+        assert_eq!(array_element("frame.ux[x]"), None);
     }
 }

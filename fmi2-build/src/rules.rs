@@ -4,7 +4,7 @@
 use std::collections::{BTreeMap, BTreeSet};
 
 use crate::description::{ModelDescription, ScalarVariable};
-use crate::identifiers::{constant, variant};
+use crate::identifiers::{array_element, constant, variant};
 use crate::GUID_PLACEHOLDER;
 
 /// Checks everything the FMI 2.0 standard and this workspace's rules demand of the file.
@@ -66,6 +66,7 @@ pub fn check(p: &ModelDescription) -> Result<(), String> {
     let mut vrs = BTreeMap::new();
     let mut idents = BTreeMap::new();
     let mut constants = BTreeMap::new();
+    let mut previous: Option<&ScalarVariable> = None;
     for v in &p.variables {
         let n = &v.name;
         if !names.insert(n.clone()) {
@@ -74,12 +75,21 @@ pub fn check(p: &ModelDescription) -> Result<(), String> {
         if let Some(other) = vrs.insert(v.vr, n.clone()) {
             return Err(format!("value reference {} used by {other} and {n}", v.vr));
         }
-        if let Some(other) = idents.insert(variant(n), n.clone()) {
-            return Err(format!("{other} and {n} map to the same Rust identifier"));
+        match array_element(n) {
+            // An array's elements follow each other from index 1, all of one kind: one
+            // identifier for them all.
+            Some((array, k)) if k > 1 => check_next_element(previous, v, array, k)?,
+            element => {
+                if let Some(other) = idents.insert(variant(n), n.clone()) {
+                    return Err(format!("{other} and {n} map to the same Rust identifier"));
+                }
+                let name = element.map_or(n.as_str(), |(array, _)| array);
+                if let Some(other) = constants.insert(constant(name), n.clone()) {
+                    return Err(format!("{other} and {n} map to the same Rust constant"));
+                }
+            }
         }
-        if let Some(other) = constants.insert(constant(n), n.clone()) {
-            return Err(format!("{other} and {n} map to the same Rust constant"));
-        }
+        previous = Some(v);
         match v.ty.as_str() {
             "Real" | "Integer" | "Boolean" => {}
             "" => return Err(format!("{n}: no type element")),
@@ -242,4 +252,30 @@ fn default_experiment(p: &ModelDescription) -> Result<(), String> {
         ));
     }
     Ok(())
+}
+
+/// Element `k` > 1 of `array` must follow element k - 1 and match it in type, causality,
+/// variability and unit.
+fn check_next_element(
+    previous: Option<&ScalarVariable>,
+    v: &ScalarVariable,
+    array: &str,
+    k: usize,
+) -> Result<(), String> {
+    let follows = previous.is_some_and(|p| {
+        array_element(&p.name) == Some((array, k - 1))
+            && p.ty == v.ty
+            && p.causality == v.causality
+            && p.variability == v.variability
+            && p.unit == v.unit
+    });
+    if follows {
+        Ok(())
+    } else {
+        Err(format!(
+            "{}: an array's elements follow each other from {array}[1], all of one type, \
+             causality, variability and unit",
+            v.name
+        ))
+    }
 }

@@ -7,7 +7,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use crate::description::ModelDescription;
-use crate::identifiers::variant;
+use crate::identifiers::{array_element, variant};
 
 /// A number of the file as Rust source, `None` when absent; Booleans as 0 / 1.
 fn number(text: &Option<String>) -> String {
@@ -118,28 +118,33 @@ pub fn generate(d: &ModelDescription, guid: &str, xml: &Path) -> String {
     )
     .unwrap();
 
+    // One variant per scalar and per array, in the order of first appearance.
+    let mut variants: Vec<(String, usize)> = Vec::new();
+    for (i, v) in d.variables.iter().enumerate() {
+        let name = variant(&v.name);
+        if variants.last().is_none_or(|(last, _)| *last != name) {
+            variants.push((name, i));
+        }
+    }
     writeln!(
         w,
-        "/// One variant per model variable, in the model description's order."
+        "/// One variant per model variable (one per array for its elements), in the model \
+         description's order."
     )
     .unwrap();
     writeln!(w, "#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]").unwrap();
     writeln!(w, "pub enum Var {{").unwrap();
-    for v in &d.variables {
-        writeln!(
-            w,
-            "    /// `{}`: {}",
-            v.name,
-            v.description.replace('`', "'")
-        )
-        .unwrap();
-        writeln!(w, "    {},", variant(&v.name)).unwrap();
+    for (name, first) in &variants {
+        let v = &d.variables[*first];
+        let shown = array_element(&v.name).map_or(v.name.clone(), |(a, _)| format!("{a}[k]"));
+        writeln!(w, "    /// `{shown}`: {}", v.description.replace('`', "'")).unwrap();
+        writeln!(w, "    {name},").unwrap();
     }
     writeln!(w, "}}").unwrap();
     writeln!(w, "impl Var {{").unwrap();
     writeln!(
         w,
-        "    /// Every variant, in the model description's order."
+        "    /// The variant of each variable, in the model description's order."
     )
     .unwrap();
     writeln!(w, "    pub const ALL: [Var; {n}] = [").unwrap();
@@ -147,16 +152,54 @@ pub fn generate(d: &ModelDescription, guid: &str, xml: &Path) -> String {
         writeln!(w, "        Var::{},", variant(&v.name)).unwrap();
     }
     writeln!(w, "    ];").unwrap();
+    writeln!(
+        w,
+        "    /// The array index (from 1) of each variable, 0 for a scalar."
+    )
+    .unwrap();
+    let elements: Vec<String> = d
+        .variables
+        .iter()
+        .map(|v| array_element(&v.name).map_or(0, |(_, k)| k).to_string())
+        .collect();
+    writeln!(
+        w,
+        "    pub const ELEMENT: [usize; {n}] = [{}];",
+        elements.join(", ")
+    )
+    .unwrap();
+    let firsts: Vec<String> = variants.iter().map(|(_, i)| i.to_string()).collect();
+    writeln!(
+        w,
+        "    const FIRST: [usize; {}] = [{}];",
+        variants.len(),
+        firsts.join(", ")
+    )
+    .unwrap();
     writeln!(w, "    /// The variant of a variable of [`VARIABLES`].").unwrap();
     writeln!(
         w,
         "    pub fn of(v: &::fmi2::table::Variable) -> Var {{ Var::ALL[v.index] }}"
     )
     .unwrap();
-    writeln!(w, "    /// This variable's row of [`VARIABLES`].").unwrap();
     writeln!(
         w,
-        "    pub fn variable(self) -> &'static ::fmi2::table::Variable {{ &VARIABLES[self as usize] }}"
+        "    /// The array index (from 1) of a variable of [`VARIABLES`], 0 for a scalar."
+    )
+    .unwrap();
+    writeln!(
+        w,
+        "    pub fn element(v: &::fmi2::table::Variable) -> usize {{ Var::ELEMENT[v.index] }}"
+    )
+    .unwrap();
+    writeln!(
+        w,
+        "    /// This variable's row of [`VARIABLES`] (an array's first element)."
+    )
+    .unwrap();
+    writeln!(
+        w,
+        "    pub fn variable(self) -> &'static ::fmi2::table::Variable {{ &VARIABLES[Var::FIRST[self as usize]] }}"
     )
     .unwrap();
     writeln!(w, "}}").unwrap();

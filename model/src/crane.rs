@@ -20,6 +20,7 @@ use super::assembly::StructuralMatrices;
 use super::contact::{BeamLine, ContactPoint, LastContact, Travel};
 use super::coupling::{CarriageMotion, ContactDeformation, ContactLoad};
 use super::damping::Rayleigh;
+use super::deformed_shape::DeformedShape;
 use super::error::ModelError;
 use super::frame::Frame;
 use super::modal::lowest_modes;
@@ -59,6 +60,8 @@ pub(super) struct Structure {
     pub r_restrained: Vec<f64>,
     /// The contact evaluated just behind and just ahead of mid-span (one element or two).
     pub midspan: [ContactPoint; 2],
+    /// The stations of the deformed shape (`frame.ux[k]` ...), on a portal frame.
+    pub shape: Option<DeformedShape>,
 }
 
 /// The crane model.
@@ -772,6 +775,7 @@ impl Structure {
         params: &CraneParameters,
     ) -> Result<Self, ModelError> {
         let line = BeamLine::new(frame, beam)?;
+        let shape = DeformedShape::new(frame, beam)?;
         let nodes = line.node_positions();
         let interior_nodes = nodes[1..nodes.len() - 1].to_vec();
         let unit_gantry = matrices.rigid_body_inertia_load(frame, 1, 1.0);
@@ -805,6 +809,7 @@ impl Structure {
             r_free,
             r_restrained,
             midspan,
+            shape,
         })
     }
 

@@ -4,6 +4,7 @@
 //! [`structures`]; linear algebra: [`sparse`], [`cholesky`],
 //! [`block_chain`]; dynamics: [`modal`], [`damping`],
 //! [`newmark`]; the moving contact: [`point`], [`contact`]; statics: [`statics`];
+//! the deformed shape for viewers: [`deformed_shape`];
 //! the coupled crane: [`parameters`], [`crane`], [`outputs`].
 
 #![forbid(unsafe_code)]
@@ -23,6 +24,7 @@ pub mod contact;
 pub mod coupling;
 pub mod crane;
 pub mod damping;
+pub mod deformed_shape;
 pub mod element;
 pub mod energy;
 pub mod error;

@@ -7,6 +7,9 @@ use super::crane::{cable_of, Crane};
 use super::outputs::{EventLevel, MechanicalEnergy};
 use super::payload::Cable;
 
+/// A station's value on a frame without stations.
+const NOT_A_PORTAL: Vector3<f64> = Vector3::new(f64::NAN, f64::NAN, f64::NAN);
+
 /// Displacement and section forces at mid-span C_P.
 struct Midspan {
     displacement: Vector3<f64>,
@@ -236,6 +239,24 @@ impl Crane {
         o.flag_not_converged = alarms.not_converged;
         o.flag_min_length = alarms.min_length;
         o.flag_coarse_step = coarse;
+    }
+
+    /// The frame's elastic displacement at station `k` (0-based, below
+    /// [`crate::deformed_shape::STATIONS`]) now, relative to the moving base \[m\]: evaluated
+    /// when asked, so that a master not reading the shape pays nothing for it. NaN on a frame
+    /// that is not a portal (only the model's own test beams).
+    pub fn station_displacement(&self, k: usize) -> Vector3<f64> {
+        self.structure.shape.as_ref().map_or(NOT_A_PORTAL, |shape| {
+            shape.displacement(k, &self.state.structure.q)
+        })
+    }
+
+    /// The undeformed position of station `k` in the gantry's frame \[m\] (NaN as above).
+    pub fn station_position(&self, k: usize) -> Vector3<f64> {
+        self.structure
+            .shape
+            .as_ref()
+            .map_or(NOT_A_PORTAL, |shape| shape.position(k))
     }
 
     /// Mechanical energy now, in the gantry's frame: frame, trolley, payload, gravity.

@@ -5,7 +5,7 @@
 //! values are never repeated here.
 
 use crate::model::parameters::{HoistMode, MotionMode, PayloadModel};
-use crate::model::{CalculatedParameters, CraneInputs, CraneOutputs, CraneParameters};
+use crate::model::{CalculatedParameters, Crane, CraneInputs, CraneOutputs, CraneParameters};
 
 use super::table::{Kind, Var, Variable};
 
@@ -28,11 +28,14 @@ pub enum Binding {
     Calculated(fn(&CalculatedParameters) -> Value),
     Input(for<'a> fn(&'a mut CraneInputs) -> &'a mut f64),
     Output(fn(&CraneOutputs) -> Value),
+    /// An element of a frame-station array (`frame.ux[k]`, ...): read from the model at
+    /// station k - 1 when asked, so that the step computes none of them.
+    Station(fn(&Crane, usize) -> f64),
 }
 
 /// The home of variable `v` in the model's structs.
 pub fn binding(v: Var) -> Binding {
-    use Binding::{Calculated as C, Input as I, Output as O, Parameter as P};
+    use Binding::{Calculated as C, Input as I, Output as O, Parameter as P, Station as S};
     use Slot::{Boolean as B, Count as N, Real as R};
     use Value::{Boolean as OB, Integer as OI, Real as OR};
     match v {
@@ -162,6 +165,22 @@ pub fn binding(v: Var) -> Binding {
         Var::FlagNotConverged => O(|o| OB(o.flag_not_converged)),
         Var::FlagMinLength => O(|o| OB(o.flag_min_length)),
         Var::FlagCoarseStep => O(|o| OB(o.flag_coarse_step)),
+        Var::FrameX0 => S(|c, k| c.station_position(k)[0]),
+        Var::FrameZ0 => S(|c, k| c.station_position(k)[2]),
+        Var::FrameUx => S(|c, k| c.station_displacement(k)[0]),
+        Var::FrameUy => S(|c, k| c.station_displacement(k)[1]),
+        Var::FrameUz => S(|c, k| c.station_displacement(k)[2]),
+    }
+}
+
+/// The value of an output or calculated parameter `v` of a built model (None for parameters
+/// and inputs, which live in the instance until the model is built).
+pub fn model_value(crane: &Crane, v: &Variable) -> Option<Value> {
+    match binding(Var::of(v)) {
+        Binding::Calculated(f) => Some(f(crane.calculated())),
+        Binding::Output(f) => Some(f(crane.outputs())),
+        Binding::Station(f) => Some(Value::Real(f(crane, Var::element(v) - 1))),
+        Binding::Parameter(_) | Binding::Input(_) => None,
     }
 }
 
@@ -251,6 +270,11 @@ mod tests {
                     (Causality::Input, Kind::Real)
                 }
                 Binding::Output(f) => (Causality::Output, value_type(f(&o))),
+                // Station arrays: undeformed positions are calculated, displacements outputs.
+                Binding::Station(_) => match Var::of(v) {
+                    Var::FrameX0 | Var::FrameZ0 => (Causality::CalculatedParameter, Kind::Real),
+                    _ => (Causality::Output, Kind::Real),
+                },
             };
             assert_eq!(causality, v.causality, "{}", v.name);
             assert_eq!(ty, v.kind, "{}", v.name);

@@ -58,18 +58,15 @@ pub fn output_bits(inst: &Instance) -> Vec<u64> {
 
 /// Every output of the in-process model, in the same order as [`output_bits`].
 pub fn model_output_bits(crane: &gantry_crane::model::Crane) -> Vec<u64> {
-    use gantry_crane::fmi::bindings::{binding, Binding, Value};
-    use gantry_crane::fmi::{Causality, Kind, Var};
+    use gantry_crane::fmi::bindings::{model_value, Value};
+    use gantry_crane::fmi::{Causality, Kind};
     let mut reals = Vec::new();
     let mut bools = Vec::new();
     for v in gantry_crane::fmi::VARIABLES
         .iter()
         .filter(|v| v.causality == Causality::Output)
     {
-        let Binding::Output(f) = binding(Var::of(v)) else {
-            unreachable!()
-        };
-        match (v.kind, f(crane.outputs())) {
+        match (v.kind, model_value(crane, v).expect("an output")) {
             (Kind::Real, Value::Real(x)) => reals.push(x.to_bits()),
             (Kind::Boolean, Value::Boolean(b)) => bools.push(u64::from(b)),
             _ => unreachable!(),

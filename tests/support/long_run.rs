@@ -344,7 +344,7 @@ fn all_finite(o: &CraneOutputs) -> bool {
 pub fn run(
     seed: u64,
     duration: f64,
-    mut observe: impl FnMut(usize, &CraneInputs, &CraneOutputs),
+    mut observe: impl FnMut(usize, &CraneInputs, &Crane),
 ) -> Report {
     let p = parameters();
     let span = p.portal.span;
@@ -385,7 +385,7 @@ pub fn run(
             .do_step_from(k as f64 * H, H)
             .unwrap_or_else(|e| panic!("step {k}: {e}"));
         let o = *crane.outputs();
-        observe(k, &inputs, &o);
+        observe(k, &inputs, &crane);
         if k + 1 < total {
             previous = o;
         }

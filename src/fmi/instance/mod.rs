@@ -12,7 +12,7 @@ use crate::model::{names, Crane, CraneInputs, CraneParameters, EventLevel};
 
 mod capture;
 
-use super::bindings::{binding, parameter_value, Binding, Value};
+use super::bindings::{binding, model_value, parameter_value, Binding, Value};
 use super::fmu_state::FmuState;
 use super::logger::{Category, Logger};
 use super::table::{variable, Kind, Var, Variable, INFO};
@@ -135,7 +135,7 @@ impl Fmu for Instance {
                     .store(var.name, value)
                     .map_err(Failure::error)?,
                 Binding::Input(f) => *f(&mut inputs) = value.number(),
-                Binding::Calculated(_) | Binding::Output(_) => {
+                Binding::Calculated(_) | Binding::Output(_) | Binding::Station(_) => {
                     unreachable!("check_set refuses {}", var.name)
                 }
             }
@@ -299,8 +299,9 @@ impl Instance {
         Ok(match binding(Var::of(var)) {
             Binding::Parameter(_) => parameter_value(&self.params, var).expect("a parameter"),
             Binding::Input(f) => Value::Real(*f(&mut self.inputs.clone())),
-            Binding::Calculated(f) => f(self.model_for(var)?.calculated()),
-            Binding::Output(f) => f(self.model_for(var)?.outputs()),
+            Binding::Calculated(_) | Binding::Output(_) | Binding::Station(_) => {
+                model_value(self.model_for(var)?, var).expect("read from the model")
+            }
         })
     }
 
