@@ -75,7 +75,12 @@ class Scene:
         return p + self.trolley_u()
 
     def largest(self):
-        """Index of the recorded time of the largest |u| over the stations."""
+        """Index of the recorded time of the largest |u| over the stations; without the
+        displacements (`deformed` False), of the payload's largest horizontal offset from
+        the trolley (the largest swing)."""
+        if not self.deformed:
+            d = self.payload[:, :2] - self.trolley()[:, :2]
+            return int(np.argmax(np.hypot(d[:, 0], d[:, 1])))
         return int(np.argmax(np.linalg.norm(self.u, axis=2).max(axis=1)))
 
     def every(self, interval):

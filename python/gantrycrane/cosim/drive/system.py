@@ -42,6 +42,8 @@ RECORD = [
     ("drives", "hoist.accelerationCmd"), ("drives", "hoist.driveForce"),
     ("drives", "hoist.loadForce"), ("drives", "hoist.forceDemand"),
     ("drives", "hoist.sReference"), ("drives", "hoist.vReference"), ("drives", "hoist.limited"),
+    # with payload.x, what gantrycrane.view draws (--from the CSV)
+    ("crane", "payload.y"), ("crane", "payload.z"),
 ]
 
 

@@ -59,6 +59,8 @@ RECORD = [
     ("crane", "energy.dissipated"),
     ("drives", "trolley.sReference"), ("drives", "hoist.sReference"),
     ("train", "energy.drawn"), ("train", "energy.regenerated"),
+    # what gantrycrane.view draws (--from the run's CSV)
+    ("crane", "payload.x"), ("crane", "payload.y"), ("crane", "payload.z"),
 ] + [("train", f"{axis}.{name}") for axis in AXES
      for name in ("motorTorque", "motorSpeed", "electricalPower", "energyDrawn", "energyRegenerated")]
 

@@ -37,6 +37,8 @@ RECORD = [
     ("train", "hoist.electricalPower"), ("train", "energy.drawn"),
     ("train", "energy.regenerated"), ("drives", "trolley.vReference"),
     ("drives", "hoist.sReference"),
+    # what gantrycrane.view draws (--from a CSV of the run)
+    ("crane", "payload.x"), ("crane", "payload.y"), ("crane", "payload.z"),
 ]
 
 
