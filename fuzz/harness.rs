@@ -29,6 +29,8 @@ use std::sync::OnceLock;
 use gantry_crane::fmi::api::*;
 use gantry_crane::fmi::types::*;
 use gantry_crane::fmi::{Kind, GUID, VARIABLES};
+use gantry_crane::model::crane::MAX_INTERNAL_STEPS;
+use gantry_crane::model::step_plan::internal_steps;
 
 /// Most calls one input makes: each execution stays in the milliseconds.
 const MAX_OPS: usize = 48;
@@ -915,11 +917,15 @@ impl Run<'_> {
             200..=214 => 0.01 * (1.0 + f64::EPSILON * f64::from(i.u8() as i8)),
             _ => i.real(),
         };
-        // Bound the work, not the arguments' variety: a valid step of more than
-        // MAX_STEPS_PER_CALL internal steps is shortened to that many.
+        // Bound the work, not the arguments' variety: a step the model would take with more
+        // than MAX_STEPS_PER_CALL internal steps is shortened to that many; one it refuses
+        // (more than MAX_INTERNAL_STEPS) goes through, so the refusal's boundary is probed.
         if let Some(dt) = real_of(c, self.dt) {
-            if dt > 0.0 && h.is_finite() && h / dt > MAX_STEPS_PER_CALL && h / dt < 1e8 {
-                h = MAX_STEPS_PER_CALL * dt;
+            if dt > 0.0 && h.is_finite() && h > 0.0 {
+                let steps = internal_steps(h, dt);
+                if steps > MAX_STEPS_PER_CALL && steps <= MAX_INTERNAL_STEPS as f64 {
+                    h = MAX_STEPS_PER_CALL * dt;
+                }
             }
         }
         let no_set_prior = i.u8() as c_int % 2;

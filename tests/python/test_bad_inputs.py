@@ -101,28 +101,19 @@ def test_a_wrong_guid_is_refused_with_a_message(md, unzipdir):
     assert any("fmuGUID" in m and s == ERROR for (s, _, m) in recorder.messages), recorder.messages
 
 
-# With startTime = 1000 s the shell (fmi2/src/shell/access.rs) allows 1e-9 s + 1e-9 |t| = 1.0e-6 s,
-# but the model (model/src/crane.rs, do_step_from) checks its own time t - startTime = 0 against
-# 1e-9 (1 + |t - startTime|) = 1e-9 s and refuses 9e-7 s ("the step from t = 1000 s by 0.01 s
-# failed: communication point ... expected the model's time 0 s within 1e-9 s"): the tolerance
-# a master gets is the model's, relative to the time since the start (docs/fmi.md).
-SHELL_AND_MODEL_DISAGREE = pytest.mark.xfail(
-    strict=True, raises=FMICallException,
-    reason="the model checks t - startTime within 1e-9 (1 + |t - startTime|), tighter than the shell's 1e-9 (1 + |t|)")
-
-
-@pytest.mark.parametrize("start", [0.0, pytest.param(1000.0, marks=SHELL_AND_MODEL_DISAGREE)])
-def test_the_communication_point_may_be_off_by_1e_9_s_plus_1e_9_of_t(md, unzipdir, start):
-    """docs/fmi.md: the communication point must be within 1e-9 s + 1e-9 |t| of the FMU's time
-    (at t = 1000 s the relative part, 1e-6 s, would count); 0.9 of that is accepted, 1.1
-    refused, and the step runs from the point given."""
+@pytest.mark.parametrize("start", [0.0, 1000.0])
+def test_the_communication_point_may_be_off_by_1e_9_s_plus_1e_9_of_the_time_since_the_start(md, unzipdir, start):
+    """docs/fmi.md: the communication point must be within 1e-9 s (1 + |t - startTime|) of the
+    FMU's time, the shell's check and the model's alike (before, the shell allowed 1e-9 |t|,
+    1e-6 s at t = 1000 s, and the model then refused what the shell had let through); 0.9 of it
+    is accepted, 1.1 refused, and the step runs from the point given."""
     slave = Slave(md, unzipdir)
     slave.fmu.setupExperiment(startTime=start)
     slave.fmu.enterInitializationMode()
     slave.fmu.exitInitializationMode()
     t = start
     for side in (1.0, -1.0):
-        tolerance = 1e-9 + 1e-9 * abs(t)
+        tolerance = 1e-9 + 1e-9 * abs(t - start)
         with pytest.raises(FMICallException):
             slave.fmu.doStep(currentCommunicationPoint=t + side * 1.1 * tolerance, communicationStepSize=0.01)
         (error,) = slave.errors()

@@ -32,8 +32,8 @@ pytestmark = pytest.mark.deep
 WINDOWS = "x86_64-pc-windows-gnu"
 # The largest difference allowed between the two binaries, relative to each output's peak, for
 # the crane alone: measured 1.4e-16 and 2.2e-16 (the UCRT's and glibc's cos, tan, acos, atan2
-# differ in the last bit for some arguments); a few such bits may grow over a run.
-TOLERANCE = 1e-14
+# differ in the last bit for some arguments); allowed 1e-15, a few such bits grown over a run.
+TOLERANCE = 1e-15
 H = 0.01
 
 

@@ -48,7 +48,9 @@ impl Experiment {
                 "communicationStepSize = {h} is invalid: expected a finite step > 0 s"
             ));
         }
-        let tolerance = time_tolerance(now);
+        // Relative to the time since the start, as the model's own check (the model runs on
+        // t - startTime): one tolerance, whatever the start time.
+        let tolerance = time_tolerance(now - self.start);
         let offset = (point - now).abs();
         if offset.is_nan() || offset > tolerance {
             return error(format!(
@@ -182,6 +184,15 @@ mod tests {
                 .contains("is not the FMU's time 3 s")
         );
         assert!(message(e.check_step(now, f64::NAN, 0.001)).contains("NaN"));
+        // From a start time of 1000 s the tolerance is that of the time since the start.
+        let late = Experiment::new(1000.0, None).unwrap();
+        let now = 1003.0;
+        late.check_step(now, now + 0.5 * time_tolerance(3.0), 0.001)
+            .unwrap();
+        assert!(
+            message(late.check_step(now, now + 2.0 * time_tolerance(3.0), 0.001))
+                .contains("is not the FMU's time")
+        );
         for h in [0.0, -1.0, f64::NAN, f64::INFINITY] {
             assert!(message(e.check_step(now, now, h)).contains("communicationStepSize"));
         }

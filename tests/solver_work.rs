@@ -1,0 +1,34 @@
+//! The work the solver does along the default 30 s run at 10 ms, which docs/performance.md
+//! quotes: internal steps, coupling iterations, re-equilibrations, factorisations of K_eff.
+//! They are the cost model's counts, so a change that leaves the results but slows the
+//! coupling's convergence (a stricter stopping test, a worse predictor) shows here first.
+
+use gantry_crane::model::{Crane, CraneParameters};
+
+#[test]
+fn the_default_run_takes_3000_steps_plus_its_cuts_and_about_four_iterations_each() {
+    let mut crane = Crane::new(&CraneParameters::default()).unwrap();
+    for k in 0..3000 {
+        crane.do_step_from(k as f64 * 0.01, 0.01).unwrap();
+    }
+    let s = crane.statistics();
+    let per_step = s.coupling_iterations as f64 / s.internal_steps as f64;
+    println!("{s:?}: {per_step:.3} coupling iterations per internal step");
+    // The cuts: the trolley crosses the 29 interior nodes of the top beam once, the two
+    // profiles have three corners each and the hoist's two; a cut within the merge distance
+    // of a step end is no cut. Measured 3008.
+    assert!(
+        (3000..=3000 + 29 + 8).contains(&s.internal_steps),
+        "{}",
+        s.internal_steps
+    );
+    // The coupling iteration converges linearly to solver.tolerance = 1e-10 of the contact
+    // acceleration: measured 3.25 per step; 10 % more is a slower fixed point, not noise
+    // (the counts are deterministic).
+    assert!(per_step > 2.0 && per_step < 3.6, "{per_step}");
+    // Measured 32 re-equilibrations (one per jump of the forcing) and 15 factorisations (one
+    // per distinct internal step length); each bounded by the cuts that cause them.
+    assert!(s.equilibrations <= 40, "{}", s.equilibrations);
+    assert!(s.factorisations <= 20, "{}", s.factorisations);
+    assert!(!crane.outputs().flag_not_converged);
+}
