@@ -147,3 +147,25 @@ def test_from_recording(run, tmp_path):
     cli.main(["--from", str(csv), "--out", str(out), "--no-video", "--interval", "0.1"])
     assert len(series.read(out / "crane.pvd")) == 21
     assert pixels(out / "crane.png").std() > 20
+
+
+def test_from_a_sweep_case(run, fmu, tmp_path):
+    """A sweep case that keeps its time series (timeseries = true, the frame.u* among its
+    outputs) drawn with --from gives the same scene as the direct run of the same parameters
+    (the default experiment, 2 s): both are the FMU's outputs at the same times."""
+    view, _ = run
+    outputs = ["trolley.s", "gantry.y", "payload.x", "payload.y", "payload.z"] + [
+        f"frame.u{axis}[{k}]" for axis in "xyz" for k in range(1, 72)]
+    study = tmp_path / "view.toml"
+    study.write_text(
+        f'name = "view"\nstop_time = {STOP}\nstep = 0.01\ntimeseries = true\n'
+        f"outputs = {outputs!r}\n\n[base]\n\n[vary]\n\"payload.mass\" = [400.0]\n".replace("'", '"'))
+    from gantrycrane.sweep import driver
+    driver.run_study(study, fmu, tmp_path / "sweep", serial=True, progress=False,
+                     log=lambda *a: None)
+    (recording,) = (tmp_path / "sweep" / "timeseries").glob("*.parquet")
+    again = scene.from_series(scene.read_recording(recording), {})
+    assert again.deformed
+    pa, da = series.points(again)
+    pr, dr = series.points(view)
+    assert np.abs(pa - pr).max() < 1e-12 and np.abs(da - dr).max() < 1e-15
