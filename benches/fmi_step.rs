@@ -26,11 +26,60 @@ fn median(mut v: Vec<Duration>) -> Duration {
 
 type DoStep = unsafe extern "C" fn(*mut std::ffi::c_void, f64, f64, i32) -> i32;
 
+type GetReal = unsafe extern "C" fn(*mut std::ffi::c_void, *const u32, usize, *mut f64) -> i32;
+
 fn main() {
     let fmu = common::Fmu::load();
     for h in [0.01, 0.001] {
         measure(&fmu, h);
     }
+    deformed_shape(&fmu);
+}
+
+/// Median of one fmi2GetReal of the 213 station displacements (`frame.ux[k]` ...) after each
+/// step of 10 ms, against the step itself: what a master that records the shape pays.
+fn deformed_shape(fmu: &common::Fmu) {
+    // SAFETY: both functions are exported with exactly these C signatures.
+    let (do_step, get_real): (libloading::Symbol<DoStep>, libloading::Symbol<GetReal>) = unsafe {
+        (
+            fmu.lib.get(b"fmi2DoStep\0").expect("fmi2DoStep"),
+            fmu.lib.get(b"fmi2GetReal\0").expect("fmi2GetReal"),
+        )
+    };
+    let vrs: Vec<u32> = gantry_crane::fmi::VARIABLES
+        .iter()
+        .filter(|v| v.name.starts_with("frame.u"))
+        .map(|v| v.vr)
+        .collect();
+    let mut values = vec![0.0; vrs.len()];
+    let (mut steps, mut reads) = (Vec::new(), Vec::new());
+    for _ in 0..ROUNDS {
+        let inst = fmu
+            .instantiate_with("bench", gantry_crane::fmi::GUID, None, false)
+            .expect("instantiate");
+        inst.initialize();
+        for k in 0..(SPAN / 0.01).round() as usize {
+            let start = Instant::now();
+            // SAFETY: a live instance pointer, as the C ABI expects.
+            assert_eq!(
+                unsafe { do_step(inst.c, k as f64 * 0.01, 0.01, 0) },
+                common::OK
+            );
+            let stepped = Instant::now();
+            // SAFETY: `vrs` and `values` have the length passed.
+            let status = unsafe { get_real(inst.c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) };
+            reads.push(stepped.elapsed());
+            steps.push(stepped - start);
+            assert_eq!(status, common::OK);
+        }
+    }
+    println!(
+        "deformed shape: median fmi2GetReal of the {} station displacements {:?}, after a \
+         median fmi2DoStep of {:?} (10 ms)",
+        vrs.len(),
+        median(reads),
+        median(steps)
+    );
 }
 
 /// Medians of fmi2DoStep and of the in-process step at communication step `h`.

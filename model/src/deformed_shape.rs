@@ -15,6 +15,7 @@ use nalgebra::Vector3;
 use crate::contact::{BeamLine, Travel};
 use crate::error::ModelError;
 use crate::frame::Frame;
+use crate::point::PointShape;
 
 /// Equal parts of each column between stations.
 pub const LEG_SEGMENTS: usize = 20;
@@ -23,13 +24,13 @@ pub const TOP_SEGMENTS: usize = 30;
 /// Number of stations: both columns and the top beam, the corners counted once.
 pub const STATIONS: usize = 2 * LEG_SEGMENTS + TOP_SEGMENTS + 1;
 
-/// The three members as lines of elements, and where each station lies on them.
+/// Where each station lies and its shape functions there.
 #[derive(Clone, Debug)]
 pub struct DeformedShape {
-    /// Left column (base up), top beam (left to right), right column (corner down).
-    members: [BeamLine; 3],
-    /// Member and arc position of each station.
-    stations: Vec<(usize, f64)>,
+    /// Undeformed position of each station.
+    positions: Vec<Vector3<f64>>,
+    /// The displacement's shape matrix N at each station: u = N q (fixed, so computed once).
+    shapes: Vec<PointShape>,
 }
 
 impl DeformedShape {
@@ -57,29 +58,32 @@ impl DeformedShape {
                 members[member].length() * j as f64 / segments as f64,
             )
         };
-        let stations = (0..=LEG_SEGMENTS)
+        let stations: Vec<(usize, f64)> = (0..=LEG_SEGMENTS)
             .map(|j| along(0, LEG_SEGMENTS, j))
             .chain((1..=TOP_SEGMENTS).map(|j| along(1, TOP_SEGMENTS, j)))
             .chain((1..=LEG_SEGMENTS).map(|j| along(2, LEG_SEGMENTS, j)))
             .collect();
-        Ok(Some(Self { members, stations }))
+        // The element ahead at a node: the field is continuous across it, so either would do.
+        let shapes = stations
+            .iter()
+            .map(|&(m, s)| members[m].contact_point(s, Travel::Forward).shape)
+            .collect();
+        let positions = stations
+            .iter()
+            .map(|&(m, s)| members[m].position(s))
+            .collect();
+        Ok(Some(Self { positions, shapes }))
     }
 
     /// Undeformed position of station `k` (0-based) [m].
     pub fn position(&self, k: usize) -> Vector3<f64> {
-        let (member, s) = self.stations[k];
-        self.members[member].position(s)
+        self.positions[k]
     }
 
     /// Displacement of station `k` (0-based) for the free-DOF displacements `q` [m]: the
-    /// element field there, the element ahead at a node (continuous across it, so either would
-    /// do).
+    /// element field there.
     pub fn displacement(&self, k: usize, q: &[f64]) -> Vector3<f64> {
-        let (member, s) = self.stations[k];
-        self.members[member]
-            .contact_point(s, Travel::Forward)
-            .shape
-            .interpolate(q)
+        self.shapes[k].interpolate(q)
     }
 }
 
