@@ -333,3 +333,24 @@ def test_the_tracking_shaper_cuts_the_combined_moves_swing_25_and_100_fold(runs)
     # The shaper now works with the final length's period.
     period = runs["combined-ZV"]["drives.shaper.period"][-1]
     assert abs(period - 2 * math.pi * math.sqrt(7.0 / G)) < 1e-9
+
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+
+def test_the_readme_command_runs_from_the_repository_root_and_elsewhere(fmu_dir, tmp_path):
+    """README: `python -m gantrycrane.cosim.drive.run_fmpy`, exactly as written, from the
+    repository root: the system structure's sources find target/fmu (they pointed inside the
+    package once). From another folder, a run stopped before the move has ended reports no end
+    (inf) and no residual swing (NaN) instead of failing."""
+    if pathlib.Path(fmu_dir).resolve() != ROOT / "target" / "fmu":
+        pytest.skip("the FMUs under test are not the repository's target/fmu")
+    import json
+    whole = subprocess.run([sys.executable, "-m", "gantrycrane.cosim.drive.run_fmpy"], cwd=ROOT,
+                           check=True, capture_output=True, text=True)
+    metrics = json.loads(whole.stdout[whole.stdout.index("{"):])
+    assert abs(metrics["final_position_m"] - 13.0) < 2e-3  # from s0 = 1 m, 12 m, as above
+    short = subprocess.run([sys.executable, "-m", "gantrycrane.cosim.drive.run_fmpy", "--stop", "2"],
+                           cwd=tmp_path, check=True, capture_output=True, text=True)
+    cut = json.loads(short.stdout[short.stdout.index("{"):].replace("Infinity", "1e999"))
+    assert math.isinf(cut["reference_end"]) and math.isnan(cut["residual_swing_rad"])

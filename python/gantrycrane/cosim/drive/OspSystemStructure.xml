@@ -14,7 +14,7 @@
   <BaseStepSize>0.01</BaseStepSize>
   <Algorithm>fixedStep</Algorithm>
   <Simulators>
-    <Simulator name="crane" source="../../target/fmu/GantryCrane.fmu">
+    <Simulator name="crane" source="../../../../target/fmu/GantryCrane.fmu">
       <InitialValues>
         <InitialValue variable="frame.L"><Real value="14"/></InitialValue>
         <InitialValue variable="trolley.mode"><Integer value="3"/></InitialValue>
@@ -26,7 +26,7 @@
         <InitialValue variable="payload.mass"><Real value="400"/></InitialValue>
       </InitialValues>
     </Simulator>
-    <Simulator name="drives" source="../../target/fmu/CraneDriveController.fmu">
+    <Simulator name="drives" source="../../../../target/fmu/CraneDriveController.fmu">
       <InitialValues>
         <InitialValue variable="shaper.type"><Integer value="1"/></InitialValue>
         <InitialValue variable="shaper.tracking"><Integer value="1"/></InitialValue>

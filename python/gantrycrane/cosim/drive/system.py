@@ -233,21 +233,27 @@ def metrics(run, distance=12.0):
     moving = np.nonzero(np.abs(v_ref) > 0.0)[0]
     if len(moving) == 0:
         return hoist_metrics(run)
-    t_start, t_ref_end = t[moving[0] - 1], t[moving[-1] + 1]
+    # A run that stops before the reference has ended (say --stop 2) has no end, no settling
+    # and no residual swing: inf, inf and NaN.
+    t_start = t[max(moving[0] - 1, 0)]
+    t_ref_end = t[moving[-1] + 1] if moving[-1] + 1 < len(t) else math.inf
     s = run["crane.trolley.s"]
     s0 = s[1] if np.isnan(s[0]) else s[0]
     target = s0 + distance
     outside = np.nonzero((np.abs(s - target) > SETTLE_POSITION) | (np.abs(run["crane.trolley.v"]) > SETTLE_SPEED))[0]
-    t_settled = t[outside[-1] + 1] if outside[-1] + 1 < len(t) else math.inf
-    t_settled = t[0] if len(outside) == 0 else t_settled
+    if len(outside) == 0:
+        t_settled = t[0]
+    else:
+        t_settled = t[outside[-1] + 1] if outside[-1] + 1 < len(t) else math.inf
     after = t >= t_ref_end + 1.0
     theta = run["crane.payload.thetaX"]
+    residual = float(np.nanmax(np.abs(theta[after]))) if after.any() else math.nan
     return {
         "move_start": float(t_start),
         "reference_end": float(t_ref_end),
         "reference_time": float(t_ref_end - t_start),
         "settled_time": float(t_settled - t_start),
-        "residual_swing_rad": float(np.nanmax(np.abs(theta[after]))),
+        "residual_swing_rad": residual,
         "peak_swing_rad": float(np.nanmax(np.abs(theta))),
         "peak_drive_force_N": float(np.nanmax(np.abs(run["drives.trolley.driveForce"]))),
         "peak_crane_trolley_force_N": float(np.nanmax(np.abs(run["crane.drive.trolleyForce"]))),
