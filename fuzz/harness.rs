@@ -27,6 +27,7 @@ use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::sync::OnceLock;
 
 use gantry_crane::fmi::api::*;
+use gantry_crane::fmi::checksum::fnv1a; // the serialized state's checksum (its last 8 bytes)
 use gantry_crane::fmi::types::*;
 use gantry_crane::fmi::{Kind, GUID, VARIABLES};
 use gantry_crane::model::crane::MAX_INTERNAL_STEPS;
@@ -449,13 +450,6 @@ fn callbacks_for(env: &Env) -> Box<Callbacks> {
         free: Some(free),
         step_finished: None,
         environment: env as *const Env as *mut c_void,
-    })
-}
-
-/// FNV-1a 64, the serialized state's checksum (its last 8 bytes).
-fn fnv1a(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
-        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
     })
 }
 

@@ -5,14 +5,7 @@
 
 use std::path::{Path, PathBuf};
 
-/// 64-bit FNV-1a from a given offset basis.
-fn fnv1a(basis: u64, bytes: &[u8]) -> u64 {
-    bytes.iter().fold(basis, |h, &b| {
-        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
-    })
-}
-
-const BASIS: u64 = 0xcbf2_9ce4_8422_2325;
+use fmi2::checksum::{fnv1a_from as fnv1a, FNV_BASIS as BASIS};
 
 /// The files below `path` (or `path` itself), in path order.
 fn walk(path: &Path, files: &mut Vec<PathBuf>) -> Result<(), String> {

@@ -2,6 +2,7 @@
 //! CraneDriveController).
 //!
 //! - [`types`]: the C types of the FMI 2.0 headers.
+//! - [`checksum`]: FNV-1a, for FMU-state bytes and guids.
 //! - [`logger`]: messages to the master's logger (pre-formatted, categories switched).
 //! - [`uri`]: `resourceLocation` as masters really send it.
 //! - [`states`]: the state machine as data (allowed states per function).
@@ -16,6 +17,7 @@
 
 #![deny(unsafe_op_in_unsafe_fn)]
 
+pub mod checksum;
 pub mod logger;
 pub mod shell;
 pub mod states;

@@ -8,6 +8,7 @@
 //! FNV-1a 64 checksum of everything before it.
 
 use crate::model::{CraneInputs, CraneParameters, CraneState};
+use fmi2::checksum::fnv1a;
 
 use super::bindings::{binding, parameter_value, Binding, Value};
 use super::states::Phase;
@@ -29,12 +30,6 @@ pub struct FmuState {
     pub experiment: Experiment,
     /// The model's dynamic state once it exists (after fmi2ExitInitializationMode).
     pub crane: Option<CraneState>,
-}
-
-fn fnv1a(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
-        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
-    })
 }
 
 fn phase_code(p: Phase) -> u8 {

@@ -36,7 +36,7 @@ pub mod fmu_state;
 pub mod instance;
 pub mod table;
 
-pub use fmi2::{logger, states, types, uri};
+pub use fmi2::{checksum, logger, states, types, uri};
 
 pub use table::{Causality, Kind, Var, Variable, GUID, INFO, MODEL_DESCRIPTION, VARIABLES};
 
