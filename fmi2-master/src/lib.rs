@@ -1,7 +1,7 @@
 //! The master's side of an FMU, for the workspace's tests, benches, examples and fuzzer: loads
-//! a built cdylib as an FMI master does (dlopen, dlsym of the fmi2 names) and wraps its C
-//! functions; the logger records every message it receives. Every FMU of the workspace is
-//! loaded through this one crate.
+//! a built cdylib as an FMI master does (dlopen, then dlsym of the 34 fmi2 names, once) and
+//! wraps its C functions; the logger records every message it receives. Every FMU of the
+//! workspace is loaded through this one crate.
 #![allow(non_snake_case)]
 #![allow(clippy::missing_safety_doc)]
 // The contract is the FMI standard's.
@@ -9,21 +9,30 @@
 // FMU under test must check them, so these functions stay safe to call from a test.
 #![allow(clippy::not_unsafe_ptr_arg_deref)]
 
-use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::path::PathBuf;
 use std::sync::Mutex;
 
+use fmi2::types::{
+    Fmi2Boolean, Fmi2Byte, Fmi2CallbackAllocateMemory, Fmi2CallbackFreeMemory,
+    Fmi2CallbackFunctions, Fmi2Component, Fmi2ComponentEnvironment, Fmi2FmuState, Fmi2Integer,
+    Fmi2Real, Fmi2Status, Fmi2String, Fmi2ValueReference, FMI2_CO_SIMULATION, FMI2_FALSE,
+    FMI2_TRUE,
+};
 use libloading::Library;
 
 pub mod model_checks;
 
+/// fmi2Status as the master receives it: an int, not fmi2's Rust enum, so that a value out of
+/// the standard's range is seen (and failed) by the test instead of being undefined behaviour.
 pub type Status = c_int;
-pub const OK: Status = 0;
-pub const WARNING: Status = 1;
-pub const DISCARD: Status = 2;
-pub const ERROR: Status = 3;
-pub type Component = *mut c_void;
-pub type Vr = c_uint;
+pub const OK: Status = Fmi2Status::Ok as Status;
+pub const WARNING: Status = Fmi2Status::Warning as Status;
+pub const DISCARD: Status = Fmi2Status::Discard as Status;
+pub const ERROR: Status = Fmi2Status::Error as Status;
+pub type Component = Fmi2Component;
+pub type Vr = Fmi2ValueReference;
+pub type State = Fmi2FmuState;
 
 /// What the logger received: (environment pointer, instance name, status, category, message).
 #[derive(Clone, Debug)]
@@ -47,16 +56,15 @@ impl Log {
     }
 }
 
-/// The logger as masters written in C see it, without the varargs (this FMU passes none; a
-/// non-variadic callee is called correctly through a variadic pointer on x86-64 and aarch64).
+/// The recording logger: every message appended to the [`Log`] passed as componentEnvironment.
 unsafe extern "C" fn logger(
-    env: *mut c_void,
-    instance: *const c_char,
+    env: Fmi2ComponentEnvironment,
+    instance: Fmi2String,
     status: Status,
-    category: *const c_char,
-    message: *const c_char,
+    category: Fmi2String,
+    message: Fmi2String,
 ) {
-    let s = |p: *const c_char| {
+    let s = |p: Fmi2String| {
         if p.is_null() {
             "<NULL>".to_string()
         } else {
@@ -64,7 +72,7 @@ unsafe extern "C" fn logger(
             unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
         }
     };
-    // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
+    // SAFETY: `env` is the boxed Log that instantiate_raw passed, alive as long as its instance.
     let log = unsafe { &*(env as *const Log) };
     log.messages.lock().unwrap().push(Message {
         environment: env as usize,
@@ -75,22 +83,25 @@ unsafe extern "C" fn logger(
     });
 }
 
-/// The logger as masters written in C see it, without the varargs (the workspace's FMUs pass
-/// none; a non-variadic callee is called correctly through a variadic pointer on x86-64 and
-/// aarch64).
+/// fmi2CallbackLogger as masters written in C see it, without the varargs (the workspace's
+/// FMUs pass none; a non-variadic callee is called correctly through a variadic pointer on
+/// x86-64 and aarch64, and stable Rust cannot define a variadic one).
 pub type Logger =
-    unsafe extern "C" fn(*mut c_void, *const c_char, Status, *const c_char, *const c_char);
+    unsafe extern "C" fn(Fmi2ComponentEnvironment, Fmi2String, Status, Fmi2String, Fmi2String);
 
-/// fmi2CallbackFunctions as the master's side declares it (the layout of the FMU's
-/// `fmi2::types::Fmi2CallbackFunctions`).
+/// fmi2CallbackFunctions as the master's side declares it: fmi2's
+/// [`Fmi2CallbackFunctions`] with the non-variadic [`Logger`].
 #[repr(C)]
 pub struct Callbacks {
     pub logger: Option<Logger>,
-    pub allocate: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
-    pub free: Option<unsafe extern "C" fn(*mut c_void)>,
-    pub step_finished: Option<unsafe extern "C" fn(*mut c_void, Status)>,
-    pub environment: *mut c_void,
+    pub allocate: Option<Fmi2CallbackAllocateMemory>,
+    pub free: Option<Fmi2CallbackFreeMemory>,
+    pub step_finished: Option<unsafe extern "C" fn(Fmi2ComponentEnvironment, Status)>,
+    pub environment: Fmi2ComponentEnvironment,
 }
+
+// The FMU reads a Callbacks as its Fmi2CallbackFunctions.
+const _: () = assert!(size_of::<Callbacks>() == size_of::<Fmi2CallbackFunctions>());
 
 impl Callbacks {
     /// A logger and its componentEnvironment, no memory callbacks.
@@ -126,19 +137,113 @@ pub fn value_reference(variables: &[fmi2::table::Variable], name: &str) -> Vr {
         .vr
 }
 
-/// The loaded FMU binary, with the guid of the build it must be.
-pub struct Fmu {
-    pub lib: Library,
-    pub guid: String,
+/// Declares [`Functions`] from the table of each function's field, exported name and C
+/// signature (fmi2FunctionTypes.h).
+macro_rules! functions {
+    ($($field:ident = $name:literal: fn($($arg:ty),*) $(-> $ret:ty)?;)*) => {
+        /// The fmi2 functions of a binary, looked up once when it is loaded; `None` where it
+        /// exports no such symbol. The pointers are valid while the binary stays loaded, that
+        /// is as long as the [`Fmu`] that holds both.
+        struct Functions {
+            $($field: Option<unsafe extern "C" fn($($arg),*) $(-> $ret)?>,)*
+        }
+
+        impl Functions {
+            /// The names, in the order of the standard's list.
+            const NAMES: [&'static str; 34] = [$($name),*];
+
+            fn bind(lib: &Library) -> Functions {
+                Functions {
+                    $(
+                        // SAFETY: the fmi2 symbol is the function of the signature declared here.
+                        $field: unsafe { lib.get($name.as_bytes()) }.ok().map(|f| *f),
+                    )*
+                }
+            }
+
+            fn missing(&self) -> Vec<&'static str> {
+                let bound = [$(self.$field.is_some()),*];
+                let names = Self::NAMES.into_iter().zip(bound);
+                names.filter(|(_, bound)| !bound).map(|(name, _)| name).collect()
+            }
+
+            $(
+                /// The bound function; a binary without it fails here, at the function's first use.
+                fn $field(&self) -> unsafe extern "C" fn($($arg),*) $(-> $ret)? {
+                    self.$field.unwrap_or_else(|| panic!("{} missing", $name))
+                }
+            )*
+        }
+    };
 }
 
-macro_rules! sym {
-    ($self:expr, $name:literal, $ty:ty) => {{
-        // SAFETY: the symbol is an fmi2 function exported with exactly this C signature.
-        let f: libloading::Symbol<$ty> = unsafe { $self.lib.get(concat!($name, "\0").as_bytes()) }
-            .unwrap_or_else(|e| panic!("{} missing: {e}", $name));
-        *f
-    }};
+/// fmi2EnterInitializationMode, fmi2Terminate and the other functions of the component alone.
+type Unary = unsafe extern "C" fn(Component) -> Status;
+
+functions! {
+    get_types_platform = "fmi2GetTypesPlatform": fn() -> Fmi2String;
+    get_version = "fmi2GetVersion": fn() -> Fmi2String;
+    set_debug_logging = "fmi2SetDebugLogging":
+        fn(Component, Fmi2Boolean, usize, *const Fmi2String) -> Status;
+    instantiate = "fmi2Instantiate": fn(
+        Fmi2String, c_int, Fmi2String, Fmi2String, *const Callbacks, Fmi2Boolean, Fmi2Boolean
+    ) -> Component;
+    free_instance = "fmi2FreeInstance": fn(Component);
+    setup_experiment = "fmi2SetupExperiment":
+        fn(Component, Fmi2Boolean, Fmi2Real, Fmi2Real, Fmi2Boolean, Fmi2Real) -> Status;
+    enter_initialization_mode = "fmi2EnterInitializationMode": fn(Component) -> Status;
+    exit_initialization_mode = "fmi2ExitInitializationMode": fn(Component) -> Status;
+    terminate = "fmi2Terminate": fn(Component) -> Status;
+    reset = "fmi2Reset": fn(Component) -> Status;
+    get_real = "fmi2GetReal": fn(Component, *const Vr, usize, *mut Fmi2Real) -> Status;
+    get_integer = "fmi2GetInteger": fn(Component, *const Vr, usize, *mut Fmi2Integer) -> Status;
+    get_boolean = "fmi2GetBoolean": fn(Component, *const Vr, usize, *mut Fmi2Boolean) -> Status;
+    get_string = "fmi2GetString": fn(Component, *const Vr, usize, *mut Fmi2String) -> Status;
+    set_real = "fmi2SetReal": fn(Component, *const Vr, usize, *const Fmi2Real) -> Status;
+    set_integer = "fmi2SetInteger":
+        fn(Component, *const Vr, usize, *const Fmi2Integer) -> Status;
+    set_boolean = "fmi2SetBoolean":
+        fn(Component, *const Vr, usize, *const Fmi2Boolean) -> Status;
+    set_string = "fmi2SetString": fn(Component, *const Vr, usize, *const Fmi2String) -> Status;
+    get_fmu_state = "fmi2GetFMUstate": fn(Component, *mut State) -> Status;
+    set_fmu_state = "fmi2SetFMUstate": fn(Component, State) -> Status;
+    free_fmu_state = "fmi2FreeFMUstate": fn(Component, *mut State) -> Status;
+    serialized_fmu_state_size = "fmi2SerializedFMUstateSize":
+        fn(Component, State, *mut usize) -> Status;
+    serialize_fmu_state = "fmi2SerializeFMUstate":
+        fn(Component, State, *mut Fmi2Byte, usize) -> Status;
+    deserialize_fmu_state = "fmi2DeSerializeFMUstate":
+        fn(Component, *const Fmi2Byte, usize, *mut State) -> Status;
+    get_directional_derivative = "fmi2GetDirectionalDerivative": fn(
+        Component, *const Vr, usize, *const Vr, usize, *const Fmi2Real, *mut Fmi2Real
+    ) -> Status;
+    set_real_input_derivatives = "fmi2SetRealInputDerivatives":
+        fn(Component, *const Vr, usize, *const Fmi2Integer, *const Fmi2Real) -> Status;
+    get_real_output_derivatives = "fmi2GetRealOutputDerivatives":
+        fn(Component, *const Vr, usize, *const Fmi2Integer, *mut Fmi2Real) -> Status;
+    do_step = "fmi2DoStep": fn(Component, Fmi2Real, Fmi2Real, Fmi2Boolean) -> Status;
+    cancel_step = "fmi2CancelStep": fn(Component) -> Status;
+    get_status = "fmi2GetStatus": fn(Component, c_int, *mut Status) -> Status;
+    get_real_status = "fmi2GetRealStatus": fn(Component, c_int, *mut Fmi2Real) -> Status;
+    get_integer_status = "fmi2GetIntegerStatus": fn(Component, c_int, *mut Fmi2Integer) -> Status;
+    get_boolean_status = "fmi2GetBooleanStatus": fn(Component, c_int, *mut Fmi2Boolean) -> Status;
+    get_string_status = "fmi2GetStringStatus": fn(Component, c_int, *mut Fmi2String) -> Status;
+}
+
+/// Calls a function of the component alone on `c`, an instance or a pointer the FMU must
+/// refuse.
+fn call_unary(f: Unary, c: Component) -> Status {
+    // SAFETY: a bound fmi2 function, called as the standard allows (NULL and foreign pointers
+    // are the FMU's to refuse).
+    unsafe { f(c) }
+}
+
+/// The loaded FMU binary, with the guid of the build it must be.
+pub struct Fmu {
+    /// For looking symbols up; not to be replaced, as `functions` point into it.
+    pub lib: Library,
+    pub guid: String,
+    functions: Functions,
 }
 
 impl Fmu {
@@ -149,6 +254,7 @@ impl Fmu {
             panic!("cannot load {}: {e} (cargo test builds it)", path.display())
         });
         let fmu = Fmu {
+            functions: Functions::bind(&lib),
             lib,
             guid: guid.to_string(),
         };
@@ -163,24 +269,16 @@ impl Fmu {
     }
 
     pub fn version(&self) -> String {
-        let f = sym!(
-            self,
-            "fmi2GetVersion",
-            unsafe extern "C" fn() -> *const c_char
-        );
-        // SAFETY: the FMU passes NUL-terminated strings that are valid during the call.
+        let f = self.functions.get_version();
+        // SAFETY: a bound fmi2 function; it returns a NUL-terminated string that stays valid.
         unsafe { CStr::from_ptr(f()) }
             .to_string_lossy()
             .into_owned()
     }
 
     pub fn types_platform(&self) -> String {
-        let f = sym!(
-            self,
-            "fmi2GetTypesPlatform",
-            unsafe extern "C" fn() -> *const c_char
-        );
-        // SAFETY: the FMU passes NUL-terminated strings that are valid during the call.
+        let f = self.functions.get_types_platform();
+        // SAFETY: a bound fmi2 function; it returns a NUL-terminated string that stays valid.
         unsafe { CStr::from_ptr(f()) }
             .to_string_lossy()
             .into_owned()
@@ -199,8 +297,14 @@ impl Fmu {
         resources: Option<&str>,
         logging: bool,
     ) -> Option<Instance<'_>> {
-        self.instantiate_raw(Some(name), 1, Some(guid), resources, logging)
-            .0
+        self.instantiate_raw(
+            Some(name),
+            FMI2_CO_SIMULATION,
+            Some(guid),
+            resources,
+            logging,
+        )
+        .0
     }
 
     /// fmi2Instantiate with every argument under the test's control; returns the instance (if
@@ -213,19 +317,7 @@ impl Fmu {
         resources: Option<&str>,
         logging: bool,
     ) -> (Option<Instance<'_>>, Vec<Message>) {
-        let f = sym!(
-            self,
-            "fmi2Instantiate",
-            unsafe extern "C" fn(
-                *const c_char,
-                c_int,
-                *const c_char,
-                *const c_char,
-                *const Callbacks,
-                c_int,
-                c_int,
-            ) -> Component
-        );
+        let f = self.functions.instantiate();
         let log = Box::new(Log::default());
         let callbacks = Box::new(Callbacks::with_logger(
             logger,
@@ -234,7 +326,7 @@ impl Fmu {
         let cs = |s: Option<&str>| s.map(|s| CString::new(s).unwrap());
         let (name, guid, resources) = (cs(name), cs(guid), cs(resources));
         let p = |s: &Option<CString>| s.as_ref().map_or(std::ptr::null(), |s| s.as_ptr());
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
+        // SAFETY: a bound fmi2 function; the buffers outlive the call, or are bad for it to refuse.
         let c = unsafe {
             f(
                 p(&name),
@@ -242,8 +334,8 @@ impl Fmu {
                 p(&guid),
                 p(&resources),
                 &*callbacks,
-                0,
-                c_int::from(logging),
+                FMI2_FALSE,
+                Fmi2Boolean::from(logging),
             )
         };
         let messages = log.take();
@@ -268,84 +360,56 @@ impl Fmu {
 
     /// fmi2Instantiate with a NULL callbacks pointer (no logger at all).
     pub fn instantiate_without_callbacks(&self) -> Component {
-        let f = sym!(
-            self,
-            "fmi2Instantiate",
-            unsafe extern "C" fn(
-                *const c_char,
-                c_int,
-                *const c_char,
-                *const c_char,
-                *const Callbacks,
-                c_int,
-                c_int,
-            ) -> Component
-        );
+        let f = self.functions.instantiate();
         let guid = CString::new(self.guid.as_str()).unwrap();
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
+        // SAFETY: a bound fmi2 function; the buffers outlive the call, or are bad for it to refuse.
         unsafe {
             f(
                 c"bare".as_ptr(),
-                1,
+                FMI2_CO_SIMULATION,
                 guid.as_ptr(),
                 std::ptr::null(),
                 std::ptr::null(),
-                0,
-                1,
+                FMI2_FALSE,
+                FMI2_TRUE,
             )
         }
     }
 
     pub fn free_raw(&self, c: Component) {
-        let f = sym!(self, "fmi2FreeInstance", unsafe extern "C" fn(Component));
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
+        let f = self.functions.free_instance();
+        // SAFETY: a bound fmi2 function; NULL and foreign pointers are the FMU's to refuse.
         unsafe { f(c) }
     }
 
     pub fn do_step_raw(&self, c: Component, t: f64, h: f64) -> Status {
-        let f = sym!(
-            self,
-            "fmi2DoStep",
-            unsafe extern "C" fn(Component, f64, f64, c_int) -> Status
-        );
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
-        unsafe { f(c, t, h, 0) }
+        let f = self.functions.do_step();
+        // SAFETY: a bound fmi2 function; NULL and foreign pointers are the FMU's to refuse.
+        unsafe { f(c, t, h, FMI2_FALSE) }
     }
 
     /// The fmi2 functions of the standard's list this binary does not export.
     pub fn missing_functions(&self) -> Vec<&'static str> {
-        ALL_FUNCTIONS
-            .into_iter()
-            .filter(|name| {
-                // SAFETY: only looking the symbol up.
-                unsafe {
-                    self.lib
-                        .get::<*const c_void>(format!("{name}\0").as_bytes())
-                }
-                .is_err()
-            })
-            .collect()
+        self.functions.missing()
     }
 
     /// Calls the fmi2 function `name` that takes only the component (fmi2Terminate, ...) on a
     /// pointer that may be no instance at all.
     pub fn call_raw(&self, name: &str, c: Component) -> Status {
-        // SAFETY: the symbol is an fmi2 function of exactly this C signature.
-        let f: libloading::Symbol<unsafe extern "C" fn(Component) -> Status> =
-            unsafe { self.lib.get(format!("{name}\0").as_bytes()) }
-                .unwrap_or_else(|e| panic!("{name} missing: {e}"));
-        // SAFETY: the FMU must refuse a NULL or foreign pointer.
-        unsafe { f(c) }
+        let f = &self.functions;
+        let f = match name {
+            "fmi2EnterInitializationMode" => f.enter_initialization_mode(),
+            "fmi2ExitInitializationMode" => f.exit_initialization_mode(),
+            "fmi2Terminate" => f.terminate(),
+            "fmi2Reset" => f.reset(),
+            "fmi2CancelStep" => f.cancel_step(),
+            _ => panic!("{name} is not an fmi2 function of the component alone"),
+        };
+        call_unary(f, c)
     }
 
     pub fn enter_raw(&self, c: Component) -> Status {
-        let f = sym!(
-            self,
-            "fmi2EnterInitializationMode",
-            unsafe extern "C" fn(Component) -> Status
-        );
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
-        unsafe { f(c) }
+        call_unary(self.functions.enter_initialization_mode(), c)
     }
 }
 
@@ -363,48 +427,35 @@ impl Drop for Instance<'_> {
     }
 }
 
-pub type State = *mut c_void;
-
 impl Instance<'_> {
-    fn unary(&self, name: &[u8]) -> Status {
-        let f: libloading::Symbol<unsafe extern "C" fn(Component) -> Status> =
-            // SAFETY: the symbol is an fmi2 function exported with exactly this C signature.
-            unsafe { self.fmu.lib.get(name) }.unwrap();
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
-        unsafe { f(self.c) }
-    }
     pub fn setup(&self, start: f64, stop: Option<f64>) -> Status {
-        let f = sym!(
-            self.fmu,
-            "fmi2SetupExperiment",
-            unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> Status
-        );
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
+        let f = self.fmu.functions.setup_experiment();
+        // SAFETY: a bound fmi2 function; the buffers outlive the call, or are bad for it to refuse.
         unsafe {
             f(
                 self.c,
-                0,
+                FMI2_FALSE,
                 0.0,
                 start,
-                c_int::from(stop.is_some()),
+                Fmi2Boolean::from(stop.is_some()),
                 stop.unwrap_or(0.0),
             )
         }
     }
     pub fn enter(&self) -> Status {
-        self.unary(b"fmi2EnterInitializationMode\0")
+        call_unary(self.fmu.functions.enter_initialization_mode(), self.c)
     }
     pub fn exit(&self) -> Status {
-        self.unary(b"fmi2ExitInitializationMode\0")
+        call_unary(self.fmu.functions.exit_initialization_mode(), self.c)
     }
     pub fn terminate(&self) -> Status {
-        self.unary(b"fmi2Terminate\0")
+        call_unary(self.fmu.functions.terminate(), self.c)
     }
     pub fn reset(&self) -> Status {
-        self.unary(b"fmi2Reset\0")
+        call_unary(self.fmu.functions.reset(), self.c)
     }
     pub fn cancel_step(&self) -> Status {
-        self.unary(b"fmi2CancelStep\0")
+        call_unary(self.fmu.functions.cancel_step(), self.c)
     }
 
     /// setupExperiment (from t = 0, no stop time) and enter initialization mode, both OK.
@@ -425,13 +476,9 @@ impl Instance<'_> {
     }
 
     pub fn get_real(&self, vrs: &[Vr]) -> (Status, Vec<f64>) {
-        let f = sym!(
-            self.fmu,
-            "fmi2GetReal",
-            unsafe extern "C" fn(Component, *const Vr, usize, *mut f64) -> Status
-        );
+        let f = self.fmu.functions.get_real();
         let mut v = vec![f64::NAN; vrs.len()];
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
+        // SAFETY: a bound fmi2 function; the buffers outlive the call, or are bad for it to refuse.
         let s = unsafe { f(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
         (s, v)
     }
@@ -440,225 +487,133 @@ impl Instance<'_> {
     /// # Safety
     /// `vrs` and `values` are NULL or valid for `n` elements.
     pub unsafe fn get_real_raw(&self, vrs: *const Vr, n: usize, values: *mut f64) -> Status {
-        let f = sym!(
-            self.fmu,
-            "fmi2GetReal",
-            unsafe extern "C" fn(Component, *const Vr, usize, *mut f64) -> Status
-        );
+        let f = self.fmu.functions.get_real();
         // SAFETY: the caller's contract; the FMU must refuse NULL arrays.
         unsafe { f(self.c, vrs, n, values) }
     }
     pub fn get_integer(&self, vrs: &[Vr]) -> (Status, Vec<c_int>) {
-        let f = sym!(
-            self.fmu,
-            "fmi2GetInteger",
-            unsafe extern "C" fn(Component, *const Vr, usize, *mut c_int) -> Status
-        );
+        let f = self.fmu.functions.get_integer();
         let mut v = vec![-999; vrs.len()];
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
+        // SAFETY: a bound fmi2 function; the buffers outlive the call, or are bad for it to refuse.
         let s = unsafe { f(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
         (s, v)
     }
     pub fn get_boolean(&self, vrs: &[Vr]) -> (Status, Vec<c_int>) {
-        let f = sym!(
-            self.fmu,
-            "fmi2GetBoolean",
-            unsafe extern "C" fn(Component, *const Vr, usize, *mut c_int) -> Status
-        );
+        let f = self.fmu.functions.get_boolean();
         let mut v = vec![-999; vrs.len()];
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
+        // SAFETY: a bound fmi2 function; the buffers outlive the call, or are bad for it to refuse.
         let s = unsafe { f(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
         (s, v)
     }
     pub fn set_real(&self, vrs: &[Vr], values: &[f64]) -> Status {
-        let f = sym!(
-            self.fmu,
-            "fmi2SetReal",
-            unsafe extern "C" fn(Component, *const Vr, usize, *const f64) -> Status
-        );
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
+        let f = self.fmu.functions.set_real();
+        // SAFETY: a bound fmi2 function; the buffers outlive the call, or are bad for it to refuse.
         unsafe { f(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
     }
     pub fn set_integer(&self, vrs: &[Vr], values: &[c_int]) -> Status {
-        let f = sym!(
-            self.fmu,
-            "fmi2SetInteger",
-            unsafe extern "C" fn(Component, *const Vr, usize, *const c_int) -> Status
-        );
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
+        let f = self.fmu.functions.set_integer();
+        // SAFETY: a bound fmi2 function; the buffers outlive the call, or are bad for it to refuse.
         unsafe { f(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
     }
     pub fn set_boolean(&self, vrs: &[Vr], values: &[c_int]) -> Status {
-        let f = sym!(
-            self.fmu,
-            "fmi2SetBoolean",
-            unsafe extern "C" fn(Component, *const Vr, usize, *const c_int) -> Status
-        );
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
+        let f = self.fmu.functions.set_boolean();
+        // SAFETY: a bound fmi2 function; the buffers outlive the call, or are bad for it to refuse.
         unsafe { f(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
     }
     pub fn get_state(&self, state: &mut State) -> Status {
-        let f = sym!(
-            self.fmu,
-            "fmi2GetFMUstate",
-            unsafe extern "C" fn(Component, *mut State) -> Status
-        );
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
+        let f = self.fmu.functions.get_fmu_state();
+        // SAFETY: a bound fmi2 function; the buffers outlive the call, or are bad for it to refuse.
         unsafe { f(self.c, state) }
     }
     pub fn set_state(&self, state: State) -> Status {
-        let f = sym!(
-            self.fmu,
-            "fmi2SetFMUstate",
-            unsafe extern "C" fn(Component, State) -> Status
-        );
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
+        let f = self.fmu.functions.set_fmu_state();
+        // SAFETY: a bound fmi2 function; the buffers outlive the call, or are bad for it to refuse.
         unsafe { f(self.c, state) }
     }
     pub fn free_state(&self, state: &mut State) -> Status {
-        let f = sym!(
-            self.fmu,
-            "fmi2FreeFMUstate",
-            unsafe extern "C" fn(Component, *mut State) -> Status
-        );
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
+        let f = self.fmu.functions.free_fmu_state();
+        // SAFETY: a bound fmi2 function; the buffers outlive the call, or are bad for it to refuse.
         unsafe { f(self.c, state) }
     }
     pub fn serialize(&self, state: State) -> (Status, Vec<u8>) {
-        let size_of = sym!(
-            self.fmu,
-            "fmi2SerializedFMUstateSize",
-            unsafe extern "C" fn(Component, State, *mut usize) -> Status
-        );
-        let write = sym!(
-            self.fmu,
-            "fmi2SerializeFMUstate",
-            unsafe extern "C" fn(Component, State, *mut c_char, usize) -> Status
-        );
+        let size_of = self.fmu.functions.serialized_fmu_state_size();
+        let write = self.fmu.functions.serialize_fmu_state();
         let mut n = 0usize;
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
+        // SAFETY: a bound fmi2 function; the buffers outlive the call, or are bad for it to refuse.
         let s = unsafe { size_of(self.c, state, &mut n) };
         if s != OK {
             return (s, Vec::new());
         }
         let mut bytes = vec![0u8; n];
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
+        // SAFETY: a bound fmi2 function; the buffers outlive the call, or are bad for it to refuse.
         let s = unsafe { write(self.c, state, bytes.as_mut_ptr().cast(), n) };
         (s, bytes)
     }
     pub fn deserialize(&self, bytes: &[u8], state: &mut State) -> Status {
-        let f = sym!(
-            self.fmu,
-            "fmi2DeSerializeFMUstate",
-            unsafe extern "C" fn(Component, *const c_char, usize, *mut State) -> Status
-        );
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
+        let f = self.fmu.functions.deserialize_fmu_state();
+        // SAFETY: a bound fmi2 function; the buffers outlive the call, or are bad for it to refuse.
         unsafe { f(self.c, bytes.as_ptr().cast(), bytes.len(), state) }
     }
     pub fn set_debug_logging(&self, on: bool, categories: &[&str]) -> Status {
-        let f = sym!(
-            self.fmu,
-            "fmi2SetDebugLogging",
-            unsafe extern "C" fn(Component, c_int, usize, *const *const c_char) -> Status
-        );
+        let f = self.fmu.functions.set_debug_logging();
         let owned: Vec<CString> = categories
             .iter()
             .map(|c| CString::new(*c).unwrap())
             .collect();
         let ptrs: Vec<*const c_char> = owned.iter().map(|c| c.as_ptr()).collect();
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
-        unsafe { f(self.c, c_int::from(on), ptrs.len(), ptrs.as_ptr()) }
+        // SAFETY: a bound fmi2 function; the buffers outlive the call, or are bad for it to refuse.
+        unsafe { f(self.c, Fmi2Boolean::from(on), ptrs.len(), ptrs.as_ptr()) }
     }
     pub fn real_status(&self, kind: c_int) -> (Status, f64) {
-        let f = sym!(
-            self.fmu,
-            "fmi2GetRealStatus",
-            unsafe extern "C" fn(Component, c_int, *mut f64) -> Status
-        );
+        let f = self.fmu.functions.get_real_status();
         let mut v = f64::NAN;
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
+        // SAFETY: a bound fmi2 function; the buffers outlive the call, or are bad for it to refuse.
         let s = unsafe { f(self.c, kind, &mut v) };
         (s, v)
     }
     pub fn boolean_status(&self, kind: c_int) -> (Status, c_int) {
-        let f = sym!(
-            self.fmu,
-            "fmi2GetBooleanStatus",
-            unsafe extern "C" fn(Component, c_int, *mut c_int) -> Status
-        );
+        let f = self.fmu.functions.get_boolean_status();
         let mut v = -1;
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
+        // SAFETY: a bound fmi2 function; the buffers outlive the call, or are bad for it to refuse.
         let s = unsafe { f(self.c, kind, &mut v) };
         (s, v)
     }
     pub fn status(&self, kind: c_int) -> Status {
-        let f = sym!(
-            self.fmu,
-            "fmi2GetStatus",
-            unsafe extern "C" fn(Component, c_int, *mut c_int) -> Status
-        );
+        let f = self.fmu.functions.get_status();
         let mut v = -1;
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
+        // SAFETY: a bound fmi2 function; the buffers outlive the call, or are bad for it to refuse.
         unsafe { f(self.c, kind, &mut v) }
     }
     pub fn integer_status(&self, kind: c_int) -> Status {
-        let f = sym!(
-            self.fmu,
-            "fmi2GetIntegerStatus",
-            unsafe extern "C" fn(Component, c_int, *mut c_int) -> Status
-        );
+        let f = self.fmu.functions.get_integer_status();
         let mut v = -1;
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
+        // SAFETY: a bound fmi2 function; the buffers outlive the call, or are bad for it to refuse.
         unsafe { f(self.c, kind, &mut v) }
     }
     pub fn string_status(&self, kind: c_int) -> Status {
-        let f = sym!(
-            self.fmu,
-            "fmi2GetStringStatus",
-            unsafe extern "C" fn(Component, c_int, *mut *const c_char) -> Status
-        );
+        let f = self.fmu.functions.get_string_status();
         let mut v = std::ptr::null();
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
+        // SAFETY: a bound fmi2 function; the buffers outlive the call, or are bad for it to refuse.
         unsafe { f(self.c, kind, &mut v) }
     }
     pub fn get_string(&self, vrs: &[Vr]) -> Status {
-        let f = sym!(
-            self.fmu,
-            "fmi2GetString",
-            unsafe extern "C" fn(Component, *const Vr, usize, *mut *const c_char) -> Status
-        );
+        let f = self.fmu.functions.get_string();
         let mut v = vec![std::ptr::null(); vrs.len()];
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
+        // SAFETY: a bound fmi2 function; the buffers outlive the call, or are bad for it to refuse.
         unsafe { f(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) }
     }
     pub fn set_string(&self, vrs: &[Vr]) -> Status {
-        let f = sym!(
-            self.fmu,
-            "fmi2SetString",
-            unsafe extern "C" fn(Component, *const Vr, usize, *const *const c_char) -> Status
-        );
+        let f = self.fmu.functions.set_string();
         let v = vec![c"x".as_ptr(); vrs.len()];
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
+        // SAFETY: a bound fmi2 function; the buffers outlive the call, or are bad for it to refuse.
         unsafe { f(self.c, vrs.as_ptr(), vrs.len(), v.as_ptr()) }
     }
     pub fn directional_derivative(&self) -> Status {
-        let f = sym!(
-            self.fmu,
-            "fmi2GetDirectionalDerivative",
-            unsafe extern "C" fn(
-                Component,
-                *const Vr,
-                usize,
-                *const Vr,
-                usize,
-                *const f64,
-                *mut f64,
-            ) -> Status
-        );
+        let f = self.fmu.functions.get_directional_derivative();
         let (u, k) = ([301u32], [201u32]);
         let dk = [1.0];
         let mut du = [0.0];
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
+        // SAFETY: a bound fmi2 function; the buffers outlive the call, or are bad for it to refuse.
         unsafe {
             f(
                 self.c,
@@ -672,22 +627,14 @@ impl Instance<'_> {
         }
     }
     pub fn set_input_derivatives(&self) -> Status {
-        let f = sym!(
-            self.fmu,
-            "fmi2SetRealInputDerivatives",
-            unsafe extern "C" fn(Component, *const Vr, usize, *const c_int, *const f64) -> Status
-        );
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
+        let f = self.fmu.functions.set_real_input_derivatives();
+        // SAFETY: a bound fmi2 function; the buffers outlive the call, or are bad for it to refuse.
         unsafe { f(self.c, [201u32].as_ptr(), 1, [1].as_ptr(), [0.5].as_ptr()) }
     }
     pub fn get_output_derivatives(&self) -> Status {
-        let f = sym!(
-            self.fmu,
-            "fmi2GetRealOutputDerivatives",
-            unsafe extern "C" fn(Component, *const Vr, usize, *const c_int, *mut f64) -> Status
-        );
+        let f = self.fmu.functions.get_real_output_derivatives();
         let mut v = [0.0];
-        // SAFETY: an fmi2 function of this signature, called with an instance pointer and buffers that outlive the call (or deliberately bad ones the FMU must refuse).
+        // SAFETY: a bound fmi2 function; the buffers outlive the call, or are bad for it to refuse.
         unsafe { f(self.c, [301u32].as_ptr(), 1, [1].as_ptr(), v.as_mut_ptr()) }
     }
 
@@ -725,5 +672,13 @@ impl Instance<'_> {
                 errors[0]
             );
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_functions_bound_are_the_standards_34() {
+        assert_eq!(super::Functions::NAMES, fmi2::FUNCTIONS);
     }
 }

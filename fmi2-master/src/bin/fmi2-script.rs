@@ -29,7 +29,7 @@
 use std::io::Write;
 use std::process::ExitCode;
 
-use fmi2_master::{Fmu, Instance, State, Vr, OK};
+use fmi2_master::{Fmu, Instance, State, Status, Vr, OK};
 
 struct Master {
     /// Instances in load order (the order they are initialized and stepped in).
@@ -246,7 +246,7 @@ impl Master {
 }
 
 /// fmi2OK, or an error with the FMU's logged messages.
-fn checked(instance: &Instance, status: i32, call: &str) -> Result<(), String> {
+fn checked(instance: &Instance, status: Status, call: &str) -> Result<(), String> {
     if status == OK {
         return Ok(());
     }
