@@ -463,6 +463,25 @@ mod tests {
     }
 
     #[test]
+    fn a_drive_that_turns_inside_a_step_crosses_a_mark_twice() {
+        // Input mode, 1 m/s braked at 1 m/s^2 over [0, 2] s: s = t - t^2/2 rises to 0.5 m at
+        // t = 1 s and is back at 0 at t = 2 s. Both ends lie below the mark at 0.3 m, so only
+        // the turning point shows that the trolley passes it, at 1 -+ sqrt(0.4) s.
+        let turning = Segment {
+            start: 0.0,
+            position: 0.0,
+            velocity: 1.0,
+            acceleration: -1.0,
+        };
+        let d = Drive::from_parts(None, f64::NEG_INFINITY, f64::INFINITY, vec![turning]).unwrap();
+        let mut times = Vec::new();
+        d.crossings(0.0, 2.0, &[0.3, 0.6], &mut times);
+        let root = 0.4_f64.sqrt();
+        assert_eq!(times.len(), 2, "{times:?}");
+        assert!((times[0] - (1.0 - root)).abs() < 1e-12 && (times[1] - (1.0 + root)).abs() < 1e-12);
+    }
+
+    #[test]
     fn table_2_gantry_trapezoid_takes_12_s() {
         let p = CraneParameters::default().gantry;
         let d = Drive::from_profile(&p, f64::NEG_INFINITY, f64::INFINITY);
