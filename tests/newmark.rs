@@ -452,3 +452,32 @@ fn max_difference(a: &[f64], b: &[f64]) -> f64 {
         .map(|(x, y)| (x - y).abs())
         .fold(0.0, f64::max)
 }
+
+#[test]
+fn step_lengths_a_few_ulps_apart_share_one_factor_and_one_length() {
+    // fmpy's t(k+1) - t(k) and the sub-steps between cut points differ from each other in
+    // their last bits: each such length is integrated as one canonical length, within 2^-41 of
+    // it, so they share one factorisation (docs/model.md, "How a communication step is split").
+    let (_, matrices) = portal(false);
+    let n = matrices.dim();
+    let mut newmark = integrator(&matrices, Rayleigh::NONE);
+    newmark.set_nominal_step(0.01);
+    let state = StructuralState::at_rest(n);
+    let zero = vec![0.0; n];
+    let base = 0.0037;
+    let mut lengths = Vec::new();
+    for k in -40..=40 {
+        let dt = base * (1.0 + k as f64 * f64::EPSILON);
+        newmark.prepare(&state, dt, &zero, None).unwrap();
+        let h = newmark.prepared_step();
+        assert!((h - dt).abs() <= dt * 2f64.powi(-41), "{dt:e} -> {h:e}");
+        lengths.push(h);
+    }
+    assert!(lengths.iter().all(|&h| h == lengths[0]), "{lengths:?}");
+    assert_eq!(newmark.factorisation_count(), 1);
+    // Within 1e-12 of the nominal step: the nominal step itself.
+    newmark
+        .prepare(&state, 0.01 * (1.0 + 5e-13), &zero, None)
+        .unwrap();
+    assert_eq!(newmark.prepared_step(), 0.01);
+}
