@@ -7,7 +7,7 @@
 mod common;
 
 use common::{vr, LoadCrane, ERROR, OK, WARNING};
-use gantry_crane::model::parameters::{HoistMode, MotionMode};
+use gantry_crane::model::parameters::{HoistMode, MotionMode, PayloadModel};
 use gantry_crane::model::{Crane, CraneInputs, CraneOutputs, CraneParameters};
 
 fn hoist_alone(mode: HoistMode) -> CraneParameters {
@@ -44,11 +44,24 @@ fn rope(force: f64) -> CraneInputs {
     }
 }
 
+/// The force-driven hoist with the nonlinear payload and with its linearisation (whose
+/// cable force F (theta_X, theta_Y, -1) and radial balance g + a_cZ are its own code).
+fn both_payload_models() -> [CraneParameters; 2] {
+    let mut linear = hoist_alone(HoistMode::Force);
+    linear.payload.model = PayloadModel::Linear;
+    [hoist_alone(HoistMode::Force), linear]
+}
+
 #[test]
 fn held_at_its_weight_a_hanging_payload_stays_where_it_is() {
-    let p = hoist_alone(HoistMode::Force);
+    for p in both_payload_models() {
+        held_at_its_weight(&p);
+    }
+}
+
+fn held_at_its_weight(p: &CraneParameters) {
     let weight = p.payload.mass * p.gravity;
-    let out = run(&p, 0.01, 1000, |_, _| rope(weight));
+    let out = run(p, 0.01, 1000, |_, _| rope(weight));
     for o in &out {
         assert!(
             (o.hoist_length - p.hoist.length0).abs() < 1e-9,
@@ -74,13 +87,18 @@ fn held_at_its_weight_a_hanging_payload_stays_where_it_is() {
 
 #[test]
 fn under_a_constant_rope_force_the_payload_accelerates_as_newton_says() {
+    for p in both_payload_models() {
+        falls_as_newton_says(&p);
+    }
+}
+
+fn falls_as_newton_says(p: &CraneParameters) {
     // m_P p_dd = m_P g + F e_Z: the payload falls at a0 = g - F / m_P in the ground frame,
     // whatever the frame does under the changed load (the cable takes up its motion).
-    let p = hoist_alone(HoistMode::Force);
     let a0 = 0.1;
     let force = p.payload.mass * (p.gravity - a0);
     let h = 0.01;
-    let out = run(&p, h, 300, |_, _| rope(force));
+    let out = run(p, h, 300, |_, _| rope(force));
     let z0 = out[0].payload_z;
     let mut worst: f64 = 0.0;
     for (k, o) in out.iter().enumerate() {

@@ -336,6 +336,33 @@ mod tests {
     }
 
     #[test]
+    fn the_linear_models_relative_velocity_is_the_rate_of_its_relative_position() {
+        // p - c = r e(theta) while the cable pays out and the payload swings; at small angles
+        // the linear model's r_d (theta, -1) + r (theta_d, 0) is its time derivative up to the
+        // vertical r theta theta_d it linearises away (1.5e-5 m/s here, allowed twice that).
+        // Central differences of the position over +-1e-4 s are exact for its quadratic part.
+        let (theta, theta_d) = (Vector2::new(1e-4, -2e-4), Vector2::new(0.01, 0.02));
+        let (r, r_d) = (5.0, 0.05);
+        let at = |t: f64| {
+            let swing = Swing::Linear {
+                theta: theta + theta_d * t,
+                theta_d,
+            };
+            (r + r_d * t) * swing.direction()
+        };
+        let h = 1e-4;
+        let rate = (at(h) - at(-h)) / (2.0 * h);
+        let cable = Cable {
+            length: r,
+            rate: r_d,
+            acceleration: 0.0,
+        };
+        let v = Swing::Linear { theta, theta_d }.relative_velocity(&cable);
+        let neglected = r * theta.norm() * theta_d.norm();
+        assert!((v - rate).norm() < 2.0 * neglected, "{v} vs {rate}");
+    }
+
+    #[test]
     fn hanging_payload_at_rest_carries_its_weight() {
         let p = Payload {
             mass: 400.0,
