@@ -5,8 +5,8 @@
 //!
 //! `cargo run --release --example reference_run -- STOP_TIME STEP`
 
-use gantry_crane::fmi::bindings::{binding, Binding, Value};
-use gantry_crane::fmi::{Causality, Var, VARIABLES};
+use gantry_crane::fmi::bindings::{model_value, Value};
+use gantry_crane::fmi::{Causality, VARIABLES};
 use gantry_crane::model::{Crane, CraneParameters};
 
 fn main() {
@@ -34,10 +34,7 @@ fn main() {
         let row: Vec<String> = outputs
             .iter()
             .map(|v| {
-                let Binding::Output(f) = binding(Var::of(v)) else {
-                    unreachable!("an output")
-                };
-                let x = match f(crane.outputs()) {
+                let x = match model_value(&crane, v).expect("an output") {
                     Value::Real(x) => x,
                     Value::Boolean(b) => f64::from(u8::from(b)),
                     Value::Integer(i) => f64::from(i),

@@ -24,13 +24,15 @@ DTYPES = {"Real": np.float64, "Integer": np.int32, "Boolean": np.bool_}
 
 
 def simulate(fmu, progress=None):
-    """The default experiment as a structured array (time, then every output in the model
-    description's order), as fmpy.simulate_fmu returns it."""
+    """The default experiment as a structured array (time, then every output: the Reals, then
+    the Integers and the Booleans, each in the model description's order), as
+    fmpy.simulate_fmu returns it."""
     model = Model.open(fmu)
     md = model.md
     exp = md.defaultExperiment
     stop, step = float(exp.stopTime), float(exp.stepSize)
-    outputs = [v.name for v in _get_output_variables(md)]
+    by_type = {"Real": 0, "Integer": 1, "Boolean": 2}  # fmpy's recorder groups them so
+    outputs = [v.name for v in sorted(_get_output_variables(md), key=lambda v: by_type[v.type])]
     res = model.simulate({}, stop, step, outputs, name=md.coSimulation.modelIdentifier,
                          logging_on=False, setup_stop_time=True,
                          tolerance=None if exp.tolerance is None else float(exp.tolerance),

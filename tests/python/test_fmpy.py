@@ -48,7 +48,8 @@ def test_default_experiment_equals_the_in_process_model_and_the_low_level_api(fm
         cwd=ROOT, check=True, capture_output=True, text=True, env=without_sanitizer(),
     ).stdout.splitlines()
     header = reference[0].split(",")
-    assert header[1:] == names
+    # The same outputs (the example lists them in the description's order, fmpy by type).
+    assert sorted(header[1:]) == sorted(names)
     rows = [[int(x, 16) for x in line.split(",")] for line in reference[1:]]
     assert len(rows) == n
     for k, row in enumerate(rows, start=1):
