@@ -45,6 +45,10 @@ fn ten_minutes_of_random_drive_keep_flags_energy_and_equilibrium_and_the_fmu_agr
         assert_eq!(inst.set_real(&inputs, &values), OK);
         assert_eq!(inst.do_step(k as f64 * long_run::H, long_run::H), OK);
         assert_eq!(output_bits(&inst), model_output_bits(crane), "step {k}");
+        // The 213 station displacements (q read at fixed points) every 100th step.
+        if k % 100 == 0 {
+            assert_eq!(station_bits(&inst), model_station_bits(crane), "step {k}");
+        }
         fmu_messages += inst.log.take().len();
     });
     report.print(start.elapsed());

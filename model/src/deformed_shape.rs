@@ -75,12 +75,12 @@ impl DeformedShape {
         Ok(Some(Self { positions, shapes }))
     }
 
-    /// Undeformed position of station `k` (0-based) [m].
+    /// Undeformed position of station `k` (0-based) \[m\].
     pub fn position(&self, k: usize) -> Vector3<f64> {
         self.positions[k]
     }
 
-    /// Displacement of station `k` (0-based) for the free-DOF displacements `q` [m]: the
+    /// Displacement of station `k` (0-based) for the free-DOF displacements `q` \[m\]: the
     /// element field there.
     pub fn displacement(&self, k: usize, q: &[f64]) -> Vector3<f64> {
         self.shapes[k].interpolate(q)

@@ -42,12 +42,24 @@ pub fn vrs(
         .collect()
 }
 
-/// Every Real, Integer and Boolean output of an instance, as bit patterns.
+/// Value references of the scalar outputs of one type: every output but the frame stations'
+/// arrays (`frame.ux[k]` ..., 213 values that are the displacements q read at fixed points;
+/// [`station_bits`] reads them, in the tests that compare them).
+fn scalar_output_vrs(ty: gantry_crane::fmi::Kind) -> Vec<Vr> {
+    use gantry_crane::fmi::{Causality, Var};
+    gantry_crane::fmi::VARIABLES
+        .iter()
+        .filter(|v| v.kind == ty && v.causality == Causality::Output && Var::element(v) == 0)
+        .map(|v| v.vr)
+        .collect()
+}
+
+/// Every scalar Real and Boolean output of an instance, as bit patterns.
 pub fn output_bits(inst: &Instance) -> Vec<u64> {
-    use gantry_crane::fmi::{Causality, Kind};
-    let (s, reals) = inst.get_real(&vrs(Kind::Real, Some(Causality::Output)));
+    use gantry_crane::fmi::Kind;
+    let (s, reals) = inst.get_real(&scalar_output_vrs(Kind::Real));
     assert_eq!(s, OK);
-    let (s, bools) = inst.get_boolean(&vrs(Kind::Boolean, Some(Causality::Output)));
+    let (s, bools) = inst.get_boolean(&scalar_output_vrs(Kind::Boolean));
     assert_eq!(s, OK);
     reals
         .iter()
@@ -56,15 +68,40 @@ pub fn output_bits(inst: &Instance) -> Vec<u64> {
         .collect()
 }
 
-/// Every output of the in-process model, in the same order as [`output_bits`].
+/// The frame stations' displacements of an instance, as bit patterns.
+pub fn station_bits(inst: &Instance) -> Vec<u64> {
+    use gantry_crane::fmi::{Causality, Kind, Var};
+    let stations: Vec<Vr> = gantry_crane::fmi::VARIABLES
+        .iter()
+        .filter(|v| v.kind == Kind::Real && v.causality == Causality::Output)
+        .filter(|v| Var::element(v) > 0)
+        .map(|v| v.vr)
+        .collect();
+    let (s, values) = inst.get_real(&stations);
+    assert_eq!(s, OK);
+    values.iter().map(|x| x.to_bits()).collect()
+}
+
+/// The same of the in-process model, in the same order.
+pub fn model_station_bits(crane: &gantry_crane::model::Crane) -> Vec<u64> {
+    use gantry_crane::model::deformed_shape::STATIONS;
+    let along = |axis: usize| (0..STATIONS).map(move |k| crane.station_displacement(k)[axis]);
+    along(0)
+        .chain(along(1))
+        .chain(along(2))
+        .map(f64::to_bits)
+        .collect()
+}
+
+/// Every scalar output of the in-process model, in the same order as [`output_bits`].
 pub fn model_output_bits(crane: &gantry_crane::model::Crane) -> Vec<u64> {
     use gantry_crane::fmi::bindings::{model_value, Value};
-    use gantry_crane::fmi::{Causality, Kind};
+    use gantry_crane::fmi::{Causality, Kind, Var};
     let mut reals = Vec::new();
     let mut bools = Vec::new();
     for v in gantry_crane::fmi::VARIABLES
         .iter()
-        .filter(|v| v.causality == Causality::Output)
+        .filter(|v| v.causality == Causality::Output && Var::element(v) == 0)
     {
         match (v.kind, model_value(crane, v).expect("an output")) {
             (Kind::Real, Value::Real(x)) => reals.push(x.to_bits()),

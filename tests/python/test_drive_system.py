@@ -2,6 +2,7 @@
 CraneDriveController.fmu, run by libcosim from the OSP system structure and by the fmpy
 master, and the physics the closed loop must show."""
 
+import concurrent.futures
 import math
 import pathlib
 import subprocess
@@ -56,21 +57,22 @@ def libcosim(fmu_dir, tmp, name, *args):
 
 @pytest.fixture(scope="session")
 def runs(fmu_dir, tmp_path_factory):
+    """The twelve libcosim runs the tests read, two at a time (each is a single-threaded
+    process; the machines have two cores)."""
     tmp = tmp_path_factory.mktemp("drive")
-    out = {name: libcosim(fmu_dir, tmp, name, "--shaper", str(code))
-           for code, name in ((0, "unshaped"), (1, "ZV"), (2, "ZVD"))}
-    out["limited"] = libcosim(fmu_dir, tmp, "limited", "--shaper", "0",
-                              "--set", f"drives.trolley.forceMax={LIMIT}")
-    out["ZV-h0.005"] = libcosim(fmu_dir, tmp, "ZV-h0.005", "--shaper", "1", "--step", "0.005")
+    jobs = {name: ("--shaper", str(code)) for code, name in ((0, "unshaped"), (1, "ZV"), (2, "ZVD"))}
+    jobs["limited"] = ("--shaper", "0", "--set", f"drives.trolley.forceMax={LIMIT}")
+    jobs["ZV-h0.005"] = ("--shaper", "1", "--step", "0.005")
     for code, name in ((0, "unshaped"), (1, "ZV"), (2, "ZVD")):
-        out[f"combined-{name}"] = libcosim(fmu_dir, tmp, f"combined-{name}", "--shaper", str(code), *COMBINED)
+        jobs[f"combined-{name}"] = ("--shaper", str(code), *COMBINED)
     for code, name in ((1, "ZV"), (2, "ZVD")):
-        out[f"combined-{name}-fixed"] = libcosim(fmu_dir, tmp, f"combined-{name}-fixed", "--shaper", str(code),
-                                                 *COMBINED, "--set", "drives.shaper.tracking=0")
-    out["hoisting"] = libcosim(fmu_dir, tmp, "hoisting", *HOISTING)
-    out["hoist-limited"] = libcosim(fmu_dir, tmp, "hoist-limited", *HOISTING,
-                                    "--set", f"drives.hoist.forceMax={HOIST_LIMIT}")
-    return out
+        jobs[f"combined-{name}-fixed"] = ("--shaper", str(code), *COMBINED,
+                                          "--set", "drives.shaper.tracking=0")
+    jobs["hoisting"] = HOISTING
+    jobs["hoist-limited"] = (*HOISTING, "--set", f"drives.hoist.forceMax={HOIST_LIMIT}")
+    with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+        done = {name: pool.submit(libcosim, fmu_dir, tmp, name, *args) for name, args in jobs.items()}
+        return {name: future.result() for name, future in done.items()}
 
 
 def test_the_controller_fmu_passes_fmpys_validation_and_has_its_binary(controller):

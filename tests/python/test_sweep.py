@@ -222,6 +222,7 @@ def test_serial_results_equal_an_independent_fmpy_run(fmu, serial_small, variabl
     assert row["settling_zC"] == summaries.window_mean(run.t, run["midspan.z"], s.settle_window)
 
 
+@pytest.mark.deep  # 60 cases, 9 s: in the deep tier, which CI runs too (the first tier's 10 minutes)
 def test_the_paper_study_shows_the_pendulums_physics(fmu, tmp_path):
     """The paper's parametric study (python/gantrycrane/sweep/studies/paper.toml, 60 cases of
     30 s, about 4 s serially) and the physics docs/sweeps.md reads from its table; the bounds
