@@ -1,4 +1,4 @@
-//! Coupled-model benchmark (issue 3): the default 3D scenario (MODEL.md defaults, 30 s at
+//! Coupled-model benchmark (issue 3): the default 3D scenario (docs/specification.md defaults, 30 s at
 //! dt = 0.01) end to end in-process, setup included; medians of repeated runs.
 
 use std::time::{Duration, Instant};

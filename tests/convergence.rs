@@ -105,7 +105,7 @@ fn the_coupled_scenario_converges_at_second_order_at_the_ends_of_the_rho_inf_ran
 
 #[test]
 fn moving_mass_with_profile_v3_converges_at_second_order() {
-    // MODEL.md §9, fig. 9: planar, 500 kg moving mass, no payload, Table 1 V3.
+    // docs/specification.md §9, fig. 9: planar, 500 kg moving mass, no payload, Table 1 V3.
     let mut p = planar_without_gantry();
     p.payload.mass = 0.0;
     p.trolley_mass = 500.0;
@@ -120,7 +120,7 @@ fn moving_mass_with_profile_v3_converges_at_second_order() {
 
 #[test]
 fn braking_moving_mass_converges_at_second_order() {
-    // MODEL.md §9, fig. 8: 500 kg, 9 m/s, 900 m/s^2 braking to rest at L/2. The 10 ms pulse
+    // docs/specification.md §9, fig. 8: 500 kg, 9 m/s, 900 m/s^2 braking to rest at L/2. The 10 ms pulse
     // excites modes with w tau ~ pi; the asymptotic dt^2 regime starts once dt resolves it
     // (dt <= tau / 8): at dt = 0.01..0.00125 z_C's error after the pulse still falls only by
     // about 3.1 per halving (order 1.6); from 0.00125 down it falls by 3.9 to 4.15. (With a
@@ -130,7 +130,7 @@ fn braking_moving_mass_converges_at_second_order() {
     let picks: [(&str, Pick); 2] = [("z_C", |o| o.midspan_z), ("x_C", |o| o.midspan_x)];
     let o = orders_at(&p, 1.2, &[0.00125, 0.000625, 0.0003125], 0.00005, &picks);
     assert!(o.iter().all(|&v| v >= 1.9), "{o:?}");
-    // At the coarse steps it converges still, faster than first order (MODEL.md §7: without
+    // At the coarse steps it converges still, faster than first order (docs/specification.md §7: without
     // the cuts at the pulse's corners and the node crossings it drops to first order).
     let o = orders(&p, 1.2, &picks);
     assert!(o.iter().all(|&v| v >= 1.5), "{o:?}");

@@ -1,4 +1,4 @@
-//! The energy account (INTERFACE.md "Force-causal axes and energy"): in the ground frame the
+//! The energy account (docs/interface.md "Force-causal axes and energy"): in the ground frame the
 //! work of the drives equals the change of kinetic + strain + potential energy plus the energy
 //! the Rayleigh damping dissipated, for every axis alone and together, in profile and
 //! acceleration-input modes, with heavy damping, and through the FMU at a master's 1 ms step.

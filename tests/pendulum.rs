@@ -1,5 +1,5 @@
 //! The payload pendulum of the coupled crane model against analytic solutions (issue 3,
-//! "Verification"; MODEL.md §4).
+//! "Verification"; docs/specification.md §4).
 //!
 //! Tests 1-4 use the rigid-support limit: the frame's Young's modulus times 1e6 (all frame
 //! frequencies x 1000, every support deflection x 1e-6, i.e. nanometres), no structural damping,
@@ -188,7 +188,7 @@ fn rigid(model: PayloadModel, angle: [f64; 2], rate: [f64; 2], rate0: f64) -> Cr
     p
 }
 
-/// Swing angles (theta_X, theta_Y) and their rates from the swing state (MODEL.md §4:
+/// Swing angles (theta_X, theta_Y) and their rates from the swing state (docs/specification.md §4:
 /// theta_X = atan2(e_X, -e_Z), so theta_X' = (e_dX (-e_Z) + e_X e_dZ) / (e_X^2 + e_Z^2)).
 fn angles_and_rates(swing: &Swing) -> ([f64; 2], [f64; 2]) {
     match *swing {
@@ -565,7 +565,7 @@ fn hoisting_deviation(model: PayloadModel, theta0: f64, rate0: f64, t_end: f64) 
 
 #[test]
 fn hoisting_at_constant_speed_follows_the_bessel_solution() {
-    // r theta'' + 2 r' theta' + g theta = 0, r = 5 m - 0.05 m/s t (MODEL.md §4, linear model, no
+    // r theta'' + 2 r' theta' + g theta = 0, r = 5 m - 0.05 m/s t (docs/specification.md §4, linear model, no
     // support motion), exact solution `VaryingLengthPendulum`. 80 s: r from 5 m to 1 m, above the
     // 0.5 m minimum; the amplitude grows as r^(-3/4) (adiabatic invariant) to ~3.3 x.
     //
@@ -672,7 +672,7 @@ fn linear_and_nonlinear_models_agree_for_small_swings_and_part_by_the_elliptic_a
 
 #[test]
 fn swing_period_follows_the_shortening_cable_on_the_flexible_frame() {
-    // MODEL.md §9, figs. 13-14: planar frame (default E and damping), gantry at rest, 400 kg
+    // docs/specification.md §9, figs. 13-14: planar frame (default E and damping), gantry at rest, 400 kg
     // nonlinear payload, trolley V1 of Table 1 (0 -> 12 m, 0.5 m/s^2 to 1 m/s, t = 0-2-12-14 s),
     // hoist at the default -0.05 m/s from 5 m, 50 s. After the trolley stops (14 s) the payload
     // swings freely on a shortening cable: each zero-crossing period (between crossings in the

@@ -1,4 +1,4 @@
-//! The default gantry portal frame of MODEL.md §2: size, natural frequencies, planar switch.
+//! The default gantry portal frame of docs/specification.md §2: size, natural frequencies, planar switch.
 
 use gantry_crane::model::assembly::StructuralMatrices;
 use gantry_crane::model::frame::{Dof, Frame};
@@ -19,7 +19,7 @@ fn modes(planar: bool, count: usize) -> (Frame, Modes) {
 
 #[test]
 fn default_frame_has_71_nodes_and_414_free_dofs() {
-    // MODEL.md §2: 30 + 20 + 20 elements, 71 nodes, 69 free, 414 DOFs; 207 planar.
+    // docs/specification.md §2: 30 + 20 + 20 elements, 71 nodes, 69 free, 414 DOFs; 207 planar.
     let portal = PortalParameters::default().build().unwrap();
     assert_eq!(portal.frame.node_count(), 71);
     assert_eq!(portal.frame.free_dof_count(), 414);
@@ -34,7 +34,7 @@ fn default_frame_has_71_nodes_and_414_free_dofs() {
 
 #[test]
 fn lowest_modes_match_model_md() {
-    // MODEL.md §2: 3D modes 1 and 2 are out-of-plane sways at 0.59 and 0.96 Hz; planar:
+    // docs/specification.md §2: 3D modes 1 and 2 are out-of-plane sways at 0.59 and 0.96 Hz; planar:
     // sway 3.87 Hz and vertical bending 8.79 Hz (values quoted to the digits given).
     let (_, m3) = modes(false, 2);
     let (_, m2) = modes(true, 2);

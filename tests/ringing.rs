@@ -135,7 +135,7 @@ fn the_average_acceleration_rule_rings_where_the_default_does_not() {
     }
 }
 
-/// MODEL.md §9 fig. 9, V3: the 500 kg moving mass (no payload) on the planar frame, 1.5 m/s^2
+/// docs/specification.md §9 fig. 9, V3: the 500 kg moving mass (no payload) on the planar frame, 1.5 m/s^2
 /// to 3 m/s over 12 m; corners at 2, 4 and 6 s.
 fn heavy_trolley_v3(dt: f64) -> CraneParameters {
     let mut p = planar_without_gantry();

@@ -160,7 +160,7 @@ fn a_force_runs_acceleration_drives_the_acceleration_mode_to_the_same_motion_and
     let furthest = forced.iter().map(|o| o.trolley_s).fold(0.0, f64::max);
     assert!(furthest > 8.0, "it moved: {furthest}");
     assert!(ds < 1e-5 && dx < 1e-4, "{ds} {dx}");
-    // drive.trolleyForce is the X component (MODEL.md §8); the force mode balances along the
+    // drive.trolleyForce is the X component (docs/specification.md §8); the force mode balances along the
     // sagging beam, and the two differ by f . N'^T q, the payload's weight along the beam's
     // slope (measured 3.5 N here; work per travel is no better, ill-conditioned where the
     // trolley turns).
@@ -256,7 +256,7 @@ fn an_acceleration_runs_drive_work_drives_the_force_mode_along_the_same_path() {
     // default flexible frame) run with its acceleration prescribed; the mean force of each step
     // along the beam, its work over its travel (trolley.work / trolley.s), is given to the force
     // mode, which has no other hold on the trolley: over the 8 s move it must follow the same
-    // path and swing. (drive.trolleyForce is the force's X component, MODEL.md §8; along the
+    // path and swing. (drive.trolleyForce is the force's X component, docs/specification.md §8; along the
     // sagging beam the payload's weight adds f . N'^T q, about 4 N at mid-span, which an
     // open-loop force run would integrate into a drift of 0.6 m in 10 s. At rest at the end
     // the trolley is in neutral equilibrium: any error of the holding force moves it.)

@@ -491,7 +491,7 @@ impl Controller {
 
     /// The hoist's load, the payload's pull along the cable in the +r (lowering) direction
     /// with the hoist at rest: `W = F + m r''`, from the measured tension F and the measured
-    /// cable acceleration r'' (the crane's tension is `W - m_P r''`, MODEL.md §4). As the
+    /// cable acceleration r'' (the crane's tension is `W - m_P r''`, docs/specification.md §4). As the
     /// axes' loads act against the direction of travel, the hoist's is `-W`; the axis filters
     /// it (`hoist.tauLoad`).
     pub fn hoist_load(&self) -> f64 {

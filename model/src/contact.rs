@@ -1,5 +1,5 @@
 //! The moving contact point on a straight beam: element search, shape functions for the three
-//! translations and their first and second derivatives along the arc length s (MODEL.md §3).
+//! translations and their first and second derivatives along the arc length s (docs/specification.md §3).
 //!
 //! In each element's local axes: axial u linear (1 - xi, xi); lateral v and vertical w Hermite
 //! cubics H1..H4 on the end displacements and slopes, with dv/dx = +theta_z and dw/dx = -theta_y.
@@ -12,7 +12,7 @@ use super::error::ModelError;
 use super::frame::Frame;
 use super::point::PointShape;
 
-/// Which way the point moves; decides the element at a node (MODEL.md §3).
+/// Which way the point moves; decides the element at a node (docs/specification.md §3).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Travel {
     /// Towards larger s: at a node, the element ahead (starting there).

@@ -1,5 +1,5 @@
 //! What the beam feels at the contact point: the trolley (a moving mass) and the payload on
-//! its cable (MODEL.md §3).
+//! its cable (docs/specification.md §3).
 //!
 //! Contact acceleration: `a_c = s_dd e_X + a_G e_Y + N^T q_dd + [2 s_d N'^T q_d + s_d^2 N''^T q +
 //! s_dd N'^T q]` (the convective terms in brackets are switchable). Force on the beam:
@@ -57,7 +57,7 @@ impl ContactLoad {
         a
     }
 
-    /// M_c = m_T I + payload inertia along the cable (MODEL.md §7).
+    /// M_c = m_T I + payload inertia along the cable (docs/specification.md §7).
     pub fn inertia(&self, swing: &Swing) -> Matrix3<f64> {
         let mut m = Matrix3::identity() * self.trolley_mass;
         if self.payload.is_present() {

@@ -1,4 +1,4 @@
-//! The coupled crane: portal frame, moving trolley, hoisted payload, drives (MODEL.md §3–§8).
+//! The coupled crane: portal frame, moving trolley, hoisted payload, drives (docs/specification.md §3–§8).
 //!
 //! This is the model the FMU wraps. Build it from [`CraneParameters`], set [`CraneInputs`],
 //! advance by communication steps with [`Crane::do_step_from`] from the master's communication
@@ -9,7 +9,7 @@
 //! jumps (a drive's corner, an input change, the trolley crossing a node; the rule is in
 //! [`super::step_plan`]). Per internal step the structure (generalized-α) and the payload (RK4)
 //! are iterated to convergence at the contact point, with trolley and payload inertia implicit in
-//! the structure's solve (MODEL.md §7).
+//! the structure's solve (docs/specification.md §7).
 
 use crate::names;
 use std::sync::Arc;
@@ -82,7 +82,7 @@ pub struct Crane {
     cuts: Vec<f64>,
     statistics: SolverStatistics,
     /// Test switch: lag the payload's cable force from the last iterate instead of putting its
-    /// inertia in the implicit solve, to show why MODEL.md §7 forbids it.
+    /// inertia in the implicit solve, to show why docs/specification.md §7 forbids it.
     #[cfg(test)]
     explicit_payload_inertia: bool,
 }
@@ -1105,7 +1105,7 @@ mod tests {
 
     #[test]
     fn a_lagged_cable_inertia_diverges_as_model_md_warns() {
-        // MODEL.md §7: lagging the payload's inertia as an explicit force from the last
+        // docs/specification.md §7: lagging the payload's inertia as an explicit force from the last
         // iterate (an added-mass scheme) diverges for a 400 kg payload on this frame.
         let mut crane = Crane::new(&CraneParameters::default()).unwrap();
         crane.explicit_payload_inertia = true;

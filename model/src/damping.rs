@@ -1,4 +1,4 @@
-//! Rayleigh damping C = alpha_M M + beta_K K fitted to two modes (MODEL.md §2, the paper's
+//! Rayleigh damping C = alpha_M M + beta_K K fitted to two modes (docs/specification.md §2, the paper's
 //! B.3–B.4; note its B.1 swaps the coefficients' roles).
 
 use super::error::ModelError;

@@ -6,7 +6,7 @@
 //! Bending in the x–z plane (deflection w, slope dw/dx = -theta_y) uses the in-plane inertia,
 //! bending in the x–y plane (deflection v, slope dv/dx = +theta_z) the out-of-plane inertia.
 //! Stiffness: Przemieniecki (1968), McGuire & Gallagher (1979); consistent mass: Przemieniecki,
-//! torsional inertia rho (I_in + I_out) l (MODEL.md §2), rotary inertia of bending neglected.
+//! torsional inertia rho (I_in + I_out) l (docs/specification.md §2), rotary inertia of bending neglected.
 
 use nalgebra::{Matrix3, SMatrix, Vector3};
 
@@ -274,7 +274,7 @@ mod tests {
 
     #[test]
     fn axial_coupling_has_the_correct_sign() {
-        // MODEL.md §2: the paper's k(1,7) misprint; the standard matrix has -EA/l.
+        // docs/specification.md §2: the paper's k(1,7) misprint; the standard matrix has -EA/l.
         let e = inclined_element();
         let k = e.local_stiffness();
         let ea_l = e.material.youngs_modulus * e.section.area / e.length;

@@ -1,4 +1,4 @@
-//! The energy account in the ground frame (INTERFACE.md "Force-causal axes and energy"): the
+//! The energy account in the ground frame (docs/interface.md "Force-causal axes and energy"): the
 //! power each drive delivers, the kinetic, strain and potential energy, and the work of the
 //! Rayleigh damping. The work of the drives equals the change of kinetic + strain + potential
 //! energy plus the dissipated energy, up to the integration error.

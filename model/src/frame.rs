@@ -95,7 +95,7 @@ impl Frame {
     }
 
     /// Free-DOF vector of a rigid unit translation along global axis `axis` (0 X, 1 Y, 2 Z):
-    /// the free part r_f of the influence vector r of MODEL.md §2.
+    /// the free part r_f of the influence vector r of docs/specification.md §2.
     pub fn translation_influence(&self, axis: usize) -> Vec<f64> {
         self.free_dofs
             .iter()

@@ -1,4 +1,4 @@
-//! The state at t = 0 (MODEL.md §6): the frame in static equilibrium under trolley and payload,
+//! The state at t = 0 (docs/specification.md §6): the frame in static equilibrium under trolley and payload,
 //! everything at rest or at the initial swing the parameters give.
 
 use nalgebra::Vector3;
@@ -13,7 +13,7 @@ use super::parameters::CraneParameters;
 use super::payload::{Cable, Payload, Swing};
 use super::state::{fingerprint, Alarms, CraneState, Forcing, Maxima};
 
-/// The force the structure carries at t = 0 (MODEL.md §6): the trolley and payload weight
+/// The force the structure carries at t = 0 (docs/specification.md §6): the trolley and payload weight
 /// f0 = (0, 0, -(m_T + m_P) g) for a payload hanging at rest; for an initial swing, the trolley's
 /// weight plus the cable force that holds the payload at its initial angle and rate (so the
 /// frame does not start with a sudden load it was never in equilibrium with).
@@ -39,7 +39,7 @@ fn initial_contact_force(params: &CraneParameters, swing: &Swing) -> Vector3<f64
 }
 
 impl CraneState {
-    /// The state at t = 0: static equilibrium under trolley and payload (MODEL.md §6), at rest.
+    /// The state at t = 0: static equilibrium under trolley and payload (docs/specification.md §6), at rest.
     pub(super) fn initial(
         params: &CraneParameters,
         structure: &Structure,

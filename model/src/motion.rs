@@ -1,8 +1,8 @@
-//! Prescribed and input-driven motions of the trolley, the gantry and the hoist (MODEL.md §5).
+//! Prescribed and input-driven motions of the trolley, the gantry and the hoist (docs/specification.md §5).
 //!
 //! Every drive moves with piecewise-constant acceleration, so its path is a chain of
 //! [`Segment`]s integrated exactly; a segment boundary is where the forcing jumps and the time
-//! integrator must cut its step (MODEL.md §7).
+//! integrator must cut its step (docs/specification.md §7).
 
 use super::parameters::{DriveProfile, HoistMode, HoistParameters, MotionMode};
 
@@ -372,7 +372,7 @@ impl Drive {
     }
 }
 
-/// The segments of a prescribed profile (MODEL.md §5).
+/// The segments of a prescribed profile (docs/specification.md §5).
 fn profile_segments(p: &DriveProfile) -> Vec<Segment> {
     let distance = (p.end - p.start).abs();
     let direction = if p.end >= p.start { 1.0 } else { -1.0 };

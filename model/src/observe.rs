@@ -1,4 +1,4 @@
-//! What the crane reports (MODEL.md §8): mid-span response, payload, forces, reactions, drive
+//! What the crane reports (docs/specification.md §8): mid-span response, payload, forces, reactions, drive
 //! forces, running maxima and alarms, all derived from the dynamic state.
 
 use nalgebra::Vector3;

@@ -1,4 +1,4 @@
-//! What the crane model reports (MODEL.md §8, INTERFACE.md "Outputs"), and its calculated
+//! What the crane model reports (docs/specification.md §8, docs/interface.md "Outputs"), and its calculated
 //! parameters.
 
 /// Values computed once from the parameters (`calculatedParameter` in the FMU).

@@ -1,4 +1,4 @@
-//! Every parameter of the crane model (INTERFACE.md), with the defaults of MODEL.md and
+//! Every parameter of the crane model (docs/interface.md), with the defaults of docs/specification.md and
 //! validation that names the public variable and its allowed range.
 
 use super::error::{check_finite, check_non_negative, check_positive, ModelError};
@@ -40,7 +40,7 @@ impl MotionMode {
     }
 }
 
-/// Which payload equations are integrated (MODEL.md §4).
+/// Which payload equations are integrated (docs/specification.md §4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum PayloadModel {
     Nonlinear = 0,
@@ -194,7 +194,7 @@ pub struct CraneParameters {
 }
 
 impl Default for CraneParameters {
-    /// The INTERFACE.md defaults: 3D frame, Table 1 V2 trolley, Table 2 gantry, 400 kg payload.
+    /// The docs/interface.md defaults: 3D frame, Table 1 V2 trolley, Table 2 gantry, 400 kg payload.
     fn default() -> Self {
         let mode = |name, code| MotionMode::from_code(name, code).expect("a mode of the XML");
         Self {
@@ -440,7 +440,7 @@ impl CraneParameters {
         Ok(())
     }
 
-    /// MODEL.md §2: in planar mode gantry motion or an out-of-plane swing is an error.
+    /// docs/specification.md §2: in planar mode gantry motion or an out-of-plane swing is an error.
     fn check_planar(&self) -> Result<(), ModelError> {
         let moving = match self.gantry.mode {
             MotionMode::None => false,
@@ -567,7 +567,7 @@ mod tests {
 
     #[test]
     fn the_default_frame_is_the_papers_steel_ipe_300_on_upn_200_columns() {
-        // The defaults are the model description's start values; MODEL.md §2 names them.
+        // The defaults are the model description's start values; docs/specification.md §2 names them.
         use crate::section::{Material, Section};
         let portal = CraneParameters::default().portal;
         assert_eq!(portal.material, Material::STEEL);

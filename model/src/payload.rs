@@ -1,5 +1,5 @@
 //! The payload: a point mass on an inextensible, massless cable of prescribed length r(t)
-//! hanging from the trolley (MODEL.md §4).
+//! hanging from the trolley (docs/specification.md §4).
 //!
 //! Nonlinear model: the unit vector e from trolley to payload, regular everywhere (the
 //! paper's spherical angles are singular at rest):
@@ -56,7 +56,7 @@ pub struct Payload {
 }
 
 impl Swing {
-    /// The swing state from initial angles and rates (MODEL.md §4: theta_X = atan2(e_X, -e_Z)).
+    /// The swing state from initial angles and rates (docs/specification.md §4: theta_X = atan2(e_X, -e_Z)).
     pub fn initial(model: PayloadModel, angle: [f64; 2], rate: [f64; 2]) -> Self {
         let (theta, theta_d) = (Vector2::from(angle), Vector2::from(rate));
         match model {

@@ -19,7 +19,7 @@ pub struct Material {
 }
 
 impl Material {
-    /// Structural steel as in MODEL.md §2.
+    /// Structural steel as in docs/specification.md §2.
     pub const STEEL: Material = Material {
         youngs_modulus: 2.06e11,
         density: 7820.0,
@@ -65,7 +65,7 @@ pub struct Section {
 }
 
 impl Section {
-    /// IPE 300 with its strong axis vertical: the default top beam (MODEL.md §2).
+    /// IPE 300 with its strong axis vertical: the default top beam (docs/specification.md §2).
     pub const IPE_300: Section = Section {
         area: 53.8e-4,
         inertia_in_plane: 8.356e-5,
@@ -75,7 +75,7 @@ impl Section {
         width: 0.150,
     };
 
-    /// UPN 200 with its strong axis in the frame plane: the default columns (MODEL.md §2).
+    /// UPN 200 with its strong axis in the frame plane: the default columns (docs/specification.md §2).
     pub const UPN_200: Section = Section {
         area: 32.2e-4,
         inertia_in_plane: 1.910e-5,
@@ -85,7 +85,7 @@ impl Section {
         width: 0.075,
     };
 
-    /// Polar moment for torsional inertia, I_in + I_out (MODEL.md §2: not J).
+    /// Polar moment for torsional inertia, I_in + I_out (docs/specification.md §2: not J).
     pub fn polar_inertia(&self) -> f64 {
         self.inertia_in_plane + self.inertia_out_of_plane
     }

@@ -1,4 +1,4 @@
-//! How a communication step is split into internal steps (MODEL.md §7).
+//! How a communication step is split into internal steps (docs/specification.md §7).
 //!
 //! The step [t0, t1] is divided into n = ceil((t1 - t0) / solver.dt) equal internal steps of
 //! length h_int = (t1 - t0) / n (see [`internal_steps`] for the rounding), and cut further wherever the forcing jumps inside it (a drive's

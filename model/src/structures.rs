@@ -1,4 +1,4 @@
-//! Ready-made structures: the crane's portal frame (MODEL.md §2) and the textbook beams the
+//! Ready-made structures: the crane's portal frame (docs/specification.md §2) and the textbook beams the
 //! verification tests check against closed-form solutions.
 
 use crate::names;

@@ -75,8 +75,8 @@ def test_fig08_braked_mass_settles_on_the_static_deflection(crane, out):
     # nearly quasi-static approach (six periods of the beam's vertical mode to mid-span):
     # measured peak / static 1.008; the bound is 4x the dynamic increment
     assert 1.0 < m["DAF"] < 1.03
-    # the braking impulse m v sways the frame along X (MODEL.md §5: about 0.2 m for 500 kg;
-    # measured 0.217 m, within a factor 1.5 of MODEL.md's estimate)
+    # the braking impulse m v sways the frame along X (docs/specification.md §5: about 0.2 m for 500 kg;
+    # measured 0.217 m, within a factor 1.5 of docs/specification.md's estimate)
     assert 0.15 < m["x_peak"] < 0.3
 
 
@@ -197,7 +197,7 @@ def test_fig17_damping3d_payload_masses(crane, out):
     assert m["static"] < m["min_nl"] * 0.5 < 0  # at 3 s the trolley is short of mid-span
     d = damping3d.run(crane, out, reduced=True)
     outputs_exist(out, "damping3d")
-    # MODEL.md §2: the default 3D fit is on the out-of-plane sways, the in-plane fit has
+    # docs/specification.md §2: the default 3D fit is on the out-of-plane sways, the in-plane fit has
     # alpha_M = 2 xi w1 w2 / (w1 + w2) with 3.874 and 8.791 Hz
     w1, w2 = 2 * math.pi * 3.874, 2 * math.pi * 8.791
     assert d["inplane"]["alphaM"] == pytest.approx(2 * 0.03 * w1 * w2 / (w1 + w2), rel=1e-9)

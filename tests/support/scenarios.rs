@@ -1,4 +1,4 @@
-//! Parameter sets of MODEL.md §9 used by several tests, and a runner that samples outputs.
+//! Parameter sets of docs/specification.md §9 used by several tests, and a runner that samples outputs.
 
 #![allow(dead_code)]
 
@@ -23,7 +23,7 @@ pub fn braking_mass(mass: f64) -> CraneParameters {
     p
 }
 
-/// Table 1 trolley profiles V1, V2, V3 over 12 m (MODEL.md §5).
+/// Table 1 trolley profiles V1, V2, V3 over 12 m (docs/specification.md §5).
 pub fn table1(profile: usize) -> DriveProfile {
     let (accel, vmax) = [(0.5, 1.0), (1.0, 2.0), (1.5, 3.0)][profile - 1];
     DriveProfile {

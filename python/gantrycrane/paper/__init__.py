@@ -1,4 +1,4 @@
-"""The paper's study (MODEL.md §9), reproduced through the packaged FMU (gantrycrane.fmu, on fmpy).
+"""The paper's study (docs/specification.md §9), reproduced through the packaged FMU (gantrycrane.fmu, on fmpy).
 
 One module per paper figure (fig08 ... fig18, plus `threshold`, the amplitude sweep behind the
 6 degree finding, and `damping3d`, the Rayleigh-damping consequence in 3D). Each module has

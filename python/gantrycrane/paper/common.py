@@ -33,7 +33,7 @@ OUTPUTS = [
 FLAGS = ["flag.slackCable", "flag.endStop", "flag.notConverged"]
 CALCULATED = ["static.midspanZ", "frame.f1", "frame.f2", "damping.alphaM", "damping.betaK"]
 
-# MODEL.md §5: the paper's Table 1 trolley profiles (accel [m/s^2], vmax [m/s]) over 0 -> 12 m
+# docs/specification.md §5: the paper's Table 1 trolley profiles (accel [m/s^2], vmax [m/s]) over 0 -> 12 m
 TABLE1 = {"V1": (0.5, 1.0), "V2": (1.0, 2.0), "V3": (1.5, 3.0)}
 # Table 2: gantry 0.3 m/s^2 to 1.2 m/s over 9.6 m
 TABLE2 = {"gantry.mode": 1, "gantry.y0": 0.0, "gantry.y1": 9.6, "gantry.vmax": 1.2,
@@ -87,7 +87,7 @@ class Crane:
         return self.model.read(start, list(names), name="calc")
 
     def initial(self, start, names=("midspan.z",)):
-        """Outputs at t = 0, i.e. in the initial static equilibrium (MODEL.md §6)."""
+        """Outputs at t = 0, i.e. in the initial static equilibrium (docs/specification.md §6)."""
         return self.model.read(start, list(names), name="init")
 
     def influence_line(self, start, s_grid):

@@ -1,4 +1,4 @@
-"""The Rayleigh-damping consequence in 3D (MODEL.md §2, docs/model.md): with the default fit
+"""The Rayleigh-damping consequence in 3D (docs/specification.md §2, docs/model.md): with the default fit
 (3 % on modes 1 and 2, the out-of-plane sways at 0.59 and 0.96 Hz) the 8.79 Hz vertical bending
 mode gets about 17 %. The fig. 17 case with 400 kg (trolley V2 + gantry Table 2, nonlinear) is
 run with the default damping and with damping.byFrequency = true fitted to the in-plane

@@ -2,7 +2,7 @@
 from s = 0 and brakes in 0.01 s (900 m/s^2) to rest at mid-span, s = L/2 = 6 m; z_C against its
 static value.
 
-Choices (MODEL.md §9 brackets and ours):
+Choices (docs/specification.md §9 brackets and ours):
 - [4 s] simulated.
 - Planar frame (options.planar = true), gantry at rest (gantry.mode = 0), payload.mass = 0.
 - trolley.mode = 2 (constant speed, then a stop): s0 = 0, vmax = 9 m/s, s1 = 6 m, decel = 900.

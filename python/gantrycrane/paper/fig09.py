@@ -1,7 +1,7 @@
 """Paper fig. 9 (case I, 2D): a moving mass travels the whole beam, 0 -> 12 m, with the three
 Table 1 profiles V1 (0.5 m/s^2, 1 m/s), V2 (1 m/s^2, 2 m/s), V3 (1.5 m/s^2, 3 m/s); z_C.
 
-Choices (MODEL.md §9 brackets and ours):
+Choices (docs/specification.md §9 brackets and ours):
 - [500 kg moving mass, no payload], [16 s].
 - Planar frame, gantry at rest, default solver.dt = 10 ms.
 - Static references (dotted): static.midspanZ (the mass at rest at mid-span) and the

@@ -1,7 +1,7 @@
 """Paper fig. 12 (case II, 2D): the trolley carries a hoisted payload to mid-span; z_C against
 its static value.
 
-Choices (MODEL.md §9 brackets and ours):
+Choices (docs/specification.md §9 brackets and ours):
 - Payload [100 / 300 / 500 kg] on the default 10 kg trolley.
 - [0 -> 6 m with V1's 0.5 m/s^2 and 1 m/s] (trapezoid: accelerate 0-2 s, cruise to 6 s, brake
   6-8 s, at rest at mid-span from t = 8 s).

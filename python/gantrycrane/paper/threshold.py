@@ -51,7 +51,7 @@ def run(crane, out, reduced=False, stop=None, amplitudes=None):
         d = rn["payload.thetaX"] - rl["payload.thetaX"]
         Tn, Tl = mean_period(rn), mean_period(rl)
         # the frame's sway compliance in series with the pendulum stiffness m g / r: at t = 0 the
-        # frame carries the released cable's horizontal force, m g A in the linear model (MODEL.md §6)
+        # frame carries the released cable's horizontal force, m g A in the linear model (docs/specification.md §6)
         kx = 400.0 * 9.81 * (a / DEG) / abs(rl["midspan.x"][0])
         T_series = 2 * math.pi * math.sqrt(5.0 / 9.81) * math.sqrt(1 + 400.0 * 9.81 / 5.0 / kx)
         rows.append({"A_deg": a, "T_nl": Tn, "T_lin": Tl, "ratio": Tn / Tl,

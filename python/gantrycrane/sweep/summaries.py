@@ -14,7 +14,7 @@ Named summaries:
   (acos(-e_Z), both directions together): the FMU's running maximum `max.swing`.
 - `peak_tension` [N]: the peak cable tension, the FMU's `max.tension`.
 - `peak_stress` [Pa]: the peak combined normal stress at mid-span, the FMU's `max.stress`
-  (sigma = |M_v| h / 2 I_v + |M_l| b / 2 I_l + |N| / A, MODEL.md § 8).
+  (sigma = |M_v| h / 2 I_v + |M_l| b / 2 I_l + |N| / A, docs/specification.md § 8).
 - `t_rest` [s]: the time from which trolley and gantry stay at rest to the stop time (the
   drives' last stop); NaN if a drive still moves at the stop time.
 - `residual_swing` [deg]: the largest swing angle in the window [t_rest, stop], i.e. the swing
