@@ -222,8 +222,11 @@ fn the_powers_are_the_rate_of_the_drive_work() {
     // over the communication points; the model integrates it over its internal steps, split at
     // the profiles' corners, where the drive force jumps with the acceleration and so does the
     // power: a trapezoid across a jump is off by O(h), so the gap is first order in h.
-    // Measured: 1.0e-5, 5.7e-6, 3.9e-7 of the work moved at 10 ms, each halved at 5 ms
-    // (a wrong power would leave a gap of order 1).
+    // Measured: 3.0e-5, 5.0e-5, 5.1e-6 of the work moved at 10 ms, 2.2, 2.5 and 2.5 times less
+    // at 5 ms (a wrong power would leave a gap of order 1). The jumps are the full m Δa of the
+    // carried masses since the restart keeps the frame's unresolved modes quasi-static
+    // (docs/model.md); with M's full re-equilibration the frame took part of each jump at once,
+    // and the gaps were 1.0e-5, 5.7e-6 and 3.9e-7.
     let coarse = work_against_integrated_power(0.01);
     let fine = work_against_integrated_power(0.005);
     println!(
@@ -231,9 +234,9 @@ fn the_powers_are_the_rate_of_the_drive_work() {
          {fine:?} at 5 ms"
     );
     for axis in 0..3 {
-        assert!(coarse[axis] < 3e-5, "{coarse:?}");
+        assert!(coarse[axis] < 1e-4, "{coarse:?}");
         let ratio = coarse[axis] / fine[axis];
-        assert!((1.6..2.5).contains(&ratio), "{coarse:?} then {fine:?}");
+        assert!((1.6..3.0).contains(&ratio), "{coarse:?} then {fine:?}");
     }
 }
 

@@ -146,8 +146,12 @@ fn the_two_causalities_of_the_gantry_reproduce_each_other() {
     }
     println!("force -> acceleration: |dy_G| {dy:.2e} m, |dy_C| {dz:.2e} m, |dF| {df:.2e} N");
     assert!(dy < 1e-6 && dz < 1e-6, "{dy} {dz}");
-    // The step means of mode 3's force (measured 0.55 N off, the trapezoid of its end values).
-    assert!(df < 1.0, "{df}");
+    // The step means of mode 3's force (the trapezoid of its end values): measured 2.7 N off,
+    // in the steps right after the start and the 4500 N reversal (6e-4 of the jump). There the
+    // force run balances the drive force against the frame's resolved modes (docs/model.md,
+    // "At a jump of the forcing") and mode 3 takes the step's mean acceleration; with M's full
+    // re-equilibration, which started the unresolved modes ringing in both runs alike, 0.55 N.
+    assert!(df < 1e-3 * 4500.0, "{df}");
 
     // The reverse: Table 2's trapezoid (0.3 m/s^2 to 1.2 m/s over 9.6 m) prescribed; its work
     // per travel each step drives the force mode.

@@ -184,10 +184,15 @@ fn an_acceleration_runs_tension_drives_the_force_mode_to_the_same_motion() {
     }
     println!("acceleration -> force: |dr| {dr:.2e} m, |dx_P| {dx:.2e} m");
     // The hoist lifted 0.2 m and the payload swung with the trolley; the force-driven run
-    // follows both.
+    // follows both. Measured 1.3e-4 m and 4.3e-5 m. The force of a step, the mean of its end
+    // tensions, misses the tension's jump where the acceleration jumps (t = 0, 1, 2 s and the
+    // trolley's corners): the same pair of runs at solver.dt = 0.1 ms, each converged to 1e-6 m,
+    // differ by 1.7e-4 m. (At 1 ms the acceleration run's tension is within 1.7e-3 of its peak
+    // of the converged one, the force run's path within 8e-7 m; M's full re-equilibration at
+    // the jumps gave 8.5e-3 and 1.3e-5 m, and a pair 8e-6 m apart by a cancellation.)
     let last = driven.last().unwrap();
     assert!((p.hoist.length0 - last.hoist_length - 0.2).abs() < 1e-9);
-    assert!(dr < 1e-4 && dx < 1e-4, "{dr} {dx}");
+    assert!(dr < 2.5e-4 && dx < 1e-4, "{dr} {dx}");
 }
 
 #[test]

@@ -41,6 +41,12 @@ pub const MAX_INTERNAL_STEPS: usize = 10_000_000;
 /// How far (relative to 1 + |t|) a master's communication point may lie from the model's time.
 pub const TIME_TOLERANCE: f64 = 1e-9;
 
+/// Passes of the resolved-mode balance at a jump of the forcing: a mode with x = β' ω² h²
+/// (docs/model.md) misses (x / (1 + x))^4 of its acceleration jump, 1e-4 of it at x = 0.1 and
+/// 0.2 % at x = 0.3 (8 Hz at h = 10 ms), against 48 % at x = 10 (60 Hz). Three passes left the
+/// braked mass of fig. 8 further from the reference than the paper's scheme, six gained nothing.
+pub(super) const RESOLVED_PASSES: usize = 4;
+
 /// The parts of the model that do not change while it runs.
 #[derive(Debug)]
 pub(super) struct Structure {
@@ -452,8 +458,32 @@ impl Crane {
     }
 
     /// Accelerations in equilibrium with the forcing just after a jump (the state's a_n^+),
-    /// with the payload keeping its absolute velocity if the contact point's speed jumped.
+    /// with the payload keeping its absolute velocity if the contact point's speed jumped:
+    /// the outputs at t = 0.
     fn equilibrate(&mut self, start: &Forcing) {
+        self.balance_accelerations(start, None)
+            .expect("the mass matrix is factorised once, at construction");
+        self.statistics.equilibrations += 1;
+    }
+
+    /// At a jump of the forcing before a step of length `dt`: the accelerations' jump in the
+    /// modes that step resolves ([`Newmark::prepare_resolved_equilibrium`], in
+    /// [`RESOLVED_PASSES`] passes); the unresolved modes stay quasi-static.
+    fn restart_at_jump(&mut self, start: &Forcing, dt: f64) -> Result<(), ModelError> {
+        for _ in 0..RESOLVED_PASSES {
+            self.balance_accelerations(start, Some(dt))?;
+        }
+        self.statistics.equilibrations += 1;
+        Ok(())
+    }
+
+    /// One balance of the accelerations with the forcing `start`: with M (`step` None) or in
+    /// the modes a step of that length resolves.
+    fn balance_accelerations(
+        &mut self,
+        start: &Forcing,
+        step: Option<f64>,
+    ) -> Result<(), ModelError> {
         let previous = self.state.forcing;
         let dv = Vector3::new(
             start.trolley.velocity - previous.trolley.velocity,
@@ -488,8 +518,13 @@ impl Crane {
         } else {
             start.gantry.acceleration
         });
-        self.newmark
-            .prepare_equilibrium(&self.state.structure, &self.external, Some(&cp.shape));
+        let (q, shape) = (&self.state.structure, Some(&cp.shape));
+        match step {
+            Some(dt) => self
+                .newmark
+                .prepare_resolved_equilibrium(q, &self.external, shape, dt)?,
+            None => self.newmark.prepare_equilibrium(q, &self.external, shape),
+        }
         // The frame's Y momentum rate, only where the gantry's balance needs it.
         let momentum = base_driven.then(|| {
             self.newmark
@@ -538,16 +573,23 @@ impl Crane {
         self.state.forcing = *start;
         self.state.forcing.trolley = motion.trolley;
         self.state.forcing.gantry = motion.gantry;
-        self.statistics.equilibrations += 1;
         self.retake_energy_rates();
+        Ok(())
     }
 
     /// One internal step [ta, tb] with no jump inside.
     fn internal_step(&mut self, ta: f64, tb: f64) -> Result<(), ModelError> {
         let (dt, mid) = (tb - ta, 0.5 * (ta + tb));
         let mut start = self.forcing(ta, mid);
-        if start.jumps_from(&self.state.forcing) {
-            self.equilibrate(&start);
+        if self.state.at_start {
+            // The drives start at t = 0 from rest: the jump from the accelerations before it.
+            self.state.at_start = false;
+            self.state.structure.clear_accelerations();
+            self.restart_at_jump(&start, dt)?;
+            start.trolley = self.state.forcing.trolley;
+            start.gantry = self.state.forcing.gantry;
+        } else if start.jumps_from(&self.state.forcing) {
+            self.restart_at_jump(&start, dt)?;
             start.trolley = self.state.forcing.trolley;
             start.gantry = self.state.forcing.gantry;
         }

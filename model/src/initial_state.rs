@@ -76,6 +76,7 @@ impl CraneState {
             maxima: Maxima::default(),
             alarms: Alarms::default(),
             energy: EnergyAccount::default(),
+            at_start: true,
             outputs: CraneOutputs::default(),
         })
     }

@@ -134,6 +134,12 @@ impl Clone for StructuralState {
 }
 
 impl StructuralState {
+    /// Sets the accelerations (true and pseudo) to zero: the state before a start from rest.
+    pub fn clear_accelerations(&mut self) {
+        self.q_dd.iter_mut().for_each(|a| *a = 0.0);
+        self.pseudo_acceleration.iter_mut().for_each(|a| *a = 0.0);
+    }
+
     /// The structure at rest, undeformed.
     pub fn at_rest(n: usize) -> Self {
         Self {
@@ -527,6 +533,8 @@ pub struct Newmark {
     /// Which response the prepared solve uses, and whether it is an equilibrium (M's factor).
     active_base: Option<usize>,
     equilibrium: bool,
+    /// Whether the prepared equilibrium solves with M (else with a step's matrix).
+    mass_solve: bool,
     factorisations: usize,
 }
 
@@ -589,6 +597,7 @@ impl Newmark {
             ],
             active_base: None,
             equilibrium: false,
+            mass_solve: false,
             factorisations: 0,
         })
     }
@@ -759,11 +768,7 @@ impl Newmark {
     pub fn scalar_functional(&self, m: &[f64]) -> ScalarFunctional {
         let n = self.matrices.dim();
         let dot = |a: &[f64]| a.iter().zip(m).map(|(x, y)| x * y).sum::<f64>();
-        let influence = if self.equilibrium {
-            &self.mass_influence
-        } else {
-            &self.influence
-        };
+        let influence = self.prepared_influence();
         let gain = match self.solve.coupling {
             Coupling::None => Vector3::zeros(),
             Coupling::Cached => self
@@ -944,6 +949,69 @@ impl Newmark {
         self.solve.finish_solve(&self.mass_influence);
         self.activate_base(FACTOR_CACHE, MASS_FACTOR_KEY, point);
         self.equilibrium = true;
+        self.mass_solve = true;
+    }
+
+    /// [`prepare_equilibrium`](Self::prepare_equilibrium) for the modes a step of length `dt`
+    /// resolves (docs/model.md, "At a jump of the forcing"): the accelerations move from
+    /// `state.q_dd` by the solution of `A Δ = r`, with the step's matrix
+    /// A = M + h γ' C + h² β' K in place of M and r the equilibrium residual. A mode of
+    /// frequency ω and damping ratio ζ takes the fraction 1 / (1 + x), x = 2 ζ ω h γ' + β' ω² h²,
+    /// of its jump: a resolved one nearly all, one the step cannot follow almost none, so it
+    /// stays quasi-static instead of starting an oscillation that the step renders as a
+    /// period-2 sawtooth. Repeating it from the new accelerations (a Richardson iteration
+    /// towards M's equilibrium) leaves the fraction (x / (1 + x))^k of the jump out after k
+    /// passes. In one product: A q̈ = f - C (q̇ - c_v q̈⁻) - K (q - c_q q̈⁻).
+    pub fn prepare_resolved_equilibrium(
+        &mut self,
+        state: &StructuralState,
+        load: &[f64],
+        point: Option<&PointShape>,
+        dt: f64,
+    ) -> Result<(), ModelError> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(ModelError::parameter("time step", dt, "a finite value > 0"));
+        }
+        let dt = self.canonical_step(dt);
+        let slot = self.effective_factor(dt)?;
+        let c = self.params.step(dt);
+        // The shifted state into the predictor buffers (free until the next prepare).
+        let shifted = self.q_hat.iter_mut().zip(self.v_hat.iter_mut());
+        let now = state.q.iter().zip(&state.q_d).zip(&state.q_dd);
+        for ((q_s, v_s), ((&q, &v), &a)) in shifted.zip(now) {
+            *q_s = q - c.displacement * a;
+            *v_s = v - c.velocity * a;
+        }
+        self.b.copy_from_slice(load);
+        self.restoring.mul_vec_add(
+            &self.matrices.pattern,
+            self.symbolic.block_chain(),
+            &self.v_hat,
+            &self.q_hat,
+            &mut self.b,
+        );
+        let coupling = match point {
+            Some(shape) => self.coupling_for(slot, shape),
+            None => Coupling::None,
+        };
+        self.solve.load(&mut self.b, point, coupling);
+        let factor = &mut self.factors[slot].factor;
+        factor.solve_in_place(&self.symbolic, self.solve.rhs_mut());
+        self.solve.finish_solve(&self.influence);
+        let key = (slot, self.factors[slot].generation);
+        self.activate_base(slot, key, point);
+        self.equilibrium = true;
+        self.mass_solve = false;
+        Ok(())
+    }
+
+    /// The influence columns of the prepared solve.
+    fn prepared_influence(&self) -> &InfluenceColumns {
+        if self.equilibrium && self.mass_solve {
+            &self.mass_influence
+        } else {
+            &self.influence
+        }
     }
 
     /// The point's acceleration N^T q_dd and the total force on the structure there for point
@@ -969,7 +1037,7 @@ impl Newmark {
         let mut b = std::mem::take(&mut self.b);
         self.solve.solution_into(
             total_force,
-            &self.mass_influence,
+            self.prepared_influence(),
             self.base_term(base),
             &mut b,
         );

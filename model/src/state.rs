@@ -116,6 +116,8 @@ pub struct CraneState {
     pub(super) maxima: Maxima,
     pub(super) alarms: Alarms,
     pub(super) energy: EnergyAccount,
+    /// Before the first step: the drives' start from rest is still to be taken as a jump.
+    pub(super) at_start: bool,
     /// Derived from the rest; recomputed on restore.
     pub(super) outputs: CraneOutputs,
 }
@@ -149,6 +151,7 @@ impl Clone for CraneState {
             maxima,
             alarms,
             energy,
+            at_start,
             outputs,
         } = source;
         self.structure.clone_from(structure);
@@ -159,7 +162,7 @@ impl Clone for CraneState {
         (self.swing, self.forcing) = (*swing, *forcing);
         (self.contact_acceleration, self.contact_force) = (*contact_acceleration, *contact_force);
         (self.maxima, self.alarms, self.outputs) = (*maxima, *alarms, *outputs);
-        self.energy = *energy;
+        (self.energy, self.at_start) = (*energy, *at_start);
     }
 }
 
