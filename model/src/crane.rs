@@ -463,6 +463,7 @@ impl Crane {
     fn equilibrate(&mut self, start: &Forcing) {
         self.balance_accelerations(start, None)
             .expect("the mass matrix is factorised once, at construction");
+        self.retake_energy_rates();
         self.statistics.equilibrations += 1;
     }
 
@@ -473,6 +474,7 @@ impl Crane {
         for _ in 0..RESOLVED_PASSES {
             self.balance_accelerations(start, Some(dt))?;
         }
+        self.retake_energy_rates();
         self.statistics.equilibrations += 1;
         Ok(())
     }
@@ -573,7 +575,6 @@ impl Crane {
         self.state.forcing = *start;
         self.state.forcing.trolley = motion.trolley;
         self.state.forcing.gantry = motion.gantry;
-        self.retake_energy_rates();
         Ok(())
     }
 

@@ -58,3 +58,38 @@ pub fn run(p: &CraneParameters, duration: f64, h: f64) -> Vec<(f64, CraneOutputs
     }
     out
 }
+
+/// Fig. 9: the 500 kg moving mass (no payload) on the planar frame, Table 1 profile `profile`.
+pub fn heavy_trolley(profile: usize) -> CraneParameters {
+    let mut p = planar_without_gantry();
+    p.payload.mass = 0.0;
+    p.trolley_mass = 500.0;
+    p.trolley = table1(profile);
+    p
+}
+
+/// Fig. 15: the planar frame, the 400 kg payload (nonlinear), Table 1 profile `profile`.
+pub fn planar_payload(profile: usize) -> CraneParameters {
+    let mut p = planar_without_gantry();
+    p.trolley = table1(profile);
+    p
+}
+
+/// Fig. 16: the 3D frame, Table 1 profile `profile` with Table 2's gantry (the default's), the
+/// 400 kg payload (nonlinear).
+pub fn spatial_payload(profile: usize) -> CraneParameters {
+    CraneParameters {
+        trolley: table1(profile),
+        ..CraneParameters::default()
+    }
+}
+
+/// The paper cases with a converged reference history in tests/reference (made by
+/// examples/fine_reference.rs): file, parameters, duration.
+pub fn fine_reference_cases() -> [(&'static str, CraneParameters, f64); 3] {
+    [
+        ("fig9_v3.csv", heavy_trolley(3), 10.0),
+        ("fig15_v2.csv", planar_payload(2), 20.0),
+        ("fig16_v3.csv", spatial_payload(3), 20.0),
+    ]
+}
