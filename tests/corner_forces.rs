@@ -180,28 +180,27 @@ fn delayed_corner(profile: usize, mass: f64, delay: f64) -> Vec<(f64, CraneOutpu
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(12))]
 
-    /// What a corner inside a step leaves of a period-2 oscillation in the drive force, the
-    /// output that rings most (fig. 9's): the restart keeps the unresolved modes quasi-static,
-    /// what the step response of the partially resolved ones (omega h of 3 to 10) adds decays
-    /// at about rho_inf per step. Measured over 400 cases: fourth differences up to 0.25 of the
-    /// peak from 0.1 s after the corner (V3 with 500 kg: 2.7e-2 to 5.1e-2 for corners in the
-    /// first three quarters of a step), up to 1.1e-2 from 0.3 s (V3, 500 kg: 3.5e-3 to 5.5e-3;
-    /// the converged run 4e-4 to 1.3e-3). M's full re-equilibration left the sawtooth of the
-    /// jump: 0.96 from 0.1 s. The largest are corners late in a step: the short sub-step after
-    /// them resolves modes the following steps cannot follow and releases them; in the last
-    /// tenth of a step (not covered, open) 0.2 with 500 kg and 0.4 with 100 kg from 0.1 s for a
-    /// corner 0.1 ms before the step's end.
+    /// What a corner anywhere inside a step leaves of a period-2 oscillation in the drive
+    /// force, the output that rings most (fig. 9's): the restart keeps the unresolved modes
+    /// quasi-static, what the step response of the partially resolved ones (omega h of 3 to 10)
+    /// adds decays at about rho_inf per step. Measured over 400 cases: fourth differences up
+    /// to 0.16 of the peak from 0.1 s after the corner (V3 with 500 kg: 2.7e-2 to 5.1e-2), up
+    /// to 8.4e-3 from 0.3 s (V3, 500 kg: 3.5e-3 to 5.5e-3; the converged run 4e-4 to 1.3e-3).
+    /// M's full re-equilibration left the sawtooth of the jump: 0.96 from 0.1 s. Without the
+    /// short sub-step's treatment (docs/model.md) a corner late in a step rang most, 0.39 and
+    /// 2.5e-2: the sub-step after it resolved, and released, modes the following steps cannot
+    /// follow.
     #[test]
-    fn a_corner_inside_a_step_leaves_a_period_two_oscillation_that_dies_out(
+    fn a_corner_anywhere_in_a_step_leaves_a_period_two_oscillation_that_dies_out(
         profile in 1usize..=3,
         mass in 100.0f64..1000.0,
-        delay in 0.0f64..0.009,
+        delay in 0.0f64..0.01,
     ) {
         let history = delayed_corner(profile, mass, delay);
         let corner = 2.0 + delay;
         let early = period_two_after(&history, (corner + 0.1, corner + 0.6));
         let late = period_two_after(&history, (corner + 0.3, corner + 0.8));
-        prop_assert!(early < 0.3, "from 0.1 s after the corner: {early:.2e}");
-        prop_assert!(late < 1.5e-2, "from 0.3 s after the corner: {late:.2e}");
+        prop_assert!(early < 0.2, "from 0.1 s after the corner: {early:.2e}");
+        prop_assert!(late < 1.2e-2, "from 0.3 s after the corner: {late:.2e}");
     }
 }

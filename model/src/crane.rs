@@ -47,6 +47,11 @@ pub const TIME_TOLERANCE: f64 = 1e-9;
 /// braked mass of fig. 8 further from the reference than the paper's scheme, six gained nothing.
 pub(super) const RESOLVED_PASSES: usize = 4;
 
+/// A step after a jump shorter than this fraction of the communication step's regular one
+/// would resolve modes the following steps cannot: its restart keeps quasi-static what the
+/// regular steps do not resolve, and the next step restarts from zero accelerations.
+const SHORT_SUB_STEP: f64 = 0.5;
+
 /// The parts of the model that do not change while it runs.
 #[derive(Debug)]
 pub(super) struct Structure {
@@ -313,8 +318,9 @@ impl Crane {
         self.cut_points(t0, t1);
         let cuts = std::mem::take(&mut self.cuts);
         let mut ta = t0;
+        let regular = h / steps as f64;
         let result = StepEnds::new(t0, t1, steps, &cuts).try_for_each(|tb| {
-            let r = self.internal_step(ta, tb);
+            let r = self.internal_step(ta, tb, regular);
             ta = tb;
             r
         });
@@ -578,21 +584,28 @@ impl Crane {
         Ok(())
     }
 
-    /// One internal step [ta, tb] with no jump inside.
-    fn internal_step(&mut self, ta: f64, tb: f64) -> Result<(), ModelError> {
+    /// One internal step [ta, tb] with no jump inside, of a communication step divided into
+    /// steps of length `regular` (and cut where the forcing jumps).
+    fn internal_step(&mut self, ta: f64, tb: f64, regular: f64) -> Result<(), ModelError> {
         let (dt, mid) = (tb - ta, 0.5 * (ta + tb));
         let mut start = self.forcing(ta, mid);
-        if self.state.at_start {
-            // The drives start at t = 0 from rest: the jump from the accelerations before it.
-            self.state.at_start = false;
-            self.state.structure.clear_accelerations();
+        if self.state.restart_pending {
+            // The drives' start from rest at t = 0, or the step after a jump's short sub-step:
+            // the accelerations restart from zero, so the modes this step cannot follow are
+            // quasi-static again (the short sub-step resolved and released them).
+            self.state.restart_pending = false;
+            self.state.structure.release_accelerations();
             self.restart_at_jump(&start, dt)?;
             start.trolley = self.state.forcing.trolley;
             start.gantry = self.state.forcing.gantry;
         } else if start.jumps_from(&self.state.forcing) {
-            self.restart_at_jump(&start, dt)?;
+            // A short sub-step up to the next step end: the modes the regular steps after it
+            // cannot follow stay quasi-static through it, and it releases what it resolved.
+            let short = dt < SHORT_SUB_STEP * regular;
+            self.restart_at_jump(&start, if short { regular } else { dt })?;
             start.trolley = self.state.forcing.trolley;
             start.gantry = self.state.forcing.gantry;
+            self.state.restart_pending = short;
         }
         let force_driven_trolley = self.force_driven_trolley();
         if force_driven_trolley {

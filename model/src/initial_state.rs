@@ -76,7 +76,7 @@ impl CraneState {
             maxima: Maxima::default(),
             alarms: Alarms::default(),
             energy: EnergyAccount::default(),
-            at_start: true,
+            restart_pending: true,
             outputs: CraneOutputs::default(),
         })
     }

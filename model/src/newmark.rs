@@ -134,10 +134,13 @@ impl Clone for StructuralState {
 }
 
 impl StructuralState {
-    /// Sets the accelerations (true and pseudo) to zero: the state before a start from rest.
-    pub fn clear_accelerations(&mut self) {
-        self.q_dd.iter_mut().for_each(|a| *a = 0.0);
-        self.pseudo_acceleration.iter_mut().for_each(|a| *a = 0.0);
+    /// Sets the accelerations to zero and moves ã by the same (ã − q̈ is kept): the state a
+    /// restart from rest starts from (at t = 0 both become zero).
+    pub fn release_accelerations(&mut self) {
+        for (a, pseudo) in self.q_dd.iter_mut().zip(&mut self.pseudo_acceleration) {
+            *pseudo -= *a;
+            *a = 0.0;
+        }
     }
 
     /// The structure at rest, undeformed.

@@ -116,8 +116,10 @@ pub struct CraneState {
     pub(super) maxima: Maxima,
     pub(super) alarms: Alarms,
     pub(super) energy: EnergyAccount,
-    /// Before the first step: the drives' start from rest is still to be taken as a jump.
-    pub(super) at_start: bool,
+    /// The next step starts by releasing the accelerations and restarting from them (before
+    /// the first step: the drives' start from rest; after a jump's short sub-step, which
+    /// resolved modes the following steps cannot follow).
+    pub(super) restart_pending: bool,
     /// Derived from the rest; recomputed on restore.
     pub(super) outputs: CraneOutputs,
 }
@@ -151,7 +153,7 @@ impl Clone for CraneState {
             maxima,
             alarms,
             energy,
-            at_start,
+            restart_pending,
             outputs,
         } = source;
         self.structure.clone_from(structure);
@@ -162,7 +164,7 @@ impl Clone for CraneState {
         (self.swing, self.forcing) = (*swing, *forcing);
         (self.contact_acceleration, self.contact_force) = (*contact_acceleration, *contact_force);
         (self.maxima, self.alarms, self.outputs) = (*maxima, *alarms, *outputs);
-        (self.energy, self.at_start) = (*energy, *at_start);
+        (self.energy, self.restart_pending) = (*energy, *restart_pending);
     }
 }
 

@@ -67,7 +67,7 @@ impl CraneState {
             a.min_length_reported,
             a.coarse_step_reported,
             a.end_stop_reported,
-            self.at_start,
+            self.restart_pending,
         ] {
             w.u64(b as u64);
         }
@@ -167,7 +167,7 @@ impl CraneState {
             coarse_step_reported: flag()?,
             end_stop_reported: flag()?,
         };
-        let at_start = flag()?;
+        let restart_pending = flag()?;
         let e = r.f64s(12)?;
         let energy = EnergyAccount {
             trolley_work: e[0],
@@ -205,7 +205,7 @@ impl CraneState {
             maxima,
             alarms,
             energy,
-            at_start,
+            restart_pending,
             outputs: CraneOutputs::default(),
         })
     }
