@@ -703,7 +703,17 @@ impl Newmark {
             *q_hat = q + h * v + h2 * (pq * pseudo + c.beta * pseudo_new);
             *v_hat = v + h * (pv * pseudo + c.gamma * pseudo_new);
         }
-        // b = f - C v̂ - K q̂.
+        self.solve_with_step_matrix(slot, load, point);
+        self.point_q_hat = point.map_or(Vector3::zeros(), |p| p.interpolate(&self.q_hat));
+        self.step = c;
+        self.equilibrium = false;
+        Ok(())
+    }
+
+    /// The solve of a step or a resolved equilibrium with the step matrix in `slot`:
+    /// b = `load` - C v̂ - K q̂ (from the predictor buffers), then A⁻¹ b and the point's
+    /// influence columns under that factor.
+    fn solve_with_step_matrix(&mut self, slot: usize, load: &[f64], point: Option<&PointShape>) {
         self.b.copy_from_slice(load);
         self.restoring.mul_vec_add(
             &self.matrices.pattern,
@@ -712,7 +722,6 @@ impl Newmark {
             &self.q_hat,
             &mut self.b,
         );
-
         let coupling = match point {
             Some(shape) => self.coupling_for(slot, shape),
             None => Coupling::None,
@@ -721,12 +730,8 @@ impl Newmark {
         let factor = &mut self.factors[slot].factor;
         factor.solve_in_place(&self.symbolic, self.solve.rhs_mut());
         self.solve.finish_solve(&self.influence);
-        self.point_q_hat = point.map_or(Vector3::zeros(), |p| p.interpolate(&self.q_hat));
-        self.step = c;
         let key = (slot, self.factors[slot].generation);
         self.activate_base(slot, key, point);
-        self.equilibrium = false;
-        Ok(())
     }
 
     /// Sets the base load column g: its amplitude is then an unknown of each step, given to
@@ -985,24 +990,7 @@ impl Newmark {
             *q_s = q - c.displacement * a;
             *v_s = v - c.velocity * a;
         }
-        self.b.copy_from_slice(load);
-        self.restoring.mul_vec_add(
-            &self.matrices.pattern,
-            self.symbolic.block_chain(),
-            &self.v_hat,
-            &self.q_hat,
-            &mut self.b,
-        );
-        let coupling = match point {
-            Some(shape) => self.coupling_for(slot, shape),
-            None => Coupling::None,
-        };
-        self.solve.load(&mut self.b, point, coupling);
-        let factor = &mut self.factors[slot].factor;
-        factor.solve_in_place(&self.symbolic, self.solve.rhs_mut());
-        self.solve.finish_solve(&self.influence);
-        let key = (slot, self.factors[slot].generation);
-        self.activate_base(slot, key, point);
+        self.solve_with_step_matrix(slot, load, point);
         self.equilibrium = true;
         self.mass_solve = false;
         Ok(())
