@@ -18,6 +18,8 @@ struct Balance {
     change_plus_dissipated: f64,
     moved: f64,
     dissipated: f64,
+    /// The largest residual at any communication point, as a fraction of the work moved.
+    worst: f64,
 }
 
 fn total_energy(o: &CraneOutputs) -> f64 {
@@ -81,6 +83,7 @@ fn run(p: &CraneParameters, duration: f64, h: f64, input: impl Fn(f64) -> CraneI
         balance.moved,
         balance.error()
     );
+    balance.worst = worst.1 / balance.moved;
     balance
 }
 
@@ -430,4 +433,37 @@ fn with_every_axis_force_driven_the_account_still_balances() {
     };
     let b = run(&p, 3.0, 0.001, push);
     assert!(b.moved > 1000.0, "{b:?}");
+}
+
+#[test]
+fn smooth_zero_mean_forces_on_every_axis_balance_over_thirty_seconds() {
+    // The account over a long run at the master's 10 ms and the default solver.dt: trolley,
+    // gantry and hoist force-driven by smooth forces of zero mean (cosines, so that each axis
+    // oscillates about a place instead of drifting), 30 s. The swinging payload's mean tension
+    // exceeds its weight, so under a rope force about the weight the cable pays out (7 m): most
+    // of the work moved is the hoist's. Measured: at most 1.0e-6 of the work moved at any
+    // communication point (the helper asks 1e-4 at every point; issue 22 quotes an outside
+    // check's 4.3e-4, by a measure it does not record).
+
+    let mut p = CraneParameters::default();
+    p.trolley.mode = MotionMode::Force;
+    p.trolley.start = 6.0;
+    p.gantry.mode = MotionMode::Force;
+    p.gantry.start = 2.0;
+    p.hoist.mode = HoistMode::Force;
+    p.trolley_drive_mass = 40.0;
+    p.gantry_drive_mass = 500.0;
+    p.hoist.drive_mass = 300.0;
+    // The rope force about the one that holds the payload at rest.
+    let held = Crane::new(&p).unwrap().outputs().cable_tension;
+    let tau = std::f64::consts::TAU;
+    let push = move |t: f64| CraneInputs {
+        trolley_force: 300.0 * (tau * t / 7.0).cos(),
+        gantry_force: 600.0 * (tau * t / 11.0).cos(),
+        hoist_force: held + 300.0 * (tau * t / 5.0).cos(),
+        ..CraneInputs::default()
+    };
+    let b = run(&p, 30.0, 0.01, push);
+    println!("at worst {:.2e} of the work moved", b.worst);
+    assert!(b.worst < 3e-6, "{b:?}");
 }
