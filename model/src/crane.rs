@@ -41,10 +41,11 @@ pub const MAX_INTERNAL_STEPS: usize = 10_000_000;
 /// How far (relative to 1 + |t|) a master's communication point may lie from the model's time.
 pub const TIME_TOLERANCE: f64 = 1e-9;
 
-/// Passes of the resolved-mode balance at a jump of the forcing: a mode with x = β' ω² h²
-/// (docs/model.md) misses (x / (1 + x))^4 of its acceleration jump, 1e-4 of it at x = 0.1 and
-/// 0.2 % at x = 0.3 (8 Hz at h = 10 ms), against 48 % at x = 10 (60 Hz). Three passes left the
-/// braked mass of fig. 8 further from the reference than the paper's scheme, six gained nothing.
+/// Passes of the resolved-mode balance at a jump of the forcing: a mode with
+/// x = 2 ζ ω h γ' + β' ω² h² (docs/model.md) misses (x / (1 + x))^4 of its acceleration jump:
+/// 7e-5 of it at x = 0.1 (an undamped 10 Hz mode at h = 10 ms, β' = 0.25), 0.3 % at x = 0.3
+/// (17 Hz), half at x = 5 (70 Hz), two thirds at x = 10 (100 Hz). Three passes left the braked
+/// mass of fig. 8 further from the reference than the paper's scheme; six were no better.
 pub(super) const RESOLVED_PASSES: usize = 4;
 
 /// A step after a jump shorter than this fraction of the communication step's regular one
