@@ -686,12 +686,8 @@ impl Newmark {
         load: &[f64],
         point: Option<&PointShape>,
     ) -> Result<(), ModelError> {
-        if !(dt.is_finite() && dt > 0.0) {
-            return Err(ModelError::parameter("time step", dt, "a finite value > 0"));
-        }
-        let dt = self.canonical_step(dt);
-        let slot = self.effective_factor(dt)?;
-        let c = self.params.step(dt);
+        let (slot, c) = self.step_factor(dt)?;
+        let dt = c.h;
         // q̂ and v̂: the new state with q_dd_{n+1} = 0 (ã_{n+1} from the old accelerations alone).
         let (h, h2) = (dt, dt * dt);
         let (pq, pv) = (0.5 - c.beta, 1.0 - c.gamma);
@@ -708,6 +704,17 @@ impl Newmark {
         self.step = c;
         self.equilibrium = false;
         Ok(())
+    }
+
+    /// The cached factor of the step matrix for a step of length `dt` (> 0, snapped to its
+    /// canonical length) and the step's coefficients.
+    fn step_factor(&mut self, dt: f64) -> Result<(usize, StepCoefficients), ModelError> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(ModelError::parameter("time step", dt, "a finite value > 0"));
+        }
+        let dt = self.canonical_step(dt);
+        let slot = self.effective_factor(dt)?;
+        Ok((slot, self.params.step(dt)))
     }
 
     /// The solve of a step or a resolved equilibrium with the step matrix in `slot`:
@@ -977,12 +984,7 @@ impl Newmark {
         point: Option<&PointShape>,
         dt: f64,
     ) -> Result<(), ModelError> {
-        if !(dt.is_finite() && dt > 0.0) {
-            return Err(ModelError::parameter("time step", dt, "a finite value > 0"));
-        }
-        let dt = self.canonical_step(dt);
-        let slot = self.effective_factor(dt)?;
-        let c = self.params.step(dt);
+        let (slot, c) = self.step_factor(dt)?;
         // The shifted state into the predictor buffers (free until the next prepare).
         let shifted = self.q_hat.iter_mut().zip(self.v_hat.iter_mut());
         let now = state.q.iter().zip(&state.q_d).zip(&state.q_dd);
