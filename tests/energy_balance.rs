@@ -411,10 +411,8 @@ fn a_force_driven_gantry_balances_its_drive_work_with_the_energy_it_gives() {
     assert!(b.moved > 2000.0, "{b:?}");
 }
 
-#[test]
-fn with_every_axis_force_driven_the_account_still_balances() {
-    // Trolley, gantry and hoist all under their drive forces at once, each with its drive's
-    // inertia: the work of the three forces is the crane's energy change plus the damping's.
+/// Trolley (from mid-span), gantry and hoist force-driven, each with its drive's inertia.
+fn every_axis_force_driven() -> CraneParameters {
     let mut p = CraneParameters::default();
     p.trolley.mode = MotionMode::Force;
     p.trolley.start = 6.0;
@@ -423,6 +421,14 @@ fn with_every_axis_force_driven_the_account_still_balances() {
     p.trolley_drive_mass = 40.0;
     p.gantry_drive_mass = 500.0;
     p.hoist.drive_mass = 300.0;
+    p
+}
+
+#[test]
+fn with_every_axis_force_driven_the_account_still_balances() {
+    // Trolley, gantry and hoist all under their drive forces at once, each with its drive's
+    // inertia: the work of the three forces is the crane's energy change plus the damping's.
+    let mut p = every_axis_force_driven();
     p.solver.dt = 0.001;
     let weight = p.payload.mass * p.gravity;
     let push = move |t: f64| CraneInputs {
@@ -445,15 +451,8 @@ fn smooth_zero_mean_forces_on_every_axis_balance_over_thirty_seconds() {
     // communication point (the helper asks 1e-4 at every point; issue 22 quotes an outside
     // check's 4.3e-4, by a measure it does not record).
 
-    let mut p = CraneParameters::default();
-    p.trolley.mode = MotionMode::Force;
-    p.trolley.start = 6.0;
-    p.gantry.mode = MotionMode::Force;
+    let mut p = every_axis_force_driven();
     p.gantry.start = 2.0;
-    p.hoist.mode = HoistMode::Force;
-    p.trolley_drive_mass = 40.0;
-    p.gantry_drive_mass = 500.0;
-    p.hoist.drive_mass = 300.0;
     // The rope force about the one that holds the payload at rest.
     let held = Crane::new(&p).unwrap().outputs().cable_tension;
     let tau = std::f64::consts::TAU;

@@ -533,10 +533,10 @@ pub struct Newmark {
     /// last.
     base_load: Vec<f64>,
     base_responses: Vec<BaseResponse>,
-    /// Which response the prepared solve uses, and whether it is an equilibrium (M's factor).
+    /// Which response the prepared solve uses.
     active_base: Option<usize>,
-    equilibrium: bool,
-    /// Whether the prepared equilibrium solves with M (else with a step's matrix).
+    /// Whether the prepared solve is M's equilibrium (else a step's matrix: a step or a
+    /// resolved equilibrium), which picks the influence columns.
     mass_solve: bool,
     factorisations: usize,
 }
@@ -599,7 +599,6 @@ impl Newmark {
                 FACTOR_CACHE + 1
             ],
             active_base: None,
-            equilibrium: false,
             mass_solve: false,
             factorisations: 0,
         })
@@ -702,7 +701,7 @@ impl Newmark {
         self.solve_with_step_matrix(slot, load, point);
         self.point_q_hat = point.map_or(Vector3::zeros(), |p| p.interpolate(&self.q_hat));
         self.step = c;
-        self.equilibrium = false;
+        self.mass_solve = false;
         Ok(())
     }
 
@@ -963,7 +962,6 @@ impl Newmark {
             .solve_in_place(&self.symbolic, self.solve.rhs_mut());
         self.solve.finish_solve(&self.mass_influence);
         self.activate_base(FACTOR_CACHE, MASS_FACTOR_KEY, point);
-        self.equilibrium = true;
         self.mass_solve = true;
     }
 
@@ -993,14 +991,13 @@ impl Newmark {
             *v_s = v - c.velocity * a;
         }
         self.solve_with_step_matrix(slot, load, point);
-        self.equilibrium = true;
         self.mass_solve = false;
         Ok(())
     }
 
     /// The influence columns of the prepared solve.
     fn prepared_influence(&self) -> &InfluenceColumns {
-        if self.equilibrium && self.mass_solve {
+        if self.mass_solve {
             &self.mass_influence
         } else {
             &self.influence
