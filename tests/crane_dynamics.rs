@@ -112,6 +112,7 @@ fn moving_mass_amplification(convective: bool) -> f64 {
         acceleration: 1.0,
         deceleration: speed * speed / 0.002,
         start_time: 0.0,
+        ..p.trolley
     };
     let crossing = (l - 0.001) / speed;
     p.solver.dt = crossing / 2000.0;

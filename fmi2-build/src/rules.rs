@@ -102,6 +102,7 @@ pub fn check(p: &ModelDescription) -> Result<(), String> {
         match (v.causality.as_str(), v.variability.as_str()) {
             ("parameter", "fixed") | ("calculatedParameter", "fixed") => {}
             ("input", "continuous") if v.ty == "Real" => {}
+            ("input", "discrete") if v.ty != "Real" => {}
             ("output", "continuous") if v.ty == "Real" => {}
             ("output", "discrete") if v.ty != "Real" => {}
             (c, var) => return Err(format!("{n}: causality {c} with variability {var}")),

@@ -360,10 +360,39 @@ impl Crane {
         } else {
             inputs.gantry_acceleration
         };
-        let hit = s.trolley.plan(t0, t1, trolley_acceleration);
+        // An emergency stop brakes every axis that is not force-driven (a force-driven one
+        // is braked by its drive train, outside this model).
+        let stop = inputs.emergency_stop;
+        let p = &self.params;
+        let axes = [
+            (
+                &mut s.trolley,
+                trolley_acceleration,
+                p.trolley.brake_deceleration,
+                force_driven,
+            ),
+            (
+                &mut s.gantry,
+                gantry_acceleration,
+                p.gantry.brake_deceleration,
+                base_driven,
+            ),
+            (
+                &mut s.hoist,
+                hoist_acceleration,
+                p.hoist.brake_deceleration,
+                p.hoist.mode == HoistMode::Force,
+            ),
+        ];
+        let mut hits = axes.map(|(drive, input, brake_deceleration, forced)| {
+            if !forced && (stop || drive.is_braked()) {
+                drive.brake(t0, t1, brake_deceleration)
+            } else {
+                drive.plan(t0, t1, input)
+            }
+        });
+        let hit = hits[0].take();
         let held = s.trolley.held_at_limit();
-        s.gantry.plan(t0, t1, gantry_acceleration);
-        s.hoist.plan(t0, t1, hoist_acceleration);
         if !force_driven {
             self.note_end_stop(hit, held, t0);
         }

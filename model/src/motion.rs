@@ -83,6 +83,8 @@ enum Law {
     Profile(Vec<Segment>),
     /// Acceleration from the input, held over each communication step.
     Input,
+    /// A profile left for an emergency stop: braked to rest and held there, step by step.
+    Braked,
 }
 
 /// One drive: its law, its travel limits and, in input mode, its state.
@@ -103,6 +105,7 @@ impl Clone for Law {
         match self {
             Law::Profile(s) => Law::Profile(s.clone()),
             Law::Input => Law::Input,
+            Law::Braked => Law::Braked,
         }
     }
 
@@ -130,6 +133,10 @@ impl Clone for Drive {
         self.segments.clone_from(&source.segments);
     }
 }
+
+/// A braking that would end within this relative time of a step's start ends there: the
+/// rounding of the step before it.
+const REST_WITHIN: f64 = 1e-12;
 
 /// A drive reaching one of its limits within a step.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -174,12 +181,16 @@ impl Drive {
                     velocity: h.rate0,
                     acceleration: 0.0,
                 }];
-                if h.rate0 < 0.0 {
-                    // The hoist stops at the minimum length: the rate drops to zero there.
-                    let t_stop = (h.length0 - h.min_length) / -h.rate0;
+                // The hoist stops at the minimum or maximum length: the rate drops to zero there.
+                let limit = if h.rate0 < 0.0 {
+                    Some(h.min_length)
+                } else {
+                    (h.rate0 > 0.0).then_some(h.max_length)
+                };
+                if let Some(limit) = limit {
                     segments.push(Segment {
-                        start: t_stop,
-                        position: h.min_length,
+                        start: (limit - h.length0) / h.rate0,
+                        position: limit,
                         velocity: 0.0,
                         acceleration: 0.0,
                     });
@@ -200,26 +211,27 @@ impl Drive {
         Self {
             law,
             lower: h.min_length,
-            upper: f64::INFINITY,
+            upper: h.max_length,
             segments: vec![start],
         }
     }
 
-    /// The drive's parts for serialisation: the profile (None in input mode), limits, and the
-    /// input-mode segments of the current step.
-    pub fn parts(&self) -> (Option<&[Segment]>, f64, f64, &[Segment]) {
+    /// The drive's parts for serialisation: the profile (None when planned step by step),
+    /// whether an emergency stop took it over, limits, and the segments of the current step.
+    pub fn parts(&self) -> (Option<&[Segment]>, bool, f64, f64, &[Segment]) {
         let profile = match &self.law {
             Law::Profile(p) => Some(p.as_slice()),
-            Law::Input => None,
+            Law::Input | Law::Braked => None,
         };
-        (profile, self.lower, self.upper, &self.segments)
+        let braked = self.law == Law::Braked;
+        (profile, braked, self.lower, self.upper, &self.segments)
     }
 
     /// The drive from its parts; `None` when they are inconsistent (no segment to follow).
     pub fn from_parts(
         profile: Option<Vec<Segment>>,
-        lower: f64,
-        upper: f64,
+        braked: bool,
+        (lower, upper): (f64, f64),
         segments: Vec<Segment>,
     ) -> Option<Self> {
         let sorted = |s: &[Segment]| s.windows(2).all(|w| w[0].start <= w[1].start);
@@ -227,7 +239,12 @@ impl Drive {
         if followed.is_empty() || !sorted(followed) || !sorted(&segments) {
             return None;
         }
-        let law = profile.map_or(Law::Input, Law::Profile);
+        let law = match (profile, braked) {
+            (Some(p), false) => Law::Profile(p),
+            (None, false) => Law::Input,
+            (None, true) => Law::Braked,
+            (Some(_), true) => return None,
+        };
         Some(Self {
             law,
             lower,
@@ -256,10 +273,67 @@ impl Drive {
         self.law == Law::Input
     }
 
+    /// True when an emergency stop took the drive off its profile: it holds at rest for good.
+    pub fn is_braked(&self) -> bool {
+        self.law == Law::Braked
+    }
+
+    /// An emergency stop over [t0, t1]: from its kinematics at t0 the drive brakes at
+    /// `deceleration` to rest and holds there, or stops at a limit it reaches first. A drive
+    /// on a profile leaves it for good (a profile cannot resume from where the stop left the
+    /// axis); one on its input follows the input again when [`plan`](Self::plan)ned again.
+    /// Returns the limit hit, if any.
+    pub fn brake(&mut self, t0: f64, t1: f64, deceleration: f64) -> Option<LimitHit> {
+        let now = self.kinematics(t0, t0);
+        if let Law::Profile(_) = self.law {
+            self.law = Law::Braked;
+        }
+        // A rest the last step ended a rounding error short of is rest.
+        let braking_time = now.velocity.abs() / deceleration;
+        let moving = braking_time > REST_WITHIN * (1.0 + t0.abs());
+        let braking = Segment {
+            start: t0,
+            position: now.position,
+            velocity: if moving { now.velocity } else { 0.0 },
+            acceleration: if moving {
+                -now.velocity.signum() * deceleration
+            } else {
+                0.0
+            },
+        };
+        let t_rest = t0 + if moving { braking_time } else { 0.0 };
+        self.segments.clear();
+        self.segments.push(braking);
+        let hit = [self.lower, self.upper]
+            .into_iter()
+            .filter(|x| x.is_finite())
+            .filter_map(|x| {
+                braking.reaches(x, t0, t_rest.min(t1)).map(|t| LimitHit {
+                    time: t,
+                    position: x,
+                })
+            })
+            .min_by(|a, b| a.time.total_cmp(&b.time));
+        let rest = match hit {
+            Some(h) => Some((h.time, h.position)),
+            None => (t_rest > t0 && t_rest < t1).then(|| (t_rest, braking.at(t_rest).position)),
+        };
+        if let Some((start, position)) = rest {
+            self.segments.push(Segment {
+                start,
+                position,
+                velocity: 0.0,
+                acceleration: 0.0,
+            });
+        }
+        hit
+    }
+
     /// Plans the communication step [t0, t1]: in input mode from the current state with
     /// acceleration `input`, stopping at a limit. Returns the limit hit, if any.
+    /// A profile, or a drive an emergency stop took off its profile, takes no input.
     pub fn plan(&mut self, t0: f64, t1: f64, input: f64) -> Option<LimitHit> {
-        if let Law::Profile(_) = self.law {
+        if self.law != Law::Input {
             return None;
         }
         let now = self.kinematics(t0, t0);
@@ -320,7 +394,7 @@ impl Drive {
     fn segments(&self) -> &[Segment] {
         match &self.law {
             Law::Profile(s) => s,
-            Law::Input => &self.segments,
+            Law::Input | Law::Braked => &self.segments,
         }
     }
 
@@ -473,7 +547,13 @@ mod tests {
             velocity: 1.0,
             acceleration: -1.0,
         };
-        let d = Drive::from_parts(None, f64::NEG_INFINITY, f64::INFINITY, vec![turning]).unwrap();
+        let d = Drive::from_parts(
+            None,
+            false,
+            (f64::NEG_INFINITY, f64::INFINITY),
+            vec![turning],
+        )
+        .unwrap();
         let mut times = Vec::new();
         d.crossings(0.0, 2.0, &[0.3, 0.6], &mut times);
         let root = 0.4_f64.sqrt();

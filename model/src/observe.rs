@@ -80,17 +80,30 @@ impl Crane {
                 );
             }
         }
-        let min = self.parameters().hoist.min_length;
+        let hoist = &self.parameters().hoist;
+        let (min, max) = (hoist.min_length, hoist.max_length);
         let at_min = cable.length <= min && cable.rate == 0.0;
+        let at_max = cable.length >= max && cable.rate == 0.0;
         let alarms = &mut self.state.alarms;
         alarms.min_length = at_min;
-        if at_min && !alarms.min_length_reported {
-            alarms.min_length_reported = true;
+        alarms.max_length = at_max;
+        let report_min = at_min && !std::mem::replace(&mut alarms.min_length_reported, at_min);
+        let report_max = at_max && !std::mem::replace(&mut alarms.max_length_reported, at_max);
+        if report_min {
             self.push_event(
                 EventLevel::Info,
                 format!(
                     "the cable reached its minimum length hoist.minLength = {min} m: the hoist \
                      stopped"
+                ),
+            );
+        }
+        if report_max {
+            self.push_event(
+                EventLevel::Info,
+                format!(
+                    "the cable reached its maximum length hoist.maxLength = {max} m: the hoist \
+                     stopped paying out"
                 ),
             );
         }
@@ -238,6 +251,7 @@ impl Crane {
         o.flag_end_stop = alarms.end_stop;
         o.flag_not_converged = alarms.not_converged;
         o.flag_min_length = alarms.min_length;
+        o.flag_max_length = alarms.max_length;
         o.flag_coarse_step = coarse;
     }
 

@@ -32,6 +32,8 @@ pub struct CraneInputs {
     pub trolley_force: f64,
     /// Drive force on the gantry along the rails \[N\] (`gantry.forceIn`, gantry mode 4).
     pub gantry_force: f64,
+    /// Emergency stop (`emergencyStop`): the profile- and acceleration-driven axes brake to rest.
+    pub emergency_stop: bool,
 }
 
 impl Default for CraneInputs {
@@ -45,6 +47,7 @@ impl Default for CraneInputs {
             hoist_force: start::HOIST_FORCE_IN,
             trolley_force: start::TROLLEY_FORCE_IN,
             gantry_force: start::GANTRY_FORCE_IN,
+            emergency_stop: start::EMERGENCY_STOP,
         }
     }
 }
@@ -116,11 +119,12 @@ pub struct CraneOutputs {
     pub energy_strain: f64,
     pub energy_potential: f64,
     pub energy_dissipated: f64,
-    /// Alarms (`flag.slackCable`, `.endStop`, `.notConverged`, `.minLength`, `.coarseStep`).
+    /// Alarms (`flag.slackCable`, `.endStop`, `.notConverged`, `.minLength`, `.maxLength`, `.coarseStep`).
     pub flag_slack_cable: bool,
     pub flag_end_stop: bool,
     pub flag_not_converged: bool,
     pub flag_min_length: bool,
+    pub flag_max_length: bool,
     pub flag_coarse_step: bool,
 }
 

@@ -106,6 +106,8 @@ pub struct DriveProfile {
     pub deceleration: f64,
     /// Start time \[s\].
     pub start_time: f64,
+    /// Deceleration of an emergency stop [m/s^2] (`*.brakeDecel`).
+    pub brake_deceleration: f64,
 }
 
 /// Rayleigh damping specification.
@@ -165,8 +167,12 @@ pub struct HoistParameters {
     pub length0: f64,
     /// Rate of the constant-rate mode [m/s].
     pub rate0: f64,
-    /// Length at which the hoist stops \[m\].
+    /// Length at which the hoist stops hauling in \[m\].
     pub min_length: f64,
+    /// Length at which the hoist stops paying out \[m\] (`hoist.maxLength`).
+    pub max_length: f64,
+    /// Deceleration of the cable length in an emergency stop [m/s^2] (`hoist.brakeDecel`).
+    pub brake_deceleration: f64,
     /// Drum, gearbox and motor inertia reflected to the rope \[kg\] (force mode).
     pub drive_mass: f64,
 }
@@ -217,6 +223,7 @@ impl Default for CraneParameters {
                 acceleration: start::TROLLEY_ACCEL,
                 deceleration: start::TROLLEY_DECEL,
                 start_time: start::TROLLEY_T_START,
+                brake_deceleration: start::TROLLEY_BRAKE_DECEL,
             },
             gantry: DriveProfile {
                 mode: mode(names::GANTRY_MODE, start::GANTRY_MODE),
@@ -226,6 +233,7 @@ impl Default for CraneParameters {
                 acceleration: start::GANTRY_ACCEL,
                 deceleration: start::GANTRY_DECEL,
                 start_time: start::GANTRY_T_START,
+                brake_deceleration: start::GANTRY_BRAKE_DECEL,
             },
             payload: PayloadParameters {
                 mass: start::PAYLOAD_MASS,
@@ -238,6 +246,8 @@ impl Default for CraneParameters {
                 length0: start::HOIST_LENGTH0,
                 rate0: start::HOIST_RATE0,
                 min_length: start::HOIST_MIN_LENGTH,
+                max_length: start::HOIST_MAX_LENGTH,
+                brake_deceleration: start::HOIST_BRAKE_DECEL,
                 drive_mass: start::HOIST_DRIVE_MASS,
             },
             options: ModelOptions {
@@ -265,6 +275,7 @@ impl DriveProfile {
         check_finite(&format!("{prefix}.{}", names[0]), self.start)?;
         check_finite(&format!("{prefix}.{}", names[1]), self.end)?;
         check_non_negative(&format!("{prefix}.tStart"), self.start_time)?;
+        check_positive(&format!("{prefix}.brakeDecel"), self.brake_deceleration)?;
         if matches!(
             self.mode,
             MotionMode::Trapezoid | MotionMode::ConstantSpeedThenStop
@@ -386,11 +397,22 @@ impl CraneParameters {
         check_finite(names::HOIST_RATE0, h.rate0)?;
         check_positive(names::HOIST_MIN_LENGTH, h.min_length)?;
         check_non_negative(names::HOIST_DRIVE_MASS, h.drive_mass)?;
+        check_positive(names::HOIST_BRAKE_DECEL, h.brake_deceleration)?;
         if h.min_length > h.length0 {
             return Err(ModelError::parameter(
                 names::HOIST_MIN_LENGTH,
                 h.min_length,
                 format!("a length up to hoist.length0 = {} m", h.length0),
+            ));
+        }
+        if !(h.max_length >= h.length0 && h.max_length.is_finite()) {
+            return Err(ModelError::parameter(
+                names::HOIST_MAX_LENGTH,
+                h.max_length,
+                format!(
+                    "a finite length of at least hoist.length0 = {} m",
+                    h.length0
+                ),
             ));
         }
         if h.mode == HoistMode::Force && p.mass == 0.0 {

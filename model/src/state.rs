@@ -61,9 +61,12 @@ pub struct Alarms {
     pub not_converged: bool,
     /// The cable is at hoist.minLength with the hoist stopped (now).
     pub min_length: bool,
+    /// The cable is at hoist.maxLength with the hoist stopped (now).
+    pub max_length: bool,
     pub slack_reported: bool,
     pub not_converged_reported: bool,
     pub min_length_reported: bool,
+    pub max_length_reported: bool,
     /// solver.dt above a tenth of the payload's swing period was reported.
     pub coarse_step_reported: bool,
     pub end_stop_reported: bool,
@@ -85,6 +88,7 @@ impl Alarms {
         self.end_stop_reported &= self.end_stop;
         self.not_converged_reported &= self.not_converged;
         self.min_length_reported &= self.min_length;
+        self.max_length_reported &= self.max_length;
     }
 }
 

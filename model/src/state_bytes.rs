@@ -26,6 +26,7 @@ impl CraneState {
             i.trolley_force,
             i.gantry_force,
         ]);
+        w.u64(u64::from(i.emergency_stop));
         w.u64(self.structure.q.len() as u64);
         let q = &self.structure;
         for v in [&q.q, &q.q_d, &q.q_dd, &q.pseudo_acceleration] {
@@ -68,6 +69,8 @@ impl CraneState {
             a.coarse_step_reported,
             a.end_stop_reported,
             self.restart_pending,
+            a.max_length,
+            a.max_length_reported,
         ] {
             w.u64(b as u64);
         }
@@ -103,6 +106,11 @@ impl CraneState {
             hoist_force: r.f64()?,
             trolley_force: r.f64()?,
             gantry_force: r.f64()?,
+            emergency_stop: match r.u64()? {
+                0 => false,
+                1 => true,
+                _ => return Err(r.malformed()),
+            },
         };
         let n = r.length(4 * 8)?;
         let structure = StructuralState {
@@ -156,7 +164,7 @@ impl CraneState {
                 _ => Err(ModelError::parameter("FMU state", "a bad flag", "0 or 1")),
             }
         };
-        let alarms = Alarms {
+        let mut alarms = Alarms {
             slack: flag()?,
             end_stop: flag()?,
             not_converged: flag()?,
@@ -166,8 +174,11 @@ impl CraneState {
             min_length_reported: flag()?,
             coarse_step_reported: flag()?,
             end_stop_reported: flag()?,
+            ..Alarms::default()
         };
         let restart_pending = flag()?;
+        alarms.max_length = flag()?;
+        alarms.max_length_reported = flag()?;
         let e = r.f64s(12)?;
         let energy = EnergyAccount {
             trolley_work: e[0],
@@ -231,9 +242,10 @@ impl Writer {
     }
     /// Profile (count, or u64::MAX in input mode, then segments), limits, current segments.
     fn drive(&mut self, d: &Drive) {
-        let (profile, lower, upper, segments) = d.parts();
+        let (profile, braked, lower, upper, segments) = d.parts();
         self.u64(profile.map_or(u64::MAX, |p| p.len() as u64));
         profile.into_iter().flatten().for_each(|s| self.segment(s));
+        self.u64(u64::from(braked));
         self.f64s(&[lower, upper]);
         self.u64(segments.len() as u64);
         segments.iter().for_each(|s| self.segment(s));
@@ -301,9 +313,14 @@ impl Reader<'_> {
                 Some(self.segments(n)?)
             }
         };
-        let (lower, upper) = (self.f64()?, self.f64()?);
+        let braked = match self.u64()? {
+            0 => false,
+            1 => true,
+            _ => return Err(self.malformed()),
+        };
+        let limits = (self.f64()?, self.f64()?);
         let n = self.length(32)?;
         let segments = self.segments(n)?;
-        Drive::from_parts(profile, lower, upper, segments).ok_or_else(|| self.malformed())
+        Drive::from_parts(profile, braked, limits, segments).ok_or_else(|| self.malformed())
     }
 }

@@ -26,7 +26,7 @@ pub enum Slot<'a> {
 pub enum Binding {
     Parameter(for<'a> fn(&'a mut CraneParameters) -> Slot<'a>),
     Calculated(fn(&CalculatedParameters) -> Value),
-    Input(for<'a> fn(&'a mut CraneInputs) -> &'a mut f64),
+    Input(for<'a> fn(&'a mut CraneInputs) -> Slot<'a>),
     Output(fn(&CraneOutputs) -> Value),
     /// An element of a frame-station array (`frame.ux[k]`, ...): read from the model at
     /// station k - 1 when asked, so that the step computes none of them.
@@ -75,6 +75,7 @@ pub fn binding(v: Var) -> Binding {
         Var::TrolleyAccel => P(|p| R(&mut p.trolley.acceleration)),
         Var::TrolleyDecel => P(|p| R(&mut p.trolley.deceleration)),
         Var::TrolleyTStart => P(|p| R(&mut p.trolley.start_time)),
+        Var::TrolleyBrakeDecel => P(|p| R(&mut p.trolley.brake_deceleration)),
         Var::GantryMode => P(|p| Slot::Motion(&mut p.gantry.mode)),
         Var::GantryY0 => P(|p| R(&mut p.gantry.start)),
         Var::GantryY1 => P(|p| R(&mut p.gantry.end)),
@@ -82,6 +83,7 @@ pub fn binding(v: Var) -> Binding {
         Var::GantryAccel => P(|p| R(&mut p.gantry.acceleration)),
         Var::GantryDecel => P(|p| R(&mut p.gantry.deceleration)),
         Var::GantryTStart => P(|p| R(&mut p.gantry.start_time)),
+        Var::GantryBrakeDecel => P(|p| R(&mut p.gantry.brake_deceleration)),
         Var::PayloadMass => P(|p| R(&mut p.payload.mass)),
         Var::PayloadModel => P(|p| Slot::Payload(&mut p.payload.model)),
         Var::PayloadTheta0X => P(|p| R(&mut p.payload.initial_angle[0])),
@@ -92,6 +94,8 @@ pub fn binding(v: Var) -> Binding {
         Var::HoistLength0 => P(|p| R(&mut p.hoist.length0)),
         Var::HoistRate0 => P(|p| R(&mut p.hoist.rate0)),
         Var::HoistMinLength => P(|p| R(&mut p.hoist.min_length)),
+        Var::HoistMaxLength => P(|p| R(&mut p.hoist.max_length)),
+        Var::HoistBrakeDecel => P(|p| R(&mut p.hoist.brake_deceleration)),
         Var::HoistDriveMass => P(|p| R(&mut p.hoist.drive_mass)),
         Var::OptionsPlanar => P(|p| B(&mut p.portal.planar)),
         Var::OptionsConvectiveTerms => P(|p| B(&mut p.options.convective_terms)),
@@ -108,12 +112,13 @@ pub fn binding(v: Var) -> Binding {
         Var::DampingAlphaM => C(|c| OR(c.alpha_m)),
         Var::DampingBetaK => C(|c| OR(c.beta_k)),
         Var::StaticMidspanZ => C(|c| OR(c.static_midspan_z)),
-        Var::TrolleyAccelerationIn => I(|i| &mut i.trolley_acceleration),
-        Var::GantryAccelerationIn => I(|i| &mut i.gantry_acceleration),
-        Var::HoistAccelerationIn => I(|i| &mut i.hoist_acceleration),
-        Var::HoistForceIn => I(|i| &mut i.hoist_force),
-        Var::TrolleyForceIn => I(|i| &mut i.trolley_force),
-        Var::GantryForceIn => I(|i| &mut i.gantry_force),
+        Var::TrolleyAccelerationIn => I(|i| R(&mut i.trolley_acceleration)),
+        Var::GantryAccelerationIn => I(|i| R(&mut i.gantry_acceleration)),
+        Var::HoistAccelerationIn => I(|i| R(&mut i.hoist_acceleration)),
+        Var::HoistForceIn => I(|i| R(&mut i.hoist_force)),
+        Var::TrolleyForceIn => I(|i| R(&mut i.trolley_force)),
+        Var::GantryForceIn => I(|i| R(&mut i.gantry_force)),
+        Var::EmergencyStop => I(|i| B(&mut i.emergency_stop)),
         Var::MidspanX => O(|o| OR(o.midspan_x)),
         Var::MidspanY => O(|o| OR(o.midspan_y)),
         Var::MidspanZ => O(|o| OR(o.midspan_z)),
@@ -164,6 +169,7 @@ pub fn binding(v: Var) -> Binding {
         Var::FlagEndStop => O(|o| OB(o.flag_end_stop)),
         Var::FlagNotConverged => O(|o| OB(o.flag_not_converged)),
         Var::FlagMinLength => O(|o| OB(o.flag_min_length)),
+        Var::FlagMaxLength => O(|o| OB(o.flag_max_length)),
         Var::FlagCoarseStep => O(|o| OB(o.flag_coarse_step)),
         Var::FrameX0 => S(|c, k| c.station_position(k)[0]),
         Var::FrameZ0 => S(|c, k| c.station_position(k)[2]),
@@ -265,10 +271,7 @@ mod tests {
             let (causality, ty) = match binding(Var::of(v)) {
                 Binding::Parameter(f) => (Causality::Parameter, f(&mut p).var_type()),
                 Binding::Calculated(f) => (Causality::CalculatedParameter, value_type(f(&c))),
-                Binding::Input(f) => {
-                    let _ = f(&mut i);
-                    (Causality::Input, Kind::Real)
-                }
+                Binding::Input(f) => (Causality::Input, f(&mut i).var_type()),
                 Binding::Output(f) => (Causality::Output, value_type(f(&o))),
                 // Station arrays: undeformed positions are calculated, displacements outputs.
                 Binding::Station(_) => match Var::of(v) {
@@ -289,7 +292,7 @@ mod tests {
         for v in &VARIABLES {
             let actual = match binding(Var::of(v)) {
                 Binding::Parameter(_) => parameter_value(&params, v).unwrap(),
-                Binding::Input(f) => Value::Real(*f(&mut inputs.clone())),
+                Binding::Input(f) => f(&mut inputs.clone()).value(),
                 _ => {
                     assert!(v.start.is_none(), "{} has a start but is computed", v.name);
                     continue;
@@ -305,7 +308,7 @@ mod tests {
             }
             checked += 1;
         }
-        assert_eq!(checked, 69, "every parameter and input");
+        assert_eq!(checked, 74, "every parameter and input");
     }
 
     #[test]

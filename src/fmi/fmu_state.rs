@@ -63,7 +63,7 @@ impl FmuState {
             .iter()
             .filter_map(|v| match binding(Var::of(v)) {
                 Binding::Parameter(_) => Some((v.vr, parameter_value(&self.params, v)?)),
-                Binding::Input(f) => Some((v.vr, Value::Real(*f(&mut self.inputs.clone())))),
+                Binding::Input(f) => Some((v.vr, f(&mut self.inputs.clone()).value())),
                 _ => None,
             })
             .collect();
@@ -163,7 +163,7 @@ impl FmuState {
             };
             match (binding(Var::of(var)), value) {
                 (Binding::Parameter(slot), value) => slot(&mut params).store(var.name, value)?,
-                (Binding::Input(f), Value::Real(x)) => *f(&mut inputs) = x,
+                (Binding::Input(slot), value) => slot(&mut inputs).store(var.name, value)?,
                 _ => {
                     return Err(format!(
                         "serialized state: {} is not a parameter or input",

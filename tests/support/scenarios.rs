@@ -19,6 +19,7 @@ pub fn braking_mass(mass: f64) -> CraneParameters {
         acceleration: 1.0,
         deceleration: 900.0,
         start_time: 0.0,
+        ..CraneParameters::default().trolley
     };
     p
 }
@@ -34,6 +35,7 @@ pub fn table1(profile: usize) -> DriveProfile {
         acceleration: accel,
         deceleration: accel,
         start_time: 0.0,
+        ..CraneParameters::default().trolley
     }
 }
 

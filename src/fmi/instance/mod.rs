@@ -134,7 +134,9 @@ impl Fmu for Instance {
                 Binding::Parameter(slot) => slot(&mut params)
                     .store(var.name, value)
                     .map_err(Failure::error)?,
-                Binding::Input(f) => *f(&mut inputs) = value.number(),
+                Binding::Input(slot) => slot(&mut inputs)
+                    .store(var.name, value)
+                    .map_err(Failure::error)?,
                 Binding::Calculated(_) | Binding::Output(_) | Binding::Station(_) => {
                     unreachable!("check_set refuses {}", var.name)
                 }
@@ -298,7 +300,7 @@ impl Instance {
     fn value(&mut self, var: &Variable) -> Outcome<Value> {
         Ok(match binding(Var::of(var)) {
             Binding::Parameter(_) => parameter_value(&self.params, var).expect("a parameter"),
-            Binding::Input(f) => Value::Real(*f(&mut self.inputs.clone())),
+            Binding::Input(f) => f(&mut self.inputs.clone()).value(),
             Binding::Calculated(_) | Binding::Output(_) | Binding::Station(_) => {
                 model_value(self.model_for(var)?, var).expect("read from the model")
             }
