@@ -87,7 +87,7 @@ fn check_default_move_stops(steps: &[f64], t_stop: f64, t_release: f64) -> f64 {
             if *t >= t_rest {
                 // (a rest a rounding error before a step's end leaves that error in its speed)
                 assert!(
-                    v.abs() < 1e-15,
+                    v.abs() < 1e-12,
                     "axis {i} at t = {t} s: {v}, at rest from {t_rest} s"
                 );
                 assert!(

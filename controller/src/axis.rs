@@ -167,6 +167,9 @@ pub struct AxisState {
     pub load: f64,
     /// Where the axis started \[m\] (the reference position is relative to it).
     pub origin: f64,
+    /// How long the axis has been at rest, its reference at rest and its speed below
+    /// `brake.restSpeed` \[s\] (the brake command's timer).
+    pub at_rest_for: f64,
 }
 
 impl AxisParameters {
@@ -192,18 +195,39 @@ impl AxisParameters {
     /// Advances the controller by `dt` with the measurements held; `taps` are the shaper's
     /// taps seen at the end of the step.
     pub fn step(&self, state: &mut AxisState, taps: &[Tap], measured: &Measured, dt: f64) {
+        let (s_r, v_r, a_r) = self.reference(taps, state.origin);
+        let e = v_r + self.kpos * (s_r - measured.position) - measured.speed;
+        self.drive(state, measured, (a_r, e), true, dt);
+    }
+
+    /// An emergency stop's step: the speed demand is zero (no move, no position loop), the
+    /// load still compensated, so the drive brakes the axis to rest within its force limit.
+    /// The speed error is not integrated: its integral is a position, and the stop holds none.
+    pub fn step_to_rest(&self, state: &mut AxisState, measured: &Measured, dt: f64) {
+        self.drive(state, measured, (0.0, -measured.speed), false, dt);
+    }
+
+    /// The PI speed loop with acceleration feed-forward `a_r` on the speed error `e` (its
+    /// integral kept if `integrate`), load compensation, force limit with anti-windup and the
+    /// drive's lag, over `dt`.
+    fn drive(
+        &self,
+        state: &mut AxisState,
+        measured: &Measured,
+        (a_r, e): (f64, f64),
+        integrate: bool,
+        dt: f64,
+    ) {
         let load = if self.load_tau > 0.0 {
             state.load + (measured.load - state.load) * -(-dt / self.load_tau).exp_m1()
         } else {
             measured.load
         };
         state.load = load;
-        let (s_r, v_r, a_r) = self.reference(taps, state.origin);
-        let e = v_r + self.kpos * (s_r - measured.position) - measured.speed;
         let demand = self.mass * (a_r + self.kp * e + self.ki * state.integral) + load;
         let limited = demand.clamp(-self.force_max, self.force_max);
         // Anti-windup: do not integrate an error that pushes further into the limit.
-        if limited == demand || e * (demand - limited) < 0.0 {
+        if integrate && (limited == demand || e * (demand - limited) < 0.0) {
             state.integral += e * dt;
         }
         state.demand = demand;

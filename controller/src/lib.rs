@@ -68,6 +68,8 @@ pub struct Parameters {
     /// The controller's internal step (`controller.dt`) \[s\]: each step is split into
     /// equal steps no longer than this.
     pub dt: f64,
+    /// The holding brakes' command logic ([`BrakeLogic`]).
+    pub brake: BrakeLogic,
     /// The trolley's axis (`trolley.*`; no load filter: the cable's pull as it is).
     pub trolley: AxisParameters,
     /// The gantry's axis (`gantry.*`; no load filter).
@@ -86,6 +88,10 @@ impl Default for Parameters {
             shaper_damping: start::SHAPER_DAMPING,
             shaper_tracking: start::SHAPER_TRACKING != 0,
             dt: start::CONTROLLER_DT,
+            brake: BrakeLogic {
+                rest_speed: start::BRAKE_REST_SPEED,
+                delay: start::BRAKE_DELAY,
+            },
             trolley: AxisParameters {
                 profile: Profile {
                     distance: start::TROLLEY_DISTANCE,
@@ -138,6 +144,17 @@ impl Default for Parameters {
     }
 }
 
+/// When the controller commands an axis's holding brake: when the axis has been at rest, its
+/// reference at rest and its measured speed below `rest_speed`, for `delay` (released as soon
+/// as its reference moves), and at once on an emergency stop.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BrakeLogic {
+    /// `brake.restSpeed` \[m/s\].
+    pub rest_speed: f64,
+    /// `brake.delay` \[s\].
+    pub delay: f64,
+}
+
 impl Parameters {
     /// The parameters of `axis`.
     pub fn axis(&self, axis: Axis) -> &AxisParameters {
@@ -173,6 +190,8 @@ pub struct Inputs {
     pub theta_x: f64,
     /// The swing angle towards +Y (`payload.thetaY`) \[rad\].
     pub theta_y: f64,
+    /// The emergency stop (`emergencyStop`), latched by the controller when it reads true.
+    pub emergency_stop: bool,
 }
 
 impl Default for Inputs {
@@ -189,6 +208,7 @@ impl Default for Inputs {
             cable_tension: start::CABLE_TENSION,
             theta_x: start::PAYLOAD_THETA_X,
             theta_y: start::PAYLOAD_THETA_Y,
+            emergency_stop: start::EMERGENCY_STOP,
         }
     }
 }
@@ -234,6 +254,8 @@ pub struct AxisOutputs {
     pub speed_profile: f64,
     /// Whether the force limit binds (`limited`).
     pub limited: bool,
+    /// The holding brake's command, 1 engaged or 0 released (`brake`).
+    pub brake: f64,
 }
 
 /// The controller: parameters, inputs and the state of the three axes.
@@ -255,6 +277,8 @@ pub struct Controller {
     /// Whether the axes' start positions have been taken from the inputs (at the first step,
     /// when every master has set them).
     started: bool,
+    /// An emergency stop was read: the moves are abandoned, every axis is brought to rest.
+    stopped: bool,
     time: f64,
 }
 
@@ -275,6 +299,7 @@ impl Controller {
             clock: None,
             design_length: None,
             started: false,
+            stopped: false,
             time: 0.0,
         }
     }
@@ -292,6 +317,7 @@ impl Controller {
         self.design_length = Some(self.inputs.hoist_length);
         self.states = [AxisState::default(); 3];
         self.started = false;
+        self.stopped = false;
         self.shaper = Some(shaper);
         self.time = 0.0;
         Ok(())
@@ -328,7 +354,14 @@ impl Controller {
             }
             self.started = true;
         }
+        if self.inputs.emergency_stop && !self.stopped {
+            // The integral's share of the force is the load's, which the demand keeps
+            // compensating: dropped, it cannot pull the axis back to where the stop began.
+            self.stopped = true;
+            self.states.iter_mut().for_each(|s| s.integral = 0.0);
+        }
         let t0 = self.time;
+        let brake = self.parameters.brake;
         for i in 0..n {
             let t_end = t0 + i as f64 * dt + dt;
             let taps = self.taps(&shaper, t_end);
@@ -338,13 +371,17 @@ impl Controller {
                 } else {
                     taps
                 };
-                let k = axis as usize;
-                self.parameters.axis(axis).step(
-                    &mut self.states[k],
-                    taps.as_slice(),
-                    &measured[k],
-                    dt,
-                );
+                let (k, p) = (axis as usize, self.parameters.axis(axis));
+                let state = &mut self.states[k];
+                if self.stopped {
+                    p.step_to_rest(state, &measured[k], dt);
+                } else {
+                    p.step(state, taps.as_slice(), &measured[k], dt);
+                }
+                let (_, v_r, a_r) = p.reference(taps.as_slice(), state.origin);
+                let at_rest = (self.stopped || (v_r == 0.0 && a_r == 0.0))
+                    && measured[k].speed.abs() < brake.rest_speed;
+                state.at_rest_for = if at_rest { state.at_rest_for + dt } else { 0.0 };
             }
         }
         self.time = t0 + h;
@@ -378,7 +415,21 @@ impl Controller {
             speed_reference,
             speed_profile: p.profile.at(self.time).1,
             limited: p.limited(s.demand),
+            brake: self.brake_command(s),
         }
+    }
+
+    /// The brake command of an axis in `state`: engaged on an emergency stop, or after
+    /// `brake.delay` at rest (to the rounding of the internal steps that add up to it).
+    fn brake_command(&self, state: &AxisState) -> f64 {
+        let delay = self.parameters.brake.delay;
+        let rested = state.at_rest_for >= delay - 1e-9 * (1.0 + delay);
+        f64::from(self.stopped || rested)
+    }
+
+    /// Whether an emergency stop was read since [`initialize`](Self::initialize).
+    pub fn stopped(&self) -> bool {
+        self.stopped
     }
 
     /// The pendulum period 2 pi / omega_d the shaper works with now (`shaper.period`) \[s\].
@@ -657,5 +708,124 @@ mod tests {
                 && e.contains("[-4.99, 1000]"),
             "{e}"
         );
+    }
+
+    /// The trolley as a rigid mass following the controller's acceleration command (the
+    /// crane's `trolley.mode = 3`), Jacobi at h = 0.01 s, the emergency stop from `stop` on:
+    /// (t, s, v, the trolley's outputs, the hoist's brake) after each step.
+    fn trolley_rig(
+        c: &mut Controller,
+        t_end: f64,
+        stop: f64,
+    ) -> Vec<(f64, f64, f64, AxisOutputs, f64)> {
+        let h = 0.01;
+        let (mut s, mut v) = (c.inputs.trolley_position, 0.0);
+        c.initialize().unwrap();
+        let mut out = Vec::new();
+        for k in 0..(t_end / h).round() as usize {
+            let t = k as f64 * h;
+            c.inputs.emergency_stop = t >= stop - 1e-9;
+            let a = c.axis_outputs(Axis::Trolley).acceleration_command;
+            c.do_step(h).unwrap();
+            s += v * h + 0.5 * a * h * h;
+            v += a * h;
+            c.inputs.trolley_position = s;
+            c.inputs.trolley_speed = v;
+            let hoist = c.axis_outputs(Axis::Hoist).brake;
+            out.push((
+                (k + 1) as f64 * h,
+                s,
+                v,
+                c.axis_outputs(Axis::Trolley),
+                hoist,
+            ));
+        }
+        out
+    }
+
+    fn trolley_there_and_back() -> Controller {
+        let mut c = Controller::new();
+        c.parameters.shaper_type = 0;
+        let profile = &mut c.parameters.trolley.profile;
+        (profile.distance, profile.vmax, profile.amax) = (4.0, 1.0, 0.5);
+        (profile.t_start, profile.t_return) = (2.0, 12.0);
+        c
+    }
+
+    #[test]
+    fn the_brake_is_commanded_after_brake_delay_at_rest_and_released_as_the_reference_moves() {
+        // Out 4 m from t = 2 s (6 s, the speed loop settling within about a second after),
+        // back from t = 12 s: the brake engaged from 0.5 s at rest before the move, released
+        // at 2 s, engaged again once the axis has rested 0.5 s after arriving, released at 12 s.
+        let mut c = trolley_there_and_back();
+        let run = trolley_rig(&mut c, 20.0, f64::INFINITY);
+        let brake_at = |t: f64| run[(t / 0.01).round() as usize - 1].3.brake;
+        assert_eq!(brake_at(0.49), 0.0);
+        assert_eq!(brake_at(0.5), 1.0);
+        assert_eq!(brake_at(1.99), 1.0);
+        assert_eq!(brake_at(2.01), 0.0);
+        assert_eq!(brake_at(11.99), 1.0);
+        assert_eq!(brake_at(12.01), 0.0);
+        // Engaged brake.delay after the axis came to rest (its reference at rest, its speed
+        // below brake.restSpeed from then on), up to the step by which the measured speed lags.
+        let brake = c.parameters.brake;
+        let engaged = run
+            .iter()
+            .find(|r| r.0 > 8.0 && r.3.brake == 1.0)
+            .unwrap()
+            .0;
+        let rested_from = run
+            .iter()
+            .rev()
+            .filter(|r| r.0 < engaged)
+            .take_while(|r| r.2.abs() < brake.rest_speed && r.3.speed_reference == 0.0)
+            .last()
+            .unwrap()
+            .0;
+        let waited = engaged - rested_from;
+        assert!(
+            waited >= brake.delay - 1e-9 && waited <= brake.delay + 0.02 + 1e-9,
+            "{waited}"
+        );
+        // The hoist never moves: its brake is engaged from 0.5 s on.
+        assert!(run.iter().all(|r| r.4 == f64::from(r.0 >= 0.5 - 1e-9)));
+    }
+
+    #[test]
+    fn an_emergency_stop_brings_the_axis_to_rest_where_it_is_and_commands_every_brake() {
+        // At t = 5 s the trolley cruises at 1 m/s. The stop: every brake output 1 at once,
+        // the speed demand zero, so the drive brakes it to rest (within its force limit) and
+        // it stays there, neither returning to where the stop began nor moving on to
+        // the target; latched when the input falls back to false.
+        let mut c = trolley_there_and_back();
+        let run = trolley_rig(&mut c, 20.0, 5.0);
+        let at = |t: f64| &run[(t / 0.01).round() as usize - 1];
+        let (s_stop, v_stop) = (at(5.0).1, at(5.0).2);
+        assert!((v_stop - 1.0).abs() < 1e-2, "{v_stop}");
+        assert!(run
+            .iter()
+            .filter(|r| r.0 > 5.0 + 1e-9)
+            .all(|r| r.3.brake == 1.0 && r.4 == 1.0));
+        // The speed loop alone (kp = 4/s; the force limit, 200 m/s^2 on 10 kg, does not bind):
+        // the speed decays as e^(-kp t) behind the drive's lag, the stop distance v / kp.
+        let p = c.parameters.trolley;
+        let settled = at(5.0 + 8.0 / p.kp);
+        assert!(settled.2.abs() < 1e-3 * v_stop, "{}", settled.2);
+        let travel = settled.1 - s_stop;
+        let expected = v_stop / p.kp;
+        assert!(
+            travel > 0.8 * expected && travel < expected + v_stop * p.tau,
+            "{travel}"
+        );
+        assert!(run.iter().all(|r| r.3.force_demand.abs() < p.force_max));
+        let last = run.last().unwrap();
+        assert!((last.1 - settled.1).abs() < 1e-3 && last.2.abs() < 1e-4);
+        assert!(c.stopped());
+        c.inputs.emergency_stop = false;
+        c.do_step(0.01).unwrap();
+        assert!(c.stopped() && c.axis_outputs(Axis::Trolley).brake == 1.0);
+        // The hoist still holds its load (the weight compensated, no integral to lose).
+        let hoist = c.axis_outputs(Axis::Hoist);
+        assert!((hoist.drive_force - c.inputs.cable_tension).abs() < 1e-9);
     }
 }

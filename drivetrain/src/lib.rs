@@ -441,6 +441,8 @@ pub struct Inputs {
     pub trolley: AxisInputs,
     pub gantry: AxisInputs,
     pub hoist: AxisInputs,
+    /// Emergency stop (`emergencyStop`): every brake engaged at full capacity.
+    pub emergency_stop: bool,
 }
 
 impl Default for Inputs {
@@ -462,17 +464,32 @@ impl Default for Inputs {
                 speed: start::HOIST_SPEED,
                 brake: start::HOIST_BRAKE,
             },
+            emergency_stop: start::EMERGENCY_STOP,
         }
     }
 }
 
 impl Inputs {
-    /// The inputs of `axis`.
+    /// The inputs of `axis` as set.
     pub fn axis(&self, axis: Axis) -> &AxisInputs {
         match axis {
             Axis::Trolley => &self.trolley,
             Axis::Gantry => &self.gantry,
             Axis::Hoist => &self.hoist,
+        }
+    }
+
+    /// The inputs `axis` operates at: as set, or with its brake fully engaged while the
+    /// emergency stop is on.
+    pub fn in_effect(&self, axis: Axis) -> AxisInputs {
+        let inputs = *self.axis(axis);
+        if self.emergency_stop {
+            AxisInputs {
+                brake: 1.0,
+                ..inputs
+            }
+        } else {
+            inputs
         }
     }
 }
@@ -585,7 +602,7 @@ impl DriveTrain {
         let dt = h / n as f64;
         for axis in Axis::ALL {
             let p = *self.parameters.axis(axis);
-            let inputs = *self.inputs.axis(axis);
+            let inputs = self.inputs.in_effect(axis);
             let state = &mut self.states[axis as usize];
             let decay = (-dt / p.thermal_time_constant).exp();
             // The gains of the longest step so far: a force made for a short step is held by
@@ -625,10 +642,10 @@ impl DriveTrain {
     /// the integrals and the thermal state at the current time.
     pub fn axis_outputs(&self, axis: Axis) -> AxisOutputs {
         let s = &self.states[axis as usize];
-        let op = self
-            .parameters
-            .axis(axis)
-            .operate(self.inputs.axis(axis), s.derated, &s.brake);
+        let op =
+            self.parameters
+                .axis(axis)
+                .operate(&self.inputs.in_effect(axis), s.derated, &s.brake);
         AxisOutputs {
             force: op.force,
             motor_speed: op.motor_speed,

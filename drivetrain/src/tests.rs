@@ -474,3 +474,54 @@ proptest! {
         prop_assert!((losses - expected).abs() <= 1e-9 * (1.0 + s.energy_drawn), "{losses} {expected}");
     }
 }
+
+#[test]
+fn an_emergency_stop_engages_every_brake_at_full_capacity_and_stops_the_axes() {
+    // The trolley coasting at 2 m/s with 410 kg (and its reflected mass) on it, the motors
+    // demanding full torque: on the stop the motors give nothing and each brake slides at its
+    // capacity against the motion, 600 N on the trolley, to rest in m v / 600 N, and holds.
+    let p = AxisParameters::default_of(Axis::Trolley);
+    let (m, h) = (410.0 + p.reflected_mass(), 1e-3);
+    let mut d = DriveTrain::new();
+    d.inputs.trolley.torque_demand = p.peak_torque;
+    d.inputs.hoist.torque_demand = 5.0;
+    d.initialize().unwrap();
+    d.inputs.emergency_stop = true;
+    let (mut x, mut v) = (0.0, 2.0);
+    let mut force = 0.0;
+    let mut rest = None;
+    for k in 0..3000 {
+        d.inputs.trolley.speed = v;
+        d.do_step(h).unwrap();
+        let o = d.axis_outputs(Axis::Trolley);
+        assert_eq!((o.motor_torque, o.electrical_power), (0.0, 0.0));
+        assert!(o.force.abs() <= p.brake_force * (1.0 + 1e-12));
+        let a = force / m;
+        x += v * h + 0.5 * a * h * h;
+        v += a * h;
+        force = o.force;
+        if rest.is_none() && v.abs() < 1e-3 {
+            rest = Some((k + 1) as f64 * h);
+        }
+    }
+    let t_rest = rest.expect("at rest");
+    let expected = m * 2.0 / p.brake_force;
+    // (the spring first takes up its travel to the capacity: a few steps)
+    assert!(
+        (t_rest - expected).abs() < 0.02 * expected,
+        "{t_rest} vs {expected}"
+    );
+    // (from 2 m/s the stop distance v0 t / 2 is t in metres)
+    assert!(
+        v.abs() < 1e-6 && (x - expected).abs() < 0.03 * expected,
+        "{x}, {v}"
+    );
+    // Every axis braked, whatever its brake input; released, the motors drive again.
+    for axis in Axis::ALL {
+        assert_eq!(d.inputs.in_effect(axis).brake, 1.0);
+        assert_eq!(d.inputs.axis(axis).brake, 0.0);
+    }
+    d.inputs.emergency_stop = false;
+    d.do_step(h).unwrap();
+    assert_eq!(d.axis_outputs(Axis::Trolley).motor_torque, p.peak_torque);
+}

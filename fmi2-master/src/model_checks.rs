@@ -54,10 +54,11 @@ fn distinct_values(variables: &[Variable]) -> Vec<(&Variable, Value)> {
                         up
                     })
                 }
-                Kind::Integer | Kind::Boolean => {
+                Kind::Integer => {
                     let other = if Some(start) == v.max { v.min } else { v.max };
                     Value::of(v.kind, other.expect("a bounded code"))
                 }
+                Kind::Boolean => Value::of(v.kind, f64::from(start == 0.0)),
             };
             (v, value)
         })

@@ -93,6 +93,7 @@ impl Model for DriveController {
             Var::TrolleyVReference => R(out(Trolley).speed_reference),
             Var::TrolleyVProfile => R(out(Trolley).speed_profile),
             Var::TrolleyLimited => B(out(Trolley).limited),
+            Var::TrolleyBrake => R(out(Trolley).brake),
             Var::GantryDistance => R(p.gantry.profile.distance),
             Var::GantryVmax => R(p.gantry.profile.vmax),
             Var::GantryAmax => R(p.gantry.profile.amax),
@@ -114,6 +115,7 @@ impl Model for DriveController {
             Var::GantryVReference => R(out(Gantry).speed_reference),
             Var::GantryVProfile => R(out(Gantry).speed_profile),
             Var::GantryLimited => B(out(Gantry).limited),
+            Var::GantryBrake => R(out(Gantry).brake),
             Var::HoistLength => R(i.hoist_length),
             Var::ShaperPeriod => R(c.shaper_period()),
             Var::ShaperDuration => R(c.shaper_duration()),
@@ -142,6 +144,10 @@ impl Model for DriveController {
             Var::HoistVReference => R(out(Hoist).speed_reference),
             Var::HoistVProfile => R(out(Hoist).speed_profile),
             Var::HoistLimited => B(out(Hoist).limited),
+            Var::HoistBrake => R(out(Hoist).brake),
+            Var::BrakeRestSpeed => R(p.brake.rest_speed),
+            Var::BrakeDelay => R(p.brake.delay),
+            Var::EmergencyStop => B(i.emergency_stop),
         }
     }
 
@@ -199,6 +205,12 @@ impl Model for DriveController {
             Var::HoistTauLoad => p.hoist.load_tau = x()?,
             Var::HoistVMeasured => i.hoist_rate = x()?,
             Var::HoistAMeasured => i.hoist_acceleration = x()?,
+            Var::BrakeRestSpeed => p.brake.rest_speed = x()?,
+            Var::BrakeDelay => p.brake.delay = x()?,
+            Var::EmergencyStop => match value {
+                Value::Boolean(on) => i.emergency_stop = on,
+                other => return Err(wrong_type(v, other)),
+            },
             // Outputs: the shell refuses them before they get here.
             Var::TrolleyAccelerationCmd
             | Var::TrolleyDriveForce
@@ -208,6 +220,7 @@ impl Model for DriveController {
             | Var::TrolleyVReference
             | Var::TrolleyVProfile
             | Var::TrolleyLimited
+            | Var::TrolleyBrake
             | Var::GantryAccelerationCmd
             | Var::GantryDriveForce
             | Var::GantryLoadForce
@@ -216,6 +229,7 @@ impl Model for DriveController {
             | Var::GantryVReference
             | Var::GantryVProfile
             | Var::GantryLimited
+            | Var::GantryBrake
             | Var::ShaperPeriod
             | Var::ShaperDuration
             | Var::HoistAccelerationCmd
@@ -225,7 +239,8 @@ impl Model for DriveController {
             | Var::HoistSReference
             | Var::HoistVReference
             | Var::HoistVProfile
-            | Var::HoistLimited => return Err(not_settable(v)),
+            | Var::HoistLimited
+            | Var::HoistBrake => return Err(not_settable(v)),
         }
         Ok(())
     }

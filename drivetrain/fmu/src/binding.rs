@@ -142,6 +142,7 @@ impl Model for DriveTrain {
             Var::HoistTorqueLimited => B(out(Hoist).torque_limited),
             Var::EnergyDrawn => R(d.energy_drawn()),
             Var::EnergyRegenerated => R(d.energy_regenerated()),
+            Var::EmergencyStop => B(i.emergency_stop),
         }
     }
 
@@ -196,6 +197,16 @@ impl Model for DriveTrain {
             Var::HoistTorqueDemand => i.hoist.torque_demand = x()?,
             Var::HoistSpeed => i.hoist.speed = x()?,
             Var::HoistBrake => i.hoist.brake = x()?,
+            Var::EmergencyStop => match value {
+                Value::Boolean(on) => i.emergency_stop = on,
+                other => {
+                    return Err(format!(
+                        "{} is a Boolean, not {}",
+                        v.name,
+                        other.kind().name()
+                    ))
+                }
+            },
             // Calculated parameters and outputs: the shell refuses them before they get here.
             Var::TrolleyReflectedMass
             | Var::TrolleyRatedForce

@@ -9,11 +9,12 @@ use fmi2_master::model_checks::{self, same, settable};
 #[test]
 fn every_variable_is_bound_with_its_type_and_starts_at_its_start_value() {
     let started = model_checks::every_variable_is_bound_at_its_start::<DriveTrain>(&VARIABLES);
-    assert_eq!(started, 1 + 3 * (12 + 3));
+    assert_eq!(started, 1 + 3 * (12 + 3) + 1);
+    // Reals but the emergency stop.
     assert!(VARIABLES
         .iter()
         .filter(|v| settable(v))
-        .all(|v| v.kind == Kind::Real));
+        .all(|v| (v.kind == Kind::Real) != (v.name == "emergencyStop")));
 }
 
 #[test]
@@ -141,7 +142,7 @@ fn the_table_is_consistent_with_the_model_description() {
     assert!(xml.contains(&format!("guid=\"{}\"", table::INFO.guid)));
     assert!(!xml.contains("@GUID@"));
     assert_eq!(Var::ALL.len(), VARIABLES.len());
-    assert_eq!(VARIABLES.len(), 87);
+    assert_eq!(VARIABLES.len(), 88);
     for (k, v) in VARIABLES.iter().enumerate() {
         assert_eq!(v.index, k);
         assert_eq!(DriveTrain::variable(v.vr), Some(v));
