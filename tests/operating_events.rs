@@ -4,6 +4,8 @@
 //! communication steps from 0.1 ms to 0.1 s and uneven, through the FMU, and with FMU states
 //! saved mid-event.
 
+#[path = "support/buffer_case.rs"]
+mod buffer_case;
 mod common;
 
 use common::*;
@@ -436,4 +438,446 @@ fn the_stop_refuses_a_real_and_the_instance_goes_on() {
         "{log:?}"
     );
     run(&inst, 0.0, H, 10);
+}
+
+/// The trolley in force mode without a payload, pushed from `s0` with `push` N for `t_push`
+/// and then coasting, its end buffers `stiffness` N/m over 0.1 m with damping ratio `zeta`, on
+/// the default frame with its Young's modulus times `stiffer`, stepped by `steps` (cycled) for
+/// `duration`: the outputs after each step with their time.
+fn coasting_into_the_buffer(
+    (stiffness, zeta, stiffer): (f64, f64, f64),
+    (s0, push, t_push): (f64, f64, f64),
+    steps: &[f64],
+    duration: f64,
+) -> (CraneParameters, Vec<(f64, CraneOutputs)>) {
+    let mut p = CraneParameters::default();
+    p.trolley.mode = MotionMode::Force;
+    p.trolley.start = s0;
+    p.trolley_mass = 200.0;
+    p.payload.mass = 0.0;
+    p.gantry.mode = MotionMode::None;
+    p.hoist.rate0 = 0.0;
+    p.portal.material.youngs_modulus *= stiffer;
+    p.buffers.trolley_stiffness = stiffness;
+    p.buffers.trolley_stroke = 0.1;
+    p.buffers.damping_ratio = zeta;
+    let mut crane = Crane::new(&p).unwrap();
+    let mut out = vec![(0.0, *crane.outputs())];
+    for h in steps.iter().cycle() {
+        let t = crane.time();
+        if t >= duration - 1e-9 {
+            break;
+        }
+        let force = if t < t_push - 1e-9 { push } else { 0.0 };
+        crane
+            .set_inputs(CraneInputs {
+                trolley_force: force,
+                ..crane.inputs()
+            })
+            .unwrap();
+        crane.do_step_from(t, *h).unwrap();
+        out.push((crane.time(), *crane.outputs()));
+    }
+    (p, out)
+}
+
+/// What a run into the buffer at the upper end measured.
+#[derive(Debug)]
+struct Impact {
+    /// The speeds just before the buffer and just after leaving it \[m/s\].
+    impact: f64,
+    rebound: f64,
+    /// The deepest compression \[m\].
+    deepest: f64,
+    /// The worst W - (ΔE + D) at any communication point over the energy moved: the
+    /// trapezoids of |drive power| and of |buffer power| (what went into the buffer and came
+    /// out of it).
+    account: f64,
+}
+
+fn impact(run: &[(f64, CraneOutputs)], face: f64) -> Impact {
+    let first = run.iter().position(|(_, o)| o.trolley_s > face).unwrap();
+    let left = first
+        + run[first..]
+            .iter()
+            .position(|(_, o)| o.trolley_s < face)
+            .unwrap();
+    let energy = |o: &CraneOutputs| o.energy_kinetic + o.energy_strain + o.energy_potential;
+    let power =
+        |o: &CraneOutputs| o.trolley_power.abs() + (o.trolley_buffer_force * o.trolley_v).abs();
+    let e0 = energy(&run[0].1);
+    let moved: f64 = run
+        .windows(2)
+        .map(|w| 0.5 * (w[1].0 - w[0].0) * (power(&w[0].1) + power(&w[1].1)))
+        .sum();
+    let worst = run
+        .iter()
+        .map(|(_, o)| (o.trolley_work - (energy(o) - e0 + o.energy_dissipated)).abs())
+        .fold(0.0, f64::max);
+    Impact {
+        impact: run[first - 1].1.trolley_v,
+        rebound: run[left].1.trolley_v,
+        deepest: run
+            .iter()
+            .map(|(_, o)| o.trolley_s)
+            .fold(f64::MIN, f64::max)
+            - face,
+        account: worst / moved,
+    }
+}
+
+#[test]
+fn a_buffer_impact_at_0_75_m_s_rebounds_slower_stays_in_the_stroke_and_keeps_the_account() {
+    // 200 kg pushed with 150 N for 1 s reaches 0.75 m/s (a little less: the frame sways
+    // back) and coasts from s = 10.5 m into the buffer at 11.9 m (k = 50 kN/m, zeta = 0.3).
+    // The frame's in-plane sway (3.9 Hz) takes part of the impact, so the rebound is slower
+    // than a rigid trolley's on a rigid frame (the next test): 0.46 of the impact speed.
+    for steps in [
+        vec![0.01],
+        vec![1e-3],
+        vec![0.013, 0.004, 0.021, 0.0007, 0.01],
+    ] {
+        let (p, run) = coasting_into_the_buffer((5e4, 0.3, 1.0), (10.5, 150.0, 1.0), &steps, 4.5);
+        let face = p.portal.span - 0.1;
+        let m = impact(&run, face);
+        println!("steps {steps:?}: {m:?}");
+        assert!((m.impact - 0.75).abs() < 0.01, "{m:?}");
+        assert!(m.rebound < 0.0 && -m.rebound <= m.impact, "{m:?}");
+        assert!(m.deepest > 0.0 && m.deepest < 0.1, "{m:?}");
+        assert!(m.account < 1e-3, "{m:?}");
+        // The buffer's force is its law at every sample: spring and compression-only damper.
+        let c = 2.0 * 0.3 * (5e4f64 * 200.0).sqrt();
+        for (_, o) in &run {
+            let depth = o.trolley_s - face;
+            if depth > 0.0 {
+                let law = -(5e4 * depth + c * o.trolley_v.max(0.0));
+                assert!((o.trolley_buffer_force - law).abs() < 1e-9 * law.abs());
+            } else {
+                assert!(o.trolley_buffer_force <= 0.0);
+            }
+        }
+    }
+}
+
+#[test]
+fn on_a_stiff_frame_the_rebound_is_a_rigid_trolleys_on_the_buffer_law() {
+    // The frame 1000 times stiffer, so that it takes no part: a mass m on the spring k with
+    // the damper acting only while compressed leaves at e = exp(-zeta / sqrt(1 - zeta^2)
+    // atan(sqrt(1 - zeta^2) / zeta)) of its impact speed (0.6715 at zeta = 0.3, 1 undamped)
+    // after compressing to e v / omega, omega = sqrt(k / m).
+    let (k, m) = (5e4, 200.0f64);
+    let omega = (k / m).sqrt();
+    for (zeta, tolerance) in [(0.3, 0.02), (0.0, 5e-3)] {
+        let root = (1.0f64 - zeta * zeta).sqrt();
+        let e = if zeta > 0.0 {
+            (-zeta / root * (root / zeta).atan()).exp()
+        } else {
+            1.0
+        };
+        for steps in [vec![0.01], vec![1e-3]] {
+            let (p, run) =
+                coasting_into_the_buffer((k, zeta, 1e3), (10.5, 150.0, 1.0), &steps, 3.0);
+            let r = impact(&run, p.portal.span - 0.1);
+            println!(
+                "zeta {zeta} steps {steps:?}: {r:?}, e {:.4} (rigid {e:.4})",
+                -r.rebound / r.impact
+            );
+            assert!(
+                (-r.rebound / r.impact - e).abs() < tolerance,
+                "{r:?} vs {e}"
+            );
+            let deepest = e * r.impact / omega;
+            assert!(
+                (r.deepest - deepest).abs() < tolerance * deepest,
+                "{r:?} vs {deepest}"
+            );
+            assert!(r.account < 1e-4, "{r:?}");
+        }
+    }
+}
+
+/// The run of issue 23 (200 kg trolley, 400 kg payload, 300 sin(0.6 t) + 80 sin(2.3 t) N
+/// from s = 6 m, 20 s at the master's 10 ms), with buffers of 200 kN/m over 0.15 m at the
+/// internal step `dt`: the steps spent in a buffer, the deepest compression and the worst
+/// account residual over the energy moved (drive and buffer powers).
+fn pushed_about_the_beam(dt: f64) -> (usize, f64, f64) {
+    let mut p = CraneParameters::default();
+    p.trolley.mode = MotionMode::Force;
+    p.trolley.start = 6.0;
+    p.trolley_mass = 200.0;
+    p.gantry.mode = MotionMode::None;
+    p.hoist.rate0 = 0.0;
+    p.buffers.trolley_stiffness = 2e5;
+    p.buffers.trolley_stroke = 0.15;
+    p.solver.dt = dt;
+    let mut crane = Crane::new(&p).unwrap();
+    let energy = |o: &CraneOutputs| o.energy_kinetic + o.energy_strain + o.energy_potential;
+    let power =
+        |o: &CraneOutputs| o.trolley_power.abs() + (o.trolley_buffer_force * o.trolley_v).abs();
+    let e0 = energy(crane.outputs());
+    let mut before = power(crane.outputs());
+    let (mut worst, mut moved, mut in_buffer, mut deepest) = (0.0f64, 0.0f64, 0, 0.0f64);
+    for k in 0..2000 {
+        let t = k as f64 * 0.01;
+        let force = 300.0 * (0.6 * t).sin() + 80.0 * (2.3 * t).sin();
+        crane
+            .set_inputs(CraneInputs {
+                trolley_force: force,
+                ..crane.inputs()
+            })
+            .unwrap();
+        crane.do_step_from(t, 0.01).unwrap();
+        let o = crane.outputs();
+        moved += 0.5 * 0.01 * (before + power(o));
+        before = power(o);
+        worst = worst.max((o.trolley_work - (energy(o) - e0 + o.energy_dissipated)).abs());
+        in_buffer += usize::from(o.trolley_buffer_force != 0.0);
+        deepest = deepest
+            .max(o.trolley_s - (p.portal.span - 0.15))
+            .max(0.15 - o.trolley_s);
+        assert!(
+            o.trolley_s > 0.0 && o.trolley_s < p.portal.span,
+            "{t}: {}",
+            o.trolley_s
+        );
+    }
+    (in_buffer, deepest, worst / moved)
+}
+
+#[test]
+fn a_force_driven_trolley_pushed_about_the_beam_keeps_its_account_through_the_buffers() {
+    // It reaches the end at about 1.6 m/s, twice, and comes back; without buffers the rigid
+    // end stop took the trolley's energy out of the account. Measured: 1.1e-3 of the energy
+    // moved at 10 ms (the swinging payload and the frame's sway through the impacts, second
+    // order in the step), 2e-5 at 1 ms.
+    let (in_buffer, deepest, account) = pushed_about_the_beam(0.01);
+    println!("10 ms: {in_buffer} steps in a buffer, deepest {deepest:.4} m, account {account:.2e}");
+    assert!(in_buffer > 10 && deepest < 0.15);
+    assert!(account < 1.5e-3, "{account}");
+    let (_, _, fine) = pushed_about_the_beam(1e-3);
+    println!("1 ms: account {fine:.2e}");
+    assert!(fine < 1e-4, "{fine}");
+}
+
+#[test]
+fn a_profile_into_the_buffer_moves_as_before_and_its_drive_pushes_against_the_buffer() {
+    // The default trapezoid ends at s = 12 m, the last 0.1 m in the buffer: the motion is the
+    // profile's, so the structure is as without buffers, and the drive force differs by the
+    // buffer's push exactly; the energy account takes the spring and the damper.
+    let without = CraneParameters::default();
+    let mut with = without;
+    with.buffers.trolley_stiffness = 1e4;
+    let run = |p: &CraneParameters| common::model_run(p, 0.01, 1200, |_| CraneInputs::default());
+    let (a, b) = (run(&without), run(&with));
+    let mut touched = 0;
+    for (x, y) in a.iter().zip(&b) {
+        assert_eq!(x.midspan_z.to_bits(), y.midspan_z.to_bits());
+        assert_eq!(x.trolley_s.to_bits(), y.trolley_s.to_bits());
+        let difference = y.drive_trolley_force - x.drive_trolley_force;
+        assert!(
+            (difference + y.trolley_buffer_force).abs() < 1e-9,
+            "{difference}"
+        );
+        touched += usize::from(y.trolley_buffer_force != 0.0);
+    }
+    assert!(touched > 10);
+    let o = b.last().unwrap();
+    assert!((o.energy_strain - x_strain(a.last().unwrap()) - 0.5 * 1e4 * 0.01).abs() < 1e-6);
+    let energy = |o: &CraneOutputs| o.energy_kinetic + o.energy_strain + o.energy_potential;
+    let w = |o: &CraneOutputs| o.trolley_work + o.gantry_work + o.hoist_work;
+    let residual = |r: &[CraneOutputs]| {
+        let last = r.last().unwrap();
+        (w(last) - (energy(last) - energy(&r[0]) + last.energy_dissipated)).abs()
+    };
+    assert!(
+        residual(&b) < residual(&a) + 1e-3 * 0.5 * 1e4 * 0.01,
+        "{} {}",
+        residual(&b),
+        residual(&a)
+    );
+}
+
+fn x_strain(o: &CraneOutputs) -> f64 {
+    o.energy_strain
+}
+
+/// The whole crane in gantry force mode (no payload, about 0.8 t) pushed with 300 N for 4 s
+/// and coasting at 1.55 m/s into a buffer of 200 kN/m over 0.2 m at gantry.yMax = 5 m, at
+/// the internal step `dt`: (impact and rebound speeds, the farthest position, the worst
+/// account residual over the energy moved).
+fn gantry_into_its_buffer(dt: f64) -> (f64, f64, f64, f64) {
+    let mut p = CraneParameters::default();
+    p.gantry.mode = MotionMode::Force;
+    p.trolley.mode = MotionMode::None;
+    p.trolley.start = 6.0;
+    p.payload.mass = 0.0;
+    p.hoist.rate0 = 0.0;
+    p.gantry_rails = [-5.0, 5.0];
+    p.gantry.end = 0.0;
+    p.buffers.gantry_stiffness = 2e5;
+    p.buffers.gantry_stroke = 0.2;
+    p.solver.dt = dt;
+    let mut crane = Crane::new(&p).unwrap();
+    let energy = |o: &CraneOutputs| o.energy_kinetic + o.energy_strain + o.energy_potential;
+    let power =
+        |o: &CraneOutputs| o.gantry_power.abs() + (o.gantry_buffer_force * o.gantry_v).abs();
+    let e0 = energy(crane.outputs());
+    let mut before = power(crane.outputs());
+    let (mut worst, mut moved, mut top, mut speeds) = (0.0f64, 0.0f64, f64::MIN, Vec::new());
+    for k in 0..1200 {
+        let t = k as f64 * 0.01;
+        let force = if t < 4.0 - 1e-9 { 300.0 } else { 0.0 };
+        crane
+            .set_inputs(CraneInputs {
+                gantry_force: force,
+                ..crane.inputs()
+            })
+            .unwrap();
+        crane.do_step_from(t, 0.01).unwrap();
+        let o = crane.outputs();
+        moved += 0.5 * 0.01 * (before + power(o));
+        before = power(o);
+        worst = worst.max((o.gantry_work - (energy(o) - e0 + o.energy_dissipated)).abs());
+        top = top.max(o.gantry_y);
+        speeds.push((o.gantry_y, o.gantry_v));
+    }
+    let face = 4.8;
+    let first = speeds
+        .iter()
+        .position(|s| s.0 > face)
+        .expect("reaches the buffer");
+    let left = first
+        + speeds[first..]
+            .iter()
+            .position(|s| s.0 < face)
+            .expect("rebounds");
+    (speeds[first - 1].1, speeds[left].1, top, worst / moved)
+}
+
+#[test]
+fn a_force_driven_gantry_runs_into_its_rail_end_buffer_and_back() {
+    // The buffer stops the portal's base while its top sways on (0.96 Hz out of plane): the
+    // crane leaves slower than it came, within the stroke. The base's short-term mass is a
+    // small part of the crane's, so the damper (sized on the whole crane) makes a transient
+    // the 10 ms step does not resolve: the account is off by 1.6e-2 of the energy moved at
+    // solver.dt = 10 ms (undamped 5.8e-3, second order in the step from there), 1.9e-4 at
+    // 1 ms. What stays as the step shrinks (0.14 J of about 900 J at 0.25 ms) is the
+    // damper's force jump at contact, c v = 12 kN on the base, which the restart at a jump
+    // gives only to the modes the step resolves. Gantry buffer impacts want solver.dt <= 1 ms
+    // (docs/operating-events.md).
+    for (dt, bound) in [(0.01, 2e-2), (1e-3, 3e-4)] {
+        let (v_in, v_out, top, account) = gantry_into_its_buffer(dt);
+        println!(
+            "gantry at {dt} s: {v_in:.4} -> {v_out:.4} m/s, top {top:.4} m, account {account:.2e}"
+        );
+        assert!(v_in > 1.5 && v_out < 0.0 && -v_out < v_in);
+        assert!(top < 5.0 && top > 4.8);
+        assert!(account < bound, "{account}");
+    }
+}
+
+#[test]
+fn bad_buffers_and_rail_ends_are_errors_naming_the_variable() {
+    let refused = |edit: &dyn Fn(&mut CraneParameters), name: &str| {
+        let mut p = CraneParameters::default();
+        edit(&mut p);
+        let e = Crane::new(&p)
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default();
+        assert!(e.contains(name), "{name}: {e:?}");
+    };
+    refused(
+        &|p| {
+            p.buffers.trolley_stiffness = 1e5;
+            p.buffers.trolley_stroke = 0.0;
+        },
+        "buffer.trolleyStroke",
+    );
+    refused(
+        &|p| {
+            p.buffers.gantry_stiffness = 1e5;
+            p.buffers.gantry_stroke = f64::NAN;
+        },
+        "buffer.gantryStroke",
+    );
+    refused(
+        &|p| p.buffers.trolley_stiffness = -1.0,
+        "buffer.trolleyStiffness",
+    );
+    refused(&|p| p.buffers.damping_ratio = -0.1, "buffer.dampingRatio");
+    refused(&|p| p.gantry_rails = [5.0, 5.0], "gantry.yMax");
+    refused(&|p| p.gantry_rails = [0.0, 5.0], "gantry.y1");
+    // No spring, no buffer: a stroke of 0 is fine then.
+    let mut p = CraneParameters::default();
+    p.buffers.trolley_stroke = 0.0;
+    assert!(Crane::new(&p).is_ok());
+}
+
+#[test]
+fn a_state_saved_mid_impact_replays_bit_for_bit() {
+    let (p, run) = coasting_into_the_buffer((5e4, 0.3, 1.0), (10.5, 150.0, 1.0), &[0.01], 2.4);
+    let (t_mid, mid) = run.last().unwrap();
+    assert!(mid.trolley_buffer_force != 0.0, "in contact at {t_mid}");
+    let mut crane = Crane::new(&p).unwrap();
+    for (k, _) in run.iter().enumerate().skip(1) {
+        let k = k - 1;
+        let force = if (k as f64) * 0.01 < 1.0 - 1e-9 {
+            150.0
+        } else {
+            0.0
+        };
+        crane
+            .set_inputs(CraneInputs {
+                trolley_force: force,
+                ..crane.inputs()
+            })
+            .unwrap();
+        crane.do_step_from(k as f64 * 0.01, 0.01).unwrap();
+    }
+    let bytes = crane.save_state().to_bytes();
+    let go_on = |crane: &mut Crane| {
+        (0..100)
+            .map(|k| {
+                crane.do_step_from(crane.time(), 0.01).unwrap();
+                let _ = k;
+                crane.outputs().trolley_s.to_bits()
+            })
+            .collect::<Vec<_>>()
+    };
+    let first = go_on(&mut crane);
+    let restored = gantry_crane::model::CraneState::from_bytes(&bytes).unwrap();
+    crane.restore_state(&restored).unwrap();
+    assert_eq!(go_on(&mut crane), first);
+}
+
+#[test]
+fn en_13001_2s_buffer_case_stops_the_trolley_and_leaves_the_payload_swinging() {
+    // The trolley (10 kg and its drive's 14.1 kg) with 400 kg on 5 m of cable at 0.7 x 2 m/s
+    // into a 20 kN/m buffer: the buffer stops it in about 0.1 s, far shorter than the
+    // pendulum's 4.5 s, so the payload swings on as from a support stopped at once, to
+    // v / sqrt(g r) = 0.20 rad. The peak buffer force lies between the spring's at the
+    // deepest compression and that plus the damper's at the impact speed.
+    use buffer_case::*;
+    for dt in [H, 1e-3] {
+        let r = run(dt);
+        r.print();
+        assert!((r.impact_speed - V_IMPACT).abs() < 0.05, "{r:?}");
+        assert!(
+            r.rebound_speed > 0.0 && r.rebound_speed < r.impact_speed,
+            "{r:?}"
+        );
+        assert!(r.deepest > 0.0 && r.deepest < STROKE, "{r:?}");
+        let p = parameters(dt);
+        let c = 2.0 * DAMPING_RATIO * (STIFFNESS * (p.trolley_mass + p.trolley_drive_mass)).sqrt();
+        let spring = STIFFNESS * r.deepest;
+        assert!(r.peak_buffer_force >= spring * (1.0 - 1e-9), "{r:?}");
+        assert!(r.peak_buffer_force <= spring + c * r.impact_speed, "{r:?}");
+        let swing = r.impact_speed / (p.gravity * p.hoist.length0).sqrt();
+        assert!(
+            (r.max_swing_after - swing).abs() < 0.05 * swing,
+            "{r:?} vs {swing}"
+        );
+        assert!(r.account < 1e-3, "{r:?}");
+    }
 }

@@ -17,6 +17,7 @@ use std::sync::Arc;
 use nalgebra::{Matrix3, Vector3};
 
 use super::assembly::StructuralMatrices;
+use super::buffer::EndBuffers;
 use super::contact::{BeamLine, ContactPoint, LastContact, Travel};
 use super::coupling::{CarriageMotion, ContactDeformation, ContactLoad};
 use super::damping::Rayleigh;
@@ -92,11 +93,82 @@ pub struct Crane {
     events: Vec<ModelEvent>,
     external: Vec<f64>,
     cuts: Vec<f64>,
+    /// The trolley's and the gantry's end buffers.
+    pub(super) buffers: AxisBuffers,
     statistics: SolverStatistics,
     /// Test switch: lag the payload's cable force from the last iterate instead of putting its
     /// inertia in the implicit solve, to show why docs/specification.md §7 forbids it.
     #[cfg(test)]
     explicit_payload_inertia: bool,
+}
+
+/// The end buffers of the trolley's and the gantry's travel, where the parameters give them.
+#[derive(Clone, Copy, Debug, Default)]
+pub(super) struct AxisBuffers {
+    pub trolley: Option<EndBuffers>,
+    pub gantry: Option<EndBuffers>,
+}
+
+impl AxisBuffers {
+    /// The buffers of `params` on `structure` (the gantry's moves the whole crane).
+    fn new(params: &CraneParameters, structure: &Structure) -> Self {
+        let b = &params.buffers;
+        let carried = params.trolley_mass + params.payload.mass;
+        Self {
+            trolley: EndBuffers::new(
+                (0.0, structure.line.length()),
+                b.trolley_stroke,
+                b.trolley_stiffness,
+                b.damping_ratio,
+                params.trolley_mass + params.trolley_drive_mass,
+            ),
+            gantry: EndBuffers::new(
+                (params.gantry_rails[0], params.gantry_rails[1]),
+                b.gantry_stroke,
+                b.gantry_stiffness,
+                b.damping_ratio,
+                structure.structural_mass + carried + params.gantry_drive_mass,
+            ),
+        }
+    }
+}
+
+/// A buffer's force on an axis and its slope with the axis's acceleration in the step's
+/// implicit balance (0 at an instant).
+#[derive(Clone, Copy, Debug, Default)]
+pub(super) struct BufferPush {
+    pub force: f64,
+    pub slope: f64,
+    /// The acceleration the force was evaluated at.
+    pub at: f64,
+}
+
+impl BufferPush {
+    /// The push of `buffers` on an axis at `k`, in contact if `engaged` (a force-driven axis
+    /// is in contact over a whole step, or not, as its path planned at the step's middle
+    /// says: a contact a rounding error deep at a step's end must not bring the damper's
+    /// whole force into that step); with `step`, at the end of a step of that length whose end acceleration is the unknown (the
+    /// average-acceleration rule moves the end position by h²/4 and the speed by h/2 per unit
+    /// of it).
+    fn of(buffers: Option<&EndBuffers>, k: &Kinematics, engaged: bool, step: Option<f64>) -> Self {
+        let Some(b) = buffers else {
+            return Self::default();
+        };
+        let slope = step.map_or(0.0, |h| {
+            let (stiffness, damping) = b.gradient(k.position, k.velocity, engaged);
+            stiffness * 0.25 * h * h + damping * 0.5 * h
+        });
+        Self {
+            force: b.force(k.position, k.velocity, engaged),
+            slope,
+            at: k.acceleration,
+        }
+    }
+
+    /// The force at acceleration `a`, linearised about where it was evaluated.
+    fn at(&self, a: f64) -> f64 {
+        self.force + self.slope * (a - self.at)
+    }
 }
 
 /// Work counters since the crane was built (diagnostics, not part of the state).
@@ -176,6 +248,7 @@ impl Crane {
         };
         let state = CraneState::initial(params, &structure)?;
         let n = structure.matrices.dim();
+        let buffers = AxisBuffers::new(params, &structure);
         let mut crane = Self {
             params: *params,
             calculated,
@@ -190,6 +263,7 @@ impl Crane {
             external: vec![0.0; n],
             // Room for the grid, breakpoint and node-crossing cuts of usual steps.
             cuts: Vec::with_capacity(64),
+            buffers,
             statistics: SolverStatistics::default(),
             #[cfg(test)]
             explicit_payload_inertia: false,
@@ -431,9 +505,12 @@ impl Crane {
         });
     }
 
-    /// Where the forcing jumps inside (t0, t1), sorted: drive corners, node crossings (the
-    /// equal split is merged in by [`StepEnds`], so no step holds a vector of its internal steps).
+    /// Where the forcing jumps inside (t0, t1), sorted: drive corners, node crossings, the
+    /// planned paths reaching a buffer (the equal split is merged in by [`StepEnds`], so no
+    /// step holds a vector of its internal steps).
     fn cut_points(&mut self, t0: f64, t1: f64) {
+        // (A prescribed axis's buffer does not change the motion: no cut for it.)
+        let forced = (self.force_driven_trolley(), self.force_driven_gantry());
         let cuts = &mut self.cuts;
         cuts.clear();
         let s = &self.state;
@@ -442,6 +519,14 @@ impl Crane {
         }
         s.trolley
             .crossings(t0, t1, &self.structure.interior_nodes, cuts);
+        for (buffers, drive, forced) in [
+            (&self.buffers.trolley, &s.trolley, forced.0),
+            (&self.buffers.gantry, &s.gantry, forced.1),
+        ] {
+            if let Some(b) = buffers.filter(|_| forced) {
+                drive.crossings(t0, t1, &b.faces(), cuts);
+            }
+        }
         cuts.sort_by(f64::total_cmp);
     }
 
@@ -478,6 +563,20 @@ impl Crane {
             } else {
                 0.0
             },
+            // In contact over the step (at its middle), for the axes whose motion the buffers
+            // change: a prescribed axis's buffer changes only what its drive must deliver.
+            buffers: [
+                force_driven
+                    && self
+                        .buffers
+                        .trolley
+                        .is_some_and(|b| b.engaged(mid.position)),
+                base_driven
+                    && self
+                        .buffers
+                        .gantry
+                        .is_some_and(|b| b.engaged(s.gantry.kinematics(inside, inside).position)),
+            ],
         }
     }
 
@@ -576,8 +675,15 @@ impl Crane {
             let before = (motion.trolley.acceleration, motion.gantry.acceleration);
             let base = self.base_amplitude(&motion);
             if axes.0 {
-                let balanced =
-                    self.balanced_trolley_acceleration(&motion, &deformation, &swing, &cable, base);
+                let buffers = self.buffers.trolley.as_ref();
+                let buffer = BufferPush::of(buffers, &motion.trolley, start.buffers[0], None);
+                let balanced = self.balanced_trolley_acceleration(
+                    &motion,
+                    &deformation,
+                    (&swing, &cable),
+                    base,
+                    buffer,
+                );
                 motion.trolley.acceleration = if self.stop_holds(&start.trolley, balanced) {
                     0.0
                 } else {
@@ -585,11 +691,13 @@ impl Crane {
                 };
             }
             if let Some(momentum) = &momentum {
+                let buffers = self.buffers.gantry.as_ref();
+                let buffer = BufferPush::of(buffers, &motion.gantry, start.buffers[1], None);
                 motion.gantry.acceleration = self.balanced_gantry_acceleration(
                     &motion,
                     &deformation,
                     (&swing, &cable),
-                    momentum,
+                    (momentum, buffer),
                 );
             }
             let change = (motion.trolley.acceleration - before.0)
@@ -637,6 +745,7 @@ impl Crane {
             start.gantry = self.state.forcing.gantry;
             self.state.restart_pending = short;
         }
+        let dampers = self.buffer_dampers();
         let force_driven_trolley = self.force_driven_trolley();
         if force_driven_trolley {
             // The predictor: the acceleration now held over the step (for the contact point's
@@ -712,7 +821,7 @@ impl Crane {
             if force_driven_trolley {
                 let s_dd = self.trolley_step_acceleration(
                     (ta, tb),
-                    &start.trolley,
+                    (&start.trolley, start.buffers[0]),
                     (&motion, &guess),
                     (&swing, &cable),
                     &mut trolley_stop,
@@ -722,8 +831,14 @@ impl Crane {
                 motion.trolley = s_dd;
             }
             if let Some(momentum) = &momentum {
-                let a_g =
-                    self.balanced_gantry_acceleration(&motion, &guess, (&swing, &cable), momentum);
+                let buffers = self.buffers.gantry.as_ref();
+                let buffer = BufferPush::of(buffers, &motion.gantry, start.buffers[1], Some(dt));
+                let a_g = self.balanced_gantry_acceleration(
+                    &motion,
+                    &guess,
+                    (&swing, &cable),
+                    (momentum, buffer),
+                );
                 axis_change = axis_change.max((a_g - end.gantry.acceleration).abs());
                 (end.gantry, _) =
                     self.state
@@ -781,6 +896,7 @@ impl Crane {
             self.note_end_stop(trolley_stop.hit, trolley_stop.held, ta);
         }
         self.book_internal_step(dt);
+        self.book_buffer_dampers(&dampers, dt);
         self.track_extremes(&cable);
         Ok(())
     }
@@ -1037,15 +1153,16 @@ impl Crane {
 
     /// Force mode: the trolley acceleration s_dd that balances the drive along the beam,
     /// `F_in - m_d s_dd + f(s_dd) . tau = 0`, with tau = e_X + N'^T q the deformed tangent and
-    /// f the force of trolley and cable on the beam (after the structure's implicit response).
-    /// f is affine in s_dd, so its values at s_dd = 0 and 1 give the root exactly.
+    /// f the force of trolley and cable on the beam (after the structure's implicit response),
+    /// with the end buffers' push F_b (linearised in s_dd). f is affine in s_dd, so its values
+    /// at s_dd = 0 and 1 give the root exactly.
     fn balanced_trolley_acceleration(
         &self,
         motion: &CarriageMotion,
         deformation: &ContactDeformation,
-        swing: &Swing,
-        cable: &Cable,
+        (swing, cable): (&Swing, &Cable),
         base: f64,
+        buffer: BufferPush,
     ) -> f64 {
         let inertia = self.point_inertia(swing);
         let force_on_beam = |s_dd: f64| {
@@ -1055,9 +1172,10 @@ impl Crane {
         };
         let tangent = Vector3::x() + deformation.slope;
         let (f0, f1) = (force_on_beam(0.0), force_on_beam(1.0));
-        // The trolley's, the drive's and the carried payload's inertia along the beam (> 0).
-        let inertia_along = self.params.trolley_drive_mass - (f1 - f0).dot(&tangent);
-        (self.state.inputs.trolley_force + f0.dot(&tangent)) / inertia_along
+        // The trolley's, the drive's and the carried payload's inertia along the beam (> 0),
+        // and the buffer's stiffness in s_dd.
+        let inertia_along = self.params.trolley_drive_mass - (f1 - f0).dot(&tangent) - buffer.slope;
+        (self.state.inputs.trolley_force + buffer.at(0.0) + f0.dot(&tangent)) / inertia_along
     }
 
     /// The total force of trolley and cable on the beam for carriage motion `motion`, after
@@ -1101,7 +1219,7 @@ impl Crane {
         motion: &CarriageMotion,
         deformation: &ContactDeformation,
         (swing, cable): (&Swing, &Cable),
-        momentum: &ScalarFunctional,
+        (momentum, buffer): (&ScalarFunctional, BufferPush),
     ) -> f64 {
         let inertia = self.point_inertia(swing);
         let (drive, drive_mass) = (
@@ -1113,7 +1231,9 @@ impl Crane {
             let mut m = *motion;
             m.gantry.acceleration = a_g;
             let f = self.total_point_force(&m, deformation, (swing, cable), &inertia, a_g);
-            drive - drive_mass * a_g - (momentum.at(&f, a_g) + structural_mass * a_g - f.y)
+            drive + buffer.at(a_g)
+                - drive_mass * a_g
+                - (momentum.at(&f, a_g) + structural_mass * a_g - f.y)
         };
         let (r0, r1) = (residual(0.0), residual(1.0));
         r0 / (r0 - r1)
@@ -1134,7 +1254,7 @@ impl Crane {
     fn trolley_step_acceleration(
         &mut self,
         (ta, tb): (f64, f64),
-        start: &Kinematics,
+        (start, in_buffer): (&Kinematics, bool),
         (motion, deformation): (&CarriageMotion, &ContactDeformation),
         (swing, cable): (&Swing, &Cable),
         stop: &mut TrolleyStop,
@@ -1147,7 +1267,10 @@ impl Crane {
             };
         }
         let base = self.base_amplitude(motion);
-        let balanced = self.balanced_trolley_acceleration(motion, deformation, swing, cable, base);
+        let buffers = self.buffers.trolley.as_ref();
+        let buffer = BufferPush::of(buffers, &motion.trolley, in_buffer, Some(tb - ta));
+        let balanced =
+            self.balanced_trolley_acceleration(motion, deformation, (swing, cable), base, buffer);
         stop.held = self.stop_holds(start, balanced);
         let s_dd = if stop.held { 0.0 } else { balanced };
         let (end, hit) = self

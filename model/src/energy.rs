@@ -10,6 +10,9 @@
 
 use nalgebra::Vector3;
 
+use super::buffer::EndBuffers;
+use super::motion::Kinematics;
+
 use super::crane::{cable_of, Crane};
 use super::observe::dot;
 
@@ -130,7 +133,71 @@ impl Crane {
         }
     }
 
-    /// The drives' powers now, and the damping's dissipation rate from the frame's forms.
+    /// The end buffers of the trolley and the gantry with their kinematics now and whether
+    /// they are in contact: for a force-driven axis as its step has it (the forcing's flag),
+    /// for a prescribed one when compressed.
+    fn buffer_states(&self) -> [(Option<&EndBuffers>, Kinematics, bool); 2] {
+        let f = &self.state.forcing;
+        let engaged = |b: Option<&EndBuffers>, k: &Kinematics, forced: bool, flag: bool| {
+            if forced {
+                flag
+            } else {
+                b.is_some_and(|b| b.engaged(k.position))
+            }
+        };
+        let (t, g) = (self.buffers.trolley.as_ref(), self.buffers.gantry.as_ref());
+        let (t_forced, g_forced) = (self.force_driven_trolley(), self.force_driven_gantry());
+        [
+            (t, f.trolley, engaged(t, &f.trolley, t_forced, f.buffers[0])),
+            (g, f.gantry, engaged(g, &f.gantry, g_forced, f.buffers[1])),
+        ]
+    }
+
+    /// The end buffers' forces on the trolley (+X) and the gantry (+Y) now.
+    pub(super) fn buffer_forces(&self) -> [f64; 2] {
+        self.buffer_states()
+            .map(|(b, k, engaged)| b.map_or(0.0, |b| b.force(k.position, k.velocity, engaged)))
+    }
+
+    /// The end buffers' springs' energy now.
+    fn buffer_energy(&self) -> f64 {
+        self.buffer_states()
+            .iter()
+            .filter_map(|(b, k, _)| b.map(|b| b.energy(k.position)))
+            .sum()
+    }
+
+    /// The buffers' dampers' work over the internal step of length `dt` from the forcing
+    /// `start` to now, as the step's rule does it: a force-driven axis moves by the mean of
+    /// its speeds under the mean of its forces (the average-acceleration rule), so its damper
+    /// takes the mean force times the mean compression rate (the trapezoid of c δ̇² would
+    /// differ from that by c dt Δδ̇² / 4 per step); a prescribed axis's, the trapezoid of its
+    /// power, as its drive's work is booked.
+    pub(super) fn book_buffer_dampers(&mut self, start: &[(f64, f64); 2], dt: f64) {
+        let forced = [self.force_driven_trolley(), self.force_driven_gantry()];
+        let end = self.buffer_dampers();
+        let mut work = 0.0;
+        for i in 0..2 {
+            let ((f0, r0), (f1, r1)) = (start[i], end[i]);
+            work += if forced[i] {
+                0.25 * (f0 + f1) * (r0 + r1) * dt
+            } else {
+                0.5 * (f0 * r0 + f1 * r1) * dt
+            };
+        }
+        self.state.energy.dissipated += work;
+    }
+
+    /// Each buffer's damper force and compression rate now ([`EndBuffers::damper`]).
+    pub(super) fn buffer_dampers(&self) -> [(f64, f64); 2] {
+        self.buffer_states().map(|(b, k, engaged)| {
+            b.map_or((0.0, 0.0), |b| b.damper(k.position, k.velocity, engaged))
+        })
+    }
+
+    /// The drives' powers now, and the damping's dissipation rate from the frame's forms
+    /// (and the buffers' dampers'). In profile and acceleration modes a drive delivers what
+    /// moves its axis less what the axis's buffer pushes.
     pub(super) fn energy_rates(&self, forms: &FrameForms) -> EnergyRates {
         let s = &self.state;
         let f = s.forcing;
@@ -140,17 +207,18 @@ impl Crane {
         let drive_force = self.hoist_drive_force(&s.swing, &cable, a_c);
         let contact = self.contact_motion();
         let damping = self.damping();
+        let [trolley_buffer, gantry_buffer] = self.buffer_forces();
         EnergyRates {
             trolley: if self.force_driven_trolley() {
                 // The drive's force times the speed; the wheels' inertia is kinetic energy.
                 f.trolley_force * f.trolley.velocity
             } else {
-                -f.trolley.velocity * s.contact_force.dot(&contact.tangent)
+                -f.trolley.velocity * (s.contact_force.dot(&contact.tangent) + trolley_buffer)
             },
             gantry: if self.force_driven_gantry() {
                 f.gantry_force * f.gantry.velocity
             } else {
-                self.gantry_force(&cable_force) * f.gantry.velocity
+                (self.gantry_force(&cable_force) - gantry_buffer) * f.gantry.velocity
             },
             hoist: -drive_force * cable.rate,
             dissipation: damping.alpha_m * forms.velocity_mass
@@ -199,7 +267,7 @@ impl Crane {
                 + wheels
                 + 0.5 * m_t * (contact.velocity + carried).norm_squared()
                 + 0.5 * m_p * (payload_velocity + carried).norm_squared(),
-            strain: 0.5 * forms.displacement_stiffness,
+            strain: 0.5 * forms.displacement_stiffness + self.buffer_energy(),
             potential: g * (m_t * contact.position.z + m_p * payload_position.z)
                 - dot(&st.self_weight, &q.q),
         }

@@ -19,6 +19,7 @@ pub use variables::names;
 
 pub mod assembly;
 pub mod block_chain;
+pub mod buffer;
 pub mod cholesky;
 pub mod contact;
 pub mod coupling;

@@ -180,10 +180,11 @@ impl Crane {
         let payload_position = contact + cable.length * e;
         let angles = s.swing.angles();
         // A force-driven gantry's drive force is its input; else what the motion needs.
+        let buffers = self.buffer_forces();
         let gantry_force = if self.force_driven_gantry() {
             f.gantry_force
         } else {
-            self.gantry_force(&cable_force)
+            self.gantry_force(&cable_force) - buffers[1]
         };
         let levels = self.energy_levels();
         let account = s.energy;
@@ -200,7 +201,7 @@ impl Crane {
         let trolley_force = if self.force_driven_trolley() {
             f.trolley_force
         } else {
-            m_t * a_c.x - cable_force.x
+            m_t * a_c.x - cable_force.x - buffers[0]
         };
         let o = &mut self.state.outputs;
         o.midspan_x = mid.displacement.x;
@@ -228,6 +229,7 @@ impl Crane {
         o.drive_trolley_force = trolley_force;
         o.drive_gantry_force = gantry_force;
         o.drive_hoist_force = hoist_force;
+        (o.trolley_buffer_force, o.gantry_buffer_force) = (buffers[0], buffers[1]);
         (o.base_rx, o.base_ry, o.base_rz) = (reactions[0], reactions[1], reactions[2]);
         o.max_midspan_z = maxima.midspan_z;
         o.max_swing = maxima.swing;

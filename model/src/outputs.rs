@@ -96,6 +96,9 @@ pub struct CraneOutputs {
     pub drive_trolley_force: f64,
     pub drive_gantry_force: f64,
     pub drive_hoist_force: f64,
+    /// Force of the end buffers on the trolley along +X and on the gantry along +Y \[N\].
+    pub trolley_buffer_force: f64,
+    pub gantry_buffer_force: f64,
     /// Sum of both base reactions \[N\] (`base.Rx`, `.Ry`, `.Rz`).
     pub base_rx: f64,
     pub base_ry: f64,

@@ -177,6 +177,21 @@ pub struct HoistParameters {
     pub drive_mass: f64,
 }
 
+/// The end buffers of the trolley (at both ends of the top beam) and of the gantry (at both
+/// rail ends): the last `stroke` of the travel before each hard end stop; a stiffness of 0
+/// means no buffers (docs/operating-events.md).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BufferParameters {
+    /// `buffer.trolleyStroke`, `buffer.gantryStroke` \[m\].
+    pub trolley_stroke: f64,
+    pub gantry_stroke: f64,
+    /// `buffer.trolleyStiffness`, `buffer.gantryStiffness` \[N/m\].
+    pub trolley_stiffness: f64,
+    pub gantry_stiffness: f64,
+    /// `buffer.dampingRatio`: c = 2 ratio sqrt(k m) \[-\].
+    pub damping_ratio: f64,
+}
+
 /// All parameters of the crane model.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CraneParameters {
@@ -197,6 +212,9 @@ pub struct CraneParameters {
     pub hoist: HoistParameters,
     pub options: ModelOptions,
     pub solver: SolverParameters,
+    pub buffers: BufferParameters,
+    /// The gantry's rail ends, its hard end stops (`gantry.yMin`, `gantry.yMax`) \[m\].
+    pub gantry_rails: [f64; 2],
 }
 
 impl Default for CraneParameters {
@@ -262,6 +280,14 @@ impl Default for CraneParameters {
                 tolerance: start::SOLVER_TOLERANCE,
                 rho_inf: start::SOLVER_RHO_INF,
             },
+            buffers: BufferParameters {
+                trolley_stroke: start::BUFFER_TROLLEY_STROKE,
+                gantry_stroke: start::BUFFER_GANTRY_STROKE,
+                trolley_stiffness: start::BUFFER_TROLLEY_STIFFNESS,
+                gantry_stiffness: start::BUFFER_GANTRY_STIFFNESS,
+                damping_ratio: start::BUFFER_DAMPING_RATIO,
+            },
+            gantry_rails: [start::GANTRY_Y_MIN, start::GANTRY_Y_MAX],
         }
     }
 }
@@ -377,6 +403,7 @@ impl CraneParameters {
                 ));
             }
         }
+        self.check_rails_and_buffers()?;
         let p = &self.payload;
         check_non_negative(names::PAYLOAD_MASS, p.mass)?;
         let names = [names::PAYLOAD_THETA0_X, names::PAYLOAD_THETA0_Y];
@@ -463,6 +490,65 @@ impl CraneParameters {
     }
 
     /// docs/specification.md §2: in planar mode gantry motion or an out-of-plane swing is an error.
+    /// The gantry's rail ends around its profile, and each buffer's stroke within its travel.
+    fn check_rails_and_buffers(&self) -> Result<(), ModelError> {
+        let [y_min, y_max] = self.gantry_rails;
+        check_finite(names::GANTRY_Y_MIN, y_min)?;
+        check_finite(names::GANTRY_Y_MAX, y_max)?;
+        if y_max <= y_min {
+            return Err(ModelError::parameter(
+                names::GANTRY_Y_MAX,
+                y_max,
+                format!("a rail end beyond gantry.yMin = {y_min} m"),
+            ));
+        }
+        for (name, y) in [
+            (names::GANTRY_Y0, self.gantry.start),
+            (names::GANTRY_Y1, self.gantry.end),
+        ] {
+            if !(y_min..=y_max).contains(&y) {
+                return Err(ModelError::parameter(
+                    name,
+                    y,
+                    format!("a position on the rails, gantry.yMin = {y_min} m to gantry.yMax = {y_max} m"),
+                ));
+            }
+        }
+        let b = &self.buffers;
+        check_non_negative(names::BUFFER_DAMPING_RATIO, b.damping_ratio)?;
+        let axes = [
+            (
+                names::BUFFER_TROLLEY_STIFFNESS,
+                b.trolley_stiffness,
+                names::BUFFER_TROLLEY_STROKE,
+                b.trolley_stroke,
+                self.portal.span,
+            ),
+            (
+                names::BUFFER_GANTRY_STIFFNESS,
+                b.gantry_stiffness,
+                names::BUFFER_GANTRY_STROKE,
+                b.gantry_stroke,
+                y_max - y_min,
+            ),
+        ];
+        for (stiffness_name, stiffness, stroke_name, stroke, travel) in axes {
+            check_non_negative(stiffness_name, stiffness)?;
+            if stiffness > 0.0 && !(stroke > 0.0 && stroke <= 0.5 * travel) {
+                return Err(ModelError::parameter(
+                    stroke_name,
+                    stroke,
+                    format!(
+                        "a stroke > 0 of at most half the travel ({} m) for a buffer of \
+                         {stiffness_name} = {stiffness} N/m",
+                        0.5 * travel
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+
     fn check_planar(&self) -> Result<(), ModelError> {
         let moving = match self.gantry.mode {
             MotionMode::None => false,

@@ -25,6 +25,9 @@ pub struct Forcing {
     /// is a jump.
     pub trolley_force: f64,
     pub gantry_force: f64,
+    /// Whether the trolley and the gantry are in their end buffers: contact begins with the
+    /// damper's force, a jump.
+    pub buffers: [bool; 2],
 }
 
 impl Forcing {
@@ -35,6 +38,7 @@ impl Forcing {
             (a.velocity - b.velocity).abs() > 1e-12 * (1.0 + a.velocity.abs())
         };
         self.element != previous.element
+            || self.buffers != previous.buffers
             || self.trolley_force != previous.trolley_force
             || self.gantry_force != previous.gantry_force
             || self.trolley.acceleration != previous.trolley.acceleration

@@ -55,6 +55,8 @@ impl CraneState {
             w.f64s(&[k.position, k.velocity, k.acceleration]);
         }
         w.f64s(&[f.trolley_force, f.gantry_force]);
+        w.u64(u64::from(f.buffers[0]));
+        w.u64(u64::from(f.buffers[1]));
         let m = &self.maxima;
         w.f64s(&[m.midspan_z, m.swing, m.tension, m.stress]);
         let a = &self.alarms;
@@ -149,6 +151,7 @@ impl CraneState {
             hoist: kin()?,
             trolley_force: r.f64()?,
             gantry_force: r.f64()?,
+            buffers: [r.u64()? != 0, r.u64()? != 0],
         };
         let m = r.f64s(4)?;
         let maxima = Maxima {

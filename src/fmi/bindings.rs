@@ -84,6 +84,8 @@ pub fn binding(v: Var) -> Binding {
         Var::GantryDecel => P(|p| R(&mut p.gantry.deceleration)),
         Var::GantryTStart => P(|p| R(&mut p.gantry.start_time)),
         Var::GantryBrakeDecel => P(|p| R(&mut p.gantry.brake_deceleration)),
+        Var::GantryYMin => P(|p| R(&mut p.gantry_rails[0])),
+        Var::GantryYMax => P(|p| R(&mut p.gantry_rails[1])),
         Var::PayloadMass => P(|p| R(&mut p.payload.mass)),
         Var::PayloadModel => P(|p| Slot::Payload(&mut p.payload.model)),
         Var::PayloadTheta0X => P(|p| R(&mut p.payload.initial_angle[0])),
@@ -96,6 +98,11 @@ pub fn binding(v: Var) -> Binding {
         Var::HoistMinLength => P(|p| R(&mut p.hoist.min_length)),
         Var::HoistMaxLength => P(|p| R(&mut p.hoist.max_length)),
         Var::HoistBrakeDecel => P(|p| R(&mut p.hoist.brake_deceleration)),
+        Var::BufferTrolleyStroke => P(|p| R(&mut p.buffers.trolley_stroke)),
+        Var::BufferTrolleyStiffness => P(|p| R(&mut p.buffers.trolley_stiffness)),
+        Var::BufferGantryStroke => P(|p| R(&mut p.buffers.gantry_stroke)),
+        Var::BufferGantryStiffness => P(|p| R(&mut p.buffers.gantry_stiffness)),
+        Var::BufferDampingRatio => P(|p| R(&mut p.buffers.damping_ratio)),
         Var::HoistDriveMass => P(|p| R(&mut p.hoist.drive_mass)),
         Var::OptionsPlanar => P(|p| B(&mut p.portal.planar)),
         Var::OptionsConvectiveTerms => P(|p| B(&mut p.options.convective_terms)),
@@ -148,6 +155,8 @@ pub fn binding(v: Var) -> Binding {
         Var::DriveTrolleyForce => O(|o| OR(o.drive_trolley_force)),
         Var::DriveGantryForce => O(|o| OR(o.drive_gantry_force)),
         Var::DriveHoistForce => O(|o| OR(o.drive_hoist_force)),
+        Var::TrolleyBufferForce => O(|o| OR(o.trolley_buffer_force)),
+        Var::GantryBufferForce => O(|o| OR(o.gantry_buffer_force)),
         Var::BaseRx => O(|o| OR(o.base_rx)),
         Var::BaseRy => O(|o| OR(o.base_ry)),
         Var::BaseRz => O(|o| OR(o.base_rz)),
@@ -308,7 +317,7 @@ mod tests {
             }
             checked += 1;
         }
-        assert_eq!(checked, 74, "every parameter and input");
+        assert_eq!(checked, 81, "every parameter and input");
     }
 
     #[test]

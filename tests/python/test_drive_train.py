@@ -29,7 +29,7 @@ def test_the_drive_train_fmu_passes_fmpys_validation_and_has_its_binary(drive_tr
     assert "binaries/linux64/CraneDriveTrain.so" in names
     assert "documentation/index.html" in names
     variables = {v.name: v for v in md.modelVariables}
-    assert len(variables) == 87
+    assert len(variables) == 88
     for axis in ("trolley", "gantry", "hoist"):
         assert variables[f"{axis}.reflectedMass"].causality == "calculatedParameter"
         for name in ("torqueDemand", "speed", "brake"):
