@@ -72,12 +72,14 @@ def run(master="libcosim", step=0.01, fmu_dir=None):
 
 
 def drive_train_start(fmu_dir=None):
-    """{variable: start value} of CraneDriveTrain.fmu's parameters (the structure keeps them)."""
+    """{variable: start value} of CraneDriveTrain.fmu's Real variables (the structure keeps
+    them)."""
     from fmpy import read_model_description
 
     source = pathlib.Path(fmu_dir) if fmu_dir else (system.HERE / "../../../../target/fmu").resolve()
     md = read_model_description(str(source / "CraneDriveTrain.fmu"))
-    return {v.name: float(v.start) for v in md.modelVariables if v.start is not None}
+    return {v.name: float(v.start) for v in md.modelVariables
+            if v.start is not None and v.type == "Real"}
 
 
 def ratings(fmu_dir=None):
