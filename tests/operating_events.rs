@@ -881,3 +881,194 @@ fn en_13001_2s_buffer_case_stops_the_trolley_and_leaves_the_payload_swinging() {
         assert!(r.account < 1e-3, "{r:?}");
     }
 }
+
+/// The crane at rest (trolley at mid-span, gantry still, 400 kg on 5 m) with a load of
+/// `area` m^2 (C_d 1.2), the wind at `wind(t)` (speed, direction), an initial swing `theta0`:
+/// the outputs after each 10 ms step.
+fn in_the_wind(
+    area: f64,
+    theta0: f64,
+    duration: f64,
+    wind: impl Fn(f64) -> (f64, f64),
+) -> (CraneParameters, Vec<CraneOutputs>) {
+    let mut p = CraneParameters::default();
+    p.trolley.mode = MotionMode::None;
+    p.trolley.start = 6.0;
+    p.gantry.mode = MotionMode::None;
+    p.hoist.rate0 = 0.0;
+    p.wind.payload_area = area;
+    p.payload.initial_angle = [theta0, 0.0];
+    let mut crane = Crane::new(&p).unwrap();
+    let mut out = vec![*crane.outputs()];
+    for k in 0..(duration / 0.01).round() as usize {
+        let t = k as f64 * 0.01;
+        let (speed, direction) = wind(t);
+        crane
+            .set_inputs(CraneInputs {
+                wind_speed: speed,
+                wind_direction: direction,
+                ..crane.inputs()
+            })
+            .unwrap();
+        crane.do_step_from(t, 0.01).unwrap();
+        out.push(*crane.outputs());
+    }
+    (p, out)
+}
+
+/// The worst W_drives + W_wind - (dE + D) over a run, as a share of the work moved by the
+/// drives and the wind (trapezoids of their |power|, here from the work's increments).
+fn wind_account(run: &[CraneOutputs]) -> f64 {
+    let energy = |o: &CraneOutputs| o.energy_kinetic + o.energy_strain + o.energy_potential;
+    let work = |o: &CraneOutputs| o.trolley_work + o.gantry_work + o.hoist_work + o.wind_work;
+    let e0 = energy(&run[0]);
+    let moved: f64 = run
+        .windows(2)
+        .map(|w| {
+            (w[1].wind_work - w[0].wind_work).abs()
+                + (work(&w[1]) - w[1].wind_work - work(&w[0]) + w[0].wind_work).abs()
+        })
+        .sum();
+    let worst = run
+        .iter()
+        .map(|o| (work(o) - (energy(o) - e0 + o.energy_dissipated)).abs())
+        .fold(0.0, f64::max);
+    worst / moved
+}
+
+#[test]
+fn a_steady_wind_holds_the_load_at_atan_of_drag_over_weight() {
+    // 10 m/s on 4 m^2 at C_d 1.2: F = 0.5 1.225 1.2 4 10^2 = 294 N on 3924 N, the load at
+    // rest at atan(F / m g) = 0.0748 rad downwind. The wind rises over 60 s (slow against
+    // the 4.5 s swing) and holds 30 s; the mean over the last 30 s, in three directions.
+    let force: f64 = 0.5 * 1.225 * 1.2 * 4.0 * 100.0;
+    let expected = (force / (400.0 * 9.81)).atan();
+    for direction in [0.0, std::f64::consts::FRAC_PI_2, 2.5] {
+        let ramp = move |t: f64| (10.0 * (t / 60.0).min(1.0), direction);
+        let (_, run) = in_the_wind(4.0, 0.0, 90.0, ramp);
+        let tail = &run[6000..];
+        let mean =
+            |f: &dyn Fn(&CraneOutputs) -> f64| tail.iter().map(f).sum::<f64>() / tail.len() as f64;
+        let (x, y) = (mean(&|o| o.payload_theta_x), mean(&|o| o.payload_theta_y));
+        let angle = x.hypot(y);
+        let towards = y.atan2(x);
+        println!(
+            "direction {direction}: {angle:.5} rad towards {towards:.4} (expected {expected:.5})"
+        );
+        assert!(
+            (angle - expected).abs() < 3e-3 * expected,
+            "{angle} vs {expected}"
+        );
+        let off = (towards - direction + std::f64::consts::PI)
+            .rem_euclid(2.0 * std::f64::consts::PI)
+            - std::f64::consts::PI;
+        assert!(off.abs() < 1e-3, "{towards} vs {direction}");
+        // The crane carries the drag to the ground: the base reactions' horizontal sum.
+        let rx = mean(&|o| o.base_rx);
+        let ry = mean(&|o| o.base_ry);
+        assert!((rx.hypot(ry) - force).abs() < 5e-3 * force, "{rx} {ry}");
+        assert!(wind_account(&run) < 1e-4, "{}", wind_account(&run));
+    }
+}
+
+#[test]
+fn in_still_air_the_drag_damps_the_swing_as_quadratic_damping_does() {
+    // theta'' + omega^2 theta + c |theta'| theta' = 0 with c = rho C_d A r / (2 m): the
+    // amplitude falls as A0 / (1 + 4 c omega A0 t / (3 pi)) (first harmonic balance).
+    let (r, m, area) = (5.0, 400.0, 4.0);
+    let c = 1.225 * 1.2 * area * r / (2.0 * m);
+    let omega = (9.81f64 / r).sqrt();
+    let a0 = 0.1;
+    let (_, run) = in_the_wind(area, a0, 80.0, |_| (0.0, 0.0));
+    let (_, free) = in_the_wind(0.0, a0, 80.0, |_| (0.0, 0.0));
+    let amplitude = |run: &[CraneOutputs], t: f64| {
+        let k = (t / 0.01) as usize;
+        run[k - 250..k + 250]
+            .iter()
+            .map(|o| o.payload_theta_x.abs())
+            .fold(0.0, f64::max)
+    };
+    for t in [20.0, 40.0, 75.0] {
+        let expected = a0 / (1.0 + 4.0 * c * omega * a0 * t / (3.0 * std::f64::consts::PI));
+        let got = amplitude(&run, t);
+        println!(
+            "t = {t}: {got:.5} rad, quadratic damping {expected:.5}, without drag {:.5}",
+            amplitude(&free, t)
+        );
+        assert!(
+            (got - expected).abs() < 0.02 * expected,
+            "{got} vs {expected}"
+        );
+        assert!(amplitude(&free, t) > 0.99 * a0);
+    }
+    assert!(wind_account(&run) < 1e-4, "{}", wind_account(&run));
+}
+
+#[test]
+fn a_gusty_wind_on_a_moving_crane_keeps_the_energy_account() {
+    // The default move with 10 +- 4 m/s of wind turning slowly: drive and wind work against
+    // the energy change and the dissipation at every communication point.
+    let mut p = CraneParameters::default();
+    p.wind.payload_area = 4.0;
+    let mut crane = Crane::new(&p).unwrap();
+    let mut run = vec![*crane.outputs()];
+    for k in 0..3000 {
+        let t = k as f64 * 0.01;
+        crane
+            .set_inputs(CraneInputs {
+                wind_speed: 10.0 + 4.0 * (1.3 * t).sin(),
+                wind_direction: 0.02 * t,
+                ..crane.inputs()
+            })
+            .unwrap();
+        crane.do_step_from(t, 0.01).unwrap();
+        run.push(*crane.outputs());
+    }
+    let account = wind_account(&run);
+    println!(
+        "gusty wind: account {account:.2e}, wind work {:.1} J",
+        run.last().unwrap().wind_work
+    );
+    assert!(account < 1e-4, "{account}");
+    // A state saved in the wind replays bit for bit.
+    let bytes = crane.save_state().to_bytes();
+    let go_on = |crane: &mut Crane| {
+        (0..50)
+            .map(|_| {
+                crane.do_step_from(crane.time(), 0.01).unwrap();
+                crane.outputs().payload_theta_x.to_bits()
+            })
+            .collect::<Vec<_>>()
+    };
+    let first = go_on(&mut crane);
+    let state = gantry_crane::model::CraneState::from_bytes(&bytes).unwrap();
+    crane.restore_state(&state).unwrap();
+    assert_eq!(go_on(&mut crane), first);
+}
+
+#[test]
+fn bad_wind_values_are_errors_naming_the_variable() {
+    let mut p = CraneParameters::default();
+    p.wind.payload_area = -1.0;
+    let e = Crane::new(&p)
+        .err()
+        .map(|e| e.to_string())
+        .unwrap_or_default();
+    assert!(e.contains("wind.payloadArea"), "{e}");
+    let mut crane = Crane::new(&CraneParameters::default()).unwrap();
+    for (speed, direction, name) in [
+        (f64::NAN, 0.0, "wind.speed"),
+        (1.0, f64::INFINITY, "wind.direction"),
+    ] {
+        let e = crane
+            .set_inputs(CraneInputs {
+                wind_speed: speed,
+                wind_direction: direction,
+                ..crane.inputs()
+            })
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains(name), "{e}");
+    }
+    crane.do_step(0.01).unwrap();
+}

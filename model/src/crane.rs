@@ -235,6 +235,7 @@ impl Crane {
                 mass: params.payload.mass,
                 model: params.payload.model,
                 gravity,
+                external: Vector3::zeros(),
             },
             convective: params.options.convective_terms,
         };
@@ -269,6 +270,7 @@ impl Crane {
             explicit_payload_inertia: false,
         };
         let inside = 0.5 * params.solver.dt;
+        crane.hold_wind();
         let start = crane.forcing(0.0, inside);
         crane.equilibrate(&start);
         crane.open_energy_account();
@@ -326,6 +328,8 @@ impl Crane {
             (names::HOIST_FORCE_IN, inputs.hoist_force),
             (names::TROLLEY_FORCE_IN, inputs.trolley_force),
             (names::GANTRY_FORCE_IN, inputs.gantry_force),
+            (names::WIND_SPEED, inputs.wind_speed),
+            (names::WIND_DIRECTION, inputs.wind_direction),
         ];
         for (name, value) in named {
             if !value.is_finite() {
@@ -563,6 +567,11 @@ impl Crane {
             } else {
                 0.0
             },
+            wind: if self.params.wind.payload_area > 0.0 && self.load.payload.is_present() {
+                [s.inputs.wind_speed, s.inputs.wind_direction]
+            } else {
+                [0.0; 2]
+            },
             // In contact over the step (at its middle), for the axes whose motion the buffers
             // change: a prescribed axis's buffer changes only what its drive must deliver.
             buffers: [
@@ -726,6 +735,7 @@ impl Crane {
     /// steps of length `regular` (and cut where the forcing jumps).
     fn internal_step(&mut self, ta: f64, tb: f64, regular: f64) -> Result<(), ModelError> {
         let (dt, mid) = (tb - ta, 0.5 * (ta + tb));
+        self.hold_wind();
         let mut start = self.forcing(ta, mid);
         if self.state.restart_pending {
             // The drives' start from rest at t = 0, or the step after a jump's short sub-step:

@@ -28,6 +28,8 @@ pub struct EnergyRates {
     pub hoist: f64,
     /// The Rayleigh damping, q_d^T C q_d.
     pub dissipation: f64,
+    /// The wind's drag on the load times the load's velocity.
+    pub wind: f64,
 }
 
 /// The frame's quadratic forms at the state's time: q_d^T M q_d, q_d^T K q_d and q^T K q
@@ -49,6 +51,8 @@ pub struct EnergyAccount {
     pub gantry_work: f64,
     pub hoist_work: f64,
     pub dissipated: f64,
+    /// The wind's work on the load \[J\].
+    pub wind_work: f64,
     pub rates: EnergyRates,
     pub forms: FrameForms,
     pub potential_origin: f64,
@@ -63,6 +67,7 @@ impl EnergyAccount {
         self.gantry_work += trapezoid(start.gantry, end.gantry);
         self.hoist_work += trapezoid(start.hoist, end.hoist);
         self.dissipated += trapezoid(start.dissipation, end.dissipation);
+        self.wind_work += trapezoid(start.wind, end.wind);
         self.rates = end;
     }
 
@@ -223,7 +228,51 @@ impl Crane {
             hoist: -drive_force * cable.rate,
             dissipation: damping.alpha_m * forms.velocity_mass
                 + damping.beta_k * forms.velocity_stiffness,
+            wind: self.held_wind_power(),
         }
+    }
+
+    /// The load's velocity in the ground frame now.
+    pub(super) fn payload_velocity(&self) -> Vector3<f64> {
+        let s = &self.state;
+        let cable = cable_of(&s.forcing.hoist);
+        let carried = Vector3::new(0.0, s.forcing.gantry.velocity, 0.0);
+        self.contact_motion().velocity + carried + s.swing.relative_velocity(&cable)
+    }
+
+    /// The wind's drag on the load now, 0.5 rho C_d A |u| u with u the wind relative to the
+    /// load (zero without a load or an area).
+    pub(super) fn wind_drag(&self) -> Vector3<f64> {
+        let w = &self.parameters().wind;
+        if !self.load.payload.is_present() || w.payload_area == 0.0 {
+            return Vector3::zeros();
+        }
+        let i = &self.state.inputs;
+        let (sin, cos) = i.wind_direction.sin_cos();
+        let u = i.wind_speed * Vector3::new(cos, sin, 0.0) - self.payload_velocity();
+        0.5 * w.air_density * w.payload_cd * w.payload_area * u.norm() * u
+    }
+
+    /// Holds the wind's drag on the load now over the next internal step (explicitly: its
+    /// change within a step is a small fraction of it, the drag's time constant
+    /// m_P / (rho C_d A |u|) being seconds), and starts the step's trapezoid of its power
+    /// with it: the work booked is then the held force times the load's mean velocity, the
+    /// work the step does (the trapezoid of the drag recomputed at each end missed it by 1e-4
+    /// of the wind's work in a swing damped by still air).
+    pub(super) fn hold_wind(&mut self) {
+        let m = self.load.payload.mass;
+        self.load.payload.external = if m > 0.0 {
+            self.wind_drag() / m
+        } else {
+            Vector3::zeros()
+        };
+        self.state.energy.rates.wind = self.held_wind_power();
+    }
+
+    /// The held drag times the load's velocity now.
+    fn held_wind_power(&self) -> f64 {
+        let p = &self.load.payload;
+        (p.mass * p.external).dot(&self.payload_velocity())
     }
 
     /// Kinetic, strain and potential energy now, in the ground frame.

@@ -28,6 +28,7 @@ fn initial_contact_force(params: &CraneParameters, swing: &Swing) -> Vector3<f64
         mass: p.mass,
         model: p.model,
         gravity: Vector3::new(0.0, 0.0, -g),
+        external: Vector3::zeros(),
     };
     let cable = Cable {
         length: params.hoist.length0,
@@ -77,6 +78,7 @@ impl CraneState {
                 trolley_force: 0.0,
                 gantry_force: 0.0,
                 buffers: [false; 2],
+                wind: [0.0; 2],
             },
             maxima: Maxima::default(),
             alarms: Alarms::default(),

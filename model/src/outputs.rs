@@ -34,6 +34,10 @@ pub struct CraneInputs {
     pub gantry_force: f64,
     /// Emergency stop (`emergencyStop`): the profile- and acceleration-driven axes brake to rest.
     pub emergency_stop: bool,
+    /// The wind's speed \[m/s\] and the direction it blows towards, from +X towards +Y \[rad\]
+    /// (`wind.speed`, `wind.direction`).
+    pub wind_speed: f64,
+    pub wind_direction: f64,
 }
 
 impl Default for CraneInputs {
@@ -48,6 +52,8 @@ impl Default for CraneInputs {
             trolley_force: start::TROLLEY_FORCE_IN,
             gantry_force: start::GANTRY_FORCE_IN,
             emergency_stop: start::EMERGENCY_STOP,
+            wind_speed: start::WIND_SPEED,
+            wind_direction: start::WIND_DIRECTION,
         }
     }
 }
@@ -99,6 +105,8 @@ pub struct CraneOutputs {
     /// Force of the end buffers on the trolley along +X and on the gantry along +Y \[N\].
     pub trolley_buffer_force: f64,
     pub gantry_buffer_force: f64,
+    /// Work of the wind on the load since t = 0 \[J\] (`wind.work`).
+    pub wind_work: f64,
     /// Sum of both base reactions \[N\] (`base.Rx`, `.Ry`, `.Rz`).
     pub base_rx: f64,
     pub base_ry: f64,

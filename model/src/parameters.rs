@@ -192,6 +192,17 @@ pub struct BufferParameters {
     pub damping_ratio: f64,
 }
 
+/// The drag of the in-service wind on the load (docs/operating-events.md).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WindParameters {
+    /// `wind.payloadArea` \[m2\] (0: no drag).
+    pub payload_area: f64,
+    /// `wind.payloadCd` \[-\].
+    pub payload_cd: f64,
+    /// `wind.airDensity` [kg/m3].
+    pub air_density: f64,
+}
+
 /// All parameters of the crane model.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CraneParameters {
@@ -213,6 +224,7 @@ pub struct CraneParameters {
     pub options: ModelOptions,
     pub solver: SolverParameters,
     pub buffers: BufferParameters,
+    pub wind: WindParameters,
     /// The gantry's rail ends, its hard end stops (`gantry.yMin`, `gantry.yMax`) \[m\].
     pub gantry_rails: [f64; 2],
 }
@@ -286,6 +298,11 @@ impl Default for CraneParameters {
                 trolley_stiffness: start::BUFFER_TROLLEY_STIFFNESS,
                 gantry_stiffness: start::BUFFER_GANTRY_STIFFNESS,
                 damping_ratio: start::BUFFER_DAMPING_RATIO,
+            },
+            wind: WindParameters {
+                payload_area: start::WIND_PAYLOAD_AREA,
+                payload_cd: start::WIND_PAYLOAD_CD,
+                air_density: start::WIND_AIR_DENSITY,
             },
             gantry_rails: [start::GANTRY_Y_MIN, start::GANTRY_Y_MAX],
         }
@@ -404,6 +421,9 @@ impl CraneParameters {
             }
         }
         self.check_rails_and_buffers()?;
+        check_non_negative(names::WIND_PAYLOAD_AREA, self.wind.payload_area)?;
+        check_non_negative(names::WIND_PAYLOAD_CD, self.wind.payload_cd)?;
+        check_non_negative(names::WIND_AIR_DENSITY, self.wind.air_density)?;
         let p = &self.payload;
         check_non_negative(names::PAYLOAD_MASS, p.mass)?;
         let names = [names::PAYLOAD_THETA0_X, names::PAYLOAD_THETA0_Y];

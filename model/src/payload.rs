@@ -53,6 +53,9 @@ pub struct Payload {
     pub mass: f64,
     pub model: PayloadModel,
     pub gravity: Vector3<f64>,
+    /// The acceleration the load's other external forces give it (the wind's drag / m_P),
+    /// held over an internal step \[m/s^2\].
+    pub external: Vector3<f64>,
 }
 
 impl Swing {
@@ -176,15 +179,20 @@ impl Payload {
         self.mass > 0.0
     }
 
+    /// What pulls the load besides the cable, per unit mass: gravity and the external forces.
+    fn pull(&self) -> Vector3<f64> {
+        self.gravity + self.external
+    }
+
     /// Cable tension F for contact-point acceleration `a_c`.
     pub fn tension(&self, swing: &Swing, cable: &Cable, a_c: &Vector3<f64>) -> f64 {
         let m = self.mass;
         match *swing {
             Swing::Nonlinear { e, e_d } => {
-                m * (e.dot(&(self.gravity - a_c)) - cable.acceleration
+                m * (e.dot(&(self.pull() - a_c)) - cable.acceleration
                     + cable.length * e_d.norm_squared())
             }
-            Swing::Linear { .. } => m * (-self.gravity.z + a_c.z - cable.acceleration),
+            Swing::Linear { .. } => m * (-self.pull().z + a_c.z - cable.acceleration),
         }
     }
 
@@ -204,9 +212,9 @@ impl Payload {
         let m = self.mass;
         let radial = match *swing {
             Swing::Nonlinear { e, e_d } => {
-                e.dot(&(self.gravity - a_c)) + length * e_d.norm_squared()
+                e.dot(&(self.pull() - a_c)) + length * e_d.norm_squared()
             }
-            Swing::Linear { .. } => -self.gravity.z + a_c.z,
+            Swing::Linear { .. } => -self.pull().z + a_c.z,
         };
         (m * radial - pull) / (m + drive_mass)
     }
@@ -249,7 +257,7 @@ impl Payload {
         match *swing {
             Swing::Nonlinear { e, .. } => f * e,
             Swing::Linear { theta, .. } => {
-                let mg = -self.mass * self.gravity.z;
+                let mg = -self.mass * self.pull().z;
                 Vector3::new(mg * theta.x, mg * theta.y, -f)
             }
         }
@@ -266,7 +274,7 @@ impl Payload {
 
     /// Time derivative of the swing state.
     fn rate(&self, swing: &Swing, cable: &Cable, a_c: &Vector3<f64>) -> Swing {
-        let rel = self.gravity - a_c;
+        let rel = self.pull() - a_c;
         match *swing {
             Swing::Nonlinear { e, e_d } => {
                 let tangential = rel - e * e.dot(&rel);
@@ -275,8 +283,8 @@ impl Payload {
                 Swing::Nonlinear { e: e_d, e_d: e_dd }
             }
             Swing::Linear { theta, theta_d } => {
-                let g = -self.gravity.z;
-                let forcing = Vector2::new(-a_c.x, -a_c.y);
+                let g = -self.pull().z;
+                let forcing = Vector2::new(rel.x, rel.y);
                 let theta_dd = (forcing - 2.0 * cable.rate * theta_d - g * theta) / cable.length;
                 Swing::Linear {
                     theta: theta_d,
@@ -368,6 +376,7 @@ mod tests {
             mass: 400.0,
             model: PayloadModel::Nonlinear,
             gravity: Vector3::new(0.0, 0.0, -9.81),
+            external: Vector3::zeros(),
         };
         let s = Swing::initial(PayloadModel::Nonlinear, [0.0, 0.0], [0.0, 0.0]);
         let cable = Cable {

@@ -28,6 +28,9 @@ pub struct Forcing {
     /// Whether the trolley and the gantry are in their end buffers: contact begins with the
     /// damper's force, a jump.
     pub buffers: [bool; 2],
+    /// The wind's speed and direction where the load feels it (0 without drag): a change is
+    /// a jump of the load's force.
+    pub wind: [f64; 2],
 }
 
 impl Forcing {
@@ -39,6 +42,7 @@ impl Forcing {
         };
         self.element != previous.element
             || self.buffers != previous.buffers
+            || self.wind != previous.wind
             || self.trolley_force != previous.trolley_force
             || self.gantry_force != previous.gantry_force
             || self.trolley.acceleration != previous.trolley.acceleration

@@ -27,6 +27,7 @@ impl CraneState {
             i.gantry_force,
         ]);
         w.u64(u64::from(i.emergency_stop));
+        w.f64s(&[i.wind_speed, i.wind_direction]);
         w.u64(self.structure.q.len() as u64);
         let q = &self.structure;
         for v in [&q.q, &q.q_d, &q.q_dd, &q.pseudo_acceleration] {
@@ -57,6 +58,7 @@ impl CraneState {
         w.f64s(&[f.trolley_force, f.gantry_force]);
         w.u64(u64::from(f.buffers[0]));
         w.u64(u64::from(f.buffers[1]));
+        w.f64s(&f.wind);
         let m = &self.maxima;
         w.f64s(&[m.midspan_z, m.swing, m.tension, m.stress]);
         let a = &self.alarms;
@@ -87,6 +89,8 @@ impl CraneState {
             r.gantry,
             r.hoist,
             r.dissipation,
+            e.wind_work,
+            r.wind,
             e.forms.velocity_mass,
             e.forms.velocity_stiffness,
             e.forms.displacement_stiffness,
@@ -113,6 +117,8 @@ impl CraneState {
                 1 => true,
                 _ => return Err(r.malformed()),
             },
+            wind_speed: r.f64()?,
+            wind_direction: r.f64()?,
         };
         let n = r.length(4 * 8)?;
         let structure = StructuralState {
@@ -152,6 +158,7 @@ impl CraneState {
             trolley_force: r.f64()?,
             gantry_force: r.f64()?,
             buffers: [r.u64()? != 0, r.u64()? != 0],
+            wind: [r.f64()?, r.f64()?],
         };
         let m = r.f64s(4)?;
         let maxima = Maxima {
@@ -182,24 +189,26 @@ impl CraneState {
         let restart_pending = flag()?;
         alarms.max_length = flag()?;
         alarms.max_length_reported = flag()?;
-        let e = r.f64s(12)?;
+        let e = r.f64s(14)?;
         let energy = EnergyAccount {
             trolley_work: e[0],
             gantry_work: e[1],
             hoist_work: e[2],
             dissipated: e[3],
+            wind_work: e[8],
             rates: EnergyRates {
                 trolley: e[4],
                 gantry: e[5],
                 hoist: e[6],
                 dissipation: e[7],
+                wind: e[9],
             },
             forms: FrameForms {
-                velocity_mass: e[8],
-                velocity_stiffness: e[9],
-                displacement_stiffness: e[10],
+                velocity_mass: e[10],
+                velocity_stiffness: e[11],
+                displacement_stiffness: e[12],
             },
-            potential_origin: e[11],
+            potential_origin: e[13],
         };
         if r.at != bytes.len() {
             return Err(r.malformed());

@@ -103,6 +103,9 @@ pub fn binding(v: Var) -> Binding {
         Var::BufferGantryStroke => P(|p| R(&mut p.buffers.gantry_stroke)),
         Var::BufferGantryStiffness => P(|p| R(&mut p.buffers.gantry_stiffness)),
         Var::BufferDampingRatio => P(|p| R(&mut p.buffers.damping_ratio)),
+        Var::WindPayloadArea => P(|p| R(&mut p.wind.payload_area)),
+        Var::WindPayloadCd => P(|p| R(&mut p.wind.payload_cd)),
+        Var::WindAirDensity => P(|p| R(&mut p.wind.air_density)),
         Var::HoistDriveMass => P(|p| R(&mut p.hoist.drive_mass)),
         Var::OptionsPlanar => P(|p| B(&mut p.portal.planar)),
         Var::OptionsConvectiveTerms => P(|p| B(&mut p.options.convective_terms)),
@@ -126,6 +129,8 @@ pub fn binding(v: Var) -> Binding {
         Var::TrolleyForceIn => I(|i| R(&mut i.trolley_force)),
         Var::GantryForceIn => I(|i| R(&mut i.gantry_force)),
         Var::EmergencyStop => I(|i| B(&mut i.emergency_stop)),
+        Var::WindSpeed => I(|i| R(&mut i.wind_speed)),
+        Var::WindDirection => I(|i| R(&mut i.wind_direction)),
         Var::MidspanX => O(|o| OR(o.midspan_x)),
         Var::MidspanY => O(|o| OR(o.midspan_y)),
         Var::MidspanZ => O(|o| OR(o.midspan_z)),
@@ -157,6 +162,7 @@ pub fn binding(v: Var) -> Binding {
         Var::DriveHoistForce => O(|o| OR(o.drive_hoist_force)),
         Var::TrolleyBufferForce => O(|o| OR(o.trolley_buffer_force)),
         Var::GantryBufferForce => O(|o| OR(o.gantry_buffer_force)),
+        Var::WindWork => O(|o| OR(o.wind_work)),
         Var::BaseRx => O(|o| OR(o.base_rx)),
         Var::BaseRy => O(|o| OR(o.base_ry)),
         Var::BaseRz => O(|o| OR(o.base_rz)),
@@ -317,7 +323,7 @@ mod tests {
             }
             checked += 1;
         }
-        assert_eq!(checked, 81, "every parameter and input");
+        assert_eq!(checked, 86, "every parameter and input");
     }
 
     #[test]
