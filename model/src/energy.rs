@@ -272,6 +272,9 @@ impl Crane {
     /// The held drag times the load's velocity now.
     fn held_wind_power(&self) -> f64 {
         let p = &self.load.payload;
+        if p.external == Vector3::zeros() {
+            return 0.0;
+        }
         (p.mass * p.external).dot(&self.payload_velocity())
     }
 
