@@ -249,6 +249,24 @@ fn force_driven_axes_are_left_to_their_drive_train() {
     assert!(last.trolley_v > 0.1, "{}", last.trolley_v);
 }
 
+/// Saves `crane`'s state as bytes, steps on `n` times by 10 ms, restores the state from the
+/// bytes and steps again: the same outputs, bit for bit.
+fn replays_from_its_bytes(crane: &mut Crane, n: usize) {
+    let bytes = crane.save_state().to_bytes();
+    let go_on = |crane: &mut Crane| {
+        (0..n)
+            .map(|_| {
+                crane.do_step_from(crane.time(), 0.01).unwrap();
+                common::model_output_bits(crane)
+            })
+            .collect::<Vec<_>>()
+    };
+    let first = go_on(crane);
+    let state = gantry_crane::model::CraneState::from_bytes(&bytes).unwrap();
+    crane.restore_state(&state).unwrap();
+    assert_eq!(go_on(crane), first);
+}
+
 fn model_output_bits_of(o: &CraneOutputs) -> Vec<u64> {
     [
         o.trolley_s,
@@ -361,17 +379,19 @@ fn the_hoist_stops_paying_out_at_its_maximum_length_in_every_mode() {
     assert!(outputs[198].hoist_length < 6.0 && (outputs[199].hoist_length - 6.0).abs() < 1e-12);
 }
 
+/// Building a crane from the defaults changed by `edit` is an error naming `name`.
+fn refused(edit: &dyn Fn(&mut CraneParameters), name: &str) {
+    let mut p = CraneParameters::default();
+    edit(&mut p);
+    let e = Crane::new(&p)
+        .err()
+        .map(|e| e.to_string())
+        .unwrap_or_default();
+    assert!(e.contains(name), "{name}: {e:?}");
+}
+
 #[test]
 fn bad_limits_and_brake_decelerations_are_errors_naming_the_variable() {
-    let refused = |edit: &dyn Fn(&mut CraneParameters), name: &str| {
-        let mut p = CraneParameters::default();
-        edit(&mut p);
-        let e = Crane::new(&p)
-            .err()
-            .map(|e| e.to_string())
-            .unwrap_or_default();
-        assert!(e.contains(name), "{name}: {e:?}");
-    };
     refused(&|p| p.hoist.max_length = 4.0, "hoist.maxLength");
     refused(&|p| p.hoist.max_length = f64::NAN, "hoist.maxLength");
     refused(&|p| p.hoist.max_length = f64::INFINITY, "hoist.maxLength");
@@ -778,15 +798,6 @@ fn a_force_driven_gantry_runs_into_its_rail_end_buffer_and_back() {
 
 #[test]
 fn bad_buffers_and_rail_ends_are_errors_naming_the_variable() {
-    let refused = |edit: &dyn Fn(&mut CraneParameters), name: &str| {
-        let mut p = CraneParameters::default();
-        edit(&mut p);
-        let e = Crane::new(&p)
-            .err()
-            .map(|e| e.to_string())
-            .unwrap_or_default();
-        assert!(e.contains(name), "{name}: {e:?}");
-    };
     refused(
         &|p| {
             p.buffers.trolley_stiffness = 1e5;
@@ -835,20 +846,7 @@ fn a_state_saved_mid_impact_replays_bit_for_bit() {
             .unwrap();
         crane.do_step_from(k as f64 * 0.01, 0.01).unwrap();
     }
-    let bytes = crane.save_state().to_bytes();
-    let go_on = |crane: &mut Crane| {
-        (0..100)
-            .map(|k| {
-                crane.do_step_from(crane.time(), 0.01).unwrap();
-                let _ = k;
-                crane.outputs().trolley_s.to_bits()
-            })
-            .collect::<Vec<_>>()
-    };
-    let first = go_on(&mut crane);
-    let restored = gantry_crane::model::CraneState::from_bytes(&bytes).unwrap();
-    crane.restore_state(&restored).unwrap();
-    assert_eq!(go_on(&mut crane), first);
+    replays_from_its_bytes(&mut crane, 100);
 }
 
 #[test]
@@ -1031,30 +1029,13 @@ fn a_gusty_wind_on_a_moving_crane_keeps_the_energy_account() {
     );
     assert!(account < 1e-4, "{account}");
     // A state saved in the wind replays bit for bit.
-    let bytes = crane.save_state().to_bytes();
-    let go_on = |crane: &mut Crane| {
-        (0..50)
-            .map(|_| {
-                crane.do_step_from(crane.time(), 0.01).unwrap();
-                crane.outputs().payload_theta_x.to_bits()
-            })
-            .collect::<Vec<_>>()
-    };
-    let first = go_on(&mut crane);
-    let state = gantry_crane::model::CraneState::from_bytes(&bytes).unwrap();
-    crane.restore_state(&state).unwrap();
-    assert_eq!(go_on(&mut crane), first);
+    replays_from_its_bytes(&mut crane, 50);
 }
 
 #[test]
 fn bad_wind_values_are_errors_naming_the_variable() {
-    let mut p = CraneParameters::default();
-    p.wind.payload_area = -1.0;
-    let e = Crane::new(&p)
-        .err()
-        .map(|e| e.to_string())
-        .unwrap_or_default();
-    assert!(e.contains("wind.payloadArea"), "{e}");
+    refused(&|p| p.wind.payload_area = -1.0, "wind.payloadArea");
+    refused(&|p| p.wind.air_density = f64::NAN, "wind.airDensity");
     let mut crane = Crane::new(&CraneParameters::default()).unwrap();
     for (speed, direction, name) in [
         (f64::NAN, 0.0, "wind.speed"),

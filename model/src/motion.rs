@@ -273,6 +273,20 @@ impl Drive {
         self.law == Law::Input
     }
 
+    /// The first time in (t0, until) at which `segment` reaches a (finite) limit.
+    fn first_limit_hit(&self, segment: &Segment, t0: f64, until: f64) -> Option<LimitHit> {
+        [self.lower, self.upper]
+            .into_iter()
+            .filter(|x| x.is_finite())
+            .filter_map(|x| {
+                segment.reaches(x, t0, until).map(|t| LimitHit {
+                    time: t,
+                    position: x,
+                })
+            })
+            .min_by(|a, b| a.time.total_cmp(&b.time))
+    }
+
     /// True when an emergency stop took the drive off its profile: it holds at rest for good.
     pub fn is_braked(&self) -> bool {
         self.law == Law::Braked
@@ -304,16 +318,7 @@ impl Drive {
         let t_rest = t0 + if moving { braking_time } else { 0.0 };
         self.segments.clear();
         self.segments.push(braking);
-        let hit = [self.lower, self.upper]
-            .into_iter()
-            .filter(|x| x.is_finite())
-            .filter_map(|x| {
-                braking.reaches(x, t0, t_rest.min(t1)).map(|t| LimitHit {
-                    time: t,
-                    position: x,
-                })
-            })
-            .min_by(|a, b| a.time.total_cmp(&b.time));
+        let hit = self.first_limit_hit(&braking, t0, t_rest.min(t1));
         let rest = match hit {
             Some(h) => Some((h.time, h.position)),
             None => (t_rest > t0 && t_rest < t1).then(|| (t_rest, braking.at(t_rest).position)),
@@ -353,17 +358,7 @@ impl Drive {
         }
         self.segments.clear();
         self.segments.push(segment);
-        let hit = [self.lower, self.upper]
-            .into_iter()
-            .filter(|x| x.is_finite())
-            .filter_map(|x| {
-                segment.reaches(x, t0, t1).map(|t| LimitHit {
-                    time: t,
-                    position: x,
-                })
-            })
-            .filter(|h| !(at_lower || at_upper) || h.time > t0)
-            .min_by(|a, b| a.time.total_cmp(&b.time));
+        let hit = self.first_limit_hit(&segment, t0, t1);
         if let Some(h) = hit {
             self.segments.push(Segment {
                 start: h.time,
