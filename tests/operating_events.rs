@@ -1053,3 +1053,134 @@ fn bad_wind_values_are_errors_naming_the_variable() {
     }
     crane.do_step(0.01).unwrap();
 }
+
+/// The trolley at rest at mid-span with `load` kg on a 50 kg hook on 5 m of cable, the load
+/// attached while `attached(t)`: the outputs after each 1 ms step over `duration` (the
+/// girder's vertical modes resolved) and the crane. The Rayleigh damping is fitted to 3 % at
+/// 3 and 10 Hz, the band of the girder's vertical mode with the load and without it (fitted
+/// to the lowest two modes, the default, the 0.96 Hz sways, it would damp the girder's mode by
+/// about 15 %).
+fn hook_and_load(
+    load: f64,
+    attached: impl Fn(f64) -> bool,
+    duration: f64,
+) -> (Crane, Vec<CraneOutputs>) {
+    let mut p = CraneParameters::default();
+    p.damping.by_frequency = true;
+    p.damping.frequencies = [3.0, 10.0];
+    p.trolley.mode = MotionMode::None;
+    p.trolley.start = 6.0;
+    p.gantry.mode = MotionMode::None;
+    p.hoist.rate0 = 0.0;
+    p.payload.mass = load;
+    p.hook_mass = 50.0;
+    p.solver.dt = 1e-3;
+    let mut crane = Crane::new(&p).unwrap();
+    let mut out = vec![*crane.outputs()];
+    for k in 0..(duration / 1e-3).round() as usize {
+        let t = k as f64 * 1e-3;
+        crane
+            .set_inputs(CraneInputs {
+                payload_attached: attached(t),
+                ..crane.inputs()
+            })
+            .unwrap();
+        crane.do_step_from(t, 1e-3).unwrap();
+        out.push(*crane.outputs());
+    }
+    (crane, out)
+}
+
+/// The static mid-span deflection with `load` kg on the 50 kg hook.
+fn static_midspan(load: f64) -> f64 {
+    hook_and_load(load, |_| true, 0.0).1[0].midspan_z
+}
+
+/// The worst W + W_wind - (dE + D + released) over a run, against `scale` J.
+fn load_account(run: &[CraneOutputs], scale: f64) -> f64 {
+    let energy = |o: &CraneOutputs| o.energy_kinetic + o.energy_strain + o.energy_potential;
+    let e0 = energy(&run[0]);
+    run.iter()
+        .map(|o| {
+            let work = o.trolley_work + o.gantry_work + o.hoist_work + o.wind_work;
+            (work - (energy(o) - e0 + o.energy_dissipated + o.energy_released)).abs()
+        })
+        .fold(0.0, f64::max)
+        / scale
+}
+
+#[test]
+fn a_sudden_release_leaves_the_hook_and_the_girder_springs_past_its_unloaded_position() {
+    // 1000 kg hanging at mid-span from a 50 kg hook, released at 0.5 s (EN 13001-2's
+    // hoist-load release, phi_3): the tension falls to the hook's weight and the girder,
+    // relieved of the load, overshoots its unloaded position by nearly the static deflection
+    // (1 - pi zeta = 0.91 of it at zeta = 3 %; the issue asks 0.8).
+    let (loaded, unloaded) = (static_midspan(1000.0), static_midspan(0.0));
+    let deflection = unloaded - loaded;
+    let (_, run) = hook_and_load(1000.0, |t| t < 0.5 - 1e-9, 3.0);
+    let after = &run[501..];
+    let highest = after.iter().map(|o| o.midspan_z).fold(f64::MIN, f64::max);
+    let overshoot = (highest - unloaded) / deflection;
+    let hook_weight = 50.0 * 9.81;
+    let mean_tension =
+        after[1000..].iter().map(|o| o.cable_tension).sum::<f64>() / (after.len() - 1000) as f64;
+    let account = load_account(&run, 0.5 * 1050.0 * 9.81 * deflection);
+    println!(
+        "static deflection {deflection:.4e} m, overshoot {overshoot:.3} of it, tension {mean_tension:.1} N \
+         (hook {hook_weight:.1} N), released {:.1} J, account {account:.2e}",
+        run.last().unwrap().energy_released
+    );
+    assert!(deflection > 0.0);
+    assert!((0.8..=1.0).contains(&overshoot), "{overshoot}");
+    assert!(
+        (mean_tension - hook_weight).abs() < 0.02 * hook_weight,
+        "{mean_tension}"
+    );
+    assert!((run[400].cable_tension - 1050.0 * 9.81).abs() < 1e-3 * 1050.0 * 9.81);
+    // Against the frame's strain energy under the load: 1.4e-3 at 1 ms, 4.0e-4 at 0.5 ms
+    // (the release is a step load of 9.8 kN on the girder; the error falls with the step).
+    assert!(account < 2e-3, "{account}");
+}
+
+#[test]
+fn picking_up_a_load_at_rest_deflects_the_girder_to_twice_its_static_deflection() {
+    // The hook alone from the first step, then at 1 s it takes 1000 kg at rest: a load applied
+    // at once, so the girder swings down to about twice the static deflection (the dynamic
+    // factor 2, less the damping) and settles at it; the account books the load's potential
+    // energy coming in.
+    let (loaded, unloaded) = (static_midspan(1000.0), static_midspan(0.0));
+    let deflection = unloaded - loaded;
+    let (mut crane, run) = hook_and_load(1000.0, |t| t >= 1.0 - 1e-9, 8.0);
+    let after = &run[1001..];
+    let lowest = after.iter().map(|o| o.midspan_z).fold(f64::MAX, f64::min);
+    let factor = (unloaded - lowest) / deflection;
+    let tail = &after[4000..];
+    let mean_z = tail.iter().map(|o| o.midspan_z).sum::<f64>() / tail.len() as f64;
+    let account = load_account(&run, 0.5 * 1050.0 * 9.81 * deflection);
+    println!("dynamic factor {factor:.3}, settles at {:.4} of the loaded deflection, account {account:.2e}", (unloaded - mean_z) / deflection);
+    assert!(factor > 1.8 && factor <= 2.0, "{factor}");
+    assert!(((unloaded - mean_z) / deflection - 1.0).abs() < 0.02);
+    // (as for the release: a step load, measured 1.5e-3 at 1 ms)
+    assert!(account < 2e-3, "{account}");
+    // A state saved with the load just caught replays bit for bit.
+    replays_from_its_bytes(&mut crane, 50);
+}
+
+#[test]
+fn releasing_without_a_hook_is_refused_naming_it_and_the_crane_goes_on() {
+    let mut crane = Crane::new(&CraneParameters::default()).unwrap();
+    let e = crane
+        .set_inputs(CraneInputs {
+            payload_attached: false,
+            ..crane.inputs()
+        })
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("payload.attached") && e.contains("hook.mass"),
+        "{e}"
+    );
+    assert!(crane.inputs().payload_attached);
+    crane.do_step(0.01).unwrap();
+    refused(&|p| p.hook_mass = -1.0, "hook.mass");
+}

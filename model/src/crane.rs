@@ -113,7 +113,7 @@ impl AxisBuffers {
     /// The buffers of `params` on `structure` (the gantry's moves the whole crane).
     fn new(params: &CraneParameters, structure: &Structure) -> Self {
         let b = &params.buffers;
-        let carried = params.trolley_mass + params.payload.mass;
+        let carried = params.trolley_mass + params.hanging_mass(true);
         Self {
             trolley: EndBuffers::new(
                 (0.0, structure.line.length()),
@@ -232,7 +232,7 @@ impl Crane {
         let load = ContactLoad {
             trolley_mass: params.trolley_mass,
             payload: Payload {
-                mass: params.payload.mass,
+                mass: params.hanging_mass(true),
                 model: params.payload.model,
                 gravity,
                 external: Vector3::zeros(),
@@ -270,6 +270,7 @@ impl Crane {
             explicit_payload_inertia: false,
         };
         let inside = 0.5 * params.solver.dt;
+        crane.hold_load();
         crane.hold_wind();
         let start = crane.forcing(0.0, inside);
         crane.equilibrate(&start);
@@ -335,6 +336,14 @@ impl Crane {
             if !value.is_finite() {
                 return Err(ModelError::parameter(name, value, "a finite value"));
             }
+        }
+        if !inputs.payload_attached && self.params.hook_mass == 0.0 {
+            return Err(ModelError::parameter(
+                names::PAYLOAD_ATTACHED,
+                false,
+                "true while hook.mass = 0 (releasing the load would leave nothing on the cable; \
+                 give the hook block its mass)",
+            ));
         }
         self.state.inputs = inputs;
         Ok(())
@@ -567,6 +576,7 @@ impl Crane {
             } else {
                 0.0
             },
+            attached: s.inputs.payload_attached,
             wind: if self.params.wind.payload_area > 0.0 && self.load.payload.is_present() {
                 [s.inputs.wind_speed, s.inputs.wind_direction]
             } else {
@@ -735,8 +745,14 @@ impl Crane {
     /// steps of length `regular` (and cut where the forcing jumps).
     fn internal_step(&mut self, ta: f64, tb: f64, regular: f64) -> Result<(), ModelError> {
         let (dt, mid) = (tb - ta, 0.5 * (ta + tb));
-        self.hold_wind();
+        self.hold_load();
         let mut start = self.forcing(ta, mid);
+        // A release or a pick-up changes the load now (and is a jump).
+        let load_changed = start.attached != self.state.forcing.attached;
+        if load_changed {
+            self.change_load(start.attached);
+        }
+        self.hold_wind();
         if self.state.restart_pending {
             // The drives' start from rest at t = 0, or the step after a jump's short sub-step:
             // the accelerations restart from zero, so the modes this step cannot follow are
@@ -746,7 +762,7 @@ impl Crane {
             self.restart_at_jump(&start, dt)?;
             start.trolley = self.state.forcing.trolley;
             start.gantry = self.state.forcing.gantry;
-        } else if start.jumps_from(&self.state.forcing) {
+        } else if load_changed || start.jumps_from(&self.state.forcing) {
             // A short sub-step up to the next step end: the modes the regular steps after it
             // cannot follow stay quasi-static through it, and it releases what it resolved.
             let short = dt < SHORT_SUB_STEP * regular;
@@ -1027,7 +1043,7 @@ impl Structure {
 
     /// Static mid-span deflection with trolley and payload at mid-span (`static.midspanZ`).
     fn static_midspan_deflection(&self, params: &CraneParameters) -> Result<f64, ModelError> {
-        let weight = (params.trolley_mass + params.payload.mass) * params.gravity;
+        let weight = (params.trolley_mass + params.hanging_mass(true)) * params.gravity;
         let q =
             self.static_deflection(0.5 * self.line.length(), &Vector3::new(0.0, 0.0, -weight))?;
         Ok(self.midspan[1].shape.interpolate(&q)[2])

@@ -53,6 +53,8 @@ pub struct EnergyAccount {
     pub dissipated: f64,
     /// The wind's work on the load \[J\].
     pub wind_work: f64,
+    /// The energy released loads took away, less that picked-up loads brought \[J\].
+    pub released: f64,
     pub rates: EnergyRates,
     pub forms: FrameForms,
     pub potential_origin: f64,

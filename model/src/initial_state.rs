@@ -21,11 +21,12 @@ fn initial_contact_force(params: &CraneParameters, swing: &Swing) -> Vector3<f64
     let p = &params.payload;
     let g = params.gravity;
     let hanging = p.initial_angle == [0.0; 2] && p.initial_rate == [0.0; 2];
-    if hanging || p.mass == 0.0 {
-        return Vector3::new(0.0, 0.0, -(params.trolley_mass + p.mass) * g);
+    let mass = params.hanging_mass(true);
+    if hanging || mass == 0.0 {
+        return Vector3::new(0.0, 0.0, -(params.trolley_mass + mass) * g);
     }
     let payload = Payload {
-        mass: p.mass,
+        mass,
         model: p.model,
         gravity: Vector3::new(0.0, 0.0, -g),
         external: Vector3::zeros(),
@@ -79,6 +80,7 @@ impl CraneState {
                 gantry_force: 0.0,
                 buffers: [false; 2],
                 wind: [0.0; 2],
+                attached: true,
             },
             maxima: Maxima::default(),
             alarms: Alarms::default(),

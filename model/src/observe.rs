@@ -159,7 +159,8 @@ impl Crane {
 
     /// Recomputes every output from the state (at the end of a step, after a restore).
     pub(super) fn update_outputs(&mut self) {
-        // The tension and the forces now carry the wind's drag of the state now.
+        // The tension and the forces now carry the load and the wind's drag of the state now.
+        self.hold_load();
         self.hold_wind();
         let mid = self.midspan();
         let reactions = self.base_reactions();
@@ -252,6 +253,7 @@ impl Crane {
         o.energy_potential = levels.potential - account.potential_origin;
         o.energy_dissipated = account.dissipated;
         o.wind_work = account.wind_work;
+        o.energy_released = account.released;
         o.flag_slack_cable = alarms.slack;
         o.flag_end_stop = alarms.end_stop;
         o.flag_not_converged = alarms.not_converged;

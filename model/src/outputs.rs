@@ -38,6 +38,8 @@ pub struct CraneInputs {
     /// (`wind.speed`, `wind.direction`).
     pub wind_speed: f64,
     pub wind_direction: f64,
+    /// The load hangs on the hook (`payload.attached`); false releases it.
+    pub payload_attached: bool,
 }
 
 impl Default for CraneInputs {
@@ -54,6 +56,7 @@ impl Default for CraneInputs {
             emergency_stop: start::EMERGENCY_STOP,
             wind_speed: start::WIND_SPEED,
             wind_direction: start::WIND_DIRECTION,
+            payload_attached: start::PAYLOAD_ATTACHED,
         }
     }
 }
@@ -107,6 +110,9 @@ pub struct CraneOutputs {
     pub gantry_buffer_force: f64,
     /// Work of the wind on the load since t = 0 \[J\] (`wind.work`).
     pub wind_work: f64,
+    /// Energy the released loads took away less that the picked-up ones brought \[J\]
+    /// (`energy.released`).
+    pub energy_released: f64,
     /// Sum of both base reactions \[N\] (`base.Rx`, `.Ry`, `.Rz`).
     pub base_rx: f64,
     pub base_ry: f64,

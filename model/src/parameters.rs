@@ -212,6 +212,8 @@ pub struct CraneParameters {
     pub gravity: f64,
     /// Trolley mass m_T \[kg\].
     pub trolley_mass: f64,
+    /// The hook block's mass, always on the cable (`hook.mass`) \[kg\].
+    pub hook_mass: f64,
     /// Wheel, gearbox and motor inertia of the trolley drive reflected to the trolley's travel
     /// m_d \[kg\] (force mode; `trolley.driveMass`).
     pub trolley_drive_mass: f64,
@@ -229,6 +231,13 @@ pub struct CraneParameters {
     pub gantry_rails: [f64; 2],
 }
 
+impl CraneParameters {
+    /// The mass on the cable: the hook, and the load while `attached` \[kg\].
+    pub fn hanging_mass(&self, attached: bool) -> f64 {
+        self.hook_mass + if attached { self.payload.mass } else { 0.0 }
+    }
+}
+
 impl Default for CraneParameters {
     /// The docs/interface.md defaults: 3D frame, Table 1 V2 trolley, Table 2 gantry, 400 kg payload.
     fn default() -> Self {
@@ -243,6 +252,7 @@ impl Default for CraneParameters {
             },
             gravity: start::G,
             trolley_mass: start::TROLLEY_MASS,
+            hook_mass: start::HOOK_MASS,
             trolley_drive_mass: start::TROLLEY_DRIVE_MASS,
             gantry_drive_mass: start::GANTRY_DRIVE_MASS,
             trolley: DriveProfile {
@@ -426,6 +436,7 @@ impl CraneParameters {
         check_non_negative(names::WIND_AIR_DENSITY, self.wind.air_density)?;
         let p = &self.payload;
         check_non_negative(names::PAYLOAD_MASS, p.mass)?;
+        check_non_negative(names::HOOK_MASS, self.hook_mass)?;
         let names = [names::PAYLOAD_THETA0_X, names::PAYLOAD_THETA0_Y];
         for (name, a) in names.iter().zip(p.initial_angle) {
             check_finite(name, a)?;
@@ -462,7 +473,7 @@ impl CraneParameters {
                 ),
             ));
         }
-        if h.mode == HoistMode::Force && p.mass == 0.0 {
+        if h.mode == HoistMode::Force && self.hanging_mass(true) == 0.0 {
             return Err(ModelError::parameter(
                 names::HOIST_MODE,
                 HoistMode::Force as i32,

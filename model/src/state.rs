@@ -31,6 +31,8 @@ pub struct Forcing {
     /// The wind's speed and direction where the load feels it (0 without drag): a change is
     /// a jump of the load's force.
     pub wind: [f64; 2],
+    /// The load hangs on the hook: a release or a pick-up is a jump.
+    pub attached: bool,
 }
 
 impl Forcing {
@@ -43,6 +45,7 @@ impl Forcing {
         self.element != previous.element
             || self.buffers != previous.buffers
             || self.wind != previous.wind
+            || self.attached != previous.attached
             || self.trolley_force != previous.trolley_force
             || self.gantry_force != previous.gantry_force
             || self.trolley.acceleration != previous.trolley.acceleration

@@ -28,6 +28,7 @@ impl CraneState {
         ]);
         w.u64(u64::from(i.emergency_stop));
         w.f64s(&[i.wind_speed, i.wind_direction]);
+        w.u64(u64::from(i.payload_attached));
         w.u64(self.structure.q.len() as u64);
         let q = &self.structure;
         for v in [&q.q, &q.q_d, &q.q_dd, &q.pseudo_acceleration] {
@@ -59,6 +60,7 @@ impl CraneState {
         w.u64(u64::from(f.buffers[0]));
         w.u64(u64::from(f.buffers[1]));
         w.f64s(&f.wind);
+        w.u64(u64::from(f.attached));
         let m = &self.maxima;
         w.f64s(&[m.midspan_z, m.swing, m.tension, m.stress]);
         let a = &self.alarms;
@@ -91,6 +93,7 @@ impl CraneState {
             r.dissipation,
             e.wind_work,
             r.wind,
+            e.released,
             e.forms.velocity_mass,
             e.forms.velocity_stiffness,
             e.forms.displacement_stiffness,
@@ -119,6 +122,7 @@ impl CraneState {
             },
             wind_speed: r.f64()?,
             wind_direction: r.f64()?,
+            payload_attached: r.u64()? != 0,
         };
         let n = r.length(4 * 8)?;
         let structure = StructuralState {
@@ -159,6 +163,7 @@ impl CraneState {
             gantry_force: r.f64()?,
             buffers: [r.u64()? != 0, r.u64()? != 0],
             wind: [r.f64()?, r.f64()?],
+            attached: r.u64()? != 0,
         };
         let m = r.f64s(4)?;
         let maxima = Maxima {
@@ -189,13 +194,14 @@ impl CraneState {
         let restart_pending = flag()?;
         alarms.max_length = flag()?;
         alarms.max_length_reported = flag()?;
-        let e = r.f64s(14)?;
+        let e = r.f64s(15)?;
         let energy = EnergyAccount {
             trolley_work: e[0],
             gantry_work: e[1],
             hoist_work: e[2],
             dissipated: e[3],
             wind_work: e[8],
+            released: e[10],
             rates: EnergyRates {
                 trolley: e[4],
                 gantry: e[5],
@@ -204,11 +210,11 @@ impl CraneState {
                 wind: e[9],
             },
             forms: FrameForms {
-                velocity_mass: e[10],
-                velocity_stiffness: e[11],
-                displacement_stiffness: e[12],
+                velocity_mass: e[11],
+                velocity_stiffness: e[12],
+                displacement_stiffness: e[13],
             },
-            potential_origin: e[13],
+            potential_origin: e[14],
         };
         if r.at != bytes.len() {
             return Err(r.malformed());

@@ -92,6 +92,7 @@ pub fn binding(v: Var) -> Binding {
         Var::PayloadTheta0Y => P(|p| R(&mut p.payload.initial_angle[1])),
         Var::PayloadOmega0X => P(|p| R(&mut p.payload.initial_rate[0])),
         Var::PayloadOmega0Y => P(|p| R(&mut p.payload.initial_rate[1])),
+        Var::HookMass => P(|p| R(&mut p.hook_mass)),
         Var::HoistMode => P(|p| Slot::Hoist(&mut p.hoist.mode)),
         Var::HoistLength0 => P(|p| R(&mut p.hoist.length0)),
         Var::HoistRate0 => P(|p| R(&mut p.hoist.rate0)),
@@ -131,6 +132,7 @@ pub fn binding(v: Var) -> Binding {
         Var::EmergencyStop => I(|i| B(&mut i.emergency_stop)),
         Var::WindSpeed => I(|i| R(&mut i.wind_speed)),
         Var::WindDirection => I(|i| R(&mut i.wind_direction)),
+        Var::PayloadAttached => I(|i| B(&mut i.payload_attached)),
         Var::MidspanX => O(|o| OR(o.midspan_x)),
         Var::MidspanY => O(|o| OR(o.midspan_y)),
         Var::MidspanZ => O(|o| OR(o.midspan_z)),
@@ -163,6 +165,7 @@ pub fn binding(v: Var) -> Binding {
         Var::TrolleyBufferForce => O(|o| OR(o.trolley_buffer_force)),
         Var::GantryBufferForce => O(|o| OR(o.gantry_buffer_force)),
         Var::WindWork => O(|o| OR(o.wind_work)),
+        Var::EnergyReleased => O(|o| OR(o.energy_released)),
         Var::BaseRx => O(|o| OR(o.base_rx)),
         Var::BaseRy => O(|o| OR(o.base_ry)),
         Var::BaseRz => O(|o| OR(o.base_rz)),
@@ -323,7 +326,7 @@ mod tests {
             }
             checked += 1;
         }
-        assert_eq!(checked, 86, "every parameter and input");
+        assert_eq!(checked, 88, "every parameter and input");
     }
 
     #[test]
