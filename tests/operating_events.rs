@@ -1184,3 +1184,103 @@ fn releasing_without_a_hook_is_refused_naming_it_and_the_crane_goes_on() {
     crane.do_step(0.01).unwrap();
     refused(&|p| p.hook_mass = -1.0, "hook.mass");
 }
+
+/// The default crane at rest (the trolley at mid-span, 400 kg on 5 m, no load area) with the
+/// frame's members 0.2 m wide in the wind (C_d 2), `wind(t)`, the gantry in `gantry` mode:
+/// the outputs after each 10 ms step.
+fn frame_in_the_wind(
+    gantry: MotionMode,
+    duration: f64,
+    wind: impl Fn(f64) -> (f64, f64),
+) -> (CraneParameters, Vec<CraneOutputs>) {
+    let mut p = CraneParameters::default();
+    p.trolley.mode = MotionMode::None;
+    p.trolley.start = 6.0;
+    p.gantry.mode = gantry;
+    p.hoist.rate0 = 0.0;
+    p.wind.member_width = 0.2;
+    let mut crane = Crane::new(&p).unwrap();
+    let mut out = vec![*crane.outputs()];
+    for k in 0..(duration / 0.01).round() as usize {
+        let t = k as f64 * 0.01;
+        let (speed, direction) = wind(t);
+        crane
+            .set_inputs(CraneInputs {
+                wind_speed: speed,
+                wind_direction: direction,
+                ..crane.inputs()
+            })
+            .unwrap();
+        crane.do_step_from(t, 0.01).unwrap();
+        out.push(*crane.outputs());
+    }
+    (p, out)
+}
+
+#[test]
+fn a_steady_wind_on_the_frame_is_carried_to_the_base_by_its_members_normal_to_it() {
+    // 10 m/s on members 0.2 m wide at C_d 2: 0.5 1.225 2 0.2 100 = 24.5 N per metre of member
+    // normal to the wind. Along Y the top beam (12 m) and both columns (2 x 6 m) are normal to
+    // it: 588 N; along X only the columns: 294 N (the flow along the beam's axis exerts no
+    // drag). The wind rises over 20 s and holds 20 s: the base reactions' mean over the last
+    // 10 s carry it, and the frame leans downwind.
+    let per_metre: f64 = 0.5 * 1.225 * 2.0 * 0.2 * 100.0;
+    for (direction, length) in [(std::f64::consts::FRAC_PI_2, 24.0), (0.0, 12.0)] {
+        let (_, run) = frame_in_the_wind(MotionMode::None, 40.0, |t| {
+            (10.0 * (t / 20.0).min(1.0), direction)
+        });
+        let tail = &run[3000..];
+        let mean =
+            |f: &dyn Fn(&CraneOutputs) -> f64| tail.iter().map(f).sum::<f64>() / tail.len() as f64;
+        let (rx, ry) = (mean(&|o| o.base_rx), mean(&|o| o.base_ry));
+        let expected = per_metre * length;
+        println!("towards {direction}: base ({rx:.2}, {ry:.2}) N against {expected:.1} N; midspan ({:.3e}, {:.3e}) m", mean(&|o| o.midspan_x), mean(&|o| o.midspan_y));
+        assert!(
+            (rx.hypot(ry) - expected).abs() < 5e-3 * expected,
+            "{rx} {ry} vs {expected}"
+        );
+        let lean = if direction == 0.0 {
+            mean(&|o| o.midspan_x)
+        } else {
+            mean(&|o| o.midspan_y)
+        };
+        assert!(lean > 0.0, "{lean}");
+        assert!(wind_account(&run) < 1e-4, "{}", wind_account(&run));
+    }
+}
+
+#[test]
+fn a_side_wind_pushes_a_free_gantry_along_its_rails() {
+    // The gantry in force mode with no drive force, a 10 m/s side wind on the members:
+    // F = F0 (1 - v / 10)^2 with F0 = 588 N as the crane picks up speed v, so
+    // v(t) = 10 (1 - 1 / (1 + F0 t / (10 M))); F0 / M from the same crane pushed by a constant
+    // 588 N drive force instead (v = F0 t / M). The frame's sway, which the drag at the
+    // members' height rocks, keeps them 3 % apart at most.
+    // (The base's speed swings about the crane's mean with the 0.96 Hz out-of-plane sway the
+    // load at height starts: both are averaged over two sway periods before 10 s.)
+    let (p, windy) = frame_in_the_wind(MotionMode::Force, 10.0, |_| {
+        (10.0, std::f64::consts::FRAC_PI_2)
+    });
+    let mut pushed = p;
+    pushed.wind.member_width = 0.0;
+    let driven = common::model_run(&pushed, 0.01, 1000, |_| CraneInputs {
+        gantry_force: 588.0,
+        ..CraneInputs::default()
+    });
+    let window = 792..=1000; // 7.92 .. 10 s, two periods of 1.04 s
+    let mean =
+        |r: &[CraneOutputs]| r[window.clone()].iter().map(|o| o.gantry_v).sum::<f64>() / 209.0;
+    let (v_wind, v_drive) = (mean(&windy), mean(&driven));
+    // The pushed crane's mean speed at the window's middle, 8.96 s, is F0 t / M.
+    let expected = 10.0 * (1.0 - 1.0 / (1.0 + v_drive / 10.0));
+    let account = wind_account(&windy);
+    println!("mean speed 7.9..10 s: {v_wind:.4} m/s in the wind, {expected:.4} predicted, {v_drive:.4} pushed; account {account:.2e}");
+    assert!(
+        (v_wind - expected).abs() < 0.03 * expected,
+        "{v_wind} vs {expected}"
+    );
+    // The drag is held over each step while the crane speeds up (the force falls by half
+    // over the 10 s): first order in the step (3.6e-4 at 10 ms over the first 2 s, 3.5e-5 at
+    // 1 ms).
+    assert!(account < 5e-4, "{account}");
+}

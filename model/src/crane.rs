@@ -35,6 +35,7 @@ use super::payload::{Cable, Payload, Swing};
 use super::state::{CraneState, Forcing};
 use super::statics::solve_static;
 use super::step_plan::{internal_steps, StepEnds};
+use super::wind::{MemberLoad, WindMembers};
 
 /// Most internal steps one communication step may take (bounds the work of a single call).
 pub const MAX_INTERNAL_STEPS: usize = 10_000_000;
@@ -75,6 +76,8 @@ pub(super) struct Structure {
     pub midspan: [ContactPoint; 2],
     /// The stations of the deformed shape (`frame.ux[k]` ...), on a portal frame.
     pub shape: Option<DeformedShape>,
+    /// The members as the wind sees them.
+    pub wind_members: WindMembers,
 }
 
 /// The crane model.
@@ -95,6 +98,8 @@ pub struct Crane {
     cuts: Vec<f64>,
     /// The trolley's and the gantry's end buffers.
     pub(super) buffers: AxisBuffers,
+    /// The wind's load on the frame, held over the internal step.
+    pub(super) member_wind: MemberLoad,
     statistics: SolverStatistics,
     /// Test switch: lag the payload's cable force from the last iterate instead of putting its
     /// inertia in the implicit solve, to show why docs/specification.md §7 forbids it.
@@ -265,6 +270,7 @@ impl Crane {
             // Room for the grid, breakpoint and node-crossing cuts of usual steps.
             cuts: Vec::with_capacity(64),
             buffers,
+            member_wind: MemberLoad::default(),
             statistics: SolverStatistics::default(),
             #[cfg(test)]
             explicit_payload_inertia: false,
@@ -577,7 +583,9 @@ impl Crane {
                 0.0
             },
             attached: s.inputs.payload_attached,
-            wind: if self.params.wind.payload_area > 0.0 && self.load.payload.is_present() {
+            wind: if (self.params.wind.payload_area > 0.0 && self.load.payload.is_present())
+                || self.params.wind.member_width > 0.0
+            {
                 [s.inputs.wind_speed, s.inputs.wind_direction]
             } else {
                 [0.0; 2]
@@ -608,6 +616,11 @@ impl Crane {
             .zip(&st.gantry_load)
         {
             *f = w + g * gantry_acceleration;
+        }
+        if !self.member_wind.free.is_empty() {
+            for (f, w) in self.external.iter_mut().zip(&self.member_wind.free) {
+                *f += w;
+            }
         }
     }
 
@@ -771,7 +784,7 @@ impl Crane {
             start.gantry = self.state.forcing.gantry;
             self.state.restart_pending = short;
         }
-        let dampers = self.buffer_dampers();
+        let (dampers, wind_start) = (self.buffer_dampers(), self.held_wind_reach());
         let force_driven_trolley = self.force_driven_trolley();
         if force_driven_trolley {
             // The predictor: the acceleration now held over the step (for the contact point's
@@ -923,6 +936,7 @@ impl Crane {
         }
         self.book_internal_step(dt);
         self.book_buffer_dampers(&dampers, dt);
+        self.book_wind(wind_start);
         self.track_extremes(&cable);
         Ok(())
     }
@@ -1038,6 +1052,7 @@ impl Structure {
             r_restrained,
             midspan,
             shape,
+            wind_members: WindMembers::new(frame),
         })
     }
 
@@ -1257,7 +1272,7 @@ impl Crane {
             let mut m = *motion;
             m.gantry.acceleration = a_g;
             let f = self.total_point_force(&m, deformation, (swing, cable), &inertia, a_g);
-            drive + buffer.at(a_g)
+            drive + buffer.at(a_g) + self.member_wind.total.y
                 - drive_mass * a_g
                 - (momentum.at(&f, a_g) + structural_mass * a_g - f.y)
         };

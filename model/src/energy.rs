@@ -28,8 +28,6 @@ pub struct EnergyRates {
     pub hoist: f64,
     /// The Rayleigh damping, q_d^T C q_d.
     pub dissipation: f64,
-    /// The wind's drag on the load times the load's velocity.
-    pub wind: f64,
 }
 
 /// The frame's quadratic forms at the state's time: q_d^T M q_d, q_d^T K q_d and q^T K q
@@ -69,7 +67,6 @@ impl EnergyAccount {
         self.gantry_work += trapezoid(start.gantry, end.gantry);
         self.hoist_work += trapezoid(start.hoist, end.hoist);
         self.dissipated += trapezoid(start.dissipation, end.dissipation);
-        self.wind_work += trapezoid(start.wind, end.wind);
         self.rates = end;
     }
 
@@ -225,12 +222,12 @@ impl Crane {
             gantry: if self.force_driven_gantry() {
                 f.gantry_force * f.gantry.velocity
             } else {
-                (self.gantry_force(&cable_force) - gantry_buffer) * f.gantry.velocity
+                (self.gantry_force(&cable_force) - gantry_buffer - self.member_wind.total.y)
+                    * f.gantry.velocity
             },
             hoist: -drive_force * cable.rate,
             dissipation: damping.alpha_m * forms.velocity_mass
                 + damping.beta_k * forms.velocity_stiffness,
-            wind: self.held_wind_power(),
         }
     }
 
@@ -249,18 +246,13 @@ impl Crane {
         if !self.load.payload.is_present() || w.payload_area == 0.0 {
             return Vector3::zeros();
         }
-        let i = &self.state.inputs;
-        let (sin, cos) = i.wind_direction.sin_cos();
-        let u = i.wind_speed * Vector3::new(cos, sin, 0.0) - self.payload_velocity();
+        let u = self.wind_velocity() - self.payload_velocity();
         0.5 * w.air_density * w.payload_cd * w.payload_area * u.norm() * u
     }
 
-    /// Holds the wind's drag on the load now over the next internal step (explicitly: its
-    /// change within a step is a small fraction of it, the drag's time constant
-    /// m_P / (rho C_d A |u|) being seconds), and starts the step's trapezoid of its power
-    /// with it: the work booked is then the held force times the load's mean velocity, the
-    /// work the step does (the trapezoid of the drag recomputed at each end missed it by 1e-4
-    /// of the wind's work in a swing damped by still air).
+    /// Holds the wind's drag on the load and on the frame's members now over the next internal
+    /// step (explicitly: its change within a step is a small fraction of it, the drag's time
+    /// constant m_P / (rho C_d A |u|) being seconds).
     pub(super) fn hold_wind(&mut self) {
         let m = self.load.payload.mass;
         self.load.payload.external = if m > 0.0 {
@@ -268,16 +260,61 @@ impl Crane {
         } else {
             Vector3::zeros()
         };
-        self.state.energy.rates.wind = self.held_wind_power();
+        let w = self.parameters().wind;
+        if w.member_width > 0.0 {
+            let factor = 0.5 * w.air_density * w.member_cd * w.member_width;
+            let s = &self.state;
+            self.structure.wind_members.load(
+                &self.wind_velocity(),
+                factor,
+                &s.structure.q_d,
+                s.forcing.gantry.velocity,
+                &mut self.member_wind,
+            );
+        }
     }
 
-    /// The held drag times the load's velocity now.
-    fn held_wind_power(&self) -> f64 {
+    /// The held drags' work over an internal step from `start`, the value of
+    /// [`held_wind_reach`](Self::held_wind_reach) at its start: a force held over the step does
+    /// its force times the displacement (exactly, whatever the integrators; the trapezoid of
+    /// the power missed it by 1e-4 to 4e-4 of the wind's work, generalized-α's displacement
+    /// not being the mean velocity times the step).
+    pub(super) fn book_wind(&mut self, start: f64) {
+        let end = self.held_wind_reach();
+        self.state.energy.wind_work += end - start;
+    }
+
+    /// The wind's velocity now (ground frame).
+    fn wind_velocity(&self) -> Vector3<f64> {
+        let i = &self.state.inputs;
+        let (sin, cos) = i.wind_direction.sin_cos();
+        i.wind_speed * Vector3::new(cos, sin, 0.0)
+    }
+
+    /// The held drags times the positions now: the load's, and the frame's nodes' in the
+    /// ground frame (displacement plus the gantry's travel along Y); its change over a step is
+    /// the drags' work.
+    pub(super) fn held_wind_reach(&self) -> f64 {
         let p = &self.load.payload;
-        if p.external == Vector3::zeros() {
-            return 0.0;
-        }
-        (p.mass * p.external).dot(&self.payload_velocity())
+        let s = &self.state;
+        let on_load = if p.external == Vector3::zeros() {
+            0.0
+        } else {
+            let cable = cable_of(&s.forcing.hoist);
+            let position = self.contact_motion().position
+                + cable.length * s.swing.direction()
+                + Vector3::new(0.0, s.forcing.gantry.position, 0.0);
+            (p.mass * p.external).dot(&position)
+        };
+        let frame = &self.member_wind;
+        let on_frame = if frame.free.is_empty() {
+            0.0
+        } else {
+            let q = &s.structure.q;
+            frame.free.iter().zip(q).map(|(f, x)| f * x).sum::<f64>()
+                + frame.total.y * s.forcing.gantry.position
+        };
+        on_load + on_frame
     }
 
     /// Kinetic, strain and potential energy now, in the ground frame.

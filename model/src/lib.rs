@@ -47,6 +47,7 @@ mod state_bytes;
 pub mod statics;
 pub mod step_plan;
 pub mod structures;
+pub mod wind;
 
 pub use crane::Crane;
 pub use error::ModelError;

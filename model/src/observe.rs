@@ -187,7 +187,7 @@ impl Crane {
         let gantry_force = if self.force_driven_gantry() {
             f.gantry_force
         } else {
-            self.gantry_force(&cable_force) - buffers[1]
+            self.gantry_force(&cable_force) - buffers[1] - self.member_wind.total.y
         };
         let levels = self.energy_levels();
         let account = s.energy;
@@ -333,7 +333,12 @@ impl Crane {
         for (r, u) in work.reactions.iter_mut().zip(unit) {
             *r += a_g * u;
         }
-        supports.resultant_force(&work.reactions)
+        // The wind's share lumped at the supported ends goes to the supports directly.
+        let mut total = supports.resultant_force(&work.reactions);
+        for (r, w) in total.iter_mut().zip(self.member_wind.on_supports.iter()) {
+            *r -= w;
+        }
+        total
     }
 }
 

@@ -201,6 +201,9 @@ pub struct WindParameters {
     pub payload_cd: f64,
     /// `wind.airDensity` [kg/m3].
     pub air_density: f64,
+    /// `wind.memberWidth` \[m\] (0: no drag on the frame) and `wind.memberCd` \[-\].
+    pub member_width: f64,
+    pub member_cd: f64,
 }
 
 /// All parameters of the crane model.
@@ -313,6 +316,8 @@ impl Default for CraneParameters {
                 payload_area: start::WIND_PAYLOAD_AREA,
                 payload_cd: start::WIND_PAYLOAD_CD,
                 air_density: start::WIND_AIR_DENSITY,
+                member_width: start::WIND_MEMBER_WIDTH,
+                member_cd: start::WIND_MEMBER_CD,
             },
             gantry_rails: [start::GANTRY_Y_MIN, start::GANTRY_Y_MAX],
         }
@@ -434,6 +439,8 @@ impl CraneParameters {
         check_non_negative(names::WIND_PAYLOAD_AREA, self.wind.payload_area)?;
         check_non_negative(names::WIND_PAYLOAD_CD, self.wind.payload_cd)?;
         check_non_negative(names::WIND_AIR_DENSITY, self.wind.air_density)?;
+        check_non_negative(names::WIND_MEMBER_WIDTH, self.wind.member_width)?;
+        check_non_negative(names::WIND_MEMBER_CD, self.wind.member_cd)?;
         let p = &self.payload;
         check_non_negative(names::PAYLOAD_MASS, p.mass)?;
         check_non_negative(names::HOOK_MASS, self.hook_mass)?;

@@ -92,7 +92,6 @@ impl CraneState {
             r.hoist,
             r.dissipation,
             e.wind_work,
-            r.wind,
             e.released,
             e.forms.velocity_mass,
             e.forms.velocity_stiffness,
@@ -194,27 +193,26 @@ impl CraneState {
         let restart_pending = flag()?;
         alarms.max_length = flag()?;
         alarms.max_length_reported = flag()?;
-        let e = r.f64s(15)?;
+        let e = r.f64s(14)?;
         let energy = EnergyAccount {
             trolley_work: e[0],
             gantry_work: e[1],
             hoist_work: e[2],
             dissipated: e[3],
             wind_work: e[8],
-            released: e[10],
+            released: e[9],
             rates: EnergyRates {
                 trolley: e[4],
                 gantry: e[5],
                 hoist: e[6],
                 dissipation: e[7],
-                wind: e[9],
             },
             forms: FrameForms {
-                velocity_mass: e[11],
-                velocity_stiffness: e[12],
-                displacement_stiffness: e[13],
+                velocity_mass: e[10],
+                velocity_stiffness: e[11],
+                displacement_stiffness: e[12],
             },
-            potential_origin: e[14],
+            potential_origin: e[13],
         };
         if r.at != bytes.len() {
             return Err(r.malformed());

@@ -107,6 +107,8 @@ pub fn binding(v: Var) -> Binding {
         Var::WindPayloadArea => P(|p| R(&mut p.wind.payload_area)),
         Var::WindPayloadCd => P(|p| R(&mut p.wind.payload_cd)),
         Var::WindAirDensity => P(|p| R(&mut p.wind.air_density)),
+        Var::WindMemberWidth => P(|p| R(&mut p.wind.member_width)),
+        Var::WindMemberCd => P(|p| R(&mut p.wind.member_cd)),
         Var::HoistDriveMass => P(|p| R(&mut p.hoist.drive_mass)),
         Var::OptionsPlanar => P(|p| B(&mut p.portal.planar)),
         Var::OptionsConvectiveTerms => P(|p| B(&mut p.options.convective_terms)),
@@ -326,7 +328,7 @@ mod tests {
             }
             checked += 1;
         }
-        assert_eq!(checked, 88, "every parameter and input");
+        assert_eq!(checked, 90, "every parameter and input");
     }
 
     #[test]
