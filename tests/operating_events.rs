@@ -896,7 +896,17 @@ fn in_the_wind(
     p.hoist.rate0 = 0.0;
     p.wind.payload_area = area;
     p.payload.initial_angle = [theta0, 0.0];
-    let mut crane = Crane::new(&p).unwrap();
+    (p, blown(&p, duration, &wind))
+}
+
+/// The crane `p` stepped at 10 ms for `duration` with the wind at `wind(t)` (speed,
+/// direction): the outputs at t = 0 and after each step.
+fn blown(
+    p: &CraneParameters,
+    duration: f64,
+    wind: &dyn Fn(f64) -> (f64, f64),
+) -> Vec<CraneOutputs> {
+    let mut crane = Crane::new(p).unwrap();
     let mut out = vec![*crane.outputs()];
     for k in 0..(duration / 0.01).round() as usize {
         let t = k as f64 * 0.01;
@@ -911,7 +921,7 @@ fn in_the_wind(
         crane.do_step_from(t, 0.01).unwrap();
         out.push(*crane.outputs());
     }
-    (p, out)
+    out
 }
 
 /// The worst W_drives + W_wind - (dE + D) over a run, as a share of the work moved by the
@@ -1199,22 +1209,7 @@ fn frame_in_the_wind(
     p.gantry.mode = gantry;
     p.hoist.rate0 = 0.0;
     p.wind.member_width = 0.2;
-    let mut crane = Crane::new(&p).unwrap();
-    let mut out = vec![*crane.outputs()];
-    for k in 0..(duration / 0.01).round() as usize {
-        let t = k as f64 * 0.01;
-        let (speed, direction) = wind(t);
-        crane
-            .set_inputs(CraneInputs {
-                wind_speed: speed,
-                wind_direction: direction,
-                ..crane.inputs()
-            })
-            .unwrap();
-        crane.do_step_from(t, 0.01).unwrap();
-        out.push(*crane.outputs());
-    }
-    (p, out)
+    (p, blown(&p, duration, &wind))
 }
 
 #[test]
