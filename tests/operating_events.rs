@@ -1263,8 +1263,9 @@ fn a_side_wind_pushes_a_free_gantry_along_its_rails() {
         ..CraneInputs::default()
     });
     let window = 792..=1000; // 7.92 .. 10 s, two periods of 1.04 s
-    let mean =
-        |r: &[CraneOutputs]| r[window.clone()].iter().map(|o| o.gantry_v).sum::<f64>() / 209.0;
+    let mean = |r: &[CraneOutputs]| {
+        r[window.clone()].iter().map(|o| o.gantry_v).sum::<f64>() / window.clone().count() as f64
+    };
     let (v_wind, v_drive) = (mean(&windy), mean(&driven));
     // The pushed crane's mean speed at the window's middle, 8.96 s, is F0 t / M.
     let expected = 10.0 * (1.0 - 1.0 / (1.0 + v_drive / 10.0));

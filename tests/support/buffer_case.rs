@@ -32,7 +32,6 @@ pub struct Report {
     pub max_swing_after: f64,
     /// The worst W - (dE + D) over the energy moved (drive and buffer powers).
     pub account: f64,
-    pub steps_in_buffer: usize,
 }
 
 /// The crane: the default 3D frame and 400 kg payload, the trolley force-driven with the
@@ -65,20 +64,20 @@ pub fn run(dt: f64) -> Report {
         |o: &CraneOutputs| o.trolley_power.abs() + (o.trolley_buffer_force * o.trolley_v).abs();
     let e0 = energy(crane.outputs());
     let mut before = power(crane.outputs());
-    let (mut r, mut moved, mut off_at) = (Report::default(), 0.0, None::<f64>);
+    let (mut r, mut moved, mut drive_off) = (Report::default(), 0.0, false);
     r.dt = dt;
     let mut touched = None::<f64>;
     for k in 0..3000 {
         let t = k as f64 * H;
         let o = *crane.outputs();
-        if off_at.is_none() && o.trolley_s > face - 0.005 {
-            off_at = Some(t);
-        }
-        let force = match off_at {
-            Some(_) => 0.0,
-            None if o.trolley_v < V_IMPACT => mass * ACCELERATION,
+        drive_off |= o.trolley_s > face - 0.005;
+        let force = if drive_off {
+            0.0
+        } else if o.trolley_v < V_IMPACT {
+            mass * ACCELERATION
+        } else {
             // Cruise: a speed loop (time constant 0.5 s) holds the speed.
-            None => mass * (V_IMPACT - o.trolley_v) / 0.5,
+            mass * (V_IMPACT - o.trolley_v) / 0.5
         };
         crane
             .set_inputs(CraneInputs {
@@ -93,7 +92,6 @@ pub fn run(dt: f64) -> Report {
         let residual = o.trolley_work - (energy(&o) - e0 + o.energy_dissipated);
         r.account = r.account.max(residual.abs());
         if o.trolley_buffer_force != 0.0 {
-            r.steps_in_buffer += 1;
             touched.get_or_insert(t);
         }
         if touched.is_some() {
