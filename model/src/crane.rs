@@ -241,6 +241,7 @@ impl Crane {
                 model: params.payload.model,
                 gravity,
                 external: Vector3::zeros(),
+                ground: 0.0,
             },
             convective: params.options.convective_terms,
         };
@@ -280,6 +281,7 @@ impl Crane {
         crane.hold_wind();
         let start = crane.forcing(0.0, inside);
         crane.equilibrate(&start);
+        crane.check_ground_below_hook()?;
         crane.open_energy_account();
         crane.check_step_resolves_swing();
         crane.update_outputs();
@@ -583,6 +585,7 @@ impl Crane {
                 0.0
             },
             attached: s.inputs.payload_attached,
+            landed: s.landed.is_some(),
             wind: if (self.params.wind.payload_area > 0.0 && self.load.payload.is_present())
                 || self.params.wind.member_width > 0.0
             {
@@ -785,6 +788,7 @@ impl Crane {
             self.state.restart_pending = short;
         }
         let (dampers, wind_start) = (self.buffer_dampers(), self.held_wind_reach());
+        let ground_damper = self.hanging_ground_damper();
         let force_driven_trolley = self.force_driven_trolley();
         if force_driven_trolley {
             // The predictor: the acceleration now held over the step (for the contact point's
@@ -820,7 +824,13 @@ impl Crane {
         };
         let mut trolley_stop = TrolleyStop::default();
         let (a_start, swing_start) = (self.state.contact_acceleration, self.state.swing);
-        let payload = self.load.payload;
+        let mut payload = self.load.payload;
+        // The ground under a hanging load: its force at the step's end from the frame's
+        // response to the iterate (the load's height follows the girder and the cable).
+        let reach = (end.hoist.position - start.hoist.position).max(0.0);
+        let ground = self.ground().filter(|_| self.ground_in_reach(reach));
+        let height = ground.map(|_| self.newmark.functional(&cp.shape));
+        let (ground_start, mut ground_end) = (payload.ground, payload.ground);
         let (mut a_c, mut force, mut swing) = (a_start, self.state.contact_force, swing_start);
         let slope = self.newmark.functional(&cp.slope);
         let curvature = self.newmark.functional(&cp.curvature);
@@ -853,7 +863,10 @@ impl Crane {
                 cable = cable_of(&end.hoist);
             }
             if payload.is_present() {
+                payload.ground = 0.5 * (ground_start + ground_end);
                 swing = payload.advance(&swing_start, &hoist, ta, dt, &a_start, &a_c);
+                payload.ground = ground_end;
+                self.load.payload.ground = ground_end;
             }
             let guess = deformation(&force, self.base_amplitude(&motion));
             let mut axis_change = 0.0;
@@ -905,6 +918,21 @@ impl Crane {
                 + response.acceleration;
             let change = (a_new - a_c).norm();
             a_c = a_new;
+            let mut ground_change = 0.0;
+            if let (Some(g), Some(height)) = (&ground, &height) {
+                let (u, u_d, _) = height.at_base(&force, base);
+                let line = &self.structure.line;
+                let along = line.position(1.0) - line.position(0.0);
+                let tangent_z = along.z + deformation(&force, base).slope.z;
+                let z = self.structure.line.position(motion.trolley.position).z
+                    + u.z
+                    + cable.length * swing.direction().z;
+                let z_d =
+                    u_d.z + motion.trolley.velocity * tangent_z + swing.relative_velocity(&cable).z;
+                let n = g.force(z, z_d);
+                ground_change = (n - ground_end).abs() / payload.mass;
+                ground_end = n;
+            }
             let mut hoist_change = 0.0;
             if force_driven {
                 let r_dd_end = payload.cable_acceleration(&swing, cable.length, &a_c, rope, drum);
@@ -913,7 +941,8 @@ impl Crane {
                 a_hoist = mean;
             }
             let scale = solver.tolerance * (a_c.norm() + self.params.gravity);
-            if change <= scale && hoist_change <= scale && axis_change <= scale {
+            let axes_change = axis_change.max(ground_change);
+            if change <= scale && hoist_change <= scale && axes_change <= scale {
                 converged = true;
                 break;
             }
@@ -934,10 +963,14 @@ impl Crane {
         if force_driven_trolley {
             self.note_end_stop(trolley_stop.hit, trolley_stop.held, ta);
         }
+        self.advance_landed_load(dt);
+        self.hold_ground();
         self.book_internal_step(dt);
         self.book_buffer_dampers(&dampers, dt);
+        self.book_ground_damper(ground_damper, dt);
         self.book_wind(wind_start);
         self.track_extremes(&cable);
+        self.ground_events()?;
         Ok(())
     }
 

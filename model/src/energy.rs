@@ -85,6 +85,13 @@ pub struct EnergyLevels {
     pub potential: f64,
 }
 
+impl EnergyLevels {
+    /// Kinetic + strain + potential \[J\].
+    pub fn total(&self) -> f64 {
+        self.kinetic + self.strain + self.potential
+    }
+}
+
 /// The contact point's position and velocity relative to the gantry, and the beam's tangent
 /// there (unnormalised, e_X + N'^T q), at the state's time.
 pub(super) struct ContactMotion {
@@ -190,6 +197,14 @@ impl Crane {
             };
         }
         self.state.energy.dissipated += work;
+    }
+
+    /// The ground's damper's work on a hanging load over the internal step of length `dt`
+    /// from `start` (its force and compression rate then) to now: the trapezoid of its power,
+    /// as the hoist's work is booked.
+    pub(super) fn book_ground_damper(&mut self, start: (f64, f64), dt: f64) {
+        let (f1, r1) = self.hanging_ground_damper();
+        self.state.energy.dissipated += 0.5 * (start.0 * start.1 + f1 * r1) * dt;
     }
 
     /// Each buffer's damper force and compression rate now ([`EndBuffers::damper`]).
@@ -352,15 +367,18 @@ impl Crane {
         if self.force_driven_gantry() {
             wheels += 0.5 * self.parameters().gantry_drive_mass * v_g * v_g;
         }
+        let ground = self.ground_levels();
         EnergyLevels {
             kinetic: frame_kinetic
                 + drum
                 + wheels
                 + 0.5 * m_t * (contact.velocity + carried).norm_squared()
-                + 0.5 * m_p * (payload_velocity + carried).norm_squared(),
-            strain: 0.5 * forms.displacement_stiffness + self.buffer_energy(),
+                + 0.5 * m_p * (payload_velocity + carried).norm_squared()
+                + ground.kinetic,
+            strain: 0.5 * forms.displacement_stiffness + self.buffer_energy() + ground.strain,
             potential: g * (m_t * contact.position.z + m_p * payload_position.z)
-                - dot(&st.self_weight, &q.q),
+                - dot(&st.self_weight, &q.q)
+                + ground.potential,
         }
     }
 

@@ -13,25 +13,35 @@ use super::payload::Swing;
 impl Crane {
     /// The mass on the cable as the state has the load (attached or not).
     pub(super) fn hold_load(&mut self) {
-        let attached = self.state.forcing.attached;
-        self.load.payload.mass = self.parameters().hanging_mass(attached);
+        let carried = self.state.forcing.attached && self.state.landed.is_none();
+        self.load.payload.mass = self.parameters().hanging_mass(carried);
+        self.hold_ground();
     }
 
     /// Releases the load (`attached` false) or picks one up (true), with the energy it takes
     /// away or brings in the account.
     pub(super) fn change_load(&mut self, attached: bool) {
         let p = *self.parameters();
-        let before = self.energy_levels();
-        let carried_in = self.load_potential(p.payload.mass);
+        let before = self.energy_levels().total();
+        let mut carried_in = self.load_potential(p.payload.mass);
         let hook = p.hanging_mass(false);
         let with_load = p.hanging_mass(true);
         self.state.forcing.attached = attached;
-        self.hold_load();
-        if attached && with_load > 0.0 {
-            self.state.swing = caught(&self.state.swing, hook / with_load);
+        if attached {
+            // On the ground the load is picked up where it rests; in the air, caught.
+            match self.rest_picked_up_load() {
+                Some(brought) => carried_in = brought,
+                None if with_load > 0.0 => {
+                    self.state.swing = caught(&self.state.swing, hook / with_load);
+                }
+                None => {}
+            }
+        } else {
+            self.state.landed = None;
         }
-        let after = self.energy_levels();
-        let change = (after.kinetic + after.potential) - (before.kinetic + before.potential);
+        self.hold_load();
+        let after = self.energy_levels().total();
+        let change = after - before;
         let account = &mut self.state.energy;
         if attached {
             // The load brings its potential energy; what the catch loses is dissipated.
@@ -52,7 +62,7 @@ impl Crane {
 }
 
 /// The swing after a load at rest is caught: its rates scaled by the hook's share of the mass.
-fn caught(swing: &Swing, share: f64) -> Swing {
+pub(super) fn caught(swing: &Swing, share: f64) -> Swing {
     match *swing {
         Swing::Nonlinear { e, e_d } => Swing::Nonlinear {
             e,

@@ -30,6 +30,7 @@ fn initial_contact_force(params: &CraneParameters, swing: &Swing) -> Vector3<f64
         model: p.model,
         gravity: Vector3::new(0.0, 0.0, -g),
         external: Vector3::zeros(),
+        ground: 0.0,
     };
     let cable = Cable {
         length: params.hoist.length0,
@@ -62,6 +63,7 @@ impl CraneState {
             inputs: CraneInputs::default(),
             structure: state,
             swing,
+            landed: None,
             trolley: Drive::from_profile(&params.trolley, 0.0, line_end),
             gantry: Drive::from_profile(
                 &params.gantry,
@@ -81,6 +83,7 @@ impl CraneState {
                 buffers: [false; 2],
                 wind: [0.0; 2],
                 attached: true,
+                landed: false,
             },
             maxima: Maxima::default(),
             alarms: Alarms::default(),

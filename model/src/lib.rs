@@ -30,6 +30,7 @@ pub mod element;
 pub mod energy;
 pub mod error;
 pub mod frame;
+mod ground;
 mod hook;
 mod initial_state;
 pub mod modal;

@@ -179,8 +179,11 @@ impl Crane {
         let u_c = cp.shape.interpolate(&q.q);
         let base = Vector3::new(0.0, f.gantry.position, 0.0);
         let contact = st.line.position(f.trolley.position) + base + u_c;
-        let e = s.swing.direction();
-        let payload_position = contact + cable.length * e;
+        let payload_position = match (self.ground(), s.landed) {
+            (Some(_), Some(load)) => load.position,
+            _ => contact + cable.length * s.swing.direction(),
+        };
+        let ground_force = self.ground_force();
         let angles = s.swing.angles();
         // A force-driven gantry's drive force is its input; else what the motion needs.
         let buffers = self.buffer_forces();
@@ -227,6 +230,7 @@ impl Crane {
         (o.payload_x, o.payload_y, o.payload_z) =
             (payload_position.x, payload_position.y, payload_position.z);
         o.cable_tension = tension;
+        o.payload_ground_force = ground_force;
         let fc = self.state.contact_force;
         (o.contact_fx, o.contact_fy, o.contact_fz) = (fc.x, fc.y, fc.z);
         o.drive_trolley_force = trolley_force;

@@ -110,6 +110,8 @@ pub struct CraneOutputs {
     pub gantry_buffer_force: f64,
     /// Work of the wind on the load since t = 0 \[J\] (`wind.work`).
     pub wind_work: f64,
+    /// Force of the ground on the load, upward \[N\] (`payload.groundForce`).
+    pub payload_ground_force: f64,
     /// Energy the released loads took away less that the picked-up ones brought \[J\]
     /// (`energy.released`).
     pub energy_released: f64,

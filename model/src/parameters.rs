@@ -206,6 +206,17 @@ pub struct WindParameters {
     pub member_cd: f64,
 }
 
+/// The landing surface under the load (docs/operating-events.md "Ground and set-down").
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GroundParameters {
+    /// `ground.z`: its height in the ground frame \[m\].
+    pub z: f64,
+    /// `ground.stiffness` \[N/m\].
+    pub stiffness: f64,
+    /// `ground.dampingRatio`: c = 2 ratio sqrt(k m_L) \[-\].
+    pub damping_ratio: f64,
+}
+
 /// All parameters of the crane model.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CraneParameters {
@@ -230,6 +241,7 @@ pub struct CraneParameters {
     pub solver: SolverParameters,
     pub buffers: BufferParameters,
     pub wind: WindParameters,
+    pub ground: GroundParameters,
     /// The gantry's rail ends, its hard end stops (`gantry.yMin`, `gantry.yMax`) \[m\].
     pub gantry_rails: [f64; 2],
 }
@@ -318,6 +330,11 @@ impl Default for CraneParameters {
                 air_density: start::WIND_AIR_DENSITY,
                 member_width: start::WIND_MEMBER_WIDTH,
                 member_cd: start::WIND_MEMBER_CD,
+            },
+            ground: GroundParameters {
+                z: start::GROUND_Z,
+                stiffness: start::GROUND_STIFFNESS,
+                damping_ratio: start::GROUND_DAMPING_RATIO,
             },
             gantry_rails: [start::GANTRY_Y_MIN, start::GANTRY_Y_MAX],
         }
@@ -444,6 +461,9 @@ impl CraneParameters {
         let p = &self.payload;
         check_non_negative(names::PAYLOAD_MASS, p.mass)?;
         check_non_negative(names::HOOK_MASS, self.hook_mass)?;
+        check_finite(names::GROUND_Z, self.ground.z)?;
+        check_positive(names::GROUND_STIFFNESS, self.ground.stiffness)?;
+        check_non_negative(names::GROUND_DAMPING_RATIO, self.ground.damping_ratio)?;
         let names = [names::PAYLOAD_THETA0_X, names::PAYLOAD_THETA0_Y];
         for (name, a) in names.iter().zip(p.initial_angle) {
             check_finite(name, a)?;

@@ -56,6 +56,9 @@ pub struct Payload {
     /// The acceleration the load's other external forces give it (the wind's drag / m_P),
     /// held over an internal step \[m/s^2\].
     pub external: Vector3<f64>,
+    /// The ground's upward force on the load while the cable holds it in the ground \[N\]
+    /// (docs/operating-events.md "Ground and set-down").
+    pub ground: f64,
 }
 
 impl Swing {
@@ -181,7 +184,22 @@ impl Payload {
 
     /// What pulls the load besides the cable, per unit mass: gravity and the external forces.
     fn pull(&self) -> Vector3<f64> {
-        self.gravity + self.external
+        let ground = if self.ground == 0.0 {
+            0.0
+        } else {
+            self.ground / self.mass
+        };
+        self.gravity + self.external + Vector3::new(0.0, 0.0, ground)
+    }
+
+    /// The share of the ground's upward force that relieves the tension: tension =
+    /// m q - share N, q the tension per unit mass without the ground (-e_Z nonlinear, 1 in the
+    /// linear model, whose tension is vertical).
+    pub fn ground_share(&self, swing: &Swing) -> f64 {
+        match *swing {
+            Swing::Nonlinear { e, .. } => -e.z,
+            Swing::Linear { .. } => 1.0,
+        }
     }
 
     /// Cable tension F for contact-point acceleration `a_c`.
@@ -377,6 +395,7 @@ mod tests {
             model: PayloadModel::Nonlinear,
             gravity: Vector3::new(0.0, 0.0, -9.81),
             external: Vector3::zeros(),
+            ground: 0.0,
         };
         let s = Swing::initial(PayloadModel::Nonlinear, [0.0, 0.0], [0.0, 0.0]);
         let cable = Cable {

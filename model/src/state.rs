@@ -6,6 +6,7 @@ use nalgebra::Vector3;
 
 use super::energy::EnergyAccount;
 use super::error::ModelError;
+use super::ground::LandedLoad;
 use super::motion::{Drive, Kinematics};
 use super::newmark::StructuralState;
 use super::outputs::{CraneInputs, CraneOutputs};
@@ -33,6 +34,9 @@ pub struct Forcing {
     pub wind: [f64; 2],
     /// The load hangs on the hook: a release or a pick-up is a jump.
     pub attached: bool,
+    /// The load rests on the ground, its slings slack: a landing or a lift-off changes the
+    /// hanging mass, a jump.
+    pub landed: bool,
 }
 
 impl Forcing {
@@ -46,6 +50,7 @@ impl Forcing {
             || self.buffers != previous.buffers
             || self.wind != previous.wind
             || self.attached != previous.attached
+            || self.landed != previous.landed
             || self.trolley_force != previous.trolley_force
             || self.gantry_force != previous.gantry_force
             || self.trolley.acceleration != previous.trolley.acceleration
@@ -121,6 +126,8 @@ pub struct CraneState {
     pub(super) inputs: CraneInputs,
     pub(super) structure: StructuralState,
     pub(super) swing: Swing,
+    /// The load while it rests on the ground (docs/operating-events.md "Ground and set-down").
+    pub(super) landed: Option<LandedLoad>,
     pub(super) trolley: Drive,
     pub(super) gantry: Drive,
     pub(super) hoist: Drive,
@@ -159,6 +166,7 @@ impl Clone for CraneState {
             inputs,
             structure,
             swing,
+            landed,
             trolley,
             gantry,
             hoist,
@@ -176,7 +184,7 @@ impl Clone for CraneState {
         self.gantry.clone_from(gantry);
         self.hoist.clone_from(hoist);
         (self.fingerprint, self.time, self.inputs) = (*fingerprint, *time, *inputs);
-        (self.swing, self.forcing) = (*swing, *forcing);
+        (self.swing, self.landed, self.forcing) = (*swing, *landed, *forcing);
         (self.contact_acceleration, self.contact_force) = (*contact_acceleration, *contact_force);
         (self.maxima, self.alarms, self.outputs) = (*maxima, *alarms, *outputs);
         (self.energy, self.restart_pending) = (*energy, *restart_pending);

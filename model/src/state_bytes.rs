@@ -5,6 +5,7 @@ use nalgebra::{Vector2, Vector3};
 
 use super::energy::{EnergyAccount, EnergyRates, FrameForms};
 use super::error::ModelError;
+use super::ground::LandedLoad;
 use super::motion::{Drive, Kinematics, Segment};
 use super::newmark::StructuralState;
 use super::outputs::{CraneInputs, CraneOutputs};
@@ -46,6 +47,14 @@ impl CraneState {
                 w.f64s(theta_d.as_slice());
             }
         }
+        match self.landed {
+            None => w.u64(0),
+            Some(load) => {
+                w.u64(1);
+                w.f64s(load.position.as_slice());
+                w.f64(load.velocity);
+            }
+        }
         for d in [&self.trolley, &self.gantry, &self.hoist] {
             w.drive(d);
         }
@@ -61,6 +70,7 @@ impl CraneState {
         w.u64(u64::from(f.buffers[1]));
         w.f64s(&f.wind);
         w.u64(u64::from(f.attached));
+        w.u64(u64::from(f.landed));
         let m = &self.maxima;
         w.f64s(&[m.midspan_z, m.swing, m.tension, m.stress]);
         let a = &self.alarms;
@@ -141,6 +151,17 @@ impl CraneState {
             },
             _ => return Err(r.malformed()),
         };
+        let landed = match r.u64()? {
+            0 => None,
+            1 => {
+                let v = r.f64s(4)?;
+                Some(LandedLoad {
+                    position: Vector3::new(v[0], v[1], v[2]),
+                    velocity: v[3],
+                })
+            }
+            _ => return Err(r.malformed()),
+        };
         let (trolley, gantry, hoist) = (r.drive()?, r.drive()?, r.drive()?);
         let contact_acceleration = Vector3::from_column_slice(&r.f64s(3)?);
         let contact_force = Vector3::from_column_slice(&r.f64s(3)?);
@@ -163,6 +184,7 @@ impl CraneState {
             buffers: [r.u64()? != 0, r.u64()? != 0],
             wind: [r.f64()?, r.f64()?],
             attached: r.u64()? != 0,
+            landed: r.u64()? != 0,
         };
         let m = r.f64s(4)?;
         let maxima = Maxima {
@@ -223,6 +245,7 @@ impl CraneState {
             inputs,
             structure,
             swing,
+            landed,
             trolley,
             gantry,
             hoist,

@@ -19,7 +19,7 @@ use super::table::{variable, Causality, Kind, Var, GUID, VARIABLES};
 /// First bytes of every serialized state.
 pub const MAGIC: &[u8; 8] = b"GCFMUST\0";
 /// Version of the byte format; bump it on any layout change.
-pub const FORMAT_VERSION: u32 = 5;
+pub const FORMAT_VERSION: u32 = 6;
 
 /// A complete copy of an instance's simulation state.
 #[derive(Clone, Debug, PartialEq)]

@@ -1,0 +1,418 @@
+//! The ground under the load (docs/operating-events.md "Ground and set-down"): a landing surface
+//! at `ground.z` that pushes the load up through a unilateral contact, a linear spring with a
+//! compression-only damper as the end buffers have, N = k δ + c max(δ̇, 0), c = 2 ζ √(k m_L),
+//! δ = ground.z - z the load's depth in it.
+//!
+//! The load's slings pull and never push. While the cable holds the load above the ground, the
+//! hanging body (hook and load) feels N in its tension and swing, in the same fixed-point
+//! iteration as the frame's response (the cable is inextensible, so the load's height follows
+//! the hoist and the girder). When the ground carries all of the load (the slings' share of the
+//! tension reaches zero) the load lands: it stays where it is, a mass on the ground's spring
+//! moving vertically only (friction holds it sideways: its sideways kinetic energy, small after
+//! a careful set-down, is dissipated), and the hook alone stays on the cable. When the hook comes
+//! back up to the load, the load lifts off: hook and load hang together again, the spring still
+//! compressed, so the tension goes on from the hook's weight without a jump (the damper acts
+//! only in compression). The load takes the hook's speed at once, an inextensible sling's catch:
+//! the hoist's impulse does m_L w², half kinetic energy, half dissipated (w the hoisting speed;
+//! lift off at creep speed, as cranes do). The hook itself never touches the ground.
+
+use nalgebra::Vector3;
+
+use super::crane::{cable_of, Crane};
+use super::energy::EnergyLevels;
+use super::error::ModelError;
+use super::parameters::CraneParameters;
+use crate::names;
+
+/// The ground's contact law for a load of a given mass.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Ground {
+    /// Height of the surface \[m\].
+    pub z: f64,
+    pub stiffness: f64,
+    /// c = 2 ζ √(k m_L) \[N s/m\].
+    pub damping: f64,
+}
+
+impl Ground {
+    /// The ground of `params` under its load (none without a load).
+    pub fn of(params: &CraneParameters) -> Option<Self> {
+        let (m, g) = (params.payload.mass, params.ground);
+        (m > 0.0).then(|| Self {
+            z: g.z,
+            stiffness: g.stiffness,
+            damping: 2.0 * g.damping_ratio * (g.stiffness * m).sqrt(),
+        })
+    }
+
+    /// The depth of a point at height `z` in the ground (0 above it).
+    pub fn depth(&self, z: f64) -> f64 {
+        (self.z - z).max(0.0)
+    }
+
+    /// The ground's upward force on a load at height `z` moving up at `z_d`.
+    pub fn force(&self, z: f64, z_d: f64) -> f64 {
+        let (force, _) = self.damper(z, z_d);
+        self.stiffness * self.depth(z) + force
+    }
+
+    /// The damper's force and the compression rate it works on (zeros off the ground or
+    /// while the contact opens).
+    pub fn damper(&self, z: f64, z_d: f64) -> (f64, f64) {
+        if self.depth(z) > 0.0 && z_d < 0.0 {
+            (-self.damping * z_d, -z_d)
+        } else {
+            (0.0, 0.0)
+        }
+    }
+
+    /// The spring's energy with the load at height `z`.
+    pub fn energy(&self, z: f64) -> f64 {
+        0.5 * self.stiffness * self.depth(z).powi(2)
+    }
+
+    /// The depth at which the spring carries a weight `weight` at rest.
+    pub fn static_depth(&self, weight: f64) -> f64 {
+        weight / self.stiffness
+    }
+}
+
+/// A load resting on the ground, its slings slack: where it is (ground frame) and its
+/// vertical velocity.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LandedLoad {
+    pub position: Vector3<f64>,
+    pub velocity: f64,
+}
+
+impl LandedLoad {
+    /// Its acceleration under gravity `g` and the ground, the damper on while `compressing`.
+    fn acceleration(&self, ground: &Ground, mass: f64, g: f64, compressing: bool) -> f64 {
+        let z = self.position.z;
+        let damper = if compressing { ground.damping } else { 0.0 };
+        if ground.depth(z) > 0.0 {
+            -g + (ground.stiffness * ground.depth(z) - damper * self.velocity) / mass
+        } else {
+            -g
+        }
+    }
+
+    /// The load after `dt` by the average-acceleration rule (unconditionally stable, exact in
+    /// the spring's energy), the contact and the damper as at the start of the step; and the
+    /// damper's work over it, c v_mean² dt (exact for that rule).
+    pub fn advance(&self, ground: &Ground, mass: f64, g: f64, dt: f64) -> (LandedLoad, f64) {
+        let in_contact = ground.depth(self.position.z) > 0.0;
+        let compressing = in_contact && self.velocity < 0.0;
+        let a0 = self.acceleration(ground, mass, g, compressing);
+        let (k, c) = if in_contact {
+            let c = if compressing { ground.damping } else { 0.0 };
+            (ground.stiffness / mass, c / mass)
+        } else {
+            (0.0, 0.0)
+        };
+        let (z0, v0) = (self.position.z, self.velocity);
+        // a1 = -g + k (z_g - z1) - c v1 with z1 = z0 + dt v0 + dt²/4 (a0 + a1),
+        // v1 = v0 + dt/2 (a0 + a1).
+        let rest = if in_contact { ground.z } else { z0 };
+        let rhs = -g + k * (rest - z0 - dt * v0 - 0.25 * dt * dt * a0) - c * (v0 + 0.5 * dt * a0);
+        let a1 = rhs / (1.0 + 0.25 * k * dt * dt + 0.5 * c * dt);
+        let v1 = v0 + 0.5 * dt * (a0 + a1);
+        let z1 = z0 + dt * v0 + 0.25 * dt * dt * (a0 + a1);
+        let mean = 0.5 * (v0 + v1);
+        let work = c * mass * mean * mean * dt;
+        let mut position = self.position;
+        position.z = z1;
+        (
+            LandedLoad {
+                position,
+                velocity: v1,
+            },
+            work,
+        )
+    }
+}
+
+impl Crane {
+    /// The ground under the load, while the load is attached.
+    pub(super) fn ground(&self) -> Option<Ground> {
+        Ground::of(self.parameters()).filter(|_| self.state.forcing.attached)
+    }
+
+    /// The hanging body's (hook, and the load unless it rests on the ground) height and
+    /// vertical velocity now.
+    pub(super) fn hanging_height(&self) -> (f64, f64) {
+        let s = &self.state;
+        let cable = cable_of(&s.forcing.hoist);
+        let contact = self.contact_motion();
+        let z = contact.position.z + cable.length * s.swing.direction().z;
+        (z, self.payload_velocity().z)
+    }
+
+    /// True when the hanging load might touch the ground within `reach` of its cable length
+    /// (the frame's deflection taken as less than 1 m): a cheap test before any contact work.
+    pub(super) fn ground_in_reach(&self, reach: f64) -> bool {
+        let s = &self.state;
+        match self.ground() {
+            Some(g) if s.landed.is_none() => {
+                let beam = self.structure.line.position(s.forcing.trolley.position).z;
+                beam - (s.forcing.hoist.position + reach) - 1.0 < g.z
+            }
+            _ => false,
+        }
+    }
+
+    /// Holds the ground's force on the hanging load now (zero while it is off the ground or
+    /// resting on it).
+    pub(super) fn hold_ground(&mut self) {
+        self.load.payload.ground = match self.ground() {
+            Some(g) if self.ground_in_reach(0.0) => {
+                let (z, z_d) = self.hanging_height();
+                g.force(z, z_d)
+            }
+            _ => 0.0,
+        };
+    }
+
+    /// The ground's force on the load now (hanging or resting on it).
+    pub(super) fn ground_force(&self) -> f64 {
+        match (self.ground(), self.state.landed) {
+            (Some(g), Some(load)) => g.force(load.position.z, load.velocity),
+            _ => self.load.payload.ground,
+        }
+    }
+
+    /// The damper's force and compression rate on the hanging load now.
+    pub(super) fn hanging_ground_damper(&self) -> (f64, f64) {
+        match self.ground() {
+            Some(g) if self.ground_in_reach(0.0) => {
+                let (z, z_d) = self.hanging_height();
+                g.damper(z, z_d)
+            }
+            _ => (0.0, 0.0),
+        }
+    }
+
+    /// The ground's part of the energy now: a resting load's kinetic and potential energy,
+    /// and the spring's under the load wherever it is.
+    pub(super) fn ground_levels(&self) -> EnergyLevels {
+        let Some(g) = self.ground() else {
+            return EnergyLevels::default();
+        };
+        match self.state.landed {
+            Some(load) => {
+                let m = self.parameters().payload.mass;
+                EnergyLevels {
+                    kinetic: 0.5 * m * load.velocity * load.velocity,
+                    strain: g.energy(load.position.z),
+                    potential: m * self.parameters().gravity * load.position.z,
+                }
+            }
+            None if self.ground_in_reach(0.0) => EnergyLevels {
+                strain: g.energy(self.hanging_height().0),
+                ..EnergyLevels::default()
+            },
+            None => EnergyLevels::default(),
+        }
+    }
+
+    /// A resting load's motion on the ground over an internal step of length `dt`, its
+    /// damper's work dissipated.
+    pub(super) fn advance_landed_load(&mut self, dt: f64) {
+        if let (Some(g), Some(load)) = (self.ground(), self.state.landed) {
+            let p = self.parameters();
+            let (load, work) = load.advance(&g, p.payload.mass, p.gravity, dt);
+            self.state.landed = Some(load);
+            self.state.energy.dissipated += work;
+        }
+    }
+
+    /// At the end of an internal step: the load lands when the ground carries all of it, and
+    /// lifts off when the hook is back up at it. Both change the hanging mass (a jump of the
+    /// forcing: the next step restarts).
+    pub(super) fn ground_events(&mut self) -> Result<(), ModelError> {
+        let Some(g) = self.ground() else {
+            return Ok(());
+        };
+        match self.state.landed {
+            None if self.load.payload.ground > 0.0 && self.sling_tension() <= 0.0 => self.land(&g),
+            Some(load) if self.hanging_height().0 >= load.position.z => {
+                self.lift_off(&load);
+                Ok(())
+            }
+            _ => Ok(()),
+        }
+    }
+
+    /// The slings' share of the cable's tension now: the tension less what the hook takes.
+    fn sling_tension(&self) -> f64 {
+        let s = &self.state;
+        let payload = &self.load.payload;
+        let cable = cable_of(&s.forcing.hoist);
+        let tension = payload.tension(&s.swing, &cable, &s.contact_acceleration);
+        // tension = m q - N s with s the ground force's share along the cable: q per unit mass.
+        let per_mass = (tension + payload.ground * payload.ground_share(&s.swing)) / payload.mass;
+        tension - self.parameters().hook_mass * per_mass
+    }
+
+    /// The load lands where it is, with its vertical velocity; the hook stays on the cable.
+    fn land(&mut self, g: &Ground) -> Result<(), ModelError> {
+        let p = *self.parameters();
+        if self.force_driven_hoist() && p.hook_mass == 0.0 && p.hoist.drive_mass == 0.0 {
+            return Err(ModelError::parameter(
+                names::HOOK_MASS,
+                0.0,
+                "> 0 to set the load down with a force-driven hoist without hoist.driveMass \
+                 (nothing would stay on the rope)",
+            ));
+        }
+        let before = self.energy_levels().total();
+        let velocity = self.payload_velocity();
+        let (z, _) = self.hanging_height();
+        let mut position = self.hanging_position();
+        position.z = z;
+        self.state.landed = Some(LandedLoad {
+            position,
+            velocity: velocity.z,
+        });
+        self.hold_load();
+        self.hold_ground();
+        // What the ground's friction takes: the load's sideways kinetic energy.
+        let after = self.energy_levels().total();
+        self.state.energy.dissipated += before - after;
+        let depth = g.depth(z);
+        self.push_event(
+            super::outputs::EventLevel::Info,
+            format!(
+                "t = {:.4} s: the load landed at z = {z:.4} m ({:.1} mm into the ground), the \
+                 slings slack: the cable carries the hook alone",
+                self.time(),
+                1e3 * depth
+            ),
+        );
+        Ok(())
+    }
+
+    /// The hook, back up at the resting load, lifts it: hook and load hang together, the load
+    /// taking the hook's velocity (sideways the hook's momentum shared, along the cable the
+    /// hoist's impulse).
+    fn lift_off(&mut self, load: &LandedLoad) {
+        let before = self.energy_levels().total();
+        let m_load = self.parameters().payload.mass;
+        let share = self.parameters().hook_mass / self.parameters().hanging_mass(true);
+        self.state.landed = None;
+        self.hold_load();
+        self.state.swing = super::hook::caught(&self.state.swing, share);
+        self.hold_ground();
+        let e = self.state.swing.direction();
+        let rope_speed = -e.dot(&self.payload_velocity());
+        let was = -e.z * load.velocity;
+        let impulse_work = m_load * (rope_speed - was) * rope_speed;
+        let after = self.energy_levels().total();
+        let account = &mut self.state.energy;
+        account.hoist_work += impulse_work;
+        account.dissipated += impulse_work - (after - before);
+        self.push_event(
+            super::outputs::EventLevel::Info,
+            format!(
+                "t = {:.4} s: the load lifted off the ground at z = {:.4} m",
+                self.time(),
+                load.position.z
+            ),
+        );
+    }
+
+    /// The hanging body's position now (ground frame).
+    pub(super) fn hanging_position(&self) -> Vector3<f64> {
+        let s = &self.state;
+        let cable = cable_of(&s.forcing.hoist);
+        self.contact_motion().position
+            + cable.length * s.swing.direction()
+            + Vector3::new(0.0, s.forcing.gantry.position, 0.0)
+    }
+
+    /// A load picked up with the hook at or below the ground's surface rests on the ground
+    /// under the hook, at rest on the spring: the load it brings in (its potential and spring
+    /// energy), or None when the hook is above the ground (the load is caught hanging).
+    pub(super) fn rest_picked_up_load(&mut self) -> Option<f64> {
+        let g = Ground::of(self.parameters())?;
+        let (z_hook, _) = self.hanging_height();
+        if z_hook > g.z {
+            return None;
+        }
+        let p = self.parameters();
+        let weight = p.payload.mass * p.gravity;
+        let mut position = self.hanging_position();
+        position.z = g.z - g.static_depth(weight);
+        self.state.landed = Some(LandedLoad {
+            position,
+            velocity: 0.0,
+        });
+        Some(weight * position.z + g.energy(position.z))
+    }
+
+    /// Refuses a ground at or above the hook at the start.
+    pub(super) fn check_ground_below_hook(&self) -> Result<(), ModelError> {
+        let z = self.hanging_height().0;
+        let ground = self.parameters().ground.z;
+        if ground >= z {
+            return Err(ModelError::parameter(
+                names::GROUND_Z,
+                ground,
+                format!("a height below the hook's start (payload.z = {z:.4} m)"),
+            ));
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ground() -> Ground {
+        Ground {
+            z: 0.0,
+            stiffness: 1e6,
+            damping: 2.0 * 0.3 * (1e6f64 * 400.0).sqrt(),
+        }
+    }
+
+    #[test]
+    fn the_contact_pushes_only_in_the_ground_and_damps_only_in_compression() {
+        let g = ground();
+        assert_eq!(g.force(0.01, -1.0), 0.0);
+        assert_eq!(g.force(-0.002, 0.5), 2000.0);
+        assert!((g.force(-0.002, -0.1) - (2000.0 + 0.1 * g.damping)).abs() < 1e-9);
+        assert_eq!(g.energy(-0.002), 0.5 * 1e6 * 4e-6);
+    }
+
+    #[test]
+    fn a_dropped_load_settles_at_its_static_depth_and_its_energy_balances() {
+        // 400 kg put on the ground at 0.2 m/s: it settles at m g / k, and the energy it had
+        // (kinetic + potential + spring) less the damper's work is what it keeps.
+        let g = ground();
+        let (m, grav, dt) = (400.0, 9.81, 1e-3);
+        let energy = |l: &LandedLoad| {
+            0.5 * m * l.velocity * l.velocity + m * grav * l.position.z + g.energy(l.position.z)
+        };
+        // Just in contact, so that every step has the spring (a step entering the contact
+        // would book 1/2 k (v dt)^2 of spring energy the rule did not store).
+        let mut load = LandedLoad {
+            position: Vector3::new(0.0, 0.0, -1e-12),
+            velocity: -0.2,
+        };
+        let (e0, mut dissipated) = (energy(&load), 0.0);
+        for _ in 0..3000 {
+            let (next, work) = load.advance(&g, m, grav, dt);
+            (load, dissipated) = (next, dissipated + work);
+            let drift = (energy(&load) + dissipated - e0).abs();
+            assert!(drift < 1e-9 * m * grav, "{drift}");
+        }
+        let rest = -g.static_depth(m * grav);
+        assert!(
+            (load.position.z - rest).abs() < 1e-6 * rest.abs(),
+            "{load:?}"
+        );
+        assert!((g.force(load.position.z, load.velocity) - m * grav).abs() < 1e-3);
+    }
+}
