@@ -6,6 +6,8 @@
 
 mod common;
 
+use common::LoadCrane;
+
 use gantry_crane::model::parameters::{HoistMode, MotionMode};
 use gantry_crane::model::{Crane, CraneInputs, CraneOutputs, CraneParameters};
 
@@ -148,4 +150,234 @@ fn a_load_set_down_rests_on_the_ground_and_the_cable_carries_the_hook_alone() {
             && events.iter().any(|e| e.contains("lifted off"))
     );
     assert!(work < 1e-4, "{work}");
+}
+
+/// The set-down and lift of [`set_down_and_lift`] at the default solver step (10 ms) stepped
+/// by `steps`: the ground's force and the tension on the ground, the tension hanging again,
+/// the account.
+fn at_steps(steps: impl Fn(usize) -> f64) -> [f64; 4] {
+    let p = over_the_ground(0.01);
+    let (_, out) = run(&p, steps, 24.0);
+    [
+        mean(&out, 9.0, 12.0, |o| o.payload_ground_force),
+        mean(&out, 9.0, 12.0, |o| o.cable_tension),
+        mean(&out, 21.0, 24.0, |o| o.cable_tension),
+        account(&out, LOAD * G * 1.0),
+    ]
+}
+
+#[test]
+fn the_set_down_and_lift_are_the_same_at_every_communication_step_and_with_uneven_steps() {
+    let uneven = |k: usize| [0.013, 0.0021, 0.047, 0.0004, 0.031][k % 5];
+    let cases: Vec<(&str, Box<dyn Fn(usize) -> f64>)> = vec![
+        ("0.1 ms", Box::new(|_| 1e-4)),
+        ("1 ms", Box::new(|_| 1e-3)),
+        ("10 ms", Box::new(|_| 1e-2)),
+        ("100 ms", Box::new(|_| 0.1)),
+        ("uneven", Box::new(uneven)),
+    ];
+    let carried = (LOAD + HOOK) * G;
+    for (name, steps) in cases {
+        let [ground, tension, hanging, work] = at_steps(steps);
+        println!(
+            "{name}: N {ground:.3} N, T {tension:.3} N on the ground, {hanging:.2} N hanging \
+             again, account {work:.2e}"
+        );
+        assert!(
+            (ground - LOAD * G).abs() < 0.02 * LOAD * G,
+            "{name}: {ground}"
+        );
+        assert!(
+            (tension - HOOK * G).abs() < 0.02 * HOOK * G,
+            "{name}: {tension}"
+        );
+        assert!(
+            (hanging - carried).abs() < 0.02 * carried,
+            "{name}: {hanging}"
+        );
+        assert!(work < 1e-3, "{name}: {work}");
+    }
+}
+
+#[test]
+fn a_state_saved_with_the_load_on_the_ground_or_landing_replays_bit_for_bit() {
+    let p = over_the_ground(0.01);
+    for t_save in [5.52, 10.0, 18.33] {
+        let (mut crane, _) = run(&p, |_| 0.01, t_save);
+        let bytes = crane.save_state().to_bytes();
+        let go_on = |crane: &mut Crane| {
+            (0..100)
+                .map(|_| {
+                    let t = crane.time();
+                    crane
+                        .set_inputs(CraneInputs {
+                            hoist_acceleration: set_down_and_lift(t + 1e-9),
+                            ..crane.inputs()
+                        })
+                        .unwrap();
+                    crane.do_step_from(t, 0.01).unwrap();
+                    let o = crane.outputs();
+                    let mut bits = common::model_output_bits(crane);
+                    bits.extend([o.payload_ground_force, o.payload_z].map(f64::to_bits));
+                    bits
+                })
+                .collect::<Vec<_>>()
+        };
+        let first = go_on(&mut crane);
+        let state = gantry_crane::model::CraneState::from_bytes(&bytes).unwrap();
+        crane.restore_state(&state).unwrap();
+        assert_eq!(go_on(&mut crane), first, "saved at {t_save} s");
+    }
+}
+
+/// The hook lowered 1 m as in [`set_down_and_lift`], the load attached while `attached(t)`.
+fn hook_to_the_ground(attached: impl Fn(f64) -> bool) -> Vec<(f64, CraneOutputs)> {
+    let p = over_the_ground(1e-3);
+    let mut crane = Crane::new(&p).unwrap();
+    let mut out = vec![(0.0, *crane.outputs())];
+    while crane.time() < 24.0 - 1e-9 {
+        let t = crane.time();
+        crane
+            .set_inputs(CraneInputs {
+                hoist_acceleration: set_down_and_lift(t + 1e-9),
+                payload_attached: attached(t + 1e-9),
+                ..crane.inputs()
+            })
+            .unwrap();
+        crane.do_step_from(t, 1e-3).unwrap();
+        out.push((crane.time(), *crane.outputs()));
+    }
+    out
+}
+
+#[test]
+fn a_load_picked_up_from_the_ground_is_lifted_when_the_hook_comes_up() {
+    // The hook alone from the start (the load released at once), at the ground at 10 s, the
+    // load attached there: the ground carries it until the hook, hoisting from 12 s, is
+    // back up at it; then it hangs.
+    let out = hook_to_the_ground(|t| !(0.0..10.0).contains(&t));
+    let before = mean(&out, 10.5, 12.0, |o| o.payload_ground_force);
+    let tension = mean(&out, 10.5, 12.0, |o| o.cable_tension);
+    let hanging = mean(&out, 21.0, 24.0, |o| o.cable_tension);
+    let lifted = first(&out, 12.0, |o| o.payload_ground_force == 0.0);
+    let work = account(&out, LOAD * G * 1.0);
+    println!(
+        "picked up on the ground: N {before:.2} N, T {tension:.2} N; lifted by {lifted:.3} s, \
+         hanging T {hanging:.2} N; account {work:.2e}"
+    );
+    assert!((before - LOAD * G).abs() < 1e-6 * LOAD * G, "{before}");
+    assert!((tension - HOOK * G).abs() < 0.02 * HOOK * G, "{tension}");
+    let carried = (LOAD + HOOK) * G;
+    assert!((hanging - carried).abs() < 0.02 * carried, "{hanging}");
+    assert!(lifted > 12.0 && lifted < 24.0);
+    assert!(work < 1e-4, "{work}");
+}
+
+#[test]
+fn a_load_released_on_the_ground_stays_there_and_takes_its_energy_away() {
+    // Set down, released at 10 s with the load on the ground: the hook goes up alone.
+    let out = hook_to_the_ground(|t| t < 10.0);
+    let last = &out.last().unwrap().1;
+    let hook = mean(&out, 21.0, 24.0, |o| o.cable_tension);
+    let work = account(&out, LOAD * G * 1.0);
+    // The load took its potential energy on the ground and its spring's: m g z + 1/2 k d^2.
+    let p = over_the_ground(1e-3);
+    let depth = LOAD * G / p.ground.stiffness;
+    let z = p.ground.z - depth;
+    let taken = LOAD * G * z + 0.5 * p.ground.stiffness * depth * depth;
+    println!(
+        "released on the ground: hook T {hook:.2} N, released {:.3} J (m g z + 1/2 k d^2 = \
+         {taken:.3} J), account {work:.2e}",
+        last.energy_released
+    );
+    assert!((hook - HOOK * G).abs() < 0.02 * HOOK * G, "{hook}");
+    assert_eq!(last.payload_ground_force, 0.0);
+    assert!(
+        (last.energy_released - taken).abs() < 1e-6 * LOAD * G,
+        "{}",
+        last.energy_released
+    );
+    assert!(work < 1e-4, "{work}");
+}
+
+/// The force-driven hoist pulling the rope with the hook's weight and half the load's, the
+/// load sinking onto the ground 1 m below, stepped by `dt` for 6 s: when it first touches,
+/// its lowest height and the account.
+fn dropped_by_the_rope(dt: f64) -> (f64, f64, f64) {
+    let mut p = over_the_ground(dt);
+    p.hoist.mode = HoistMode::Force;
+    p.hoist.drive_mass = 100.0;
+    let mut crane = Crane::new(&p).unwrap();
+    crane
+        .set_inputs(CraneInputs {
+            hoist_force: (HOOK + 0.5 * LOAD) * G,
+            ..crane.inputs()
+        })
+        .unwrap();
+    let mut out = vec![(0.0, *crane.outputs())];
+    let n = (6.0 / dt).round() as usize;
+    for k in 0..n {
+        crane.do_step_from(k as f64 * dt, dt).unwrap();
+        out.push((crane.time(), *crane.outputs()));
+    }
+    let touched = first(&out, 0.0, |o| o.payload_ground_force > 0.0);
+    let lowest = out
+        .iter()
+        .map(|(_, o)| o.payload_z)
+        .fold(f64::MAX, f64::min);
+    (touched, lowest - p.ground.z, account(&out, LOAD * G * 1.0))
+}
+
+#[test]
+fn a_force_driven_hoist_sets_its_load_down_and_keeps_the_account_to_second_order() {
+    // The load lands hard, at 2.7 m/s, the hook alone is pulled up to it, lifts it, it sinks
+    // again, and so on: the run goes on, and its account converges at second order in the
+    // step (the contact's 43 rad/s against the rope's and the drum's inertia; measured
+    // 1.25e-3 at 1 ms, 1.6e-5 at 0.1 ms).
+    let (touched, lowest, coarse) = dropped_by_the_rope(1e-3);
+    let (_, _, fine) = dropped_by_the_rope(1e-4);
+    println!("force-driven: touches at {touched:.4} s, {lowest:.4} m deepest, account {coarse:.2e} at 1 ms, {fine:.2e} at 0.1 ms");
+    // The fall of 1 m at a = (m_L / 2) g / (m_L + m_h + m_d) takes sqrt(2 / a).
+    let a = 0.5 * LOAD * G / (LOAD + HOOK + 100.0);
+    assert!((touched - (2.0 / a).sqrt()).abs() < 0.01, "{touched}");
+    // A 2.7 m/s landing on the 1e6 N/m ground sinks v sqrt(m / k) = 63 mm undamped: less.
+    assert!(lowest > -0.063, "{lowest}");
+    assert!(fine < 1e-4 && coarse / fine > 30.0, "{coarse} {fine}");
+}
+
+#[test]
+fn a_ground_at_or_above_the_hook_is_refused_naming_it_and_the_fmu_goes_on() {
+    let mut p = over_the_ground(0.01);
+    p.ground.z += 1.5;
+    let e = Crane::new(&p).unwrap_err().to_string();
+    assert!(
+        e.contains("ground.z") && e.contains("below the hook"),
+        "{e}"
+    );
+    let edits: [(fn(&mut CraneParameters), &str); 3] = [
+        (|p| p.ground.stiffness = 0.0, "ground.stiffness"),
+        (|p| p.ground.damping_ratio = -0.1, "ground.dampingRatio"),
+        (|p| p.ground.z = f64::NAN, "ground.z"),
+    ];
+    for (edit, name) in edits {
+        let mut p = CraneParameters::default();
+        edit(&mut p);
+        let e = Crane::new(&p).unwrap_err().to_string();
+        assert!(e.contains(name), "{e}");
+    }
+    // Through the FMU: exiting initialization fails with the message; the instance, given a
+    // ground below the hook, initializes and steps.
+    let fmu = common::Fmu::load();
+    let inst = fmu.instantiate("ground");
+    inst.enter_initialization();
+    assert_eq!(
+        inst.set_real(&[common::vr("ground.z")], &[50.0]),
+        common::OK
+    );
+    assert_eq!(inst.exit(), common::ERROR);
+    let log = inst.log.take();
+    assert!(log.iter().any(|m| m.text.contains("ground.z")), "{log:?}");
+    assert_eq!(inst.set_real(&[common::vr("ground.z")], &[0.0]), common::OK);
+    assert_eq!(inst.exit(), common::OK, "{:?}", inst.log.take());
+    assert_eq!(inst.do_step(0.0, 0.01), common::OK);
 }

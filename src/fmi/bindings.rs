@@ -332,7 +332,7 @@ mod tests {
             }
             checked += 1;
         }
-        assert_eq!(checked, 90, "every parameter and input");
+        assert_eq!(checked, 93, "every parameter and input");
     }
 
     #[test]
