@@ -234,7 +234,7 @@ fn a_state_saved_with_the_load_on_the_ground_or_landing_replays_bit_for_bit() {
 fn hook_to_the_ground(attached: impl Fn(f64) -> bool) -> Vec<(f64, CraneOutputs)> {
     let p = over_the_ground(1e-3);
     let mut crane = Crane::new(&p).unwrap();
-    let mut out = vec![(0.0, *crane.outputs())];
+    let mut out = Vec::new();
     while crane.time() < 24.0 - 1e-9 {
         let t = crane.time();
         crane
@@ -244,6 +244,10 @@ fn hook_to_the_ground(attached: impl Fn(f64) -> bool) -> Vec<(f64, CraneOutputs)
                 ..crane.inputs()
             })
             .unwrap();
+        if t == 0.0 {
+            // What hangs at the start is chosen by the first inputs.
+            out.push((0.0, *crane.outputs()));
+        }
         crane.do_step_from(t, 1e-3).unwrap();
         out.push((crane.time(), *crane.outputs()));
     }
@@ -252,7 +256,7 @@ fn hook_to_the_ground(attached: impl Fn(f64) -> bool) -> Vec<(f64, CraneOutputs)
 
 #[test]
 fn a_load_picked_up_from_the_ground_is_lifted_when_the_hook_comes_up() {
-    // The hook alone from the start (the load released at once), at the ground at 10 s, the
+    // The hook alone from the start (`payload.attached` false), at the ground at 10 s, the
     // load attached there: the ground carries it until the hook, hoisting from 12 s, is
     // back up at it; then it hangs.
     let out = hook_to_the_ground(|t| !(0.0..10.0).contains(&t));

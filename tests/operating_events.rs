@@ -1086,6 +1086,12 @@ fn hook_and_load(
     p.hook_mass = 50.0;
     p.solver.dt = 1e-3;
     let mut crane = Crane::new(&p).unwrap();
+    let start = CraneInputs {
+        payload_attached: attached(0.0),
+        ..crane.inputs()
+    };
+    // What hangs at the start is chosen by the first inputs.
+    crane.set_inputs(start).unwrap();
     let mut out = vec![*crane.outputs()];
     for k in 0..(duration / 1e-3).round() as usize {
         let t = k as f64 * 1e-3;
@@ -1170,10 +1176,26 @@ fn picking_up_a_load_at_rest_deflects_the_girder_to_twice_its_static_deflection(
     println!("dynamic factor {factor:.3}, settles at {:.4} of the loaded deflection, account {account:.2e}", (unloaded - mean_z) / deflection);
     assert!(factor > 1.8 && factor <= 2.0, "{factor}");
     assert!(((unloaded - mean_z) / deflection - 1.0).abs() < 0.02);
-    // (as for the release: a step load, measured 1.5e-3 at 1 ms)
+    // (a step load, measured 1.6e-4 at 1 ms: the hook alone from the start is at rest)
     assert!(account < 2e-3, "{account}");
     // A state saved with the load just caught replays bit for bit.
     replays_from_its_bytes(&mut crane, 50);
+}
+
+#[test]
+fn the_first_inputs_choose_what_hangs_at_the_start_each_at_rest() {
+    // payload.attached false before the first step: the hook alone, in its own static
+    // equilibrium (not a load released at t = 0, which would set the girder swinging).
+    let (loaded, unloaded) = (static_midspan(1000.0), static_midspan(0.0));
+    let (_, run) = hook_and_load(1000.0, |_| false, 1.0);
+    let moved = run
+        .iter()
+        .map(|o| (o.midspan_z - unloaded).abs())
+        .fold(0.0, f64::max);
+    println!("hook alone from the start: mid-span within {moved:.2e} m of its rest, the load deflects it {:.2e} m", unloaded - loaded);
+    assert!(moved < 1e-9 * (unloaded - loaded).abs(), "{moved}");
+    assert_eq!(run.last().unwrap().energy_released, 0.0);
+    assert!((run.last().unwrap().cable_tension - 50.0 * 9.81).abs() < 1e-9 * 490.5);
 }
 
 #[test]

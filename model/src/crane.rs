@@ -253,7 +253,7 @@ impl Crane {
             beta_k: damping.beta_k,
             static_midspan_z: structure.static_midspan_deflection(params)?,
         };
-        let state = CraneState::initial(params, &structure)?;
+        let state = CraneState::initial(params, &structure, true)?;
         let n = structure.matrices.dim();
         let buffers = AxisBuffers::new(params, &structure);
         let mut crane = Self {
@@ -276,16 +276,35 @@ impl Crane {
             #[cfg(test)]
             explicit_payload_inertia: false,
         };
-        let inside = 0.5 * params.solver.dt;
-        crane.hold_load();
-        crane.hold_wind();
-        let start = crane.forcing(0.0, inside);
-        crane.equilibrate(&start);
-        crane.check_ground_below_hook()?;
-        crane.open_energy_account();
-        crane.check_step_resolves_swing();
-        crane.update_outputs();
+        crane.start()?;
         Ok(crane)
+    }
+
+    /// The start at t = 0 from the initial state: equilibrated, the account opened.
+    fn start(&mut self) -> Result<(), ModelError> {
+        let inside = 0.5 * self.params.solver.dt;
+        self.hold_load();
+        self.hold_wind();
+        let start = self.forcing(0.0, inside);
+        self.equilibrate(&start);
+        if self.state.forcing.attached {
+            self.check_ground_below_hook()?;
+        }
+        self.open_energy_account();
+        self.check_step_resolves_swing();
+        self.update_outputs();
+        Ok(())
+    }
+
+    /// Before the first step, `payload.attached` chooses what hangs at the start: the load on
+    /// the hook (the default) or the hook alone, each in its own static equilibrium (a load
+    /// released at t = 0 would instead set the frame swinging).
+    fn start_with_load(&mut self, attached: bool) -> Result<(), ModelError> {
+        self.state = CraneState::initial(&self.params, &self.structure, attached)?;
+        self.state.inputs.payload_attached = attached;
+        self.start()?;
+        self.backup.clone_from(&self.state);
+        Ok(())
     }
 
     /// The parameters the model was built with.
@@ -352,6 +371,10 @@ impl Crane {
                 "true while hook.mass = 0 (releasing the load would leave nothing on the cable; \
                  give the hook block its mass)",
             ));
+        }
+        let at_start = self.state.time == 0.0 && self.statistics.internal_steps == 0;
+        if at_start && inputs.payload_attached != self.state.forcing.attached {
+            self.start_with_load(inputs.payload_attached)?;
         }
         self.state.inputs = inputs;
         Ok(())

@@ -17,11 +17,11 @@ use super::state::{fingerprint, Alarms, CraneState, Forcing, Maxima};
 /// f0 = (0, 0, -(m_T + m_P) g) for a payload hanging at rest; for an initial swing, the trolley's
 /// weight plus the cable force that holds the payload at its initial angle and rate (so the
 /// frame does not start with a sudden load it was never in equilibrium with).
-fn initial_contact_force(params: &CraneParameters, swing: &Swing) -> Vector3<f64> {
+fn initial_contact_force(params: &CraneParameters, swing: &Swing, attached: bool) -> Vector3<f64> {
     let p = &params.payload;
     let g = params.gravity;
     let hanging = p.initial_angle == [0.0; 2] && p.initial_rate == [0.0; 2];
-    let mass = params.hanging_mass(true);
+    let mass = params.hanging_mass(attached);
     if hanging || mass == 0.0 {
         return Vector3::new(0.0, 0.0, -(params.trolley_mass + mass) * g);
     }
@@ -42,10 +42,12 @@ fn initial_contact_force(params: &CraneParameters, swing: &Swing) -> Vector3<f64
 }
 
 impl CraneState {
-    /// The state at t = 0: static equilibrium under trolley and payload (docs/specification.md §6), at rest.
+    /// The state at t = 0: static equilibrium under trolley and payload (docs/specification.md §6), at rest;
+    /// the load on the hook if `attached`, else the hook alone.
     pub(super) fn initial(
         params: &CraneParameters,
         structure: &Structure,
+        attached: bool,
     ) -> Result<Self, ModelError> {
         let n = structure.matrices.dim();
         let line_end = structure.line.length();
@@ -53,7 +55,7 @@ impl CraneState {
         let swing = Swing::initial(p.model, p.initial_angle, p.initial_rate);
         let mut state = StructuralState::at_rest(n);
         if params.options.initial_equilibrium {
-            let force = initial_contact_force(params, &swing);
+            let force = initial_contact_force(params, &swing, attached);
             state.q = structure.static_deflection(params.trolley.start, &force)?;
         }
         let rest = Kinematics::default();
@@ -82,7 +84,7 @@ impl CraneState {
                 gantry_force: 0.0,
                 buffers: [false; 2],
                 wind: [0.0; 2],
-                attached: true,
+                attached,
                 landed: false,
             },
             maxima: Maxima::default(),
