@@ -192,9 +192,22 @@ pub struct SolverStatistics {
 impl Crane {
     /// Builds the model and its initial state from validated parameters.
     pub fn new(params: &CraneParameters) -> Result<Self, ModelError> {
+        Self::with_load(params, true)
+    }
+
+    /// The model with its first inputs, which choose what hangs at the start
+    /// (`payload.attached`: the load on the hook, or the hook alone, as
+    /// [`set_inputs`](Self::set_inputs) before the first step does).
+    pub fn with_inputs(params: &CraneParameters, inputs: CraneInputs) -> Result<Self, ModelError> {
+        let mut crane = Self::with_load(params, inputs.payload_attached)?;
+        crane.set_inputs(inputs)?;
+        Ok(crane)
+    }
+
+    fn with_load(params: &CraneParameters, attached: bool) -> Result<Self, ModelError> {
         params.validate()?;
         let portal = params.portal.build()?;
-        Self::on_frame(params, &portal.frame, &portal.top_beam)
+        Self::build(params, &portal.frame, &portal.top_beam, attached)
     }
 
     /// The coupled model on another frame: the trolley travels the straight chain of elements
@@ -204,6 +217,15 @@ impl Crane {
         params: &CraneParameters,
         frame: &Frame,
         beam: &[usize],
+    ) -> Result<Self, ModelError> {
+        Self::build(params, frame, beam, true)
+    }
+
+    fn build(
+        params: &CraneParameters,
+        frame: &Frame,
+        beam: &[usize],
+        attached: bool,
     ) -> Result<Self, ModelError> {
         params.validate()?;
         let matrices = Arc::new(StructuralMatrices::assemble(frame));
@@ -253,7 +275,7 @@ impl Crane {
             beta_k: damping.beta_k,
             static_midspan_z: structure.static_midspan_deflection(params)?,
         };
-        let state = CraneState::initial(params, &structure, true)?;
+        let state = CraneState::initial(params, &structure, attached)?;
         let n = structure.matrices.dim();
         let buffers = AxisBuffers::new(params, &structure);
         let mut crane = Self {

@@ -258,7 +258,9 @@ impl Crane {
     /// load (zero without a load or an area).
     pub(super) fn wind_drag(&self) -> Vector3<f64> {
         let w = &self.parameters().wind;
-        if !self.load.payload.is_present() || w.payload_area == 0.0 {
+        // The area is the load's (the hook's own is neglected): none without it on the cable.
+        let carried = self.state.forcing.attached && self.state.landed.is_none();
+        if !carried || !self.load.payload.is_present() || w.payload_area == 0.0 {
             return Vector3::zeros();
         }
         let u = self.wind_velocity() - self.payload_velocity();

@@ -38,7 +38,7 @@ impl Instance {
                 } else if from_provisional {
                     self.provisional.take().expect("checked")
                 } else {
-                    Crane::new(&state.params).map_err(|e| {
+                    Crane::with_inputs(&state.params, state.inputs).map_err(|e| {
                         Failure::error(format!("the state's model cannot be built: {e}"))
                     })?
                 };

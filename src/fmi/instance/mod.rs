@@ -36,7 +36,7 @@ pub struct Instance {
     provisional: Option<Crane>,
     /// Why the model could not be built from these parameters, so that a master reading every
     /// variable in initialization mode does not rebuild a failing model for each one.
-    build_failure: Option<(CraneParameters, String)>,
+    build_failure: Option<(CraneParameters, bool, String)>,
     /// Whether the master was told that hoist.forceIn is ignored outside hoist.mode 2 (once).
     /// An ignored hoist.forceIn, trolley.forceIn, gantry.forceIn was reported (once per
     /// instance each).
@@ -96,9 +96,10 @@ impl Fmu for Instance {
     /// are an error naming the variable, and the instance stays in initialization mode so
     /// that the master can correct them.
     fn exit_initialization_mode(&mut self) -> Outcome {
+        let start = self.inputs.payload_attached;
         let mut crane = match self.provisional.take() {
-            Some(c) if *c.parameters() == self.params => c,
-            _ => Crane::new(&self.params)
+            Some(c) if *c.parameters() == self.params && c.inputs().payload_attached == start => c,
+            _ => Crane::with_inputs(&self.params, self.inputs)
                 .map_err(|e| Failure::error(format!("the model cannot be built: {e}")))?,
         };
         crane
@@ -262,11 +263,11 @@ impl Instance {
         if self.crane.is_some() {
             return Ok(self.crane.as_ref().expect("checked"));
         }
-        if self
-            .provisional
-            .as_ref()
-            .is_none_or(|c| *c.parameters() != self.params)
-        {
+        // The parameters and what hangs at the start (`payload.attached`) build it.
+        let start = self.inputs.payload_attached;
+        if self.provisional.as_ref().is_none_or(|c| {
+            *c.parameters() != self.params || c.inputs().payload_attached != start
+        }) {
             let why = |e: &str| {
                 Failure::error(format!(
                     "{} cannot be computed in {}, the model cannot be built: {e}",
@@ -274,17 +275,17 @@ impl Instance {
                     self.base.phase.name()
                 ))
             };
-            if let Some((params, error)) = &self.build_failure {
-                if *params == self.params {
+            if let Some((params, attached, error)) = &self.build_failure {
+                if *params == self.params && *attached == start {
                     return Err(why(error));
                 }
             }
-            let mut crane = match Crane::new(&self.params) {
+            let mut crane = match Crane::with_inputs(&self.params, self.inputs) {
                 Ok(crane) => crane,
                 Err(e) => {
                     let error = e.to_string();
                     let failure = why(&error);
-                    self.build_failure = Some((self.params, error));
+                    self.build_failure = Some((self.params, start, error));
                     return Err(failure);
                 }
             };
