@@ -115,18 +115,9 @@ def read_structure(path=OSP):
     return sims, conns, step
 
 
-def _due(events, t, h):
-    """The events [(time, simulator, variable, value)] set before the step from `t`: those
-    whose time falls in (t - h, t], the first communication point at or after it."""
-    return [e for e in (events or []) if t - h < e[0] - 1e-9 * h <= t]
-
-
-def run_fmpy(stop_time=30.0, step=None, structure=OSP, fmu_dir=None, values=None, record=RECORD,
-             events=None):
+def run_fmpy(stop_time=30.0, step=None, structure=OSP, fmu_dir=None, values=None, record=RECORD):
     """Steps the system with fmpy as libcosim's fixed-step algorithm does, recording `record`
-    [(simulator, variable)] at every step; {column: array}. `events` [(time, simulator,
-    variable, value)] set inputs (a bool as a Boolean, else a Real) at the first
-    communication point at or after their time."""
+    [(simulator, variable)] at every step; {column: array}."""
     import tempfile
 
     from ...fmu import Model
@@ -162,11 +153,6 @@ def run_fmpy(stop_time=30.0, step=None, structure=OSP, fmu_dir=None, values=None
         rows[0] = [0.0] + [get(s, v) for s, v in record]
         for k in range(n):
             t, t_next = k * h_ns / 1e9, (k + 1) * h_ns / 1e9
-            for _, sim, var, value in _due(events, t, h):
-                if isinstance(value, bool):
-                    slaves[sim].setBoolean([refs[sim][var]], [value])
-                else:
-                    slaves[sim].setReal([refs[sim][var]], [value])
             for f in slaves.values():
                 f.doStep(currentCommunicationPoint=t, communicationStepSize=t_next - t)
             # Recorded before the new inputs are set, as libcosim's observers see it (an
@@ -178,15 +164,14 @@ def run_fmpy(stop_time=30.0, step=None, structure=OSP, fmu_dir=None, values=None
 
 
 def run_libcosim(stop_time=30.0, step=None, structure=OSP, fmu_dir=None, values=None,
-                 record=RECORD, events=None):
+                 record=RECORD):
     """Runs the system in libcosim from the structure file, recording `record` at every step;
     {column: array} (row 0 is NaN but the time: libcosim's last-value observer has values
-    only after a step). `events` as for `run_fmpy`, through an override manipulator."""
+    only after a step)."""
     import tempfile
 
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-    from libcosimpy.CosimManipulator import CosimManipulator
     from libcosimpy.CosimObserver import CosimObserver
 
     log_output_level(CosimLogLevel.WARNING)
@@ -198,8 +183,6 @@ def run_libcosim(stop_time=30.0, step=None, structure=OSP, fmu_dir=None, values=
         execution = CosimExecution.from_osp_config_file(osp_path=str(path))
         observer = CosimObserver.create_last_value()
         execution.add_observer(observer=observer)
-        override = CosimManipulator.create_override()
-        execution.add_manipulator(manipulator=override)
         index = {s: execution.slave_index_from_instance_name(s) for s in sims}
         refs = {s: {v.name.decode(): v.reference for v in execution.slave_variables(slave_index=index[s])}
                 for s in sims}
@@ -211,10 +194,6 @@ def run_libcosim(stop_time=30.0, step=None, structure=OSP, fmu_dir=None, values=
         rows = np.full((n + 1, len(record) + 1), np.nan)
         rows[:, 0] = np.arange(n + 1) * h
         for k in range(1, n + 1):
-            for _, sim, var, value in _due(events, (k - 1) * h, h):
-                setter = (override.slave_boolean_values if isinstance(value, bool)
-                          else override.slave_real_values)
-                setter(index[sim], [refs[sim][var]], [value])
             if not execution.step(step_count=1):
                 raise RuntimeError(f"libcosim failed the step to t = {k * h} s")
             for slave, references, columns in batches:
