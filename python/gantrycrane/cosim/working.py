@@ -260,7 +260,7 @@ def metrics(run):
         "swing_max_y": float(np.max(np.abs(run["payload.thetaY"][every]))),
         "swing_after_traverse": float(np.max(np.abs(run["payload.thetaX"][_window(run, 41.0, 42.0)]))),
         "swing_after_return": float(np.max(np.abs(run["payload.thetaX"][_window(run, 84.0, CYCLE_TIME)]))),
-        "tension_on_ground": float(np.mean(run["cable.tension"][_window(run, 4.0, 6.0)])),
+        "tension_on_ground": float(np.mean(run["cable.tension"][_window(run, PICK + 0.2, MOVES["lift"])])),
         "tension_hanging": float(np.mean(run["cable.tension"][_window(run, 30.0, 35.0)])),
         "tension_end": float(run["cable.tension"][-1]),
         "ground_force_set_down": float(np.mean(run["payload.groundForce"][_window(run, 58.5, 59.0)])),
