@@ -11,6 +11,11 @@ use common::LoadCrane;
 use gantry_crane::model::parameters::{HoistMode, MotionMode};
 use gantry_crane::model::{Crane, CraneInputs, CraneOutputs, CraneParameters};
 
+/// The communication step of the k-th step.
+type Steps = dyn Fn(usize) -> f64;
+/// An edit of the parameters.
+type Edit = fn(&mut CraneParameters);
+
 const LOAD: f64 = 400.0;
 const HOOK: f64 = 50.0;
 const G: f64 = 9.81;
@@ -169,12 +174,12 @@ fn at_steps(steps: impl Fn(usize) -> f64) -> [f64; 4] {
 #[test]
 fn the_set_down_and_lift_are_the_same_at_every_communication_step_and_with_uneven_steps() {
     let uneven = |k: usize| [0.013, 0.0021, 0.047, 0.0004, 0.031][k % 5];
-    let cases: Vec<(&str, Box<dyn Fn(usize) -> f64>)> = vec![
-        ("0.1 ms", Box::new(|_| 1e-4)),
-        ("1 ms", Box::new(|_| 1e-3)),
-        ("10 ms", Box::new(|_| 1e-2)),
-        ("100 ms", Box::new(|_| 0.1)),
-        ("uneven", Box::new(uneven)),
+    let cases: [(&str, &Steps); 5] = [
+        ("0.1 ms", &|_| 1e-4),
+        ("1 ms", &|_| 1e-3),
+        ("10 ms", &|_| 1e-2),
+        ("100 ms", &|_| 0.1),
+        ("uneven", &uneven),
     ];
     let carried = (LOAD + HOOK) * G;
     for (name, steps) in cases {
@@ -358,7 +363,7 @@ fn a_ground_at_or_above_the_hook_is_refused_naming_it_and_the_fmu_goes_on() {
         e.contains("ground.z") && e.contains("below the hook"),
         "{e}"
     );
-    let edits: [(fn(&mut CraneParameters), &str); 3] = [
+    let edits: [(Edit, &str); 3] = [
         (|p| p.ground.stiffness = 0.0, "ground.stiffness"),
         (|p| p.ground.damping_ratio = -0.1, "ground.dampingRatio"),
         (|p| p.ground.z = f64::NAN, "ground.z"),
@@ -384,4 +389,53 @@ fn a_ground_at_or_above_the_hook_is_refused_naming_it_and_the_fmu_goes_on() {
     assert_eq!(inst.set_real(&[common::vr("ground.z")], &[0.0]), common::OK);
     assert_eq!(inst.exit(), common::OK, "{:?}", inst.log.take());
     assert_eq!(inst.do_step(0.0, 0.01), common::OK);
+}
+
+#[test]
+fn with_the_default_massless_hook_a_landed_load_leaves_the_cable_slack_and_is_lifted_again() {
+    // hook.mass = 0 (the default): set down, the cable carries nothing (no slack alarm: it
+    // does not push); lifted, the load hangs again.
+    let mut p = over_the_ground(0.01);
+    p.hook_mass = 0.0;
+    let (mut crane, out) = run(&p, |_| 0.01, 24.0);
+    let on_ground = mean(&out, 9.0, 12.0, |o| o.cable_tension);
+    let ground = mean(&out, 9.0, 12.0, |o| o.payload_ground_force);
+    let hanging = mean(&out, 21.0, 24.0, |o| o.cable_tension);
+    let warnings: Vec<String> = crane
+        .take_events()
+        .into_iter()
+        .map(|e| e.message)
+        .filter(|m| m.contains("went slack"))
+        .collect();
+    println!("massless hook: T {on_ground:.3} N on the ground, N {ground:.2} N, {hanging:.2} N hanging again, {warnings:?}");
+    assert_eq!(on_ground, 0.0);
+    assert!((ground - LOAD * G).abs() < 1e-6 * LOAD * G, "{ground}");
+    assert!((hanging - LOAD * G).abs() < 0.02 * LOAD * G, "{hanging}");
+    assert!(warnings.is_empty(), "{warnings:?}");
+    assert!(out.iter().all(|(_, o)| !o.flag_slack_cable));
+}
+
+#[test]
+fn a_constant_rate_hoist_sets_the_load_down_and_the_hook_goes_on_down() {
+    // hoist.mode = 0 paying out at 0.1 m/s without end (to hoist.maxLength): the load lands
+    // 1 m down and stays; the cable carries the hook from then on.
+    let mut p = over_the_ground(0.01);
+    p.hoist.mode = HoistMode::ConstantRate;
+    p.hoist.rate0 = 0.1;
+    p.hoist.max_length = 7.0;
+    let mut crane = Crane::new(&p).unwrap();
+    let mut out = vec![(0.0, *crane.outputs())];
+    for k in 0..2000 {
+        crane.do_step_from(k as f64 * 0.01, 0.01).unwrap();
+        out.push((crane.time(), *crane.outputs()));
+    }
+    let landed = first(&out, 0.0, |o| o.payload_ground_force > 0.0);
+    let ground = mean(&out, 15.0, 20.0, |o| o.payload_ground_force);
+    let tension = mean(&out, 15.0, 20.0, |o| o.cable_tension);
+    let work = account(&out, LOAD * G * 1.0);
+    println!("constant rate: touches at {landed:.2} s, N {ground:.2} N, T {tension:.2} N, account {work:.2e}");
+    assert!((landed - 10.0).abs() < 0.05, "{landed}");
+    assert!((ground - LOAD * G).abs() < 0.02 * LOAD * G, "{ground}");
+    assert!((tension - HOOK * G).abs() < 0.02 * HOOK * G, "{tension}");
+    assert!(work < 1e-3, "{work}");
 }

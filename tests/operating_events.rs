@@ -906,10 +906,20 @@ fn blown(
     duration: f64,
     wind: &dyn Fn(f64) -> (f64, f64),
 ) -> Vec<CraneOutputs> {
+    blown_at(p, duration, wind, 0.01)
+}
+
+/// [`blown`] at communication steps of `h`.
+fn blown_at(
+    p: &CraneParameters,
+    duration: f64,
+    wind: &dyn Fn(f64) -> (f64, f64),
+    h: f64,
+) -> Vec<CraneOutputs> {
     let mut crane = Crane::new(p).unwrap();
     let mut out = vec![*crane.outputs()];
-    for k in 0..(duration / 0.01).round() as usize {
-        let t = k as f64 * 0.01;
+    for k in 0..(duration / h).round() as usize {
+        let t = k as f64 * h;
         let (speed, direction) = wind(t);
         crane
             .set_inputs(CraneInputs {
@@ -918,7 +928,7 @@ fn blown(
                 ..crane.inputs()
             })
             .unwrap();
-        crane.do_step_from(t, 0.01).unwrap();
+        crane.do_step_from(t, h).unwrap();
         out.push(*crane.outputs());
     }
     out
@@ -977,6 +987,24 @@ fn a_steady_wind_holds_the_load_at_atan_of_drag_over_weight() {
         assert!((rx.hypot(ry) - force).abs() < 5e-3 * force, "{rx} {ry}");
         assert!(wind_account(&run) < 1e-4, "{}", wind_account(&run));
     }
+}
+
+#[test]
+fn the_steady_wind_is_the_same_at_1_ms() {
+    // The steady wind's case across the beam at solver and communication steps of 1 ms: the
+    // same mean swing (to 3e-3 of it) and the account.
+    let force: f64 = 0.5 * 1.225 * 1.2 * 4.0 * 100.0;
+    let expected = (force / (400.0 * 9.81)).atan();
+    let (mut p, _) = in_the_wind(4.0, 0.0, 0.0, |_| (0.0, 0.0));
+    p.solver.dt = 1e-3;
+    let ramp = |t: f64| (10.0 * (t / 60.0).min(1.0), std::f64::consts::FRAC_PI_2);
+    let run = blown_at(&p, 90.0, &ramp, 1e-3);
+    let tail = &run[60_000..];
+    let angle = tail.iter().map(|o| o.payload_theta_y).sum::<f64>() / tail.len() as f64;
+    let account = wind_account(&run);
+    println!("at 1 ms: {angle:.5} rad (expected {expected:.5}), account {account:.2e}");
+    assert!((angle - expected).abs() < 3e-3 * expected, "{angle}");
+    assert!(account < 1e-4, "{account}");
 }
 
 #[test]
@@ -1075,6 +1103,16 @@ fn hook_and_load(
     attached: impl Fn(f64) -> bool,
     duration: f64,
 ) -> (Crane, Vec<CraneOutputs>) {
+    hook_and_load_stepped(load, attached, duration, |_| 1e-3)
+}
+
+/// [`hook_and_load`] at communication steps `steps(k)` (the solver's step 1 ms).
+fn hook_and_load_stepped(
+    load: f64,
+    attached: impl Fn(f64) -> bool,
+    duration: f64,
+    steps: impl Fn(usize) -> f64,
+) -> (Crane, Vec<CraneOutputs>) {
     let mut p = CraneParameters::default();
     p.damping.by_frequency = true;
     p.damping.frequencies = [3.0, 10.0];
@@ -1093,16 +1131,18 @@ fn hook_and_load(
     // What hangs at the start is chosen by the first inputs.
     crane.set_inputs(start).unwrap();
     let mut out = vec![*crane.outputs()];
-    for k in 0..(duration / 1e-3).round() as usize {
-        let t = k as f64 * 1e-3;
+    let mut k = 0;
+    while crane.time() < duration - 1e-9 {
+        let t = crane.time();
         crane
             .set_inputs(CraneInputs {
                 payload_attached: attached(t),
                 ..crane.inputs()
             })
             .unwrap();
-        crane.do_step_from(t, 1e-3).unwrap();
+        crane.do_step_from(t, steps(k).min(duration - t)).unwrap();
         out.push(*crane.outputs());
+        k += 1;
     }
     (crane, out)
 }
@@ -1156,6 +1196,33 @@ fn a_sudden_release_leaves_the_hook_and_the_girder_springs_past_its_unloaded_pos
     // Against the frame's strain energy under the load: 1.4e-3 at 1 ms, 4.0e-4 at 0.5 ms
     // (the release is a step load of 9.8 kN on the girder; the error falls with the step).
     assert!(account < 2e-3, "{account}");
+}
+
+#[test]
+fn the_release_is_the_same_at_communication_steps_of_10_ms_100_ms_and_uneven() {
+    // The release of the 1000 kg at the first communication point at or after 0.5 s: the
+    // tension falls to the hook's weight and the account holds whatever the master's step.
+    let hook_weight = 50.0 * 9.81;
+    let (loaded, unloaded) = (static_midspan(1000.0), static_midspan(0.0));
+    let scale = 0.5 * 1050.0 * 9.81 * (unloaded - loaded);
+    let uneven = |k: usize| [0.013, 0.0021, 0.047, 0.0004, 0.031][k % 5];
+    let cases: [(&str, &dyn Fn(usize) -> f64); 3] = [
+        ("10 ms", &|_| 0.01),
+        ("100 ms", &|_| 0.1),
+        ("uneven", &uneven),
+    ];
+    for (name, steps) in cases {
+        let (_, run) = hook_and_load_stepped(1000.0, |t| t < 0.5 - 1e-9, 3.0, steps);
+        let tail = &run[run.len() * 2 / 3..];
+        let tension = tail.iter().map(|o| o.cable_tension).sum::<f64>() / tail.len() as f64;
+        let account = load_account(&run, scale);
+        println!("release at {name}: tension {tension:.1} N (hook {hook_weight:.1}), account {account:.2e}");
+        assert!(
+            (tension - hook_weight).abs() < 0.02 * hook_weight,
+            "{name}: {tension}"
+        );
+        assert!(account < 2e-3, "{name}: {account}");
+    }
 }
 
 #[test]
@@ -1215,6 +1282,31 @@ fn releasing_without_a_hook_is_refused_naming_it_and_the_crane_goes_on() {
     assert!(crane.inputs().payload_attached);
     crane.do_step(0.01).unwrap();
     refused(&|p| p.hook_mass = -1.0, "hook.mass");
+}
+
+#[test]
+fn through_the_fmu_a_refused_release_fails_the_step_naming_it_and_the_instance_goes_on() {
+    let fmu = Fmu::load();
+    let inst = fmu.instantiate("release");
+    inst.initialize();
+    run(&inst, 0.0, H, 10);
+    assert_eq!(inst.set_boolean(&[vr("payload.attached")], &[0]), OK);
+    assert_eq!(inst.do_step(0.1, H), ERROR);
+    let log = inst.log.take();
+    assert!(
+        log.iter()
+            .any(|m| m.text.contains("payload.attached") && m.text.contains("hook.mass")),
+        "{log:?}"
+    );
+    // Still at 0.1 s, and it goes on once the input is true again.
+    assert_eq!(inst.set_boolean(&[vr("payload.attached")], &[1]), OK);
+    run(&inst, 0.1, H, 10);
+    let (_, t) = inst.get_real(&[vr("cable.tension")]);
+    assert!(
+        (t[0] - 400.0 * 9.81).abs() < 0.05 * 400.0 * 9.81,
+        "{}",
+        t[0]
+    );
 }
 
 /// The default crane at rest (the trolley at mid-span, 400 kg on 5 m, no load area) with the

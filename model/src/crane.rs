@@ -1014,8 +1014,11 @@ impl Crane {
         self.book_buffer_dampers(&dampers, dt);
         self.book_ground_damper(ground_damper, dt);
         self.book_wind(wind_start);
-        self.track_extremes(&cable);
+        // A landing first: the step that ends with the ground carrying all of the load may end
+        // with the slings pushing (its share of the tension crossed zero inside it); landed,
+        // they are slack.
         self.ground_events()?;
+        self.track_extremes(&cable);
         Ok(())
     }
 

@@ -265,9 +265,11 @@ impl Instance {
         }
         // The parameters and what hangs at the start (`payload.attached`) build it.
         let start = self.inputs.payload_attached;
-        if self.provisional.as_ref().is_none_or(|c| {
-            *c.parameters() != self.params || c.inputs().payload_attached != start
-        }) {
+        if self
+            .provisional
+            .as_ref()
+            .is_none_or(|c| *c.parameters() != self.params || c.inputs().payload_attached != start)
+        {
             let why = |e: &str| {
                 Failure::error(format!(
                     "{} cannot be computed in {}, the model cannot be built: {e}",
