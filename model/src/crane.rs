@@ -24,6 +24,7 @@ use super::damping::Rayleigh;
 use super::deformed_shape::DeformedShape;
 use super::error::ModelError;
 use super::frame::Frame;
+use super::ground::Ground;
 use super::modal::lowest_modes;
 use super::motion::{Kinematics, LimitHit};
 use super::newmark::{Newmark, NewmarkParameters, ScalarFunctional};
@@ -100,6 +101,8 @@ pub struct Crane {
     pub(super) buffers: AxisBuffers,
     /// The wind's load on the frame, held over the internal step.
     pub(super) member_wind: MemberLoad,
+    /// The ground's contact law under the load (none without a load).
+    pub(super) ground_law: Option<Ground>,
     statistics: SolverStatistics,
     /// Test switch: lag the payload's cable force from the last iterate instead of putting its
     /// inertia in the implicit solve, to show why docs/specification.md §7 forbids it.
@@ -294,6 +297,7 @@ impl Crane {
             cuts: Vec::with_capacity(64),
             buffers,
             member_wind: MemberLoad::default(),
+            ground_law: Ground::of(params),
             statistics: SolverStatistics::default(),
             #[cfg(test)]
             explicit_payload_inertia: false,

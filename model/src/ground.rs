@@ -135,7 +135,7 @@ impl LandedLoad {
 impl Crane {
     /// The ground under the load, while the load is attached.
     pub(super) fn ground(&self) -> Option<Ground> {
-        Ground::of(self.parameters()).filter(|_| self.state.forcing.attached)
+        self.ground_law.filter(|_| self.state.forcing.attached)
     }
 
     /// The hanging body's (hook, and the load unless it rests on the ground) height and
@@ -334,7 +334,7 @@ impl Crane {
     /// under the hook, at rest on the spring: the load it brings in (its potential and spring
     /// energy), or None when the hook is above the ground (the load is caught hanging).
     pub(super) fn rest_picked_up_load(&mut self) -> Option<f64> {
-        let g = Ground::of(self.parameters())?;
+        let g = self.ground_law?;
         let (z_hook, _) = self.hanging_height();
         if z_hook > g.z {
             return None;

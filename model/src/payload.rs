@@ -184,12 +184,11 @@ impl Payload {
 
     /// What pulls the load besides the cable, per unit mass: gravity and the external forces.
     fn pull(&self) -> Vector3<f64> {
-        let ground = if self.ground == 0.0 {
-            0.0
-        } else {
-            self.ground / self.mass
-        };
-        self.gravity + self.external + Vector3::new(0.0, 0.0, ground)
+        let mut pull = self.gravity + self.external;
+        if self.ground != 0.0 {
+            pull.z += self.ground / self.mass;
+        }
+        pull
     }
 
     /// The share of the ground's upward force that relieves the tension: tension =
@@ -291,8 +290,8 @@ impl Payload {
     }
 
     /// Time derivative of the swing state.
-    fn rate(&self, swing: &Swing, cable: &Cable, a_c: &Vector3<f64>) -> Swing {
-        let rel = self.pull() - a_c;
+    fn rate(&self, swing: &Swing, cable: &Cable, pull: &Vector3<f64>, a_c: &Vector3<f64>) -> Swing {
+        let rel = pull - a_c;
         match *swing {
             Swing::Nonlinear { e, e_d } => {
                 let tangential = rel - e * e.dot(&rel);
@@ -301,7 +300,7 @@ impl Payload {
                 Swing::Nonlinear { e: e_d, e_d: e_dd }
             }
             Swing::Linear { theta, theta_d } => {
-                let g = -self.pull().z;
+                let g = -pull.z;
                 let forcing = Vector2::new(rel.x, rel.y);
                 let theta_dd = (forcing - 2.0 * cable.rate * theta_d - g * theta) / cable.length;
                 Swing::Linear {
@@ -330,10 +329,12 @@ impl Payload {
         let (c0, a0) = at(0.0);
         let (c1, a1) = at(0.5);
         let (c2, a2) = at(1.0);
-        let k1 = self.rate(swing, &c0, &a0);
-        let k2 = self.rate(&swing.scaled_add(&k1, 0.5 * dt), &c1, &a1);
-        let k3 = self.rate(&swing.scaled_add(&k2, 0.5 * dt), &c1, &a1);
-        let k4 = self.rate(&swing.scaled_add(&k3, dt), &c2, &a2);
+        // What pulls the load is held over the step.
+        let pull = self.pull();
+        let k1 = self.rate(swing, &c0, &pull, &a0);
+        let k2 = self.rate(&swing.scaled_add(&k1, 0.5 * dt), &c1, &pull, &a1);
+        let k3 = self.rate(&swing.scaled_add(&k2, 0.5 * dt), &c1, &pull, &a1);
+        let k4 = self.rate(&swing.scaled_add(&k3, dt), &c2, &pull, &a2);
         swing
             .scaled_add(&k1, dt / 6.0)
             .scaled_add(&k2, dt / 3.0)
