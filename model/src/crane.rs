@@ -179,6 +179,14 @@ impl BufferPush {
     }
 }
 
+/// The contact point at a step's end as an iterate has it: the trolley's kinematics and the
+/// beam's displacement, its rate and slope there.
+pub(super) struct ContactEnd<'a> {
+    pub trolley: &'a Kinematics,
+    pub displacement: (Vector3<f64>, Vector3<f64>),
+    pub slope: Vector3<f64>,
+}
+
 /// Work counters since the crane was built (diagnostics, not part of the state).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct SolverStatistics {
@@ -970,15 +978,13 @@ impl Crane {
             let mut ground_change = 0.0;
             if let (Some(g), Some(height)) = (&ground, &height) {
                 let (u, u_d, _) = height.at_base(&force, base);
-                let line = &self.structure.line;
-                let along = line.position(1.0) - line.position(0.0);
-                let tangent_z = along.z + deformation(&force, base).slope.z;
-                let z = self.structure.line.position(motion.trolley.position).z
-                    + u.z
-                    + cable.length * swing.direction().z;
-                let z_d =
-                    u_d.z + motion.trolley.velocity * tangent_z + swing.relative_velocity(&cable).z;
-                let n = g.force(z, z_d);
+                let slope = deformation(&force, base).slope;
+                let end = ContactEnd {
+                    trolley: &motion.trolley,
+                    displacement: (u, u_d),
+                    slope,
+                };
+                let n = self.ground_force_at(g, &end, &swing, &cable);
                 ground_change = (n - ground_end).abs() / payload.mass;
                 ground_end = n;
             }

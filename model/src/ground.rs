@@ -18,10 +18,11 @@
 
 use nalgebra::Vector3;
 
-use super::crane::{cable_of, Crane};
+use super::crane::{cable_of, ContactEnd, Crane};
 use super::energy::EnergyLevels;
 use super::error::ModelError;
 use super::parameters::CraneParameters;
+use super::payload::{Cable, Swing};
 use crate::names;
 
 /// The ground's contact law for a load of a given mass.
@@ -148,6 +149,25 @@ impl Crane {
         (z, self.payload_velocity().z)
     }
 
+    /// The ground's force on the hanging load at a step's end: its height and vertical rate
+    /// from the contact point `end` and the swing and cable there.
+    pub(super) fn ground_force_at(
+        &self,
+        g: &Ground,
+        end: &ContactEnd,
+        swing: &Swing,
+        cable: &Cable,
+    ) -> f64 {
+        let line = &self.structure.line;
+        let along = line.position(1.0) - line.position(0.0);
+        let (u, u_d) = end.displacement;
+        let z = line.position(end.trolley.position).z + u.z + cable.length * swing.direction().z;
+        let z_d = u_d.z
+            + end.trolley.velocity * (along.z + end.slope.z)
+            + swing.relative_velocity(cable).z;
+        g.force(z, z_d)
+    }
+
     /// True when the hanging load might touch the ground within `reach` of its cable length
     /// (the frame's deflection taken as less than 1 m): a cheap test before any contact work.
     pub(super) fn ground_in_reach(&self, reach: f64) -> bool {
@@ -161,16 +181,20 @@ impl Crane {
         }
     }
 
+    /// The ground and the hanging load's height and vertical velocity now, while the load
+    /// hangs within reach of the ground.
+    fn hanging_contact(&self) -> Option<(Ground, f64, f64)> {
+        let g = self.ground().filter(|_| self.ground_in_reach(0.0))?;
+        let (z, z_d) = self.hanging_height();
+        Some((g, z, z_d))
+    }
+
     /// Holds the ground's force on the hanging load now (zero while it is off the ground or
     /// resting on it).
     pub(super) fn hold_ground(&mut self) {
-        self.load.payload.ground = match self.ground() {
-            Some(g) if self.ground_in_reach(0.0) => {
-                let (z, z_d) = self.hanging_height();
-                g.force(z, z_d)
-            }
-            _ => 0.0,
-        };
+        self.load.payload.ground = self
+            .hanging_contact()
+            .map_or(0.0, |(g, z, z_d)| g.force(z, z_d));
     }
 
     /// The ground's force on the load now (hanging or resting on it).
@@ -183,23 +207,15 @@ impl Crane {
 
     /// The damper's force and compression rate on the hanging load now.
     pub(super) fn hanging_ground_damper(&self) -> (f64, f64) {
-        match self.ground() {
-            Some(g) if self.ground_in_reach(0.0) => {
-                let (z, z_d) = self.hanging_height();
-                g.damper(z, z_d)
-            }
-            _ => (0.0, 0.0),
-        }
+        self.hanging_contact()
+            .map_or((0.0, 0.0), |(g, z, z_d)| g.damper(z, z_d))
     }
 
     /// The ground's part of the energy now: a resting load's kinetic and potential energy,
     /// and the spring's under the load wherever it is.
     pub(super) fn ground_levels(&self) -> EnergyLevels {
-        let Some(g) = self.ground() else {
-            return EnergyLevels::default();
-        };
-        match self.state.landed {
-            Some(load) => {
+        match (self.ground(), self.state.landed) {
+            (Some(g), Some(load)) => {
                 let m = self.parameters().payload.mass;
                 EnergyLevels {
                     kinetic: 0.5 * m * load.velocity * load.velocity,
@@ -207,11 +223,10 @@ impl Crane {
                     potential: m * self.parameters().gravity * load.position.z,
                 }
             }
-            None if self.ground_in_reach(0.0) => EnergyLevels {
-                strain: g.energy(self.hanging_height().0),
+            _ => EnergyLevels {
+                strain: self.hanging_contact().map_or(0.0, |(g, z, _)| g.energy(z)),
                 ..EnergyLevels::default()
             },
-            None => EnergyLevels::default(),
         }
     }
 

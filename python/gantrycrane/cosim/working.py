@@ -37,6 +37,8 @@ import pathlib
 
 import numpy as np
 
+from .tables import SideBySide
+
 G = 9.81
 LOAD, HOOK = 400.0, 50.0  # kg
 TROLLEY = (1.0, 12.0, 0.5, 1.0)  # start [m], travel [m], a [m/s^2], v [m/s]
@@ -265,7 +267,6 @@ def metrics(run):
         "tension_end": float(run["cable.tension"][-1]),
         "ground_force_set_down": float(np.mean(run["payload.groundForce"][_window(run, 58.5, 59.0)])),
         "wind_work": change("wind.work"), "released": change("energy.released"),
-        "base_ry_mean": float(np.mean(run["base.Ry"][_window(run, 30.0, 35.0)])),
         "work_moved": moved, "balance_residual": residual,
         "load_travel": float(run["payload.x"][_window(run, 58.5, 59.0)][-1] - run["payload.x"][first]),
     })
@@ -274,11 +275,8 @@ def metrics(run):
 
 def table(results):
     """The markdown table of docs/operating-events.md: {label: metrics} side by side."""
-    labels = list(results)
-    rows = []
-
-    def row(name, f):
-        rows.append(f"| {name} | " + " | ".join(f(results[k]) for k in labels) + " |")
+    table = SideBySide(results)
+    row = table.row
 
     row("cycle time (the last axis at rest) [s]", lambda m: f"{m['cycle_time']:.2f}")
     for axis in ("trolley", "gantry", "hoist"):
@@ -300,8 +298,7 @@ def table(results):
         lambda m: f"{m['wind_work']:.1f} / {m['released']:.2f}")
     row("energy balance: residual / energy moved",
         lambda m: f"{m['balance_residual'] / m['work_moved']:.1e}")
-    head = "| | " + " | ".join(labels) + " |\n|---|" + "---|" * len(labels)
-    return head + "\n" + "\n".join(rows)
+    return table.markdown()
 
 
 def figure(runs, out_dir):

@@ -28,6 +28,7 @@ import pathlib
 
 import numpy as np
 
+from ..tables import SideBySide
 from . import system
 
 CYCLE_TIME = 68.0
@@ -146,11 +147,8 @@ def metrics(run, rating):
 
 def table(results):
     """The markdown table of docs/drive-system.md: {label: metrics} side by side."""
-    labels = list(results)
-    rows = []
-
-    def row(name, f):
-        rows.append(f"| {name} | " + " | ".join(f(results[k]) for k in labels) + " |")
+    table = SideBySide(results)
+    row = table.row
 
     for axis in AXES:
         row(f"{axis}: peak / RMS motor torque [N m]",
@@ -174,8 +172,7 @@ def table(results):
         lambda m: f"{1e3 * m['midspan_start']:.2f}, {1e3 * m['midspan_min']:.2f}, {1e3 * m['midspan_max']:.2f}")
     row("trolley farthest / at the end [m]", lambda m: f"{m['trolley_far']:.4f} / {m['trolley_end']:.4f}")
     row("cable shortest / at the end [m]", lambda m: f"{m['cable_short']:.4f} / {m['cable_end']:.4f}")
-    head = "| | " + " | ".join(labels) + " |\n|---|" + "---|" * len(labels)
-    return head + "\n" + "\n".join(rows)
+    return table.markdown()
 
 
 def figures(runs, rating, out_dir):
