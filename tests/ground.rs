@@ -439,3 +439,22 @@ fn a_constant_rate_hoist_sets_the_load_down_and_the_hook_goes_on_down() {
     assert!((tension - HOOK * G).abs() < 0.02 * HOOK * G, "{tension}");
     assert!(work < 1e-3, "{work}");
 }
+
+#[test]
+fn a_model_for_inspection_reads_with_the_hook_alone_while_the_start_refuses() {
+    // An FMU in initialization mode reads calculated values before a master has set
+    // payload.attached (libcosim does): the inspection model builds with the hook alone, and
+    // the start refuses the ground above the hook while the load is attached.
+    let mut p = over_the_ground(0.01);
+    p.ground.z += 1.05;
+    let attached = CraneInputs::default();
+    assert!(Crane::with_inputs(&p, attached).is_err());
+    let inspected = Crane::for_inspection(&p, attached).unwrap();
+    assert!(!inspected.inputs().payload_attached);
+    let alone = CraneInputs {
+        payload_attached: false,
+        ..attached
+    };
+    let crane = Crane::with_inputs(&p, alone).unwrap();
+    assert!((crane.outputs().cable_tension - HOOK * G).abs() < 1e-6 * HOOK * G);
+}

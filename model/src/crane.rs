@@ -215,6 +215,27 @@ impl Crane {
         Ok(crane)
     }
 
+    /// As [`with_inputs`](Self::with_inputs), for reading values while the inputs may still
+    /// change (an FMU in initialization mode): a ground above the hook, which `payload.attached`
+    /// false may yet allow, is not refused here (the start refuses it).
+    pub fn for_inspection(
+        params: &CraneParameters,
+        inputs: CraneInputs,
+    ) -> Result<Self, ModelError> {
+        Self::with_inputs(params, inputs).or_else(|e| {
+            if e.names(names::GROUND_Z) {
+                // Read with the hook alone (its inputs say so: the start builds anew).
+                let alone = CraneInputs {
+                    payload_attached: false,
+                    ..inputs
+                };
+                Self::with_inputs(params, alone).map_err(|_| e)
+            } else {
+                Err(e)
+            }
+        })
+    }
+
     fn with_load(params: &CraneParameters, attached: bool) -> Result<Self, ModelError> {
         params.validate()?;
         let portal = params.portal.build()?;
@@ -335,7 +356,6 @@ impl Crane {
     /// released at t = 0 would instead set the frame swinging).
     fn start_with_load(&mut self, attached: bool) -> Result<(), ModelError> {
         self.state = CraneState::initial(&self.params, &self.structure, attached)?;
-        self.state.inputs.payload_attached = attached;
         self.start()?;
         self.backup.clone_from(&self.state);
         Ok(())

@@ -24,6 +24,11 @@ pub enum ModelError {
 }
 
 impl ModelError {
+    /// Whether this is an invalid-parameter error naming the variable `name`.
+    pub fn names(&self, name: &str) -> bool {
+        matches!(self, ModelError::InvalidParameter { name: n, .. } if n == name)
+    }
+
     /// An invalid-parameter error naming the variable, its value and the allowed range.
     pub fn parameter(
         name: impl Into<String>,

@@ -62,7 +62,10 @@ impl CraneState {
         Ok(Self {
             fingerprint: fingerprint(params),
             time: 0.0,
-            inputs: CraneInputs::default(),
+            inputs: CraneInputs {
+                payload_attached: attached,
+                ..CraneInputs::default()
+            },
             structure: state,
             swing,
             landed: None,

@@ -45,9 +45,10 @@ SYSTEM_LIBRARIES = {
 # in them, compressed.
 BUDGET = {"GantryCrane": 3_000_000, "CraneDriveController": 1_300_000,
           "CraneDriveTrain": 1_300_000}
-# darwin64 holds two slices (x86_64 0.58 MB, arm64 0.51 MB compressed): over the 1 MiB of the
-# others, measured and said in docs/fmi.md.
-BINARY_BUDGET = {"linux64": 1 << 20, "win64": 1 << 20, "darwin64": 1_200_000}
+# darwin64 holds two slices (x86_64 0.58 MB, arm64 0.51 MB compressed on 2026-12-23): over the 1 MiB of the
+# others, measured and said in docs/fmi.md (1 205 826 bytes with issue 23's operating events,
+# which took it past the 1 200 000 it was held to).
+BINARY_BUDGET = {"linux64": 1 << 20, "win64": 1 << 20, "darwin64": 1_300_000}
 FMI2_FUNCTIONS = 34
 PLATFORMS = {"linux64": ".so", "win64": ".dll", "darwin64": ".dylib"}
 # The DLLs a win64 binary may import (docs/fmi.md says what each is for): Windows' own.

@@ -282,7 +282,7 @@ impl Instance {
                     return Err(why(error));
                 }
             }
-            let mut crane = match Crane::with_inputs(&self.params, self.inputs) {
+            let crane = match Crane::for_inspection(&self.params, self.inputs) {
                 Ok(crane) => crane,
                 Err(e) => {
                     let error = e.to_string();
@@ -291,9 +291,6 @@ impl Instance {
                     return Err(failure);
                 }
             };
-            crane
-                .set_inputs(self.inputs)
-                .map_err(|e| Failure::error(e.to_string()))?;
             self.provisional = Some(crane);
         }
         Ok(self.provisional.as_ref().expect("built above"))
