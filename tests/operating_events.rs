@@ -380,6 +380,95 @@ fn the_hoist_stops_paying_out_at_its_maximum_length_in_every_mode() {
 }
 
 /// Building a crane from the defaults changed by `edit` is an error naming `name`.
+/// The force-driven hoist pulled with 80 % of the load's weight from 5 m with its rope-limit
+/// buffers (`stiffness` N/m over 0.2 m before hoist.maxLength = 6 m), stepped by `dt` for 8 s
+/// from rest: the outputs after each step.
+fn into_the_rope_buffer(stiffness: f64, dt: f64) -> Vec<CraneOutputs> {
+    let mut p = CraneParameters::default();
+    p.trolley.mode = MotionMode::None;
+    p.gantry.mode = MotionMode::None;
+    p.hoist.mode = HoistMode::Force;
+    p.hoist.drive_mass = 100.0;
+    p.hoist.max_length = 6.0;
+    p.buffers.hoist_stroke = 0.2;
+    p.buffers.hoist_stiffness = stiffness;
+    p.solver.dt = dt;
+    let mut crane = Crane::new(&p).unwrap();
+    crane
+        .set_inputs(CraneInputs {
+            hoist_force: 0.8 * p.payload.mass * p.gravity,
+            ..crane.inputs()
+        })
+        .unwrap();
+    let mut out = vec![*crane.outputs()];
+    for k in 0..(8.0 / dt).round() as usize {
+        crane.do_step_from(k as f64 * dt, dt).unwrap();
+        out.push(*crane.outputs());
+    }
+    out
+}
+
+#[test]
+fn a_force_driven_hoist_pays_out_into_its_rope_buffer_and_comes_to_rest_on_it() {
+    // 400 kg on a 100 kg drum sinking at 0.2 g m_L / (m_L + m_d) reaches the buffer's face
+    // 0.8 m down at v = sqrt(2 a 0.8) = 1.57 m/s; the spring of 2e5 N/m and its damper stop
+    // the rope short of the hard end, throw it back slower than it came, and it comes to rest
+    // where the spring carries the net 0.2 m g.
+    let (m, m_d, g, k) = (400.0, 100.0, 9.81, 2e5);
+    for dt in [1e-2, 1e-3] {
+        let out = into_the_rope_buffer(k, dt);
+        let deepest = out.iter().map(|o| o.hoist_length).fold(f64::MIN, f64::max);
+        let last = out.last().unwrap();
+        let contact = out
+            .iter()
+            .position(|o| o.hoist_buffer_force != 0.0)
+            .unwrap();
+        let impact = out[..contact]
+            .iter()
+            .map(|o| o.hoist_rate)
+            .fold(0.0, f64::max);
+        let rebound = -out[contact..]
+            .iter()
+            .map(|o| o.hoist_rate)
+            .fold(0.0, f64::min);
+        let energy = |o: &CraneOutputs| o.energy_kinetic + o.energy_strain + o.energy_potential;
+        let work = |o: &CraneOutputs| o.trolley_work + o.gantry_work + o.hoist_work;
+        let moved = out.iter().map(|o| o.hoist_work.abs()).fold(0.0, f64::max);
+        let account = out
+            .iter()
+            .map(|o| (work(o) - (energy(o) - energy(&out[0]) + o.energy_dissipated)).abs())
+            .fold(0.0, f64::max)
+            / moved;
+        let rest = 0.2 * m * g / k;
+        println!(
+            "rope buffer at {dt} s: impact {impact:.4} m/s, rebound {rebound:.4} m/s, deepest \
+             {:.4} m into it, at rest {:.5} m (0.2 m g / k = {rest:.5}), account {account:.2e}",
+            deepest - 5.8,
+            last.hoist_length - 5.8,
+        );
+        // Undamped, 1/2 k d^2 = the fall's energy + the net force's work over d.
+        let a = 0.2 * m * g / (m + m_d);
+        let fall = 0.5 * (m + m_d) * 2.0 * a * 0.8;
+        let undamped = (0.2 * m * g + ((0.2 * m * g).powi(2) + 2.0 * k * fall).sqrt()) / k;
+        assert!(deepest - 5.8 < undamped && deepest < 6.0, "{deepest}");
+        // (the last sample before the contact: up to a step before the face)
+        assert!(
+            (impact - (2.0 * a * 0.8).sqrt()).abs() < a * dt + 1e-3,
+            "{impact}"
+        );
+        assert!(rebound < impact, "{rebound} vs {impact}");
+        assert!(!last.flag_max_length);
+        assert!(
+            (last.hoist_length - 5.8 - rest).abs() < 1e-3 * rest,
+            "{}",
+            last.hoist_length
+        );
+        assert!((last.hoist_buffer_force + 0.2 * m * g).abs() < 1e-3 * m * g);
+        // (measured 2.5e-4 at 10 ms, 1.5e-5 at 1 ms, 1.6e-6 at 0.1 ms)
+        assert!(account < 1e-3, "{dt}: {account}");
+    }
+}
+
 fn refused(edit: &dyn Fn(&mut CraneParameters), name: &str) {
     let mut p = CraneParameters::default();
     edit(&mut p);
@@ -817,6 +906,17 @@ fn bad_buffers_and_rail_ends_are_errors_naming_the_variable() {
         "buffer.trolleyStiffness",
     );
     refused(&|p| p.buffers.damping_ratio = -0.1, "buffer.dampingRatio");
+    refused(
+        &|p| {
+            p.buffers.hoist_stiffness = 1e5;
+            p.buffers.hoist_stroke = 0.0;
+        },
+        "buffer.hoistStroke",
+    );
+    refused(
+        &|p| p.buffers.hoist_stiffness = -1.0,
+        "buffer.hoistStiffness",
+    );
     refused(&|p| p.gantry_rails = [5.0, 5.0], "gantry.yMax");
     refused(&|p| p.gantry_rails = [0.0, 5.0], "gantry.y1");
     // No spring, no buffer: a stroke of 0 is fine then.

@@ -115,6 +115,8 @@ pub struct Crane {
 pub(super) struct AxisBuffers {
     pub trolley: Option<EndBuffers>,
     pub gantry: Option<EndBuffers>,
+    /// The rope-limit buffers of a force-driven hoist, over its length.
+    pub hoist: Option<EndBuffers>,
 }
 
 impl AxisBuffers {
@@ -137,6 +139,14 @@ impl AxisBuffers {
                 b.damping_ratio,
                 structure.structural_mass + carried + params.gantry_drive_mass,
             ),
+            hoist: EndBuffers::new(
+                (params.hoist.min_length, params.hoist.max_length),
+                b.hoist_stroke,
+                b.hoist_stiffness,
+                b.damping_ratio,
+                params.hanging_mass(true) + params.hoist.drive_mass,
+            )
+            .filter(|_| params.hoist.mode == HoistMode::Force),
         }
     }
 }
@@ -617,9 +627,11 @@ impl Crane {
         }
         s.trolley
             .crossings(t0, t1, &self.structure.interior_nodes, cuts);
+        let rope = self.params.hoist.mode == HoistMode::Force;
         for (buffers, drive, forced) in [
             (&self.buffers.trolley, &s.trolley, forced.0),
             (&self.buffers.gantry, &s.gantry, forced.1),
+            (&self.buffers.hoist, &s.hoist, rope),
         ] {
             if let Some(b) = buffers.filter(|_| forced) {
                 drive.crossings(t0, t1, &b.faces(), cuts);
@@ -672,6 +684,10 @@ impl Crane {
             },
             // In contact over the step (at its middle), for the axes whose motion the buffers
             // change: a prescribed axis's buffer changes only what its drive must deliver.
+            rope_buffer: self
+                .buffers
+                .hoist
+                .is_some_and(|b| b.engaged(s.hoist.kinematics(inside, inside).position)),
             buffers: [
                 force_driven
                     && self
@@ -924,7 +940,8 @@ impl Crane {
         // A force-driven hoist: the cable's acceleration over the step is the mean of its
         // values at the ends (second order), iterated with the contact acceleration.
         let force_driven = self.force_driven_hoist();
-        let (rope, drum) = (self.state.inputs.hoist_force, self.params.hoist.drive_mass);
+        let drum = self.params.hoist.drive_mass;
+        let rope = self.rope_pull(&start.hoist, start.rope_buffer);
         let r_dd_start = if force_driven {
             payload.cable_acceleration(&swing_start, start.hoist.position, &a_start, rope, drum)
         } else {
@@ -1010,6 +1027,7 @@ impl Crane {
             }
             let mut hoist_change = 0.0;
             if force_driven {
+                let rope = self.rope_pull(&end.hoist, start.rope_buffer);
                 let r_dd_end = payload.cable_acceleration(&swing, cable.length, &a_c, rope, drum);
                 let mean = 0.5 * (r_dd_start + r_dd_end);
                 hoist_change = (mean - a_hoist).abs();
@@ -1228,7 +1246,7 @@ impl Crane {
                 swing,
                 cable.length,
                 a_c,
-                self.state.inputs.hoist_force,
+                self.rope_pull_now(),
                 self.params.hoist.drive_mass,
             ),
             (true, false) => payload.tension(swing, cable, a_c),
@@ -1293,9 +1311,31 @@ impl Crane {
             &s.swing,
             s.forcing.hoist.position,
             &s.contact_acceleration,
-            s.inputs.hoist_force,
+            self.rope_pull_now(),
             self.params.hoist.drive_mass,
         )
+    }
+
+    /// What pulls the rope of a force-driven hoist with its kinematics `k`: the drive's pull
+    /// (`hoist.forceIn`) less the rope-limit buffers' force along the rope (+ paying out), in
+    /// contact if `engaged` (as the step's middle has it: contact begins with the damper's
+    /// force, a jump).
+    pub(super) fn rope_pull(&self, k: &Kinematics, engaged: bool) -> f64 {
+        self.state.inputs.hoist_force - self.rope_buffer_force(k, engaged)
+    }
+
+    /// [`rope_pull`](Self::rope_pull) now.
+    fn rope_pull_now(&self) -> f64 {
+        let f = &self.state.forcing;
+        self.rope_pull(&f.hoist, f.rope_buffer)
+    }
+
+    /// The rope-limit buffers' force along the rope (+ paying out) at `k`, in contact if
+    /// `engaged`.
+    pub(super) fn rope_buffer_force(&self, k: &Kinematics, engaged: bool) -> f64 {
+        self.buffers
+            .hoist
+            .map_or(0.0, |b| b.force(k.position, k.velocity, engaged))
     }
 
     /// Whether the trolley moves under its drive force (`trolley.mode = 4`).

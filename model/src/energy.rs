@@ -172,10 +172,15 @@ impl Crane {
 
     /// The end buffers' springs' energy now.
     fn buffer_energy(&self) -> f64 {
+        let rope = self
+            .buffers
+            .hoist
+            .map_or(0.0, |b| b.energy(self.state.forcing.hoist.position));
         self.buffer_states()
             .iter()
             .filter_map(|(b, k, _)| b.map(|b| b.energy(k.position)))
-            .sum()
+            .sum::<f64>()
+            + rope
     }
 
     /// The buffers' dampers' work over the internal step of length `dt` from the forcing
@@ -184,11 +189,16 @@ impl Crane {
     /// takes the mean force times the mean compression rate (the trapezoid of c δ̇² would
     /// differ from that by c dt Δδ̇² / 4 per step); a prescribed axis's, the trapezoid of its
     /// power, as its drive's work is booked.
-    pub(super) fn book_buffer_dampers(&mut self, start: &[(f64, f64); 2], dt: f64) {
-        let forced = [self.force_driven_trolley(), self.force_driven_gantry()];
+    pub(super) fn book_buffer_dampers(&mut self, start: &[(f64, f64); 3], dt: f64) {
+        // The rope's: its length moves by the mean of its rates, under the mean force.
+        let forced = [
+            self.force_driven_trolley(),
+            self.force_driven_gantry(),
+            true,
+        ];
         let end = self.buffer_dampers();
         let mut work = 0.0;
-        for i in 0..2 {
+        for i in 0..3 {
             let ((f0, r0), (f1, r1)) = (start[i], end[i]);
             work += if forced[i] {
                 0.25 * (f0 + f1) * (r0 + r1) * dt
@@ -208,10 +218,15 @@ impl Crane {
     }
 
     /// Each buffer's damper force and compression rate now ([`EndBuffers::damper`]).
-    pub(super) fn buffer_dampers(&self) -> [(f64, f64); 2] {
-        self.buffer_states().map(|(b, k, engaged)| {
+    pub(super) fn buffer_dampers(&self) -> [(f64, f64); 3] {
+        let [trolley, gantry] = self.buffer_states().map(|(b, k, engaged)| {
             b.map_or((0.0, 0.0), |b| b.damper(k.position, k.velocity, engaged))
-        })
+        });
+        let f = &self.state.forcing;
+        let rope = self.buffers.hoist.map_or((0.0, 0.0), |b| {
+            b.damper(f.hoist.position, f.hoist.velocity, f.rope_buffer)
+        });
+        [trolley, gantry, rope]
     }
 
     /// The drives' powers now, and the damping's dissipation rate from the frame's forms

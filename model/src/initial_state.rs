@@ -86,6 +86,7 @@ impl CraneState {
                 trolley_force: 0.0,
                 gantry_force: 0.0,
                 buffers: [false; 2],
+                rope_buffer: false,
                 wind: [0.0; 2],
                 attached,
                 landed: false,

@@ -187,6 +187,7 @@ impl Crane {
         let angles = s.swing.angles();
         // A force-driven gantry's drive force is its input; else what the motion needs.
         let buffers = self.buffer_forces();
+        let rope_buffer = self.rope_buffer_force(&f.hoist, f.rope_buffer);
         let gantry_force = if self.force_driven_gantry() {
             f.gantry_force
         } else {
@@ -237,6 +238,7 @@ impl Crane {
         o.drive_gantry_force = gantry_force;
         o.drive_hoist_force = hoist_force;
         (o.trolley_buffer_force, o.gantry_buffer_force) = (buffers[0], buffers[1]);
+        o.hoist_buffer_force = rope_buffer;
         (o.base_rx, o.base_ry, o.base_rz) = (reactions[0], reactions[1], reactions[2]);
         o.max_midspan_z = maxima.midspan_z;
         o.max_swing = maxima.swing;

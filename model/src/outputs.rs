@@ -108,6 +108,8 @@ pub struct CraneOutputs {
     /// Force of the end buffers on the trolley along +X and on the gantry along +Y \[N\].
     pub trolley_buffer_force: f64,
     pub gantry_buffer_force: f64,
+    /// Force of the rope-limit buffers along the rope, + paying out \[N\] (`hoist.bufferForce`).
+    pub hoist_buffer_force: f64,
     /// Work of the wind on the load since t = 0 \[J\] (`wind.work`).
     pub wind_work: f64,
     /// Force of the ground on the load, upward \[N\] (`payload.groundForce`).

@@ -188,6 +188,10 @@ pub struct BufferParameters {
     /// `buffer.trolleyStiffness`, `buffer.gantryStiffness` \[N/m\].
     pub trolley_stiffness: f64,
     pub gantry_stiffness: f64,
+    /// `buffer.hoistStroke`, `buffer.hoistStiffness`: the rope-limit buffers of a
+    /// force-driven hoist \[m\], \[N/m\].
+    pub hoist_stroke: f64,
+    pub hoist_stiffness: f64,
     /// `buffer.dampingRatio`: c = 2 ratio sqrt(k m) \[-\].
     pub damping_ratio: f64,
 }
@@ -322,6 +326,8 @@ impl Default for CraneParameters {
                 gantry_stroke: start::BUFFER_GANTRY_STROKE,
                 trolley_stiffness: start::BUFFER_TROLLEY_STIFFNESS,
                 gantry_stiffness: start::BUFFER_GANTRY_STIFFNESS,
+                hoist_stroke: start::BUFFER_HOIST_STROKE,
+                hoist_stiffness: start::BUFFER_HOIST_STIFFNESS,
                 damping_ratio: start::BUFFER_DAMPING_RATIO,
             },
             wind: WindParameters {
@@ -588,6 +594,13 @@ impl CraneParameters {
                 names::BUFFER_GANTRY_STROKE,
                 b.gantry_stroke,
                 y_max - y_min,
+            ),
+            (
+                names::BUFFER_HOIST_STIFFNESS,
+                b.hoist_stiffness,
+                names::BUFFER_HOIST_STROKE,
+                b.hoist_stroke,
+                self.hoist.max_length - self.hoist.min_length,
             ),
         ];
         for (stiffness_name, stiffness, stroke_name, stroke, travel) in axes {

@@ -29,6 +29,8 @@ pub struct Forcing {
     /// Whether the trolley and the gantry are in their end buffers: contact begins with the
     /// damper's force, a jump.
     pub buffers: [bool; 2],
+    /// Whether a force-driven hoist's rope is in its limit buffers (as `buffers`).
+    pub rope_buffer: bool,
     /// The wind's speed and direction where the load feels it (0 without drag): a change is
     /// a jump of the load's force.
     pub wind: [f64; 2],
@@ -48,6 +50,7 @@ impl Forcing {
         };
         self.element != previous.element
             || self.buffers != previous.buffers
+            || self.rope_buffer != previous.rope_buffer
             || self.wind != previous.wind
             || self.attached != previous.attached
             || self.landed != previous.landed

@@ -68,6 +68,7 @@ impl CraneState {
         w.f64s(&[f.trolley_force, f.gantry_force]);
         w.u64(u64::from(f.buffers[0]));
         w.u64(u64::from(f.buffers[1]));
+        w.u64(u64::from(f.rope_buffer));
         w.f64s(&f.wind);
         w.u64(u64::from(f.attached));
         w.u64(u64::from(f.landed));
@@ -182,6 +183,7 @@ impl CraneState {
             trolley_force: r.f64()?,
             gantry_force: r.f64()?,
             buffers: [r.u64()? != 0, r.u64()? != 0],
+            rope_buffer: r.u64()? != 0,
             wind: [r.f64()?, r.f64()?],
             attached: r.u64()? != 0,
             landed: r.u64()? != 0,

@@ -106,6 +106,8 @@ pub fn binding(v: Var) -> Binding {
         Var::BufferTrolleyStiffness => P(|p| R(&mut p.buffers.trolley_stiffness)),
         Var::BufferGantryStroke => P(|p| R(&mut p.buffers.gantry_stroke)),
         Var::BufferGantryStiffness => P(|p| R(&mut p.buffers.gantry_stiffness)),
+        Var::BufferHoistStroke => P(|p| R(&mut p.buffers.hoist_stroke)),
+        Var::BufferHoistStiffness => P(|p| R(&mut p.buffers.hoist_stiffness)),
         Var::BufferDampingRatio => P(|p| R(&mut p.buffers.damping_ratio)),
         Var::WindPayloadArea => P(|p| R(&mut p.wind.payload_area)),
         Var::WindPayloadCd => P(|p| R(&mut p.wind.payload_cd)),
@@ -169,6 +171,7 @@ pub fn binding(v: Var) -> Binding {
         Var::DriveHoistForce => O(|o| OR(o.drive_hoist_force)),
         Var::TrolleyBufferForce => O(|o| OR(o.trolley_buffer_force)),
         Var::GantryBufferForce => O(|o| OR(o.gantry_buffer_force)),
+        Var::HoistBufferForce => O(|o| OR(o.hoist_buffer_force)),
         Var::WindWork => O(|o| OR(o.wind_work)),
         Var::EnergyReleased => O(|o| OR(o.energy_released)),
         Var::PayloadGroundForce => O(|o| OR(o.payload_ground_force)),
@@ -332,7 +335,7 @@ mod tests {
             }
             checked += 1;
         }
-        assert_eq!(checked, 93, "every parameter and input");
+        assert_eq!(checked, 95, "every parameter and input");
     }
 
     #[test]
