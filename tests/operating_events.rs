@@ -644,6 +644,8 @@ fn a_buffer_impact_at_0_75_m_s_rebounds_slower_stays_in_the_stroke_and_keeps_the
     for steps in [
         vec![0.01],
         vec![1e-3],
+        vec![1e-4],
+        vec![0.1],
         vec![0.013, 0.004, 0.021, 0.0007, 0.01],
     ] {
         let (p, run) = coasting_into_the_buffer((5e4, 0.3, 1.0), (10.5, 150.0, 1.0), &steps, 4.5);
@@ -1090,21 +1092,24 @@ fn a_steady_wind_holds_the_load_at_atan_of_drag_over_weight() {
 }
 
 #[test]
-fn the_steady_wind_is_the_same_at_1_ms() {
-    // The steady wind's case across the beam at solver and communication steps of 1 ms: the
-    // same mean swing (to 3e-3 of it) and the account.
+fn the_steady_wind_is_the_same_at_1_ms_and_at_communication_steps_of_100_ms() {
+    // The steady wind's case across the beam at solver and communication steps of 1 ms, and
+    // at the default solver step under communication steps of 100 ms: the same mean swing
+    // (to 3e-3 of it) and the account.
     let force: f64 = 0.5 * 1.225 * 1.2 * 4.0 * 100.0;
     let expected = (force / (400.0 * 9.81)).atan();
-    let (mut p, _) = in_the_wind(4.0, 0.0, 0.0, |_| (0.0, 0.0));
-    p.solver.dt = 1e-3;
     let ramp = |t: f64| (10.0 * (t / 60.0).min(1.0), std::f64::consts::FRAC_PI_2);
-    let run = blown_at(&p, 90.0, &ramp, 1e-3);
-    let tail = &run[60_000..];
-    let angle = tail.iter().map(|o| o.payload_theta_y).sum::<f64>() / tail.len() as f64;
-    let account = wind_account(&run);
-    println!("at 1 ms: {angle:.5} rad (expected {expected:.5}), account {account:.2e}");
-    assert!((angle - expected).abs() < 3e-3 * expected, "{angle}");
-    assert!(account < 1e-4, "{account}");
+    for (dt, h) in [(1e-3, 1e-3), (0.01, 0.1)] {
+        let (mut p, _) = in_the_wind(4.0, 0.0, 0.0, |_| (0.0, 0.0));
+        p.solver.dt = dt;
+        let run = blown_at(&p, 90.0, &ramp, h);
+        let tail = &run[(60.0 / h).round() as usize..];
+        let angle = tail.iter().map(|o| o.payload_theta_y).sum::<f64>() / tail.len() as f64;
+        let account = wind_account(&run);
+        println!("solver {dt} s, steps {h} s: {angle:.5} rad (expected {expected:.5}), account {account:.2e}");
+        assert!((angle - expected).abs() < 3e-3 * expected, "{h}: {angle}");
+        assert!(account < 1e-4, "{h}: {account}");
+    }
 }
 
 #[test]
