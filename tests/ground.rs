@@ -458,3 +458,31 @@ fn a_model_for_inspection_reads_with_the_hook_alone_while_the_start_refuses() {
     let crane = Crane::with_inputs(&p, alone).unwrap();
     assert!((crane.outputs().cable_tension - HOOK * G).abs() < 1e-6 * HOOK * G);
 }
+
+#[test]
+fn a_stiff_ground_sets_the_load_down_as_a_soft_one_does() {
+    // Concrete under steel: 1e8 N/m at the default solver.dt = 10 ms and 1e9 N/m at 1 ms
+    // (k h^2 up to 1e4 N s^2/m; beyond, some steps' coupling iterations stop unconverged and
+    // say so). The secant on the ground's force keeps the coupling iteration convergent where
+    // the plain one diverged (a 1e7 N/m ground at 10 ms did), and the resting load's sub-steps
+    // resolve its ringing on the ground.
+    for (k, dt) in [(1e8, 0.01), (1e9, 1e-3)] {
+        let mut p = over_the_ground(dt);
+        p.ground.stiffness = k;
+        let (_, out) = run(&p, |_| 0.01, 24.0);
+        let ground = mean(&out, 9.0, 12.0, |o| o.payload_ground_force);
+        let tension = mean(&out, 9.0, 12.0, |o| o.cable_tension);
+        let hanging = mean(&out, 21.0, 24.0, |o| o.cable_tension);
+        let unconverged = out.iter().filter(|(_, o)| o.flag_not_converged).count();
+        let work = account(&out, LOAD * G * 1.0);
+        println!(
+            "k {k:e} N/m at {dt} s: N {ground:.2} N, T {tension:.2} N, {hanging:.2} N hanging \
+             again, {unconverged} unconverged, account {work:.2e}"
+        );
+        assert!((ground - LOAD * G).abs() < 0.02 * LOAD * G, "{ground}");
+        assert!((tension - HOOK * G).abs() < 0.02 * HOOK * G, "{tension}");
+        assert!((hanging - (LOAD + HOOK) * G).abs() < 0.02 * (LOAD + HOOK) * G);
+        assert_eq!(unconverged, 0);
+        assert!(work < 2e-3, "{work}");
+    }
+}

@@ -189,6 +189,36 @@ impl BufferPush {
     }
 }
 
+/// The ground's force on a hanging load as the coupling iteration solves it: the force an
+/// iterate gives back, g(N), is nearly affine in the force N it was given, with a slope of
+/// -k times the frame's and the cable's flexibility at the step, which for a stiff ground is
+/// below -1 and makes the plain iteration N <- g(N) diverge (a 1e7 N/m ground at 10 ms did);
+/// the secant through the last two iterates solves g(N) = N for any slope.
+#[derive(Default)]
+struct GroundSecant {
+    last: Option<(f64, f64)>,
+}
+
+impl GroundSecant {
+    /// The next force from the force `given` and what it gave back, `got`.
+    fn next(&mut self, given: f64, got: f64) -> f64 {
+        let next = match self.last {
+            Some((x, g)) if given != x => {
+                let slope = (got - g) / (given - x);
+                if slope < 1.0 {
+                    given + (got - given) / (1.0 - slope)
+                } else {
+                    got
+                }
+            }
+            _ => got,
+        };
+        self.last = Some((given, got));
+        // The ground pushes and never pulls.
+        next.max(0.0)
+    }
+}
+
 /// The contact point at a step's end as an iterate has it: the trolley's kinematics and the
 /// beam's displacement, its rate and slope there.
 pub(super) struct ContactEnd<'a> {
@@ -924,6 +954,7 @@ impl Crane {
         let ground = self.ground().filter(|_| self.ground_in_reach(reach));
         let height = ground.map(|_| self.newmark.functional(&cp.shape));
         let (ground_start, mut ground_end) = (payload.ground, payload.ground);
+        let mut ground_secant = GroundSecant::default();
         let (mut a_c, mut force, mut swing) = (a_start, self.state.contact_force, swing_start);
         let slope = self.newmark.functional(&cp.slope);
         let curvature = self.newmark.functional(&cp.curvature);
@@ -1023,7 +1054,7 @@ impl Crane {
                 };
                 let n = self.ground_force_at(g, &end, &swing, &cable);
                 ground_change = (n - ground_end).abs() / payload.mass;
-                ground_end = n;
+                ground_end = ground_secant.next(ground_end, n);
             }
             let mut hoist_change = 0.0;
             if force_driven {

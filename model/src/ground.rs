@@ -98,10 +98,25 @@ impl LandedLoad {
         }
     }
 
-    /// The load after `dt` by the average-acceleration rule (unconditionally stable, exact in
-    /// the spring's energy), the contact and the damper as at the start of the step; and the
-    /// damper's work over it, c v_mean² dt (exact for that rule).
+    /// The load after `dt`, and the damper's work over it: in sub-steps short enough to
+    /// resolve the contact's oscillation (ω h ≤ 0.2, ω = √(k / m); a stiff ground under a step
+    /// of the frame's 10 ms rings at tens of hertz and opens and closes within a step).
     pub fn advance(&self, ground: &Ground, mass: f64, g: f64, dt: f64) -> (LandedLoad, f64) {
+        let omega = (ground.stiffness / mass).sqrt();
+        let n = (omega * dt / 0.2).ceil().max(1.0);
+        let h = dt / n;
+        let (mut load, mut work) = (*self, 0.0);
+        for _ in 0..n as usize {
+            let (next, w) = load.sub_step(ground, mass, g, h);
+            (load, work) = (next, work + w);
+        }
+        (load, work)
+    }
+
+    /// One sub-step by the average-acceleration rule (unconditionally stable, exact in the
+    /// spring's energy), the contact and the damper as at its start; and the damper's work
+    /// over it, c v_mean² h (exact for that rule).
+    fn sub_step(&self, ground: &Ground, mass: f64, g: f64, dt: f64) -> (LandedLoad, f64) {
         let in_contact = ground.depth(self.position.z) > 0.0;
         let compressing = in_contact && self.velocity < 0.0;
         let a0 = self.acceleration(ground, mass, g, compressing);
