@@ -274,8 +274,7 @@ impl Crane {
     pub(super) fn wind_drag(&self) -> Vector3<f64> {
         let w = &self.parameters().wind;
         // The area is the load's (the hook's own is neglected): none without it on the cable.
-        let carried = self.state.forcing.attached && self.state.landed.is_none();
-        if !carried || !self.load.payload.is_present() || w.payload_area == 0.0 {
+        if !self.load_on_hook() || !self.load.payload.is_present() || w.payload_area == 0.0 {
             return Vector3::zeros();
         }
         let u = self.wind_velocity() - self.payload_velocity();
@@ -332,11 +331,7 @@ impl Crane {
         let on_load = if p.external == Vector3::zeros() {
             0.0
         } else {
-            let cable = cable_of(&s.forcing.hoist);
-            let position = self.contact_motion().position
-                + cable.length * s.swing.direction()
-                + Vector3::new(0.0, s.forcing.gantry.position, 0.0);
-            (p.mass * p.external).dot(&position)
+            (p.mass * p.external).dot(&self.hanging_position())
         };
         let frame = &self.member_wind;
         let on_frame = if frame.free.is_empty() {

@@ -13,9 +13,13 @@ use super::payload::Swing;
 impl Crane {
     /// The mass on the cable as the state has the load (attached or not).
     pub(super) fn hold_load(&mut self) {
-        let carried = self.state.forcing.attached && self.state.landed.is_none();
-        self.load.payload.mass = self.parameters().hanging_mass(carried);
+        self.load.payload.mass = self.parameters().hanging_mass(self.load_on_hook());
         self.hold_ground();
+    }
+
+    /// Whether the load hangs on the hook now (attached, and not resting on the ground).
+    pub(super) fn load_on_hook(&self) -> bool {
+        self.state.forcing.attached && self.state.landed.is_none()
     }
 
     /// Releases the load (`attached` false) or picks one up (true), with the energy it takes
@@ -54,10 +58,7 @@ impl Crane {
 
     /// m g z of a load of mass `mass` at the hook now (z in the ground frame).
     fn load_potential(&self, mass: f64) -> f64 {
-        let s = &self.state;
-        let cable = super::crane::cable_of(&s.forcing.hoist);
-        let hook = self.contact_motion().position + cable.length * s.swing.direction();
-        mass * self.parameters().gravity * hook.z
+        mass * self.parameters().gravity * self.hanging_position().z
     }
 }
 
