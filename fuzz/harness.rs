@@ -10,8 +10,8 @@
 //! Invariants, each a panic (libFuzzer's crash) when broken:
 //! - every call returns a defined status: Ok, Warning, Discard or Error, never Discard from
 //!   fmi2DoStep, never Fatal or Pending;
-//! - nothing panics inside the FMU (the shell would contain it and log "internal error": a bug
-//!   all the same);
+//! - nothing panics inside the FMU (the shell would contain it and log "fmi2Xxx: internal
+//!   error (…)": a bug all the same);
 //! - every log message has valid C strings, a declared category, our componentEnvironment and
 //!   no printf directive;
 //! - a call that returns fmi2Error or fmi2Discard leaves every getter's answer (status and
@@ -272,7 +272,12 @@ unsafe extern "C" fn logger(
                 "logged status {status} (fatal, pending or no status): {message}"
             ));
         }
-        if message.contains("internal error") {
+        // The shell's words for a contained panic, "fmi2Xxx: internal error (…)"; a message
+        // that only quotes the master's strings (a guid, a name) may contain them anywhere.
+        let contained_panic = message.split_once(": ").is_some_and(|(function, rest)| {
+            function.starts_with("fmi2") && rest.starts_with("internal error (")
+        });
+        if contained_panic {
             return Err(format!("a panic inside the FMU: {message}"));
         }
         Ok(())
