@@ -1,5 +1,5 @@
-//! The variable tables of an FMU's documentation, one layout for every FMU: Markdown (a
-//! README's copy) and HTML (the archive's documentation/index.html).
+//! The variable tables of an FMU's documentation, one layout for every FMU: Markdown (the
+//! copy in docs/interface.md) and HTML (the archive's documentation/index.html).
 
 use crate::description::{ModelDescription, ScalarVariable};
 use crate::identifiers::array_element;

@@ -12,7 +12,7 @@
 //! `--binary GantryCrane:win64=FILE` (or darwin64, linux64; CraneDriveController and
 //! CraneDriveTrain too) puts a binary built elsewhere (say by MSVC) in place of the one built
 //! here, checked first; `--out DIR` writes the archives there instead.
-//! `cargo run -p packaging -- --variable-table` prints the variable table for README.md.
+//! `cargo run -p packaging -- --variable-table` prints the variable table of docs/interface.md.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -30,7 +30,7 @@ mod macho;
 mod platforms;
 
 fn main() -> ExitCode {
-    // `--variable-table`: print the Markdown variable table (README.md holds a copy).
+    // `--variable-table`: print the Markdown variable table (docs/interface.md holds a copy).
     if std::env::args().any(|a| a == "--variable-table") {
         return match Fmu::at(&workspace()) {
             Ok(fmu) => {

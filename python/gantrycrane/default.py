@@ -91,7 +91,16 @@ def main(fmu, out_dir):
     print(png.resolve())
 
 
+def cli(argv=None):
+    """The command line: FMU and output folder (`gantrycrane-default`, `python -m
+    gantrycrane.default`)."""
+    args = sys.argv[1:] if argv is None else argv
+    if len(args) != 2 or args[0] in ("-h", "--help"):
+        print(__doc__)
+        return 0 if args[:1] in (["-h"], ["--help"]) else 2
+    main(args[0], args[1])
+    return 0
+
+
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        sys.exit(__doc__)
-    main(sys.argv[1], sys.argv[2])
+    sys.exit(cli())

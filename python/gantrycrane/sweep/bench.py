@@ -146,5 +146,11 @@ def main(argv=None):
     return res
 
 
+def cli(argv=None):
+    """The command line (`gantrycrane-sweep-bench`): the figures printed, exit status 0."""
+    main(argv)
+    return 0
+
+
 if __name__ == "__main__":
     main()
