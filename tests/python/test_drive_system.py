@@ -356,3 +356,18 @@ def test_the_readme_command_runs_from_the_repository_root_and_elsewhere(fmu_dir,
                            cwd=tmp_path, check=True, capture_output=True, text=True)
     cut = json.loads(short.stdout[short.stdout.index("{"):].replace("Infinity", "1e999"))
     assert math.isinf(cut["reference_end"]) and math.isnan(cut["residual_swing_rad"])
+
+
+def test_the_master_refuses_an_unknown_algorithm_or_observation_naming_the_choices():
+    """The one fmpy master of both drive systems (gantrycrane.cosim.master) checks its options
+    before it opens an FMU."""
+    from gantrycrane.cosim import master
+
+    for options, words in (({"algorithm": "newton"}, ["'newton'", "jacobi", "gauss-seidel"]),
+                           ({"observe": "never"}, ["'never'", "after transfer", "before transfer"]),
+                           ({"algorithm": "gauss-seidel", "observe": "before transfer"},
+                            ["Gauss-Seidel", "after transfer"])):
+        with pytest.raises(ValueError) as e:
+            master.run_fmpy({}, [], 0.01, 1.0, [], **options)
+        for w in words:
+            assert w in str(e.value), (options, str(e.value))

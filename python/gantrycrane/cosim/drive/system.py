@@ -1,7 +1,7 @@
 """The crane drive system of OspSystemStructure.xml, run by two masters:
 
-- `run_fmpy`: a plain fmpy master (FMU2Slave instances from the package's FMU runner,
-  gantrycrane.fmu: extraction, typed sets, freeing), stepping both FMUs with the same fixed
+- `run_fmpy`: the package's fmpy master (gantrycrane.cosim.master: FMU2Slave instances from
+  the package's FMU runner, gantrycrane.fmu), stepping both FMUs with the same fixed
   communication step. `algorithm="jacobi"` is what libcosim's fixed-step algorithm does: every
   FMU steps from t_k with the inputs it got at t_k, then all outputs are passed on; with
   `"gauss-seidel"` the crane steps first and the drives see its outputs at t_(k+1) before
@@ -85,72 +85,16 @@ def with_overrides(sims, overrides, fmu_dir=None):
 
 def run_fmpy(stop_time=30.0, step=None, overrides=None, fmu_dir=None, algorithm="jacobi",
              structure=OSP):
-    """Steps the system with fmpy (the package's FMU runner, gantrycrane.fmu); returns
-    {column: np.array} with "time"."""
-    import contextlib
-
-    from ...fmu import Model
+    """Steps the system with the package's fmpy master (gantrycrane.cosim.master), the values
+    read once the new inputs are set; returns {column: np.array} with "time"."""
+    from .. import master
 
     sims, conns, base = read_structure(structure)
     sims = with_overrides(sims, overrides, fmu_dir)
-    h = step or base
-    slaves, refs = {}, {}
-    with contextlib.ExitStack() as stack:
-        for name, (source, values) in sims.items():
-            model = Model.open(source)
-            fmu = stack.enter_context(model.instance(
-                {var: value for var, (_, value) in values.items()}, name=name,
-                logging_on=False, initialize=False))
-            refs[name] = {v.name: (v.valueReference, v.type) for v in model.md.modelVariables}
-            fmu.enterInitializationMode()
-            slaves[name] = fmu
-        return _step(slaves, refs, conns, h, stop_time, algorithm)
-
-
-def _step(slaves, refs, conns, h, stop_time, algorithm):
-    def get(sim, var):
-        vr, kind = refs[sim][var]
-        f = slaves[sim]
-        if kind == "Real":
-            return f.getReal([vr])[0]
-        if kind == "Integer":
-            return float(f.getInteger([vr])[0])
-        return float(f.getBoolean([vr])[0])
-
-    def transfer(only_to=None):
-        values = [(c, get(c[0], c[1])) for c in conns if only_to is None or c[2] == only_to]
-        for (_, _, sim, var), x in values:
-            slaves[sim].setReal([refs[sim][var][0]], [x])
-
-    # Initialization as libcosim does it: pass every connection once in initialization mode.
-    transfer()
-    for f in slaves.values():
-        f.exitInitializationMode()
-
-    n = int(round(stop_time / h))
-    rows = np.empty((n + 1, len(RECORD) + 1))
-    # Time points as libcosim makes them: integer nanoseconds, as doubles (count / 1e9).
-    h_ns = int(round(h * 1e9))
-
-    def record(k, t):
-        rows[k, 0] = t
-        rows[k, 1:] = [get(s, v) for s, v in RECORD]
-
-    record(0, 0.0)
-    for k in range(n):
-        t, t_next = k * h_ns / 1e9, (k + 1) * h_ns / 1e9
-        if algorithm == "jacobi":
-            for f in slaves.values():
-                f.doStep(currentCommunicationPoint=t, communicationStepSize=t_next - t)
-            transfer()
-        elif algorithm == "gauss-seidel":
-            slaves["crane"].doStep(currentCommunicationPoint=t, communicationStepSize=t_next - t)
-            transfer(only_to="drives")
-            slaves["drives"].doStep(currentCommunicationPoint=t, communicationStepSize=t_next - t)
-            transfer(only_to="crane")
-        else:
-            raise ValueError(f"unknown algorithm {algorithm!r}")
-        record(k + 1, t_next)
+    plain = {name: (source, {var: value for var, (_, value) in values.items()})
+             for name, (source, values) in sims.items()}
+    rows = master.run_fmpy(plain, [(*c, None, 0.0) for c in conns], step or base, stop_time,
+                           RECORD, algorithm, order=["crane", "drives"])
     return to_columns(rows)
 
 

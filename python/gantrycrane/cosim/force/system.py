@@ -4,16 +4,15 @@ masters that read the same file:
 - `run_libcosim`: libcosim through libcosimpy, which expands the variable-group connections
   from the `<modelName>_OspModelDescription.xml` files beside the FMUs and evaluates the
   linear-transformation functions itself.
-- `run_fmpy`: a plain fmpy master doing what libcosim's fixed-step algorithm does (Jacobi:
-  every FMU steps from t_k with the inputs of t_k, then the outputs are passed on), with the
-  connections expanded here the same way (`connections`).
+- `run_fmpy`: the package's fmpy master (gantrycrane.cosim.master) doing what libcosim's
+  fixed-step algorithm does (Jacobi: every FMU steps from t_k with the inputs of t_k, then the
+  outputs are passed on), with the connections expanded here the same way (`read_structure`).
 
 `metrics` gives the numbers of docs/drive-system.md.
 """
 
 from __future__ import annotations
 
-import contextlib
 import pathlib
 import xml.etree.ElementTree as ET
 
@@ -116,50 +115,19 @@ def read_structure(path=OSP):
 
 
 def run_fmpy(stop_time=30.0, step=None, structure=OSP, fmu_dir=None, values=None, record=RECORD):
-    """Steps the system with fmpy as libcosim's fixed-step algorithm does, recording `record`
-    [(simulator, variable)] at every step; {column: array}."""
+    """Steps the system with the package's fmpy master (gantrycrane.cosim.master) as
+    libcosim's fixed-step algorithm does, recording `record` [(simulator, variable)] at every
+    step as libcosim's observers see it (before the new inputs are set); {column: array}."""
     import tempfile
 
-    from ...fmu import Model
+    from .. import master
 
     with tempfile.TemporaryDirectory() as tmp:
         path = retarget(structure, pathlib.Path(tmp) / "OspSystemStructure.xml", fmu_dir=fmu_dir,
                         values=values)
         sims, conns, base = read_structure(path)
-    h = step or base
-    with contextlib.ExitStack() as stack:
-        slaves, refs = {}, {}
-        for name, (source, values) in sims.items():
-            model = Model.open(source)
-            slaves[name] = stack.enter_context(model.instance(
-                values, name=name, logging_on=False, initialize=False))
-            refs[name] = {v.name: v.valueReference for v in model.md.modelVariables}
-            slaves[name].enterInitializationMode()
-
-        def get(sim, var):
-            return slaves[sim].getReal([refs[sim][var]])[0]
-
-        def transfer():
-            values = [(c, get(c[0], c[1])) for c in conns]
-            for (_, _, sim, var, factor, offset), x in values:
-                slaves[sim].setReal([refs[sim][var]], [factor * x + offset])
-
-        transfer()
-        for f in slaves.values():
-            f.exitInitializationMode()
-        n = int(round(stop_time / h))
-        rows = np.empty((n + 1, len(record) + 1))
-        h_ns = int(round(h * 1e9))
-        rows[0] = [0.0] + [get(s, v) for s, v in record]
-        for k in range(n):
-            t, t_next = k * h_ns / 1e9, (k + 1) * h_ns / 1e9
-            for f in slaves.values():
-                f.doStep(currentCommunicationPoint=t, communicationStepSize=t_next - t)
-            # Recorded before the new inputs are set, as libcosim's observers see it (an
-            # output that depends on an input directly, such as the drive train's torque,
-            # shows the input of the step just taken).
-            rows[k + 1] = [t_next] + [get(s, v) for s, v in record]
-            transfer()
+    rows = master.run_fmpy(sims, conns, step or base, stop_time, record,
+                           observe="before transfer")
     return _columns(rows, record)
 
 
