@@ -399,6 +399,20 @@ impl CraneParameters {
     /// Checks every parameter, naming the public variable of the first bad one.
     pub fn validate(&self) -> Result<(), ModelError> {
         self.portal.validate()?;
+        self.check_damping()?;
+        self.check_drives()?;
+        self.check_rails_and_buffers()?;
+        self.check_wind()?;
+        self.check_payload_and_ground()?;
+        self.check_hoist()?;
+        if self.portal.planar {
+            self.check_planar()?;
+        }
+        self.check_solver()
+    }
+
+    /// Rayleigh damping: the ratio, the two modes or frequencies it is fitted to.
+    fn check_damping(&self) -> Result<(), ModelError> {
         let d = &self.damping;
         check_non_negative(names::DAMPING_RATIO, d.ratio)?;
         if d.ratio >= 1.0 {
@@ -439,6 +453,12 @@ impl CraneParameters {
                 ));
             }
         }
+        Ok(())
+    }
+
+    /// Gravity, the carriages' masses, the trolley's and the gantry's profiles, the trolley's
+    /// positions on the top beam.
+    fn check_drives(&self) -> Result<(), ModelError> {
         check_positive(names::G, self.gravity)?;
         check_positive(names::TROLLEY_MASS, self.trolley_mass)?;
         check_non_negative(names::TROLLEY_DRIVE_MASS, self.trolley_drive_mass)?;
@@ -458,12 +478,21 @@ impl CraneParameters {
                 ));
             }
         }
-        self.check_rails_and_buffers()?;
+        Ok(())
+    }
+
+    /// The wind's areas, drag coefficients, air density and member width.
+    fn check_wind(&self) -> Result<(), ModelError> {
         check_non_negative(names::WIND_PAYLOAD_AREA, self.wind.payload_area)?;
         check_non_negative(names::WIND_PAYLOAD_CD, self.wind.payload_cd)?;
         check_non_negative(names::WIND_AIR_DENSITY, self.wind.air_density)?;
         check_non_negative(names::WIND_MEMBER_WIDTH, self.wind.member_width)?;
         check_non_negative(names::WIND_MEMBER_CD, self.wind.member_cd)?;
+        Ok(())
+    }
+
+    /// The payload and the hook, the ground under them, the payload's initial swing.
+    fn check_payload_and_ground(&self) -> Result<(), ModelError> {
         let p = &self.payload;
         check_non_negative(names::PAYLOAD_MASS, p.mass)?;
         check_non_negative(names::HOOK_MASS, self.hook_mass)?;
@@ -483,6 +512,11 @@ impl CraneParameters {
         }
         check_finite(names::PAYLOAD_OMEGA0_X, p.initial_rate[0])?;
         check_finite(names::PAYLOAD_OMEGA0_Y, p.initial_rate[1])?;
+        Ok(())
+    }
+
+    /// The cable's lengths and their limits, the hoist's drive and brake, its mode.
+    fn check_hoist(&self) -> Result<(), ModelError> {
         let h = &self.hoist;
         check_positive(names::HOIST_LENGTH0, h.length0)?;
         check_finite(names::HOIST_RATE0, h.rate0)?;
@@ -514,9 +548,11 @@ impl CraneParameters {
                  payload",
             ));
         }
-        if self.portal.planar {
-            self.check_planar()?;
-        }
+        Ok(())
+    }
+
+    /// The internal step, the coupling's iterations and tolerance, the spectral radius.
+    fn check_solver(&self) -> Result<(), ModelError> {
         let s = &self.solver;
         check_positive(names::SOLVER_DT, s.dt)?;
         if s.dt < MIN_DT {
@@ -553,7 +589,6 @@ impl CraneParameters {
         Ok(())
     }
 
-    /// docs/specification.md §2: in planar mode gantry motion or an out-of-plane swing is an error.
     /// The gantry's rail ends around its profile, and each buffer's stroke within its travel.
     fn check_rails_and_buffers(&self) -> Result<(), ModelError> {
         let [y_min, y_max] = self.gantry_rails;
@@ -620,6 +655,7 @@ impl CraneParameters {
         Ok(())
     }
 
+    /// docs/specification.md §2: in planar mode gantry motion or an out-of-plane swing is an error.
     fn check_planar(&self) -> Result<(), ModelError> {
         let moving = match self.gantry.mode {
             MotionMode::None => false,

@@ -118,126 +118,17 @@ impl CraneState {
         let mut r = Reader { bytes, at: 0 };
         let fingerprint = r.u64()?;
         let time = r.f64()?;
-        let inputs = CraneInputs {
-            trolley_acceleration: r.f64()?,
-            gantry_acceleration: r.f64()?,
-            hoist_acceleration: r.f64()?,
-            hoist_force: r.f64()?,
-            trolley_force: r.f64()?,
-            gantry_force: r.f64()?,
-            emergency_stop: match r.u64()? {
-                0 => false,
-                1 => true,
-                _ => return Err(r.malformed()),
-            },
-            wind_speed: r.f64()?,
-            wind_direction: r.f64()?,
-            payload_attached: r.u64()? != 0,
-        };
-        let n = r.length(4 * 8)?;
-        let structure = StructuralState {
-            q: r.f64s(n)?,
-            q_d: r.f64s(n)?,
-            q_dd: r.f64s(n)?,
-            pseudo_acceleration: r.f64s(n)?,
-        };
-        let swing = match r.u64()? {
-            0 => Swing::Nonlinear {
-                e: Vector3::from_column_slice(&r.f64s(3)?),
-                e_d: Vector3::from_column_slice(&r.f64s(3)?),
-            },
-            1 => Swing::Linear {
-                theta: Vector2::from_column_slice(&r.f64s(2)?),
-                theta_d: Vector2::from_column_slice(&r.f64s(2)?),
-            },
-            _ => return Err(r.malformed()),
-        };
-        let landed = match r.u64()? {
-            0 => None,
-            1 => {
-                let v = r.f64s(4)?;
-                Some(LandedLoad {
-                    position: Vector3::new(v[0], v[1], v[2]),
-                    velocity: v[3],
-                })
-            }
-            _ => return Err(r.malformed()),
-        };
+        let inputs = r.inputs()?;
+        let structure = r.structural_state()?;
+        let swing = r.swing()?;
+        let landed = r.landed()?;
         let (trolley, gantry, hoist) = (r.drive()?, r.drive()?, r.drive()?);
         let contact_acceleration = Vector3::from_column_slice(&r.f64s(3)?);
         let contact_force = Vector3::from_column_slice(&r.f64s(3)?);
-        let element = r.u64()? as usize;
-        let mut kin = || -> Result<Kinematics, ModelError> {
-            let v = r.f64s(3)?;
-            Ok(Kinematics {
-                position: v[0],
-                velocity: v[1],
-                acceleration: v[2],
-            })
-        };
-        let forcing = Forcing {
-            element,
-            trolley: kin()?,
-            gantry: kin()?,
-            hoist: kin()?,
-            trolley_force: r.f64()?,
-            gantry_force: r.f64()?,
-            buffers: [r.u64()? != 0, r.u64()? != 0],
-            rope_buffer: r.u64()? != 0,
-            wind: [r.f64()?, r.f64()?],
-            attached: r.u64()? != 0,
-            landed: r.u64()? != 0,
-        };
-        let m = r.f64s(4)?;
-        let maxima = Maxima {
-            midspan_z: m[0],
-            swing: m[1],
-            tension: m[2],
-            stress: m[3],
-        };
-        let mut flag = || -> Result<bool, ModelError> {
-            match r.u64()? {
-                0 => Ok(false),
-                1 => Ok(true),
-                _ => Err(ModelError::parameter("FMU state", "a bad flag", "0 or 1")),
-            }
-        };
-        let mut alarms = Alarms {
-            slack: flag()?,
-            end_stop: flag()?,
-            not_converged: flag()?,
-            min_length: flag()?,
-            slack_reported: flag()?,
-            not_converged_reported: flag()?,
-            min_length_reported: flag()?,
-            coarse_step_reported: flag()?,
-            end_stop_reported: flag()?,
-            ..Alarms::default()
-        };
-        let restart_pending = flag()?;
-        alarms.max_length = flag()?;
-        alarms.max_length_reported = flag()?;
-        let e = r.f64s(14)?;
-        let energy = EnergyAccount {
-            trolley_work: e[0],
-            gantry_work: e[1],
-            hoist_work: e[2],
-            dissipated: e[3],
-            wind_work: e[8],
-            released: e[9],
-            rates: EnergyRates {
-                trolley: e[4],
-                gantry: e[5],
-                hoist: e[6],
-                dissipation: e[7],
-            },
-            forms: FrameForms {
-                velocity_mass: e[10],
-                velocity_stiffness: e[11],
-                displacement_stiffness: e[12],
-            },
-            potential_origin: e[13],
-        };
+        let forcing = r.forcing()?;
+        let maxima = r.maxima()?;
+        let (alarms, restart_pending) = r.alarms()?;
+        let energy = r.energy()?;
         if r.at != bytes.len() {
             return Err(r.malformed());
         }
@@ -363,5 +254,158 @@ impl Reader<'_> {
         let n = self.length(32)?;
         let segments = self.segments(n)?;
         Drive::from_parts(profile, braked, limits, segments).ok_or_else(|| self.malformed())
+    }
+}
+
+/// The parts of a [`CraneState`], in the order [`CraneState::to_bytes`] writes them.
+impl Reader<'_> {
+    /// The inputs held over the step.
+    fn inputs(&mut self) -> Result<CraneInputs, ModelError> {
+        Ok(CraneInputs {
+            trolley_acceleration: self.f64()?,
+            gantry_acceleration: self.f64()?,
+            hoist_acceleration: self.f64()?,
+            hoist_force: self.f64()?,
+            trolley_force: self.f64()?,
+            gantry_force: self.f64()?,
+            emergency_stop: match self.u64()? {
+                0 => false,
+                1 => true,
+                _ => return Err(self.malformed()),
+            },
+            wind_speed: self.f64()?,
+            wind_direction: self.f64()?,
+            payload_attached: self.u64()? != 0,
+        })
+    }
+
+    /// The frame's displacements, velocities, accelerations and pseudo-accelerations.
+    fn structural_state(&mut self) -> Result<StructuralState, ModelError> {
+        let n = self.length(4 * 8)?;
+        Ok(StructuralState {
+            q: self.f64s(n)?,
+            q_d: self.f64s(n)?,
+            q_dd: self.f64s(n)?,
+            pseudo_acceleration: self.f64s(n)?,
+        })
+    }
+
+    /// The payload's swing, nonlinear or linear.
+    fn swing(&mut self) -> Result<Swing, ModelError> {
+        Ok(match self.u64()? {
+            0 => Swing::Nonlinear {
+                e: Vector3::from_column_slice(&self.f64s(3)?),
+                e_d: Vector3::from_column_slice(&self.f64s(3)?),
+            },
+            1 => Swing::Linear {
+                theta: Vector2::from_column_slice(&self.f64s(2)?),
+                theta_d: Vector2::from_column_slice(&self.f64s(2)?),
+            },
+            _ => return Err(self.malformed()),
+        })
+    }
+
+    /// The load resting on the ground, if it does.
+    fn landed(&mut self) -> Result<Option<LandedLoad>, ModelError> {
+        Ok(match self.u64()? {
+            0 => None,
+            1 => {
+                let v = self.f64s(4)?;
+                Some(LandedLoad {
+                    position: Vector3::new(v[0], v[1], v[2]),
+                    velocity: v[3],
+                })
+            }
+            _ => return Err(self.malformed()),
+        })
+    }
+
+    /// The forcing at the state's time.
+    fn forcing(&mut self) -> Result<Forcing, ModelError> {
+        let element = self.u64()? as usize;
+        let mut kin = || -> Result<Kinematics, ModelError> {
+            let v = self.f64s(3)?;
+            Ok(Kinematics {
+                position: v[0],
+                velocity: v[1],
+                acceleration: v[2],
+            })
+        };
+        Ok(Forcing {
+            element,
+            trolley: kin()?,
+            gantry: kin()?,
+            hoist: kin()?,
+            trolley_force: self.f64()?,
+            gantry_force: self.f64()?,
+            buffers: [self.u64()? != 0, self.u64()? != 0],
+            rope_buffer: self.u64()? != 0,
+            wind: [self.f64()?, self.f64()?],
+            attached: self.u64()? != 0,
+            landed: self.u64()? != 0,
+        })
+    }
+
+    /// The running maxima of the outputs.
+    fn maxima(&mut self) -> Result<Maxima, ModelError> {
+        let m = self.f64s(4)?;
+        Ok(Maxima {
+            midspan_z: m[0],
+            swing: m[1],
+            tension: m[2],
+            stress: m[3],
+        })
+    }
+
+    /// The alarms with the restart pending after a short sub-step (stored among them).
+    fn alarms(&mut self) -> Result<(Alarms, bool), ModelError> {
+        let mut flag = || -> Result<bool, ModelError> {
+            match self.u64()? {
+                0 => Ok(false),
+                1 => Ok(true),
+                _ => Err(ModelError::parameter("FMU state", "a bad flag", "0 or 1")),
+            }
+        };
+        let mut alarms = Alarms {
+            slack: flag()?,
+            end_stop: flag()?,
+            not_converged: flag()?,
+            min_length: flag()?,
+            slack_reported: flag()?,
+            not_converged_reported: flag()?,
+            min_length_reported: flag()?,
+            coarse_step_reported: flag()?,
+            end_stop_reported: flag()?,
+            ..Alarms::default()
+        };
+        let restart_pending = flag()?;
+        alarms.max_length = flag()?;
+        alarms.max_length_reported = flag()?;
+        Ok((alarms, restart_pending))
+    }
+
+    /// The energy account.
+    fn energy(&mut self) -> Result<EnergyAccount, ModelError> {
+        let e = self.f64s(14)?;
+        Ok(EnergyAccount {
+            trolley_work: e[0],
+            gantry_work: e[1],
+            hoist_work: e[2],
+            dissipated: e[3],
+            wind_work: e[8],
+            released: e[9],
+            rates: EnergyRates {
+                trolley: e[4],
+                gantry: e[5],
+                hoist: e[6],
+                dissipation: e[7],
+            },
+            forms: FrameForms {
+                velocity_mass: e[10],
+                velocity_stiffness: e[11],
+                displacement_stiffness: e[12],
+            },
+            potential_origin: e[13],
+        })
     }
 }
