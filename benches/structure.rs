@@ -6,12 +6,12 @@ use std::hint::black_box;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use gantry_crane::model::assembly::StructuralMatrices;
-use gantry_crane::model::contact::{BeamLine, Travel};
-use gantry_crane::model::damping::Rayleigh;
-use gantry_crane::model::modal::lowest_modes;
-use gantry_crane::model::newmark::{Newmark, NewmarkParameters, StructuralState};
-use gantry_crane::model::structures::PortalParameters;
+use gantry_crane::model::dynamics::damping::Rayleigh;
+use gantry_crane::model::dynamics::modal::lowest_modes;
+use gantry_crane::model::dynamics::newmark::{Newmark, NewmarkParameters, StructuralState};
+use gantry_crane::model::moving_contact::contact::{BeamLine, Travel};
+use gantry_crane::model::structure::assembly::StructuralMatrices;
+use gantry_crane::model::structure::structures::PortalParameters;
 use nalgebra::{Matrix3, Vector3};
 
 /// Median wall time of `f` over `runs` runs (after one warm-up run).

@@ -1,6 +1,6 @@
 //! Prints the frame's lowest frequencies and the damping ratio Rayleigh damping gives each.
-use gantry_crane::model::assembly::StructuralMatrices;
-use gantry_crane::model::modal::lowest_modes;
+use gantry_crane::model::dynamics::modal::lowest_modes;
+use gantry_crane::model::structure::assembly::StructuralMatrices;
 use gantry_crane::model::{Crane, CraneParameters};
 fn main() {
     for planar in [false, true] {

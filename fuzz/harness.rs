@@ -31,7 +31,7 @@ use gantry_crane::fmi::checksum::fnv1a; // the serialized state's checksum (its 
 use gantry_crane::fmi::types::*;
 use gantry_crane::fmi::{Kind, GUID, VARIABLES};
 use gantry_crane::model::crane::MAX_INTERNAL_STEPS;
-use gantry_crane::model::step_plan::internal_steps;
+use gantry_crane::model::drives::step_plan::internal_steps;
 
 /// Most calls one input makes: each execution stays in the milliseconds.
 const MAX_OPS: usize = 48;

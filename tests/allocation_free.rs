@@ -7,11 +7,11 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::sync::Arc;
 
-use gantry_crane::model::assembly::StructuralMatrices;
-use gantry_crane::model::contact::{BeamLine, Travel};
-use gantry_crane::model::damping::Rayleigh;
-use gantry_crane::model::newmark::{Newmark, NewmarkParameters, StructuralState};
-use gantry_crane::model::structures::PortalParameters;
+use gantry_crane::model::dynamics::damping::Rayleigh;
+use gantry_crane::model::dynamics::newmark::{Newmark, NewmarkParameters, StructuralState};
+use gantry_crane::model::moving_contact::contact::{BeamLine, Travel};
+use gantry_crane::model::structure::assembly::StructuralMatrices;
+use gantry_crane::model::structure::structures::PortalParameters;
 use nalgebra::{Matrix3, Vector3};
 
 struct Counting;
@@ -83,7 +83,7 @@ fn a_newmark_step_with_point_inertia_allocates_nothing() {
 
 #[test]
 fn factorisations_do_not_read_uninitialised_memory() {
-    use gantry_crane::model::cholesky::FactorisedMatrix;
+    use gantry_crane::model::linalg::cholesky::FactorisedMatrix;
     for planar in [false, true] {
         let portal = PortalParameters {
             planar,

@@ -4,8 +4,8 @@
 mod support;
 
 use gantry_crane::model::parameters::{DriveProfile, MotionMode};
-use gantry_crane::model::section::{Material, Section};
-use gantry_crane::model::structures::{straight_beam, BeamSupports};
+use gantry_crane::model::structure::section::{Material, Section};
+use gantry_crane::model::structure::structures::{straight_beam, BeamSupports};
 use gantry_crane::model::{Crane, CraneParameters, CraneState};
 use support::scenarios::{braking_mass, planar_without_gantry, run};
 

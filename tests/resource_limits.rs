@@ -9,7 +9,7 @@ use std::cell::Cell;
 
 use gantry_crane::model::crane::MAX_INTERNAL_STEPS;
 use gantry_crane::model::parameters::MIN_DT;
-use gantry_crane::model::structures::{MAX_ELEMENTS, MAX_ELEMENTS_PER_MEMBER};
+use gantry_crane::model::structure::structures::{MAX_ELEMENTS, MAX_ELEMENTS_PER_MEMBER};
 use gantry_crane::model::{Crane, CraneParameters, ModelError};
 
 struct Counting;

@@ -7,7 +7,7 @@
 //!
 //! Each communication step is split into equal internal steps, cut further wherever the forcing
 //! jumps (a drive's corner, an input change, the trolley crossing a node; the rule is in
-//! [`super::step_plan`]). Per internal step the structure (generalized-α) and the payload (RK4)
+//! [`crate::drives::step_plan`]). Per internal step the structure (generalized-α) and the payload (RK4)
 //! are iterated to convergence at the contact point, with trolley and payload inertia implicit in
 //! the structure's solve (docs/specification.md §7).
 
@@ -16,27 +16,27 @@ use std::sync::Arc;
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::assembly::StructuralMatrices;
-use super::buffer::EndBuffers;
-use super::contact::{BeamLine, ContactPoint, LastContact, Travel};
-use super::coupling::{CarriageMotion, ContactDeformation, ContactLoad};
-use super::damping::Rayleigh;
-use super::deformed_shape::DeformedShape;
 use super::error::ModelError;
-use super::frame::Frame;
-use super::ground::Ground;
-use super::modal::lowest_modes;
-use super::motion::{Kinematics, LimitHit};
-use super::newmark::{Newmark, NewmarkParameters, ScalarFunctional};
 use super::observe::ReactionWork;
 use super::outputs::{CalculatedParameters, CraneInputs, CraneOutputs, EventLevel, ModelEvent};
 use super::parameters::MotionMode;
 use super::parameters::{CraneParameters, HoistMode};
-use super::payload::{Cable, Payload, Swing};
 use super::state::{CraneState, Forcing};
-use super::statics::solve_static;
-use super::step_plan::{internal_steps, StepEnds};
-use super::wind::{MemberLoad, WindMembers};
+use crate::drives::buffer::EndBuffers;
+use crate::drives::motion::{Kinematics, LimitHit};
+use crate::drives::step_plan::{internal_steps, StepEnds};
+use crate::dynamics::damping::Rayleigh;
+use crate::dynamics::modal::lowest_modes;
+use crate::dynamics::newmark::{Newmark, NewmarkParameters, ScalarFunctional};
+use crate::dynamics::statics::solve_static;
+use crate::loads::ground::Ground;
+use crate::loads::payload::{Cable, Payload, Swing};
+use crate::loads::wind::{MemberLoad, WindMembers};
+use crate::moving_contact::contact::{BeamLine, ContactPoint, LastContact, Travel};
+use crate::moving_contact::coupling::{CarriageMotion, ContactDeformation, ContactLoad};
+use crate::structure::assembly::StructuralMatrices;
+use crate::structure::deformed_shape::DeformedShape;
+use crate::structure::frame::Frame;
 
 mod step;
 
@@ -424,7 +424,7 @@ impl Crane {
     }
 
     /// The payload's swing state (unit vector or angles, with rates).
-    pub fn swing(&self) -> super::payload::Swing {
+    pub fn swing(&self) -> crate::loads::payload::Swing {
         self.state.swing
     }
 

@@ -10,8 +10,8 @@
 
 use nalgebra::Vector3;
 
-use super::buffer::EndBuffers;
-use super::motion::Kinematics;
+use crate::drives::buffer::EndBuffers;
+use crate::drives::motion::Kinematics;
 
 use super::crane::{cable_of, Crane};
 use super::observe::dot;

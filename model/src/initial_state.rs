@@ -6,12 +6,12 @@ use nalgebra::Vector3;
 use super::crane::Structure;
 use super::energy::EnergyAccount;
 use super::error::ModelError;
-use super::motion::{Drive, Kinematics};
-use super::newmark::StructuralState;
 use super::outputs::{CraneInputs, CraneOutputs};
 use super::parameters::CraneParameters;
-use super::payload::{Cable, Payload, Swing};
 use super::state::{fingerprint, Alarms, CraneState, Forcing, Maxima};
+use crate::drives::motion::{Drive, Kinematics};
+use crate::dynamics::newmark::StructuralState;
+use crate::loads::payload::{Cable, Payload, Swing};
 
 /// The force the structure carries at t = 0 (docs/specification.md §6): the trolley and payload weight
 /// f0 = (0, 0, -(m_T + m_P) g) for a payload hanging at rest; for an initial swing, the trolley's

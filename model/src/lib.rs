@@ -1,11 +1,15 @@
 //! The physics of the crane, free of FMI: plain structs, SI units, `Result` errors.
 //!
-//! Structure (finite elements): [`section`], [`element`], [`frame`], [`assembly`],
-//! [`structures`]; linear algebra: [`sparse`], [`cholesky`],
-//! [`block_chain`]; dynamics: [`modal`], [`damping`],
-//! [`newmark`]; the moving contact: [`point`], [`contact`]; statics: [`statics`];
-//! the deformed shape for viewers: [`deformed_shape`];
-//! the coupled crane: [`parameters`], [`crane`], [`outputs`].
+//! The folders are the groups of the model, each a module:
+//! - [`structure`]: the portal frame as finite elements (sections, elements, the frame's mesh,
+//!   the assembled matrices, the deformed shape for viewers);
+//! - [`linalg`]: the sparse pattern, the Cholesky factor, the block chains of the frame's planes;
+//! - [`dynamics`]: modes, Rayleigh damping, the generalized-α integrator, statics;
+//! - [`moving_contact`]: the point on the beam line, the contact point, the contact load;
+//! - [`drives`]: the axes' motion, the plan of a communication step, the end buffers;
+//! - [`loads`]: the payload, the hook, the ground, the wind;
+//! - the coupled crane at the top: [`parameters`], [`crane`] (with its internal step's stages),
+//!   [`outputs`], [`state`], the [`energy`] account, the [`error`]s.
 
 #![forbid(unsafe_code)]
 
@@ -17,38 +21,22 @@ pub mod variables {
 }
 pub use variables::names;
 
-pub mod assembly;
-pub mod block_chain;
-pub mod buffer;
-pub mod cholesky;
-pub mod contact;
-pub mod coupling;
+pub mod drives;
+pub mod dynamics;
+pub mod linalg;
+pub mod loads;
+pub mod moving_contact;
+pub mod structure;
+
 pub mod crane;
-pub mod damping;
-pub mod deformed_shape;
-pub mod element;
 pub mod energy;
 pub mod error;
-pub mod frame;
-mod ground;
-mod hook;
 mod initial_state;
-pub mod modal;
-pub mod motion;
-pub mod newmark;
 mod observe;
 pub mod outputs;
 pub mod parameters;
-pub mod payload;
-pub mod point;
-pub mod section;
-pub mod sparse;
 pub mod state;
 mod state_bytes;
-pub mod statics;
-pub mod step_plan;
-pub mod structures;
-pub mod wind;
 
 pub use crane::Crane;
 pub use error::ModelError;

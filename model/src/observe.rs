@@ -5,7 +5,7 @@ use nalgebra::Vector3;
 
 use super::crane::{cable_of, Crane};
 use super::outputs::{EventLevel, MechanicalEnergy};
-use super::payload::Cable;
+use crate::loads::payload::Cable;
 
 /// A station's value on a frame without stations.
 const NOT_A_PORTAL: Vector3<f64> = Vector3::new(f64::NAN, f64::NAN, f64::NAN);
@@ -27,7 +27,7 @@ impl Crane {
         let q = &self.state.structure.q;
         let [behind, ahead] = &self.structure.midspan;
         // Where C_P is a node, N' and N'' differ on its two sides: average the two elements.
-        let mean = |f: &dyn Fn(&super::contact::ContactPoint) -> Vector3<f64>| {
+        let mean = |f: &dyn Fn(&crate::moving_contact::contact::ContactPoint) -> Vector3<f64>| {
             0.5 * (f(behind) + f(ahead))
         };
         let displacement = mean(&|cp| cp.shape.interpolate(q));
@@ -269,7 +269,7 @@ impl Crane {
     }
 
     /// The frame's elastic displacement at station `k` (0-based, below
-    /// [`crate::deformed_shape::STATIONS`]) now, relative to the moving base \[m\]: evaluated
+    /// [`crate::structure::deformed_shape::STATIONS`]) now, relative to the moving base \[m\]: evaluated
     /// when asked, so that a master not reading the shape pays nothing for it. NaN on a frame
     /// that is not a portal (only the model's own test beams).
     pub fn station_displacement(&self, k: usize) -> Vector3<f64> {

@@ -2,8 +2,8 @@
 //! validation that names the public variable and its allowed range.
 
 use super::error::{check_finite, check_non_negative, check_positive, ModelError};
-use super::structures::PortalParameters;
 use crate::names;
+use crate::structure::structures::PortalParameters;
 use crate::variables::{max, min, start};
 
 /// How a drive (trolley, gantry) moves.
@@ -783,7 +783,7 @@ mod tests {
     #[test]
     fn the_default_frame_is_the_papers_steel_ipe_300_on_upn_200_columns() {
         // The defaults are the model description's start values; docs/specification.md §2 names them.
-        use crate::section::{Material, Section};
+        use crate::structure::section::{Material, Section};
         let portal = CraneParameters::default().portal;
         assert_eq!(portal.material, Material::STEEL);
         assert_eq!(portal.top_beam, Section::IPE_300);

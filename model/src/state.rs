@@ -6,12 +6,12 @@ use nalgebra::Vector3;
 
 use super::energy::EnergyAccount;
 use super::error::ModelError;
-use super::ground::LandedLoad;
-use super::motion::{Drive, Kinematics};
-use super::newmark::StructuralState;
 use super::outputs::{CraneInputs, CraneOutputs};
 use super::parameters::CraneParameters;
-use super::payload::Swing;
+use crate::drives::motion::{Drive, Kinematics};
+use crate::dynamics::newmark::StructuralState;
+use crate::loads::ground::LandedLoad;
+use crate::loads::payload::Swing;
 
 /// Drive kinematics and the contact element at the end of the last internal step: a new step
 /// whose forcing differs from this starts with re-equilibrated accelerations.

@@ -5,12 +5,12 @@ use nalgebra::{Vector2, Vector3};
 
 use super::energy::{EnergyAccount, EnergyRates, FrameForms};
 use super::error::ModelError;
-use super::ground::LandedLoad;
-use super::motion::{Drive, Kinematics, Segment};
-use super::newmark::StructuralState;
 use super::outputs::{CraneInputs, CraneOutputs};
-use super::payload::Swing;
 use super::state::{Alarms, CraneState, Forcing, Maxima};
+use crate::drives::motion::{Drive, Kinematics, Segment};
+use crate::dynamics::newmark::StructuralState;
+use crate::loads::ground::LandedLoad;
+use crate::loads::payload::Swing;
 
 impl CraneState {
     /// The state as bytes (little endian, floats by their bits; the FMU adds its own header).

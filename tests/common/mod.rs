@@ -84,7 +84,7 @@ pub fn station_bits(inst: &Instance) -> Vec<u64> {
 
 /// The same of the in-process model, in the same order.
 pub fn model_station_bits(crane: &gantry_crane::model::Crane) -> Vec<u64> {
-    use gantry_crane::model::deformed_shape::STATIONS;
+    use gantry_crane::model::structure::deformed_shape::STATIONS;
     let along = |axis: usize| (0..STATIONS).map(move |k| crane.station_displacement(k)[axis]);
     along(0)
         .chain(along(1))

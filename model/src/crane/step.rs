@@ -17,12 +17,12 @@
 use nalgebra::{Matrix3, Vector3};
 
 use super::{cable_of, ContactEnd, Crane, GroundSecant, TrolleyStop, SHORT_SUB_STEP};
-use crate::coupling::{CarriageMotion, ContactDeformation};
+use crate::drives::motion::Segment;
+use crate::dynamics::newmark::{PointFunctional, ScalarFunctional};
 use crate::error::ModelError;
-use crate::ground::Ground;
-use crate::motion::Segment;
-use crate::newmark::{PointFunctional, ScalarFunctional};
-use crate::payload::{Cable, Payload, Swing};
+use crate::loads::ground::Ground;
+use crate::loads::payload::{Cable, Payload, Swing};
+use crate::moving_contact::coupling::{CarriageMotion, ContactDeformation};
 use crate::state::Forcing;
 
 /// What one internal step holds fixed while the coupling iterates: its interval, the forcing

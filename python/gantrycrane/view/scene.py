@@ -1,7 +1,7 @@
 """A recorded run as geometry: the frame's stations (undeformed, in the ground frame, and
 their elastic displacement), the trolley, the payload, at every recorded time.
 
-The FMU's stations (model/src/deformed_shape.rs, docs/view.md): k = 1..21 up the left column
+The FMU's stations (model/src/structure/deformed_shape.rs, docs/view.md): k = 1..21 up the left column
 from its base (x = 0) to the left corner, 21..51 along the top beam (z = frame.H) to the right
 corner (x = frame.L), 51..71 down the right column; equal parts of each member, 20 on a column
 and 30 on the beam, for any mesh. The frame's points are in the gantry's frame (Y0 = 0) and

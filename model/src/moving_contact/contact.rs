@@ -8,9 +8,9 @@
 use nalgebra::SMatrix;
 use nalgebra::{Matrix3, Vector3};
 
-use super::error::ModelError;
-use super::frame::Frame;
-use super::point::PointShape;
+use crate::error::ModelError;
+use crate::moving_contact::point::PointShape;
+use crate::structure::frame::Frame;
 
 /// Which way the point moves; decides the element at a node (docs/specification.md §3).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -5,7 +5,7 @@
 //! reference direction (for the gantry: the frame plane X–Z, i.e. vertical bending of the top
 //! beam and sway along X of the columns), `out_of_plane` is bending perpendicular to it.
 
-use super::error::{check_positive, ModelError};
+use crate::error::{check_positive, ModelError};
 
 /// Isotropic linear-elastic material.
 #[derive(Clone, Copy, Debug, PartialEq)]

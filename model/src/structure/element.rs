@@ -10,7 +10,7 @@
 
 use nalgebra::{Matrix3, SMatrix, Vector3};
 
-use super::section::{Material, Section};
+use crate::structure::section::{Material, Section};
 
 /// A 12 x 12 element matrix.
 pub type ElementMatrix = SMatrix<f64, 12, 12>;

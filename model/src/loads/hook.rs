@@ -7,24 +7,24 @@
 //! load (the support's own motion neglected, exact for a trolley at rest), its kinetic-energy
 //! loss dissipated.
 
-use super::crane::Crane;
-use super::payload::Swing;
+use crate::crane::Crane;
+use crate::loads::payload::Swing;
 
 impl Crane {
     /// The mass on the cable as the state has the load (attached or not).
-    pub(super) fn hold_load(&mut self) {
+    pub(crate) fn hold_load(&mut self) {
         self.load.payload.mass = self.parameters().hanging_mass(self.load_on_hook());
         self.hold_ground();
     }
 
     /// Whether the load hangs on the hook now (attached, and not resting on the ground).
-    pub(super) fn load_on_hook(&self) -> bool {
+    pub(crate) fn load_on_hook(&self) -> bool {
         self.state.forcing.attached && self.state.landed.is_none()
     }
 
     /// Releases the load (`attached` false) or picks one up (true), with the energy it takes
     /// away or brings in the account.
-    pub(super) fn change_load(&mut self, attached: bool) {
+    pub(crate) fn change_load(&mut self, attached: bool) {
         let p = *self.parameters();
         let before = self.energy_levels().total();
         let mut carried_in = self.load_potential(p.payload.mass);
@@ -63,7 +63,7 @@ impl Crane {
 }
 
 /// The swing after a load at rest is caught: its rates scaled by the hook's share of the mass.
-pub(super) fn caught(swing: &Swing, share: f64) -> Swing {
+pub(crate) fn caught(swing: &Swing, share: f64) -> Swing {
     match *swing {
         Swing::Nonlinear { e, e_d } => Swing::Nonlinear {
             e,

@@ -1,7 +1,7 @@
 //! Rayleigh damping C = alpha_M M + beta_K K fitted to two modes (docs/specification.md §2, the paper's
 //! B.3–B.4; note its B.1 swaps the coefficients' roles).
 
-use super::error::ModelError;
+use crate::error::ModelError;
 
 /// Rayleigh damping coefficients.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

@@ -28,13 +28,13 @@ use std::sync::Arc;
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::assembly::StructuralMatrices;
-use super::block_chain::{BlockChainLayout, BlockChainPair};
-use super::cholesky::{CholeskyFactor, SymbolicFactor, MAX_RHS};
-use super::damping::Rayleigh;
-use super::error::ModelError;
-use super::point::PointShape;
-use super::sparse::{PairedEntry, Pattern};
+use crate::dynamics::damping::Rayleigh;
+use crate::error::ModelError;
+use crate::linalg::block_chain::{BlockChainLayout, BlockChainPair};
+use crate::linalg::cholesky::{CholeskyFactor, SymbolicFactor, MAX_RHS};
+use crate::linalg::sparse::{PairedEntry, Pattern};
+use crate::moving_contact::point::PointShape;
+use crate::structure::assembly::StructuralMatrices;
 
 /// The method's parameters (Chung & Hulbert's α_m, α_f, γ, β); the default is Newmark's
 /// average-acceleration rule (ρ∞ = 1).

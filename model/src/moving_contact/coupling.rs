@@ -8,8 +8,8 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::motion::Kinematics;
-use super::payload::{Cable, Payload, Swing};
+use crate::drives::motion::Kinematics;
+use crate::loads::payload::{Cable, Payload, Swing};
 
 /// Trolley and gantry motion at one instant.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

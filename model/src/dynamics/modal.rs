@@ -6,9 +6,9 @@
 
 use faer::{Mat, Side};
 
-use super::assembly::StructuralMatrices;
-use super::cholesky::FactorisedMatrix;
-use super::error::ModelError;
+use crate::error::ModelError;
+use crate::linalg::cholesky::FactorisedMatrix;
+use crate::structure::assembly::StructuralMatrices;
 
 /// Converged eigenpairs, lowest first; shapes are M-orthonormal over the free DOFs.
 #[derive(Clone, Debug)]

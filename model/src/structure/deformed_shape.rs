@@ -12,10 +12,10 @@
 
 use nalgebra::Vector3;
 
-use crate::contact::{BeamLine, Travel};
 use crate::error::ModelError;
-use crate::frame::Frame;
-use crate::point::PointShape;
+use crate::moving_contact::contact::{BeamLine, Travel};
+use crate::moving_contact::point::PointShape;
+use crate::structure::frame::Frame;
 
 /// Equal parts of each column between stations.
 pub const LEG_SEGMENTS: usize = 20;
@@ -90,7 +90,7 @@ impl DeformedShape {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::structures::PortalParameters;
+    use crate::structure::structures::PortalParameters;
 
     #[test]
     fn stations_of_the_default_mesh_are_its_nodes_in_frame_order() {

@@ -8,9 +8,9 @@ use faer::sparse::linalg::cholesky::{
 };
 use faer::{Conj, MatMut, Par, Side};
 
-use super::block_chain::{BlockChainFactor, BlockChainLayout};
-use super::error::ModelError;
-use super::sparse::Pattern;
+use crate::error::ModelError;
+use crate::linalg::block_chain::{BlockChainFactor, BlockChainLayout};
+use crate::linalg::sparse::Pattern;
 
 /// Most right-hand sides solved at once without reallocating the workspace.
 pub const MAX_RHS: usize = 4;

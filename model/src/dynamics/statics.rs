@@ -1,10 +1,10 @@
 //! Linear statics: `K_ff q = f` and the support reactions `K_rf q`.
 
-use super::assembly::StructuralMatrices;
-use super::cholesky::FactorisedMatrix;
-use super::damping::Rayleigh;
-use super::error::ModelError;
-use super::frame::{Dof, Frame};
+use crate::dynamics::damping::Rayleigh;
+use crate::error::ModelError;
+use crate::linalg::cholesky::FactorisedMatrix;
+use crate::structure::assembly::StructuralMatrices;
+use crate::structure::frame::{Dof, Frame};
 
 /// Displacements of the free DOFs and reactions on the restrained ones.
 #[derive(Clone, Debug)]

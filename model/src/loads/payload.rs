@@ -12,8 +12,8 @@
 
 use nalgebra::{Matrix3, Vector2, Vector3};
 
-use super::motion::Segment;
-use super::parameters::PayloadModel;
+use crate::drives::motion::Segment;
+use crate::parameters::PayloadModel;
 
 /// The swing state.
 #[derive(Clone, Copy, Debug, PartialEq)]

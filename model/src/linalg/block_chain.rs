@@ -16,9 +16,9 @@
 //! free-DOF numbering, and a vector is solved where it lies. A DOF the supports or the planar
 //! switch restrain leaves its slot empty: an identity row, so it solves to zero.
 
-use super::error::ModelError;
-use super::frame::DOFS_PER_NODE;
-use super::sparse::Pattern;
+use crate::error::ModelError;
+use crate::linalg::sparse::Pattern;
+use crate::structure::frame::DOFS_PER_NODE;
 
 /// A value of the in-plane lane and of the out-of-plane lane.
 type Lanes = [f64; 2];
@@ -497,10 +497,10 @@ fn transpose(a: &Block) -> Block {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::assembly::StructuralMatrices;
-    use crate::cholesky::{FactorisedMatrix, SymbolicFactor};
-    use crate::section::{Material, Section};
-    use crate::structures::{straight_beam, BeamSupports, PortalParameters};
+    use crate::linalg::cholesky::{FactorisedMatrix, SymbolicFactor};
+    use crate::structure::assembly::StructuralMatrices;
+    use crate::structure::section::{Material, Section};
+    use crate::structure::structures::{straight_beam, BeamSupports, PortalParameters};
 
     fn portal(planar: bool) -> StructuralMatrices {
         let p = PortalParameters {

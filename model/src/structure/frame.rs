@@ -5,9 +5,9 @@
 
 use nalgebra::Vector3;
 
-use super::element::SpaceFrameElement;
-use super::error::ModelError;
-use super::section::{Material, Section};
+use crate::error::ModelError;
+use crate::structure::element::SpaceFrameElement;
+use crate::structure::section::{Material, Section};
 
 /// DOFs per node: u_X, u_Y, u_Z, theta_X, theta_Y, theta_Z (global axes).
 pub const DOFS_PER_NODE: usize = 6;

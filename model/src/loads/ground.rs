@@ -18,12 +18,12 @@
 
 use nalgebra::Vector3;
 
-use super::crane::{cable_of, ContactEnd, Crane};
-use super::energy::EnergyLevels;
-use super::error::ModelError;
-use super::parameters::CraneParameters;
-use super::payload::{Cable, Swing};
+use crate::crane::{cable_of, ContactEnd, Crane};
+use crate::energy::EnergyLevels;
+use crate::error::ModelError;
+use crate::loads::payload::{Cable, Swing};
 use crate::names;
+use crate::parameters::CraneParameters;
 
 /// The ground's contact law for a load of a given mass.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -150,13 +150,13 @@ impl LandedLoad {
 
 impl Crane {
     /// The ground under the load, while the load is attached.
-    pub(super) fn ground(&self) -> Option<Ground> {
+    pub(crate) fn ground(&self) -> Option<Ground> {
         self.ground_law.filter(|_| self.state.forcing.attached)
     }
 
     /// The hanging body's (hook, and the load unless it rests on the ground) height and
     /// vertical velocity now.
-    pub(super) fn hanging_height(&self) -> (f64, f64) {
+    pub(crate) fn hanging_height(&self) -> (f64, f64) {
         let s = &self.state;
         let cable = cable_of(&s.forcing.hoist);
         let contact = self.contact_motion();
@@ -166,7 +166,7 @@ impl Crane {
 
     /// The ground's force on the hanging load at a step's end: its height and vertical rate
     /// from the contact point `end` and the swing and cable there.
-    pub(super) fn ground_force_at(
+    pub(crate) fn ground_force_at(
         &self,
         g: &Ground,
         end: &ContactEnd,
@@ -185,7 +185,7 @@ impl Crane {
 
     /// True when the hanging load might touch the ground within `reach` of its cable length
     /// (the frame's deflection taken as less than 1 m): a cheap test before any contact work.
-    pub(super) fn ground_in_reach(&self, reach: f64) -> bool {
+    pub(crate) fn ground_in_reach(&self, reach: f64) -> bool {
         let s = &self.state;
         match self.ground() {
             Some(g) if s.landed.is_none() => {
@@ -206,14 +206,14 @@ impl Crane {
 
     /// Holds the ground's force on the hanging load now (zero while it is off the ground or
     /// resting on it).
-    pub(super) fn hold_ground(&mut self) {
+    pub(crate) fn hold_ground(&mut self) {
         self.load.payload.ground = self
             .hanging_contact()
             .map_or(0.0, |(g, z, z_d)| g.force(z, z_d));
     }
 
     /// The ground's force on the load now (hanging or resting on it).
-    pub(super) fn ground_force(&self) -> f64 {
+    pub(crate) fn ground_force(&self) -> f64 {
         match (self.ground(), self.state.landed) {
             (Some(g), Some(load)) => g.force(load.position.z, load.velocity),
             _ => self.load.payload.ground,
@@ -221,14 +221,14 @@ impl Crane {
     }
 
     /// The damper's force and compression rate on the hanging load now.
-    pub(super) fn hanging_ground_damper(&self) -> (f64, f64) {
+    pub(crate) fn hanging_ground_damper(&self) -> (f64, f64) {
         self.hanging_contact()
             .map_or((0.0, 0.0), |(g, z, z_d)| g.damper(z, z_d))
     }
 
     /// The ground's part of the energy now: a resting load's kinetic and potential energy,
     /// and the spring's under the load wherever it is.
-    pub(super) fn ground_levels(&self) -> EnergyLevels {
+    pub(crate) fn ground_levels(&self) -> EnergyLevels {
         match (self.ground(), self.state.landed) {
             (Some(g), Some(load)) => {
                 let m = self.parameters().payload.mass;
@@ -247,7 +247,7 @@ impl Crane {
 
     /// A resting load's motion on the ground over an internal step of length `dt`, its
     /// damper's work dissipated.
-    pub(super) fn advance_landed_load(&mut self, dt: f64) {
+    pub(crate) fn advance_landed_load(&mut self, dt: f64) {
         if let (Some(g), Some(load)) = (self.ground(), self.state.landed) {
             let p = self.parameters();
             let (load, work) = load.advance(&g, p.payload.mass, p.gravity, dt);
@@ -259,7 +259,7 @@ impl Crane {
     /// At the end of an internal step: the load lands when the ground carries all of it, and
     /// lifts off when the hook is back up at it. Both change the hanging mass (a jump of the
     /// forcing: the next step restarts).
-    pub(super) fn ground_events(&mut self) -> Result<(), ModelError> {
+    pub(crate) fn ground_events(&mut self) -> Result<(), ModelError> {
         let Some(g) = self.ground() else {
             return Ok(());
         };
@@ -311,7 +311,7 @@ impl Crane {
         self.state.energy.dissipated += before - after;
         let depth = g.depth(z);
         self.push_event(
-            super::outputs::EventLevel::Info,
+            crate::outputs::EventLevel::Info,
             format!(
                 "t = {:.4} s: the load landed at z = {z:.4} m ({:.1} mm into the ground), the \
                  slings slack: the cable carries the hook alone",
@@ -331,7 +331,7 @@ impl Crane {
         let share = self.parameters().hook_mass / self.parameters().hanging_mass(true);
         self.state.landed = None;
         self.hold_load();
-        self.state.swing = super::hook::caught(&self.state.swing, share);
+        self.state.swing = crate::loads::hook::caught(&self.state.swing, share);
         self.hold_ground();
         let e = self.state.swing.direction();
         let rope_speed = -e.dot(&self.payload_velocity());
@@ -342,7 +342,7 @@ impl Crane {
         account.hoist_work += impulse_work;
         account.dissipated += impulse_work - (after - before);
         self.push_event(
-            super::outputs::EventLevel::Info,
+            crate::outputs::EventLevel::Info,
             format!(
                 "t = {:.4} s: the load lifted off the ground at z = {:.4} m",
                 self.time(),
@@ -352,7 +352,7 @@ impl Crane {
     }
 
     /// The hanging body's position now (ground frame).
-    pub(super) fn hanging_position(&self) -> Vector3<f64> {
+    pub(crate) fn hanging_position(&self) -> Vector3<f64> {
         let s = &self.state;
         let cable = cable_of(&s.forcing.hoist);
         self.contact_motion().position
@@ -363,7 +363,7 @@ impl Crane {
     /// A load picked up with the hook at or below the ground's surface rests on the ground
     /// under the hook, at rest on the spring: the load it brings in (its potential and spring
     /// energy), or None when the hook is above the ground (the load is caught hanging).
-    pub(super) fn rest_picked_up_load(&mut self) -> Option<f64> {
+    pub(crate) fn rest_picked_up_load(&mut self) -> Option<f64> {
         let g = self.ground_law?;
         let (z_hook, _) = self.hanging_height();
         if z_hook > g.z {
@@ -381,7 +381,7 @@ impl Crane {
     }
 
     /// Refuses a ground at or above the hook at the start.
-    pub(super) fn check_ground_below_hook(&self) -> Result<(), ModelError> {
+    pub(crate) fn check_ground_below_hook(&self) -> Result<(), ModelError> {
         let z = self.hanging_height().0;
         let ground = self.parameters().ground.z;
         if ground >= z {

@@ -4,9 +4,9 @@
 //! plain sum of value arrays. The restrained rows (`K_rf`, `M_rf`, `M_rr`) give the support
 //! reactions and the inertia of a moving base.
 
-use super::damping::Rayleigh;
-use super::frame::{Frame, DOFS_PER_NODE};
-use super::sparse::Pattern;
+use crate::dynamics::damping::Rayleigh;
+use crate::linalg::sparse::Pattern;
+use crate::structure::frame::{Frame, DOFS_PER_NODE};
 
 /// Stiffness and mass of a frame on its free DOFs, plus the support rows.
 #[derive(Clone, Debug)]

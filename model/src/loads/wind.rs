@@ -5,7 +5,7 @@
 
 use nalgebra::Vector3;
 
-use super::frame::{Dof, Frame};
+use crate::structure::frame::{Dof, Frame};
 
 /// A member as the wind sees it: its length, axis and the free DOFs of its ends' translations.
 #[derive(Clone, Debug)]

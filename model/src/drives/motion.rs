@@ -4,7 +4,7 @@
 //! [`Segment`]s integrated exactly; a segment boundary is where the forcing jumps and the time
 //! integrator must cut its step (docs/specification.md §7).
 
-use super::parameters::{DriveProfile, HoistMode, HoistParameters, MotionMode};
+use crate::parameters::{DriveProfile, HoistMode, HoistParameters, MotionMode};
 
 /// Position, speed and acceleration of a drive at one instant.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

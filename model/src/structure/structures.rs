@@ -5,9 +5,9 @@ use crate::names;
 use crate::variables::{max, start};
 use nalgebra::Vector3;
 
-use super::error::{check_positive, ModelError};
-use super::frame::{Dof, Frame, FrameBuilder};
-use super::section::{Material, Section};
+use crate::error::{check_positive, ModelError};
+use crate::structure::frame::{Dof, Frame, FrameBuilder};
+use crate::structure::section::{Material, Section};
 
 /// Most elements a single member may be divided into (bounds memory and setup time).
 pub const MAX_ELEMENTS_PER_MEMBER: usize = max::FRAME_N_TOP as usize;
