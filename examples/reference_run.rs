@@ -7,7 +7,7 @@
 
 use gantry_crane::fmi::bindings::{model_value, Value};
 use gantry_crane::fmi::{Causality, VARIABLES};
-use gantry_crane::model::{Crane, CraneParameters};
+use gantry_crane_model::{Crane, CraneParameters};
 
 fn main() {
     let args: Vec<f64> = std::env::args()

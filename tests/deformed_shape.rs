@@ -67,7 +67,7 @@ fn a_load_parked_at_mid_span_deflects_the_frame_as_the_portal_formula_says() {
     // No self-weight: the frame carries only the trolley and the payload hanging at mid-span,
     // P = (m_T + m_P) g. With the top beam's EA x 1000 the closed form for a portal with
     // clamped column bases, delta = P L^3 / (96 E I_b) (2 + k) / (1 + 2 k) + P H / (2 E A_c),
-    // holds to 2.6e-7 (tests/statics.rs); each column shortens by P H / (2 E A_c).
+    // holds to 2.6e-7 (model/tests/statics.rs); each column shortens by P H / (2 E A_c).
     let fmu = Fmu::load();
     let inst = fmu.instantiate("shape");
     inst.enter_initialization();

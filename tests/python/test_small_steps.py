@@ -155,7 +155,7 @@ def test_every_study_scenario_runs_at_one_millisecond_and_converges_to_it(study_
     # end like its 10 ms and 5 ms runs: no alarm they do not raise, no difference beyond a tenth
     # of a peak anywhere, and away from the forcing's jumps the coarser runs approaching the
     # 1 ms run as the step halves, never moving away from it (the order itself is measured in
-    # tests/communication_steps.rs and tests/reference_histories.rs).
+    # tests/communication_steps.rs and model/tests/reference_histories.rs).
     crane = study_scenarios
     print(f"{len(crane.scenarios)} study scenarios")
     assert len(crane.scenarios) >= 20, len(crane.scenarios)

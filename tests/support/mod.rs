@@ -1,5 +1,3 @@
 //! Shared helpers of the integration tests.
 #![allow(dead_code)]
 pub mod long_run;
-pub mod reference;
-pub mod scenarios;

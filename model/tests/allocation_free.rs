@@ -7,11 +7,11 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::sync::Arc;
 
-use gantry_crane::model::dynamics::damping::Rayleigh;
-use gantry_crane::model::dynamics::newmark::{Newmark, NewmarkParameters, StructuralState};
-use gantry_crane::model::moving_contact::contact::{BeamLine, Travel};
-use gantry_crane::model::structure::assembly::StructuralMatrices;
-use gantry_crane::model::structure::structures::PortalParameters;
+use gantry_crane_model::dynamics::damping::Rayleigh;
+use gantry_crane_model::dynamics::newmark::{Newmark, NewmarkParameters, StructuralState};
+use gantry_crane_model::moving_contact::contact::{BeamLine, Travel};
+use gantry_crane_model::structure::assembly::StructuralMatrices;
+use gantry_crane_model::structure::structures::PortalParameters;
 use nalgebra::{Matrix3, Vector3};
 
 struct Counting;
@@ -83,7 +83,7 @@ fn a_newmark_step_with_point_inertia_allocates_nothing() {
 
 #[test]
 fn factorisations_do_not_read_uninitialised_memory() {
-    use gantry_crane::model::linalg::cholesky::FactorisedMatrix;
+    use gantry_crane_model::linalg::cholesky::FactorisedMatrix;
     for planar in [false, true] {
         let portal = PortalParameters {
             planar,
@@ -108,7 +108,7 @@ fn factorisations_do_not_read_uninitialised_memory() {
 
 #[test]
 fn a_communication_step_of_the_crane_allocates_nothing() {
-    use gantry_crane::model::{Crane, CraneParameters};
+    use gantry_crane_model::{Crane, CraneParameters};
     // The default scenario: trolley and gantry moving, payload swinging, steps cut at node
     // crossings and drive breakpoints, the state backed up before every step.
     let mut crane = Crane::new(&CraneParameters::default()).unwrap();

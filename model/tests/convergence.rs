@@ -4,8 +4,8 @@
 
 mod support;
 
-use gantry_crane::model::parameters::MotionMode;
-use gantry_crane::model::{CraneOutputs, CraneParameters};
+use gantry_crane_model::parameters::MotionMode;
+use gantry_crane_model::{CraneOutputs, CraneParameters};
 use support::scenarios::{braking_mass, planar_without_gantry, run, table1};
 
 const DTS: [f64; 4] = [0.01, 0.005, 0.0025, 0.00125];

@@ -10,8 +10,9 @@ use fmi2_build::description::ModelDescription;
 use fmi2_build::osp::{self, VariableGroup};
 use fmi2_build::Fmu;
 
+/// The FMU in `dir` of the workspace (`.`: the crane).
 fn fmu(dir: &str) -> Fmu {
-    Fmu::at(&Path::new(env!("CARGO_MANIFEST_DIR")).join(dir)).unwrap()
+    Fmu::at(&Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(dir)).unwrap()
 }
 
 fn groups(f: &Fmu) -> Vec<VariableGroup> {

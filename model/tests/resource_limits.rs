@@ -7,10 +7,10 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
-use gantry_crane::model::crane::MAX_INTERNAL_STEPS;
-use gantry_crane::model::parameters::MIN_DT;
-use gantry_crane::model::structure::structures::{MAX_ELEMENTS, MAX_ELEMENTS_PER_MEMBER};
-use gantry_crane::model::{Crane, CraneParameters, ModelError};
+use gantry_crane_model::crane::MAX_INTERNAL_STEPS;
+use gantry_crane_model::parameters::MIN_DT;
+use gantry_crane_model::structure::structures::{MAX_ELEMENTS, MAX_ELEMENTS_PER_MEMBER};
+use gantry_crane_model::{Crane, CraneParameters, ModelError};
 
 struct Counting;
 

@@ -6,15 +6,15 @@
 
 use std::sync::Arc;
 
-use gantry_crane::model::dynamics::damping::Rayleigh;
-use gantry_crane::model::dynamics::modal::lowest_modes;
-use gantry_crane::model::dynamics::newmark::{Newmark, NewmarkParameters, StructuralState};
-use gantry_crane::model::dynamics::statics::solve_static;
-use gantry_crane::model::linalg::sparse::Pattern;
-use gantry_crane::model::moving_contact::contact::{BeamLine, Travel};
-use gantry_crane::model::moving_contact::point::PointShape;
-use gantry_crane::model::structure::assembly::StructuralMatrices;
-use gantry_crane::model::structure::structures::{PortalFrame, PortalParameters};
+use gantry_crane_model::dynamics::damping::Rayleigh;
+use gantry_crane_model::dynamics::modal::lowest_modes;
+use gantry_crane_model::dynamics::newmark::{Newmark, NewmarkParameters, StructuralState};
+use gantry_crane_model::dynamics::statics::solve_static;
+use gantry_crane_model::linalg::sparse::Pattern;
+use gantry_crane_model::moving_contact::contact::{BeamLine, Travel};
+use gantry_crane_model::moving_contact::point::PointShape;
+use gantry_crane_model::structure::assembly::StructuralMatrices;
+use gantry_crane_model::structure::structures::{PortalFrame, PortalParameters};
 use nalgebra::{Matrix3, Vector3};
 
 fn portal(planar: bool) -> (PortalFrame, Arc<StructuralMatrices>) {

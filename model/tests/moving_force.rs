@@ -6,12 +6,12 @@
 
 use std::sync::Arc;
 
-use gantry_crane::model::dynamics::damping::Rayleigh;
-use gantry_crane::model::dynamics::newmark::{Newmark, NewmarkParameters, StructuralState};
-use gantry_crane::model::moving_contact::contact::{BeamLine, Travel};
-use gantry_crane::model::structure::assembly::StructuralMatrices;
-use gantry_crane::model::structure::section::{Material, Section};
-use gantry_crane::model::structure::structures::{straight_beam, BeamSupports};
+use gantry_crane_model::dynamics::damping::Rayleigh;
+use gantry_crane_model::dynamics::newmark::{Newmark, NewmarkParameters, StructuralState};
+use gantry_crane_model::moving_contact::contact::{BeamLine, Travel};
+use gantry_crane_model::structure::assembly::StructuralMatrices;
+use gantry_crane_model::structure::section::{Material, Section};
+use gantry_crane_model::structure::structures::{straight_beam, BeamSupports};
 use nalgebra::Vector3;
 
 const L: f64 = 12.0;

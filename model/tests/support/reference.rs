@@ -1,5 +1,6 @@
-//! Reads the reference time histories of `tests/reference/` (an independent implementation of
-//! the model; its README says where they come from and what agreement they support).
+//! Reads the reference time histories of `model/tests/reference/` (an independent
+//! implementation of the model; its README says where they come from and what agreement they
+//! support).
 
 use std::collections::HashMap;
 use std::path::PathBuf;

@@ -8,7 +8,7 @@
 
 mod support;
 
-use gantry_crane::model::{CraneOutputs, CraneParameters};
+use gantry_crane_model::{CraneOutputs, CraneParameters};
 use support::reference::Reference;
 use support::scenarios::{planar_without_gantry, run, table1};
 

@@ -29,12 +29,12 @@
 // Reference values (mpmath) are quoted with all the digits printed, beyond f64 precision.
 #![allow(clippy::excessive_precision)]
 
-use gantry_crane::model::dynamics::statics::solve_static;
-use gantry_crane::model::loads::payload::Swing;
-use gantry_crane::model::parameters::{MotionMode, PayloadModel};
-use gantry_crane::model::structure::assembly::StructuralMatrices;
-use gantry_crane::model::structure::frame::{Dof, Frame};
-use gantry_crane::model::{Crane, CraneParameters};
+use gantry_crane_model::dynamics::statics::solve_static;
+use gantry_crane_model::loads::payload::Swing;
+use gantry_crane_model::parameters::{MotionMode, PayloadModel};
+use gantry_crane_model::structure::assembly::StructuralMatrices;
+use gantry_crane_model::structure::frame::{Dof, Frame};
+use gantry_crane_model::{Crane, CraneParameters};
 use std::f64::consts::PI;
 
 /// Communication step and internal step [s] (see the module comment).

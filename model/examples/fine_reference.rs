@@ -1,11 +1,11 @@
-//! Writes the converged reference histories of tests/reference (tests/reference/README.md):
+//! Writes the converged reference histories of model/tests/reference (its README.md):
 //! each paper case of `fine_reference_cases` run at solver.dt = 0.2 ms, sampled every 10 ms.
 //!
 //! `cargo run --release --example fine_reference`
 #[path = "../tests/support/scenarios.rs"]
 mod scenarios;
 
-use gantry_crane::model::{Crane, CraneOutputs};
+use gantry_crane_model::{Crane, CraneOutputs};
 use std::fmt::Write;
 
 type Pick = fn(&CraneOutputs) -> f64;

@@ -2,8 +2,8 @@
 
 #![allow(dead_code)]
 
-use gantry_crane::model::parameters::{DriveProfile, MotionMode};
-use gantry_crane::model::{Crane, CraneOutputs, CraneParameters};
+use gantry_crane_model::parameters::{DriveProfile, MotionMode};
+use gantry_crane_model::{Crane, CraneOutputs, CraneParameters};
 
 /// The paper's moving-mass braking case (fig. 8): planar frame, no payload, mass `mass` at
 /// 9 m/s from s = 0 braking at 900 m/s^2 (0.01 s) to rest at L/2.
@@ -86,7 +86,7 @@ pub fn spatial_payload(profile: usize) -> CraneParameters {
     }
 }
 
-/// The paper cases with a converged reference history in tests/reference (made by
+/// The paper cases with a converged reference history in model/tests/reference (made by
 /// examples/fine_reference.rs): file, parameters, duration.
 pub fn fine_reference_cases() -> [(&'static str, CraneParameters, f64); 3] {
     [

@@ -3,7 +3,7 @@
 //! They are the cost model's counts, so a change that leaves the results but slows the
 //! coupling's convergence (a stricter stopping test, a worse predictor) shows here first.
 
-use gantry_crane::model::{Crane, CraneParameters};
+use gantry_crane_model::{Crane, CraneParameters};
 
 #[test]
 fn the_default_run_takes_3000_steps_plus_its_cuts_and_about_four_iterations_each() {

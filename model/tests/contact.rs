@@ -2,12 +2,12 @@
 //! rigid-body interpolation, and N, N', N'' against the exact deflection of a simply supported
 //! beam under a mid-span load (Timoshenko & Gere: w = P x (3 L^2 - 4 x^2) / (48 E I)).
 
-use gantry_crane::model::dynamics::statics::{add_nodal_load, solve_static};
-use gantry_crane::model::moving_contact::contact::{BeamLine, Travel};
-use gantry_crane::model::structure::assembly::StructuralMatrices;
-use gantry_crane::model::structure::frame::Dof;
-use gantry_crane::model::structure::section::{Material, Section};
-use gantry_crane::model::structure::structures::{straight_beam, BeamSupports, PortalParameters};
+use gantry_crane_model::dynamics::statics::{add_nodal_load, solve_static};
+use gantry_crane_model::moving_contact::contact::{BeamLine, Travel};
+use gantry_crane_model::structure::assembly::StructuralMatrices;
+use gantry_crane_model::structure::frame::Dof;
+use gantry_crane_model::structure::section::{Material, Section};
+use gantry_crane_model::structure::structures::{straight_beam, BeamSupports, PortalParameters};
 use nalgebra::Vector3;
 
 #[test]

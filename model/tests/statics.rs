@@ -1,12 +1,12 @@
 //! Linear statics against closed forms: a cantilever (Timoshenko & Gere, Mechanics of
 //! Materials) and the fixed-base portal frame (Kleinlogel's frame formulas).
 
-use gantry_crane::model::dynamics::statics::{add_nodal_load, nodal_value, solve_static};
-use gantry_crane::model::moving_contact::contact::{BeamLine, Travel};
-use gantry_crane::model::structure::assembly::StructuralMatrices;
-use gantry_crane::model::structure::frame::{Dof, Frame};
-use gantry_crane::model::structure::section::{Material, Section};
-use gantry_crane::model::structure::structures::{straight_beam, BeamSupports, PortalParameters};
+use gantry_crane_model::dynamics::statics::{add_nodal_load, nodal_value, solve_static};
+use gantry_crane_model::moving_contact::contact::{BeamLine, Travel};
+use gantry_crane_model::structure::assembly::StructuralMatrices;
+use gantry_crane_model::structure::frame::{Dof, Frame};
+use gantry_crane_model::structure::section::{Material, Section};
+use gantry_crane_model::structure::structures::{straight_beam, BeamSupports, PortalParameters};
 use nalgebra::Vector3;
 
 fn rel(a: f64, b: f64) -> f64 {

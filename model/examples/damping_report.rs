@@ -1,13 +1,13 @@
 //! Prints the frame's lowest frequencies and the damping ratio Rayleigh damping gives each.
-use gantry_crane::model::dynamics::modal::lowest_modes;
-use gantry_crane::model::structure::assembly::StructuralMatrices;
-use gantry_crane::model::{Crane, CraneParameters};
+use gantry_crane_model::dynamics::modal::lowest_modes;
+use gantry_crane_model::structure::assembly::StructuralMatrices;
+use gantry_crane_model::{Crane, CraneParameters};
 fn main() {
     for planar in [false, true] {
         let mut p = CraneParameters::default();
         p.portal.planar = planar;
         if planar {
-            p.gantry.mode = gantry_crane::model::parameters::MotionMode::None;
+            p.gantry.mode = gantry_crane_model::parameters::MotionMode::None;
         }
         let crane = Crane::new(&p).unwrap();
         let c = crane.calculated();

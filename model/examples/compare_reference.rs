@@ -2,8 +2,8 @@
 //! fraction of the reference's peak: `compare_reference [default|fig8] [dt] [rho_inf]`.
 #[path = "../tests/support/reference.rs"]
 mod reference;
-use gantry_crane::model::parameters::MotionMode;
-use gantry_crane::model::{Crane, CraneOutputs, CraneParameters};
+use gantry_crane_model::parameters::MotionMode;
+use gantry_crane_model::{Crane, CraneOutputs, CraneParameters};
 
 fn main() {
     let which = std::env::args().nth(1).unwrap_or("default".into());

@@ -1,9 +1,9 @@
 //! The default gantry portal frame of docs/specification.md §2: size, natural frequencies, planar switch.
 
-use gantry_crane::model::dynamics::modal::{lowest_modes, Modes};
-use gantry_crane::model::structure::assembly::StructuralMatrices;
-use gantry_crane::model::structure::frame::{Dof, Frame};
-use gantry_crane::model::structure::structures::PortalParameters;
+use gantry_crane_model::dynamics::modal::{lowest_modes, Modes};
+use gantry_crane_model::structure::assembly::StructuralMatrices;
+use gantry_crane_model::structure::frame::{Dof, Frame};
+use gantry_crane_model::structure::structures::PortalParameters;
 
 fn modes(planar: bool, count: usize) -> (Frame, Modes) {
     let portal = PortalParameters {

@@ -1,12 +1,12 @@
-//! Against an independent implementation (tests/reference: monolithic Radau IIA at
+//! Against an independent implementation (model/tests/reference: monolithic Radau IIA at
 //! dt = 1e-3): the default 3D scenario and the 500 kg braking mass, every output both have,
 //! over the whole run, and the distance falling at second order as dt halves; with the default
 //! integrator (generalized-alpha, solver.rhoInf = 0.9) and with the paper's (rhoInf = 1).
 
 mod support;
 
-use gantry_crane::model::CraneOutputs;
-use gantry_crane::model::CraneParameters;
+use gantry_crane_model::CraneOutputs;
+use gantry_crane_model::CraneParameters;
 use support::reference::Reference;
 use support::scenarios::{braking_mass, run};
 

@@ -5,7 +5,7 @@
 
 mod support;
 
-use gantry_crane::model::{CraneOutputs, CraneParameters};
+use gantry_crane_model::{CraneOutputs, CraneParameters};
 use proptest::prelude::*;
 use support::reference::Reference;
 use support::scenarios::{braking_mass, fine_reference_cases, run};
@@ -104,7 +104,7 @@ const POINTWISE: [(&str, f64); 5] = [
 ];
 
 /// (case, output, pointwise, high-frequency ratio) where the targets are not met, measured:
-/// - fig. 8's 900 m/s^2 pulse falls inside one 10 ms step (tests/reference/README.md): the
+/// - fig. 8's 900 m/s^2 pulse falls inside one 10 ms step (model/tests/reference/README.md): the
 ///   horizontal reaction and the drive force 40 ms after it, 31 % and 4.2 % (fall as dt^2);
 ///   the moment's and vertical forces' high-frequency content 1.5 to 2.0 times.
 /// - fig. 9 V3 after the stop at the rail end: the drive force 4.5 % (the step response of the

@@ -3,10 +3,10 @@
 
 mod support;
 
-use gantry_crane::model::parameters::{DriveProfile, MotionMode};
-use gantry_crane::model::structure::section::{Material, Section};
-use gantry_crane::model::structure::structures::{straight_beam, BeamSupports};
-use gantry_crane::model::{Crane, CraneParameters, CraneState};
+use gantry_crane_model::parameters::{DriveProfile, MotionMode};
+use gantry_crane_model::structure::section::{Material, Section};
+use gantry_crane_model::structure::structures::{straight_beam, BeamSupports};
+use gantry_crane_model::{Crane, CraneParameters, CraneState};
 use support::scenarios::{braking_mass, planar_without_gantry, run};
 
 #[test]
@@ -197,8 +197,8 @@ fn modal_moving_mass_amplification(convective: bool, modes: usize) -> f64 {
 #[test]
 fn a_moving_mass_amplifies_as_the_modal_solution_and_more_with_convective_terms() {
     // Speed parameter 0.5, mass ratio m / (rho A l) = 0.5. The moving force gives 1.705
-    // (Fryba's series; tests/moving_force.rs checks it); the moving mass more, the more with the
-    // convective terms (the mass follows the beam's curvature at speed v).
+    // (Fryba's series; model/tests/moving_force.rs checks it); the moving mass more, the more
+    // with the convective terms (the mass follows the beam's curvature at speed v).
     //
     // The modal reference: with the convective terms 48 modes agree with 96 to 1e-6. Without
     // them the series converges as 1/N (1.8805, 1.8904, 1.8954, 1.8980 at 12, 24, 48, 96

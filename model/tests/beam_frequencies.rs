@@ -2,10 +2,10 @@
 //! (Blevins, "Formulas for Natural Frequency and Mode Shape", table 8-1):
 //! w_n = (beta_n L)^2 sqrt(E I / (rho A L^4)).
 
-use gantry_crane::model::dynamics::modal::lowest_modes;
-use gantry_crane::model::structure::assembly::StructuralMatrices;
-use gantry_crane::model::structure::section::{Material, Section};
-use gantry_crane::model::structure::structures::{straight_beam, BeamSupports};
+use gantry_crane_model::dynamics::modal::lowest_modes;
+use gantry_crane_model::structure::assembly::StructuralMatrices;
+use gantry_crane_model::structure::section::{Material, Section};
+use gantry_crane_model::structure::structures::{straight_beam, BeamSupports};
 
 const LENGTH: f64 = 12.0;
 

@@ -2,9 +2,8 @@
 //! workspace), run on the real file and on broken copies of it: each inconsistency the build
 //! must reject is rejected, with a message naming it.
 
-use std::path::Path;
-
-const XML: &str = include_str!("../modelDescription/modelDescription.xml");
+/// The crane FMU's file, the fixture: real, and large enough to hold every kind of variable.
+const XML: &str = include_str!("../../modelDescription/modelDescription.xml");
 
 fn verdict(text: &str) -> Result<(), String> {
     fmi2_build::checked(text).map(|_| ())
@@ -102,34 +101,4 @@ fn a_model_name_other_than_the_identifier_and_a_broken_default_experiment_are_re
     assert!(rejected(&broken).contains("DefaultExperiment"));
     let broken = edit("stepSize=\"0.01\"", "stepSize=\"soon\"");
     assert!(rejected(&broken).contains("stepSize = soon"));
-}
-
-#[test]
-fn the_compiled_guid_and_model_description_are_those_of_these_sources() {
-    let fmu = fmi2_build::Fmu::at(Path::new(env!("CARGO_MANIFEST_DIR"))).unwrap();
-    assert_eq!(gantry_crane::fmi::GUID, fmu.guid().unwrap());
-    assert_eq!(
-        gantry_crane::fmi::MODEL_DESCRIPTION,
-        fmu.model_description().unwrap()
-    );
-    assert!(!gantry_crane::fmi::MODEL_DESCRIPTION.contains(fmi2_build::GUID_PLACEHOLDER));
-    // Another text gives another guid.
-    let edited = edit("Trolley mass", "Trolley's mass");
-    let inputs = fmi2_build::guid::inputs_digest(&fmu.dir, &fmu.guid_inputs).unwrap();
-    assert_ne!(
-        fmi2_build::guid::guid(&edited, &fmu.version, &inputs),
-        gantry_crane::fmi::GUID
-    );
-}
-
-#[test]
-fn the_default_experiment_and_capabilities_come_from_the_file() {
-    let info = gantry_crane::fmi::INFO;
-    assert_eq!(info.model_identifier, "GantryCrane");
-    let e = info.default_experiment;
-    assert!(XML.contains(&format!(
-        "<DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"",
-        e.start, e.stop, e.step
-    )));
-    assert!(info.fmu_states && XML.contains("canGetAndSetFMUstate=\"true\""));
 }

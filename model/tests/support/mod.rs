@@ -1,0 +1,5 @@
+//! Shared helpers of the model's integration tests: the paper's scenarios and the reference
+//! histories of an independent implementation.
+#![allow(dead_code)]
+pub mod reference;
+pub mod scenarios;
