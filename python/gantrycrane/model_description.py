@@ -1,14 +1,15 @@
-#!/usr/bin/env python3
 """Insert ScalarVariables into a model description after named ones, renumbering the index
-comments (1-based) and the ModelStructure's Unknown indices (and dependencies) to match.
+comments (1-based) and the ModelStructure's Unknown indices (and dependencies) to match: the
+tool for adding a variable to one of the workspace's modelDescription.xml files (the one list
+of an FMU's variables; its binding follows in the FMU crate).
 
-    scripts/xml-insert.py FILE AFTER_NAME SNIPPET_FILE [AFTER_NAME SNIPPET_FILE ...]
+    gantrycrane-insert-variables FILE AFTER_NAME SNIPPET_FILE [AFTER_NAME SNIPPET_FILE ...]
 
 A snippet is one `<ScalarVariable ...>...</ScalarVariable>` element without its index comment; an
 output is also listed in the ModelStructure's Outputs and InitialUnknowns.
 """
+import argparse
 import re
-import sys
 
 
 def variables(text):
@@ -21,7 +22,9 @@ def variables(text):
 
 def insert(text, after, snippet):
     found = variables(text)
-    position = next(i for i, (_, _, name) in enumerate(found) if name == after)
+    position = next((i for i, (_, _, name) in enumerate(found) if name == after), None)
+    if position is None:
+        raise ValueError(f"no ScalarVariable named {after!r} to insert after")
     end = found[position][1]
     text = text[:end] + "    <!-- 0 -->" + snippet.strip() + "\n" + text[end:]
     # Index comments 1..n in order.
@@ -47,13 +50,23 @@ def insert(text, after, snippet):
     return head + sep + tail
 
 
-def main(argv):
-    path = argv[1]
-    text = open(path, encoding="utf-8").read()
-    for after, snippet in zip(argv[2::2], argv[3::2]):
-        text = insert(text, after, open(snippet, encoding="utf-8").read())
-    open(path, "w", encoding="utf-8").write(text)
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("file", help="the modelDescription.xml to edit in place")
+    ap.add_argument("pairs", nargs="+", metavar="AFTER_NAME SNIPPET_FILE",
+                    help="the variable to insert after, and the file holding the new ScalarVariable")
+    args = ap.parse_args(argv)
+    if len(args.pairs) % 2:
+        ap.error("AFTER_NAME and SNIPPET_FILE come in pairs")
+    text = open(args.file, encoding="utf-8").read()
+    for after, snippet in zip(args.pairs[0::2], args.pairs[1::2]):
+        try:
+            text = insert(text, after, open(snippet, encoding="utf-8").read())
+        except ValueError as e:
+            ap.error(str(e))
+    open(args.file, "w", encoding="utf-8").write(text)
+    return 0
 
 
 if __name__ == "__main__":
-    main(sys.argv)
+    raise SystemExit(main())
