@@ -1,4 +1,4 @@
-//! Structural-core benchmark (issue 2): assembly, factorisation, eigen solve and one Newmark
+//! Structural-core benchmark (issue 2): assembly, factorisation, eigen solve and one GeneralizedAlpha
 //! step with the rank-3 point inertia, for the default 414-DOF frame and meshes 4x and 10x
 //! finer. Prints medians; run with `cargo bench --bench structure`.
 
@@ -7,8 +7,10 @@ use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use gantry_crane::model::dynamics::damping::Rayleigh;
+use gantry_crane::model::dynamics::generalized_alpha::{
+    GeneralizedAlpha, GeneralizedAlphaParameters, StructuralState,
+};
 use gantry_crane::model::dynamics::modal::lowest_modes;
-use gantry_crane::model::dynamics::newmark::{Newmark, NewmarkParameters, StructuralState};
 use gantry_crane::model::moving_contact::contact::{BeamLine, Travel};
 use gantry_crane::model::structure::assembly::StructuralMatrices;
 use gantry_crane::model::structure::structures::PortalParameters;
@@ -73,15 +75,23 @@ fn main() {
         let zero = vec![0.0; n];
         // Analysis (AMD, symbolic), mass factor and the first K_eff factor.
         let factorisation = median(runs, || {
-            let mut nm =
-                Newmark::new(matrices.clone(), damping, NewmarkParameters::default()).unwrap();
+            let mut nm = GeneralizedAlpha::new(
+                matrices.clone(),
+                damping,
+                GeneralizedAlphaParameters::default(),
+            )
+            .unwrap();
             nm.prepare(&state, dt, &zero, None).unwrap();
             black_box(nm);
         });
 
         let line = BeamLine::new(&portal.frame, &portal.top_beam).unwrap();
-        let mut newmark =
-            Newmark::new(matrices.clone(), damping, NewmarkParameters::default()).unwrap();
+        let mut newmark = GeneralizedAlpha::new(
+            matrices.clone(),
+            damping,
+            GeneralizedAlphaParameters::default(),
+        )
+        .unwrap();
         let mut state = StructuralState::at_rest(n);
         let inertia =
             Matrix3::identity() * 10.0 + Matrix3::from_diagonal(&Vector3::new(0.0, 0.0, 400.0));

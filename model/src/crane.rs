@@ -26,8 +26,10 @@ use crate::drives::buffer::EndBuffers;
 use crate::drives::motion::{Kinematics, LimitHit};
 use crate::drives::step_plan::{internal_steps, StepEnds};
 use crate::dynamics::damping::Rayleigh;
+use crate::dynamics::generalized_alpha::{
+    GeneralizedAlpha, GeneralizedAlphaParameters, ScalarFunctional,
+};
 use crate::dynamics::modal::lowest_modes;
-use crate::dynamics::newmark::{Newmark, NewmarkParameters, ScalarFunctional};
 use crate::dynamics::statics::solve_static;
 use crate::loads::ground::Ground;
 use crate::loads::payload::{Cable, Payload, Swing};
@@ -89,7 +91,7 @@ pub struct Crane {
     params: CraneParameters,
     calculated: CalculatedParameters,
     pub(super) structure: Structure,
-    newmark: Newmark,
+    integrator: GeneralizedAlpha,
     pub(super) load: ContactLoad,
     pub(super) state: CraneState,
     /// The state before the communication step in progress, put back if the step fails.
@@ -320,14 +322,14 @@ impl Crane {
             let w = d.modes.map(|m| modes.angular_frequency(m - 1));
             Rayleigh::fit_equal(w[0], w[1], d.ratio)?
         };
-        let method = NewmarkParameters::generalized_alpha(params.solver.rho_inf);
-        let mut newmark = Newmark::new(matrices.clone(), damping, method)?;
-        newmark.set_nominal_step(params.solver.dt);
+        let method = GeneralizedAlphaParameters::generalized_alpha(params.solver.rho_inf);
+        let mut integrator = GeneralizedAlpha::new(matrices.clone(), damping, method)?;
+        integrator.set_nominal_step(params.solver.dt);
         let structure = Structure::new(frame, beam, matrices, params)?;
         if params.gantry.mode == MotionMode::Force && params.options.gantry_inertia {
             // The gantry's acceleration is an unknown of each step: its inertial load on the
             // frame enters the solve as a column of its own.
-            newmark.set_base_load(&structure.gantry_load);
+            integrator.set_base_load(&structure.gantry_load);
         }
         let gravity = Vector3::new(0.0, 0.0, -params.gravity);
         let load = ContactLoad {
@@ -356,7 +358,7 @@ impl Crane {
             params: *params,
             calculated,
             structure,
-            newmark,
+            integrator,
             load,
             backup: state.clone(),
             reaction_work: ReactionWork::default(),
@@ -763,7 +765,7 @@ impl Crane {
     }
 
     /// At a jump of the forcing before a step of length `dt`: the accelerations' jump in the
-    /// modes that step resolves ([`Newmark::prepare_resolved_equilibrium`], in
+    /// modes that step resolves ([`GeneralizedAlpha::prepare_resolved_equilibrium`], in
     /// [`RESOLVED_PASSES`] passes); the unresolved modes stay quasi-static.
     fn restart_at_jump(&mut self, start: &Forcing, dt: f64) -> Result<(), ModelError> {
         for _ in 0..RESOLVED_PASSES {
@@ -817,14 +819,17 @@ impl Crane {
         });
         let (q, shape) = (&self.state.structure, Some(&cp.shape));
         match step {
-            Some(dt) => self
-                .newmark
-                .prepare_resolved_equilibrium(q, &self.external, shape, dt)?,
-            None => self.newmark.prepare_equilibrium(q, &self.external, shape),
+            Some(dt) => {
+                self.integrator
+                    .prepare_resolved_equilibrium(q, &self.external, shape, dt)?
+            }
+            None => self
+                .integrator
+                .prepare_equilibrium(q, &self.external, shape),
         }
         // The frame's Y momentum rate, only where the gantry's balance needs it.
         let momentum = base_driven.then(|| {
-            self.newmark
+            self.integrator
                 .scalar_functional(&self.structure.gantry_momentum)
         });
         let axes = (self.force_driven_trolley(), base_driven);
@@ -871,8 +876,8 @@ impl Crane {
         let a_rigid = self.load.rigid_acceleration(&motion, &deformation);
         let inertia = self.point_inertia(&swing);
         let force = self.point_force(&swing, &cable, &a_rigid);
-        let (acceleration, total_force) = self.newmark.point_balance(&inertia, &force, base);
-        self.newmark
+        let (acceleration, total_force) = self.integrator.point_balance(&inertia, &force, base);
+        self.integrator
             .finish_equilibrium(&mut self.state.structure, &total_force, base);
         self.state.contact_acceleration = a_rigid + acceleration;
         self.state.contact_force = total_force;
@@ -897,14 +902,14 @@ impl Crane {
     /// Work done so far: internal steps, coupling iterations, re-equilibrations, factorisations.
     pub fn statistics(&self) -> SolverStatistics {
         SolverStatistics {
-            factorisations: self.newmark.factorisation_count() as u64,
+            factorisations: self.integrator.factorisation_count() as u64,
             ..self.statistics
         }
     }
 
     /// Rayleigh damping in use.
     pub fn damping(&self) -> Rayleigh {
-        self.newmark.damping()
+        self.integrator.damping()
     }
 
     /// The complete dynamic state.
@@ -1195,7 +1200,7 @@ impl Crane {
     ) -> Vector3<f64> {
         let a_rigid = self.load.rigid_acceleration(motion, deformation);
         let force = self.point_force(swing, cable, &a_rigid);
-        self.newmark.point_balance(inertia, &force, base).1
+        self.integrator.point_balance(inertia, &force, base).1
     }
 
     /// Whether the gantry moves under its drive force (`gantry.mode = 4`).

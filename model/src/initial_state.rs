@@ -10,7 +10,7 @@ use super::outputs::{CraneInputs, CraneOutputs};
 use super::parameters::CraneParameters;
 use super::state::{fingerprint, Alarms, CraneState, Forcing, Maxima};
 use crate::drives::motion::{Drive, Kinematics};
-use crate::dynamics::newmark::StructuralState;
+use crate::dynamics::generalized_alpha::StructuralState;
 use crate::loads::payload::{Cable, Payload, Swing};
 
 /// The force the structure carries at t = 0 (docs/specification.md §6): the trolley and payload weight

@@ -9,7 +9,7 @@ use super::error::ModelError;
 use super::outputs::{CraneInputs, CraneOutputs};
 use super::parameters::CraneParameters;
 use crate::drives::motion::{Drive, Kinematics};
-use crate::dynamics::newmark::StructuralState;
+use crate::dynamics::generalized_alpha::StructuralState;
 use crate::loads::ground::LandedLoad;
 use crate::loads::payload::Swing;
 

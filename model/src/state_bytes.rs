@@ -8,7 +8,7 @@ use super::error::ModelError;
 use super::outputs::{CraneInputs, CraneOutputs};
 use super::state::{Alarms, CraneState, Forcing, Maxima};
 use crate::drives::motion::{Drive, Kinematics, Segment};
-use crate::dynamics::newmark::StructuralState;
+use crate::dynamics::generalized_alpha::StructuralState;
 use crate::loads::ground::LandedLoad;
 use crate::loads::payload::Swing;
 

@@ -8,7 +8,9 @@ use std::cell::Cell;
 use std::sync::Arc;
 
 use gantry_crane_model::dynamics::damping::Rayleigh;
-use gantry_crane_model::dynamics::newmark::{Newmark, NewmarkParameters, StructuralState};
+use gantry_crane_model::dynamics::generalized_alpha::{
+    GeneralizedAlpha, GeneralizedAlphaParameters, StructuralState,
+};
 use gantry_crane_model::moving_contact::contact::{BeamLine, Travel};
 use gantry_crane_model::structure::assembly::StructuralMatrices;
 use gantry_crane_model::structure::structures::PortalParameters;
@@ -55,8 +57,12 @@ fn a_newmark_step_with_point_inertia_allocates_nothing() {
         alpha_m: 0.1,
         beta_k: 1e-3,
     };
-    let mut newmark =
-        Newmark::new(matrices.clone(), damping, NewmarkParameters::default()).unwrap();
+    let mut newmark = GeneralizedAlpha::new(
+        matrices.clone(),
+        damping,
+        GeneralizedAlphaParameters::default(),
+    )
+    .unwrap();
     let n = matrices.dim();
     let mut state = StructuralState::at_rest(n);
     let load = vec![0.0; n];

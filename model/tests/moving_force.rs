@@ -7,7 +7,9 @@
 use std::sync::Arc;
 
 use gantry_crane_model::dynamics::damping::Rayleigh;
-use gantry_crane_model::dynamics::newmark::{Newmark, NewmarkParameters, StructuralState};
+use gantry_crane_model::dynamics::generalized_alpha::{
+    GeneralizedAlpha, GeneralizedAlphaParameters, StructuralState,
+};
 use gantry_crane_model::moving_contact::contact::{BeamLine, Travel};
 use gantry_crane_model::structure::assembly::StructuralMatrices;
 use gantry_crane_model::structure::section::{Material, Section};
@@ -78,10 +80,10 @@ fn finite_element_history(b: &Beam, a: f64, steps: usize) -> Vec<(f64, f64)> {
     let speed = a * b.w1 * L / PI;
     let crossing = L / speed;
     let dt = crossing / steps as f64;
-    let mut newmark = Newmark::new(
+    let mut scheme = GeneralizedAlpha::new(
         b.matrices.clone(),
         Rayleigh::NONE,
-        NewmarkParameters::default(),
+        GeneralizedAlphaParameters::default(),
     )
     .unwrap();
     let n = b.matrices.dim();
@@ -97,7 +99,7 @@ fn finite_element_history(b: &Beam, a: f64, steps: usize) -> Vec<(f64, f64)> {
             .contact_point(s, Travel::Forward)
             .shape
             .distribute(&Vector3::new(0.0, 0.0, -P), &mut load);
-        newmark.step(&mut state, dt, &load).unwrap();
+        scheme.step(&mut state, dt, &load).unwrap();
         history.push((t, -midspan.shape.interpolate(&state.q)[2]));
     }
     history

@@ -18,7 +18,7 @@ use nalgebra::{Matrix3, Vector3};
 
 use super::{cable_of, ContactEnd, Crane, GroundSecant, TrolleyStop, SHORT_SUB_STEP};
 use crate::drives::motion::Segment;
-use crate::dynamics::newmark::{PointFunctional, ScalarFunctional};
+use crate::dynamics::generalized_alpha::{PointFunctional, ScalarFunctional};
 use crate::error::ModelError;
 use crate::loads::ground::Ground;
 use crate::loads::payload::{Cable, Payload, Swing};
@@ -189,10 +189,10 @@ impl Crane {
         } else {
             end.gantry.acceleration
         });
-        self.newmark
+        self.integrator
             .prepare(&self.state.structure, dt, &self.external, Some(&cp.shape))?;
         let momentum = axes.gantry.then(|| {
-            self.newmark
+            self.integrator
                 .scalar_functional(&self.structure.gantry_momentum)
         });
         let payload = self.load.payload;
@@ -200,7 +200,7 @@ impl Crane {
         // response to the iterate (the load's height follows the girder and the cable).
         let reach = (end.hoist.position - start.hoist.position).max(0.0);
         let ground = self.ground().filter(|_| self.ground_in_reach(reach));
-        let ground = ground.map(|g| (g, self.newmark.functional(&cp.shape)));
+        let ground = ground.map(|g| (g, self.integrator.functional(&cp.shape)));
         let (a_start, swing_start) = (self.state.contact_acceleration, self.state.swing);
         let cable_acceleration = if axes.hoist {
             let rope = self.rope_pull(&start.hoist, start.rope_buffer);
@@ -232,8 +232,8 @@ impl Crane {
             tb,
             mid,
             start,
-            slope: self.newmark.functional(&cp.slope),
-            curvature: self.newmark.functional(&cp.curvature),
+            slope: self.integrator.functional(&cp.slope),
+            curvature: self.integrator.functional(&cp.curvature),
             momentum,
             ground,
             ground_start: payload.ground,
@@ -392,7 +392,9 @@ impl Crane {
         let base = self.base_amplitude(&it.motion);
         let a_rigid = self.load.rigid_acceleration(&it.motion, guess);
         let (inertia, point_force) = self.point_load(it, &a_rigid);
-        let response = self.newmark.point_response_at(&inertia, &point_force, base);
+        let response = self
+            .integrator
+            .point_response_at(&inertia, &point_force, base);
         it.force = response.force;
         let a_new = self
             .load
@@ -472,7 +474,7 @@ impl Crane {
         bookings: StartBookings,
     ) -> Result<(), ModelError> {
         let base = self.base_amplitude(&it.motion);
-        self.newmark
+        self.integrator
             .finish_at(&mut self.state.structure, &it.force, base);
         self.statistics.internal_steps += 1;
         let s = &mut self.state;

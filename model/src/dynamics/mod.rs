@@ -1,6 +1,10 @@
-//! The frame's dynamics: its modes, Rayleigh damping fitted to them, the generalized-alpha integrator with its step factors and the contact point's low-rank coupling, statics.
+//! The frame's dynamics: its modes, Rayleigh damping fitted to them, the generalized-α
+//! integrator (with its cache of step-matrix factors and the contact point's low-rank
+//! coupling), statics.
 
 pub mod damping;
+pub mod generalized_alpha;
 pub mod modal;
-pub mod newmark;
+pub mod point_coupling;
 pub mod statics;
+mod step_factors;

@@ -7,8 +7,10 @@
 use std::sync::Arc;
 
 use gantry_crane_model::dynamics::damping::Rayleigh;
+use gantry_crane_model::dynamics::generalized_alpha::{
+    GeneralizedAlpha, GeneralizedAlphaParameters, StructuralState,
+};
 use gantry_crane_model::dynamics::modal::lowest_modes;
-use gantry_crane_model::dynamics::newmark::{Newmark, NewmarkParameters, StructuralState};
 use gantry_crane_model::dynamics::statics::solve_static;
 use gantry_crane_model::linalg::sparse::Pattern;
 use gantry_crane_model::moving_contact::contact::{BeamLine, Travel};
@@ -28,8 +30,13 @@ fn portal(planar: bool) -> (PortalFrame, Arc<StructuralMatrices>) {
     (portal, matrices)
 }
 
-fn integrator(matrices: &Arc<StructuralMatrices>, damping: Rayleigh) -> Newmark {
-    Newmark::new(matrices.clone(), damping, NewmarkParameters::default()).unwrap()
+fn integrator(matrices: &Arc<StructuralMatrices>, damping: Rayleigh) -> GeneralizedAlpha {
+    GeneralizedAlpha::new(
+        matrices.clone(),
+        damping,
+        GeneralizedAlphaParameters::default(),
+    )
+    .unwrap()
 }
 
 #[test]
@@ -46,19 +53,19 @@ fn undamped_free_vibration_conserves_energy_over_10000_steps() {
     let mut state = StructuralState::at_rest(n);
     state.q = solve_static(&matrices, &load).unwrap().q;
     let zero = vec![0.0; n];
-    let mut newmark = integrator(&matrices, Rayleigh::NONE);
-    newmark.equilibrate_acceleration(&mut state, &zero, None);
+    let mut scheme = integrator(&matrices, Rayleigh::NONE);
+    scheme.equilibrate_acceleration(&mut state, &zero, None);
     let e0 = state.mechanical_energy(&matrices);
     let mut drift: f64 = 0.0;
     for _ in 0..10_000 {
-        newmark.step(&mut state, 0.01, &zero).unwrap();
+        scheme.step(&mut state, 0.01, &zero).unwrap();
         drift = drift.max((state.mechanical_energy(&matrices) - e0).abs() / e0);
     }
     println!("largest relative energy drift over 10 000 steps: {drift:.2e}");
     // Measured 1.1e-10: round-off accumulated over 10 000 steps; three times that allowed.
     assert!(drift < 3e-10);
     assert_eq!(
-        newmark.factorisation_count(),
+        scheme.factorisation_count(),
         1,
         "one step length, one factorisation"
     );
@@ -111,16 +118,16 @@ fn forced_oscillator_errors(rho_inf: f64, dt: f64) -> [f64; 3] {
         beta_k: xi / w,
     };
     let matrices = oscillator(1.0, w * w);
-    let method = NewmarkParameters::generalized_alpha(rho_inf);
-    let mut newmark = Newmark::new(matrices, damping, method).unwrap();
+    let method = GeneralizedAlphaParameters::generalized_alpha(rho_inf);
+    let mut scheme = GeneralizedAlpha::new(matrices, damping, method).unwrap();
     let mut state = StructuralState::at_rest(1);
     state.q[0] = u0;
-    newmark.equilibrate_acceleration(&mut state, &[0.0], None);
+    scheme.equilibrate_acceleration(&mut state, &[0.0], None);
     let steps = (3.0 / dt).round() as usize;
     let mut err = [0.0f64; 3];
     for i in 1..=steps {
         let t = i as f64 * dt;
-        newmark
+        scheme
             .step(&mut state, dt, &[f0 * (big_w * t).sin()])
             .unwrap();
         let exact = forced_oscillator_exact(t);
@@ -172,11 +179,12 @@ fn an_unresolved_mode_decays_by_rho_inf_per_step() {
     let w = 1e6;
     let dt = 0.01;
     for rho_inf in [1.0, 0.9, 0.6, 0.3] {
-        let method = NewmarkParameters::generalized_alpha(rho_inf);
-        let mut newmark = Newmark::new(oscillator(1.0, w * w), Rayleigh::NONE, method).unwrap();
+        let method = GeneralizedAlphaParameters::generalized_alpha(rho_inf);
+        let mut scheme =
+            GeneralizedAlpha::new(oscillator(1.0, w * w), Rayleigh::NONE, method).unwrap();
         let mut state = StructuralState::at_rest(1);
         state.q[0] = 1.0;
-        newmark.equilibrate_acceleration(&mut state, &[0.0], None);
+        scheme.equilibrate_acceleration(&mut state, &[0.0], None);
         // Three roots meet at -rhoInf for w dt -> infinity, so the amplitude goes as
         // n^2 rhoInf^n: measure from step 300 to 600, where n^2 changes the rate by 0.5 %,
         // renormalising the (linear) state so that rhoInf^600 does not underflow.
@@ -184,7 +192,7 @@ fn an_unresolved_mode_decays_by_rho_inf_per_step() {
         let mut sign_changes = 0;
         for k in 0..600 {
             let before = state.q_dd[0];
-            newmark.step(&mut state, dt, &[0.0]).unwrap();
+            scheme.step(&mut state, dt, &[0.0]).unwrap();
             let scale = state.q_dd[0].abs();
             if k >= 300 {
                 log_amplitude += (scale / before.abs()).ln();
@@ -228,16 +236,16 @@ fn a_picosecond_step_is_as_exact_as_an_equilibrium_solve() {
         beta_k: 1e-3,
     };
     for rho_inf in [1.0, 0.9] {
-        let method = NewmarkParameters::generalized_alpha(rho_inf);
-        let mut newmark = Newmark::new(matrices.clone(), damping, method).unwrap();
+        let method = GeneralizedAlphaParameters::generalized_alpha(rho_inf);
+        let mut scheme = GeneralizedAlpha::new(matrices.clone(), damping, method).unwrap();
         let mut load = vec![0.0; n];
         line.contact_point(4.1, Travel::Forward)
             .shape
             .distribute(&Vector3::new(3e3, 2e3, -1e4), &mut load);
         let mut state = StructuralState::at_rest(n);
-        newmark.equilibrate_acceleration(&mut state, &load, None);
+        scheme.equilibrate_acceleration(&mut state, &load, None);
         for _ in 0..20 {
-            newmark.step(&mut state, 0.01, &load).unwrap();
+            scheme.step(&mut state, 0.01, &load).unwrap();
         }
         let before = state.clone();
         // A new load, then sliver steps of 1e-9 .. 1e-15 s.
@@ -249,12 +257,12 @@ fn a_picosecond_step_is_as_exact_as_an_equilibrium_solve() {
         let mut at_rest_of_time = vec![];
         for h in [1e-9, 1e-12, 1e-15] {
             let mut state = before.clone();
-            newmark.step(&mut state, h, &jumped).unwrap();
+            scheme.step(&mut state, h, &jumped).unwrap();
             assert!(state.q_dd.iter().all(|a| a.is_finite()));
             // Equation of motion at the step's end: the accelerations in equilibrium with the
             // new load at the new q and q_d.
             let mut equilibrium = state.clone();
-            newmark.equilibrate_acceleration(&mut equilibrium, &jumped, None);
+            scheme.equilibrate_acceleration(&mut equilibrium, &jumped, None);
             let residual =
                 max_difference(&state.q_dd, &equilibrium.q_dd) / scale(&equilibrium.q_dd);
             // Measured 2e-12 to 4e-12: round-off of the 414-DOF residual.
@@ -268,7 +276,7 @@ fn a_picosecond_step_is_as_exact_as_an_equilibrium_solve() {
             // Against the equilibrium at the step's start, the accelerations differ by O(h)
             // (the stiffest modes' q_ddd times h), so the sliver is a continuous limit.
             let mut start = before.clone();
-            newmark.equilibrate_acceleration(&mut start, &jumped, None);
+            scheme.equilibrate_acceleration(&mut start, &jumped, None);
             at_rest_of_time.push(max_difference(&state.q_dd, &start.q_dd) / scale(&start.q_dd));
             println!("rhoInf {rho_inf}, h = {h:e}: residual {residual:.1e}, q moved {dq:.1e}, q_dd - start {:.1e}", at_rest_of_time.last().unwrap());
         }
@@ -307,14 +315,14 @@ fn rayleigh_damping_gives_the_requested_ratio_on_both_fitted_modes() {
         let n = matrices.dim();
         let mut state = StructuralState::at_rest(n);
         state.q = phi.iter().map(|v| 1e-3 * v).collect();
-        let mut newmark = integrator(&matrices, damping);
+        let mut scheme = integrator(&matrices, damping);
         let zero = vec![0.0; n];
-        newmark.equilibrate_acceleration(&mut state, &zero, None);
+        scheme.equilibrate_acceleration(&mut state, &zero, None);
         let dt = 2.0 * std::f64::consts::PI / w / 400.0;
         let modal = |s: &StructuralState| p.bilinear(&matrices.mass, phi, &s.q);
         let mut samples = vec![modal(&state)];
         for _ in 0..(400 * 6) {
-            newmark.step(&mut state, dt, &zero).unwrap();
+            scheme.step(&mut state, dt, &zero).unwrap();
             samples.push(modal(&state));
         }
         let peaks = interpolated_peaks(&samples);
@@ -460,24 +468,24 @@ fn step_lengths_a_few_ulps_apart_share_one_factor_and_one_length() {
     // it, so they share one factorisation (docs/model.md, "How a communication step is split").
     let (_, matrices) = portal(false);
     let n = matrices.dim();
-    let mut newmark = integrator(&matrices, Rayleigh::NONE);
-    newmark.set_nominal_step(0.01);
+    let mut scheme = integrator(&matrices, Rayleigh::NONE);
+    scheme.set_nominal_step(0.01);
     let state = StructuralState::at_rest(n);
     let zero = vec![0.0; n];
     let base = 0.0037;
     let mut lengths = Vec::new();
     for k in -40..=40 {
         let dt = base * (1.0 + k as f64 * f64::EPSILON);
-        newmark.prepare(&state, dt, &zero, None).unwrap();
-        let h = newmark.prepared_step();
+        scheme.prepare(&state, dt, &zero, None).unwrap();
+        let h = scheme.prepared_step();
         assert!((h - dt).abs() <= dt * 2f64.powi(-41), "{dt:e} -> {h:e}");
         lengths.push(h);
     }
     assert!(lengths.iter().all(|&h| h == lengths[0]), "{lengths:?}");
-    assert_eq!(newmark.factorisation_count(), 1);
+    assert_eq!(scheme.factorisation_count(), 1);
     // Within 1e-12 of the nominal step: the nominal step itself.
-    newmark
+    scheme
         .prepare(&state, 0.01 * (1.0 + 5e-13), &zero, None)
         .unwrap();
-    assert_eq!(newmark.prepared_step(), 0.01);
+    assert_eq!(scheme.prepared_step(), 0.01);
 }

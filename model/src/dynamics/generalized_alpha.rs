@@ -19,10 +19,12 @@
 //! any length: a sub-step of 1e-12 s is as exact as an equilibrium solve.
 //!
 //! A step runs in two stages so that a coupled subsystem can iterate at the point alone:
-//! [`Newmark::prepare`] does the sparse solve (the predictor; the columns of `A^-1 N` are
-//! cached); [`Newmark::point_response`] then gives, in 3 x 3 algebra, the point's motion for
-//! any point inertia and force (Sherman–Morrison–Woodbury); [`Newmark::finish`] updates the full
-//! state once.
+//! [`GeneralizedAlpha::prepare`] does the sparse solve (the predictor; the columns of `A^-1 N`
+//! are cached); [`GeneralizedAlpha::point_response`] then gives, in 3 x 3 algebra, the point's
+//! motion for any point inertia and force (Sherman–Morrison–Woodbury, in
+//! [`point_coupling`](super::point_coupling)); [`GeneralizedAlpha::finish`] updates the full
+//! state once. The step matrix's factors are kept per step length
+//! (`step_factors.rs`).
 
 use std::sync::Arc;
 
@@ -31,28 +33,32 @@ use nalgebra::{Matrix3, Vector3};
 use crate::dynamics::damping::Rayleigh;
 use crate::error::ModelError;
 use crate::linalg::block_chain::{BlockChainLayout, BlockChainPair};
-use crate::linalg::cholesky::{CholeskyFactor, SymbolicFactor, MAX_RHS};
+use crate::linalg::cholesky::{CholeskyFactor, SymbolicFactor};
 use crate::linalg::sparse::{PairedEntry, Pattern};
+
+use super::point_coupling::{BaseResponse, Coupling, InfluenceColumns, LowRankSolve};
+pub use super::point_coupling::{PointFunctional, PointResponse, ScalarFunctional};
+use super::step_factors::{StepFactors, FACTOR_CACHE};
 use crate::moving_contact::point::PointShape;
 use crate::structure::assembly::StructuralMatrices;
 
 /// The method's parameters (Chung & Hulbert's α_m, α_f, γ, β); the default is Newmark's
 /// average-acceleration rule (ρ∞ = 1).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct NewmarkParameters {
+pub struct GeneralizedAlphaParameters {
     pub alpha_m: f64,
     pub alpha_f: f64,
     pub gamma: f64,
     pub beta: f64,
 }
 
-impl Default for NewmarkParameters {
+impl Default for GeneralizedAlphaParameters {
     fn default() -> Self {
         Self::generalized_alpha(1.0)
     }
 }
 
-impl NewmarkParameters {
+impl GeneralizedAlphaParameters {
     /// Generalized-α with spectral radius `rho_inf` (in [0, 1]) at infinite frequency.
     pub fn generalized_alpha(rho_inf: f64) -> Self {
         let alpha_m = (2.0 * rho_inf - 1.0) / (rho_inf + 1.0);
@@ -161,292 +167,8 @@ impl StructuralState {
     }
 }
 
-/// The point's motion at the end of the step for a given inertia and force.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PointResponse {
-    /// N^T q at t_{n+1}.
-    pub displacement: Vector3<f64>,
-    /// N^T q_dd at t_{n+1}.
-    pub acceleration: Vector3<f64>,
-    /// Total force on the structure at the point, `force - M_p acceleration`.
-    pub force: Vector3<f64>,
-}
-
-/// Columns of A^-1 for the DOFs a point shape touches, `g_d = A^-1 e_d`: with them a step
-/// needs one sparse solve instead of four (`A^-1 N = sum_d e_d^T N g_d`).
-#[derive(Clone, Debug)]
-struct InfluenceColumns {
-    /// Factor slot and its generation the columns belong to.
-    key: Option<(usize, u64)>,
-    dofs: [usize; 12],
-    len: usize,
-    /// Column j (for `dofs[j]`) at `j * n..(j + 1) * n`.
-    columns: Vec<f64>,
-}
-
-impl InfluenceColumns {
-    fn new(n: usize) -> Self {
-        Self {
-            key: None,
-            dofs: [0; 12],
-            len: 0,
-            columns: vec![0.0; 12 * n],
-        }
-    }
-
-    /// True when the columns are for this factor and cover every DOF of the shape.
-    fn covers(&self, key: (usize, u64), shape: &PointShape) -> bool {
-        if self.key != Some(key) {
-            return false;
-        }
-        let cached = &self.dofs[..self.len];
-        // Usually the same DOFs in the same order (the same element); else any subset.
-        shape.entries().map(|(d, _)| d).eq(cached.iter().copied())
-            || shape.entries().all(|(d, _)| cached.contains(&d))
-    }
-
-    /// Makes the columns those of `key`'s factor for the shape's DOFs, solving for them on a
-    /// miss. Always this path (never three direct solves) so that a result depends only on its
-    /// inputs, not on what was cached before: restoring a state replays bit for bit.
-    fn refresh(
-        &mut self,
-        key: (usize, u64),
-        shape: &PointShape,
-        factor: &mut CholeskyFactor,
-        symbolic: &SymbolicFactor,
-    ) -> Coupling {
-        if self.covers(key, shape) {
-            return Coupling::Cached;
-        }
-        let mut dofs = [0; 12];
-        let mut len = 0;
-        for (d, _) in shape.entries() {
-            dofs[len] = d;
-            len += 1;
-        }
-        let n = self.columns.len() / 12;
-        for (j, &d) in dofs[..len].iter().enumerate() {
-            let g = &mut self.columns[j * n..(j + 1) * n];
-            g.iter_mut().for_each(|v| *v = 0.0);
-            g[d] = 1.0;
-        }
-        for chunk in self.columns[..len * n].chunks_mut(MAX_RHS * n) {
-            factor.solve_in_place(symbolic, chunk);
-        }
-        self.key = Some(key);
-        self.dofs = dofs;
-        self.len = len;
-        Coupling::Cached
-    }
-
-    /// Position of DOF d among the columns.
-    fn index(&self, d: usize) -> usize {
-        self.dofs[..self.len]
-            .iter()
-            .position(|&x| x == d)
-            .expect("covered DOF")
-    }
-}
-
 /// The cache key of M's factor among the influence columns' owners (K_eff slots are 0, 1, 2).
 const MASS_FACTOR_KEY: (usize, u64) = (usize::MAX, 0);
-
-/// How the point's coupling columns `Z = A^-1 N` are available for the prepared solve.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Coupling {
-    /// No point: x = x0.
-    None,
-    /// Z from the cached influence columns.
-    Cached,
-}
-
-/// A point functional `L^T q` at the end of a prepared step, affine in the point force f:
-/// acceleration = L^T x0 + G f, value = L^T q̂ + c_q acceleration, rate = L^T v̂ + c_v
-/// acceleration (x0 the step's solution without point force, q̂ and v̂ its predictors).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PointFunctional {
-    value: Vector3<f64>,
-    rate: Vector3<f64>,
-    acceleration: Vector3<f64>,
-    /// G = L^T A^-1 N.
-    gain: Matrix3<f64>,
-    /// L^T A^-1 g of the base load column g (zero without one).
-    base: Vector3<f64>,
-    displacement: f64,
-    velocity: f64,
-}
-
-impl PointFunctional {
-    /// Value, rate and second rate of the functional at t_{n+1} for point force `force`.
-    pub fn at(&self, force: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
-        self.at_base(force, 0.0)
-    }
-
-    /// The same with the base load column at amplitude `base` (see [`Newmark::set_base_load`]).
-    pub fn at_base(
-        &self,
-        force: &Vector3<f64>,
-        base: f64,
-    ) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
-        let acceleration = self.acceleration + self.gain * force + base * self.base;
-        (
-            self.value + self.displacement * acceleration,
-            self.rate + self.velocity * acceleration,
-            acceleration,
-        )
-    }
-}
-
-/// A scalar functional `m^T q_dd` at the end of a prepared step or equilibrium, affine in the
-/// total point force and the base load's amplitude (the structure's Y momentum rate, say).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ScalarFunctional {
-    value: f64,
-    base: f64,
-    gain: Vector3<f64>,
-}
-
-impl ScalarFunctional {
-    /// m^T q_dd for total point force `force` and base amplitude `base`.
-    pub fn at(&self, force: &Vector3<f64>, base: f64) -> f64 {
-        self.value + base * self.base + self.gain.dot(force)
-    }
-}
-
-/// The response `A^-1 g` to the base load column g under one factor (`key` as for the
-/// influence columns), solved once per factor.
-#[derive(Clone, Debug)]
-struct BaseResponse {
-    key: Option<(usize, u64)>,
-    response: Vec<f64>,
-}
-
-/// Solution of `(A + N W N^T) x = b + N h` by Woodbury, from `x0 = A^-1 b` and `Z = A^-1 N`
-/// (Z from the cached influence columns of the point's DOFs).
-#[derive(Clone, Debug)]
-struct LowRankSolve {
-    /// x0.
-    columns: Vec<f64>,
-    shape: PointShape,
-    /// N^T x0.
-    n_x0: Vector3<f64>,
-    /// S = N^T Z (symmetric positive definite for SPD A).
-    s: Matrix3<f64>,
-    /// N^T A^-1 g of the base load column (zero without one).
-    n_base: Vector3<f64>,
-    n: usize,
-    coupling: Coupling,
-}
-
-impl LowRankSolve {
-    fn new(n: usize) -> Self {
-        Self {
-            columns: vec![0.0; n],
-            shape: PointShape::default(),
-            n_x0: Vector3::zeros(),
-            s: Matrix3::zeros(),
-            n_base: Vector3::zeros(),
-            n,
-            coupling: Coupling::None,
-        }
-    }
-
-    /// Takes b as the right-hand side, leaving the old one in its place as scratch.
-    fn load(&mut self, b: &mut Vec<f64>, shape: Option<&PointShape>, coupling: Coupling) {
-        std::mem::swap(&mut self.columns, b);
-        self.coupling = if shape.is_some() {
-            coupling
-        } else {
-            Coupling::None
-        };
-        if let Some(shape) = shape {
-            self.shape = *shape;
-        }
-    }
-
-    /// Right-hand side to solve in place.
-    fn rhs_mut(&mut self) -> &mut [f64] {
-        &mut self.columns
-    }
-
-    /// After the solve: N^T x0 and S = N^T Z.
-    fn finish_solve(&mut self, influence: &InfluenceColumns) {
-        let n = self.n;
-        self.n_x0 = self.shape.interpolate(&self.columns[..n]);
-        let s = match self.coupling {
-            Coupling::None => return,
-            Coupling::Cached => {
-                // S = sum over the point's DOFs j of (N^T g_j) n_j^T.
-                let mut s = Matrix3::zeros();
-                for (dj, nj) in self.shape.entries() {
-                    let g = &influence.columns[influence.index(dj) * n..][..n];
-                    s += self.shape.interpolate(g) * nj.transpose();
-                }
-                s
-            }
-        };
-        self.s = 0.5 * (s + s.transpose());
-    }
-
-    /// Point value N^T x and the effective point force `h - W N^T x`, with the base load
-    /// column at amplitude `base`.
-    fn point(&self, w: &Matrix3<f64>, h: &Vector3<f64>, base: f64) -> (Vector3<f64>, Vector3<f64>) {
-        let lhs = Matrix3::identity() + self.s * w;
-        let n_x0 = self.n_x0 + base * self.n_base;
-        let p = lhs.lu().solve(&(n_x0 + self.s * h)).unwrap_or(n_x0);
-        (p, h - w * p)
-    }
-
-    /// x = x0 + Z f: the influence columns of the point's DOFs added four at a time, in the
-    /// shape's order (each x_i sums its terms in the same order as one column after another).
-    fn solution_into(
-        &self,
-        f: &Vector3<f64>,
-        influence: &InfluenceColumns,
-        base: Option<(f64, &[f64])>,
-        x: &mut [f64],
-    ) {
-        let n = self.n;
-        match base {
-            Some((amplitude, w)) if amplitude != 0.0 => {
-                for ((xi, &x0), &wi) in x.iter_mut().zip(&self.columns[..n]).zip(w) {
-                    *xi = x0 + amplitude * wi;
-                }
-            }
-            _ => x.copy_from_slice(&self.columns[..n]),
-        }
-        if self.coupling == Coupling::None {
-            return;
-        }
-        let mut terms = self.shape.entries().map(|(d, row)| {
-            (
-                row.dot(f),
-                &influence.columns[influence.index(d) * n..][..n],
-            )
-        });
-        loop {
-            match [terms.next(), terms.next(), terms.next(), terms.next()] {
-                [Some(a), Some(b), Some(c), Some(d)] => add_columns(x, [a, b, c, d]),
-                [Some(a), Some(b), Some(c), None] => return add_columns(x, [a, b, c]),
-                [Some(a), Some(b), None, _] => return add_columns(x, [a, b]),
-                [Some(a), None, ..] => return add_columns(x, [a]),
-                _ => return,
-            }
-        }
-    }
-}
-
-/// x += c_1 g_1 + ... + c_K g_K, added in that order, in one pass over x.
-fn add_columns<const K: usize>(x: &mut [f64], terms: [(f64, &[f64]); K]) {
-    assert!(terms.iter().all(|(_, g)| g.len() == x.len()));
-    for (i, xi) in x.iter_mut().enumerate() {
-        let mut sum = *xi;
-        for (c, g) in &terms {
-            sum += c * g[i];
-        }
-        *xi = sum;
-    }
-}
 
 /// Two matrices on the structure's pattern side by side, for `out += A x + B y` in one pass:
 /// as 3 × 3 blocks when the structure is a planar block chain, else as paired entries of the
@@ -482,34 +204,16 @@ impl PairedProduct {
     }
 }
 
-/// A factor of K_eff for one step length, remembered for reuse.
+/// The generalized-α integrator over a structure.
 #[derive(Debug)]
-struct CachedFactor {
-    dt: f64,
-    last_used: u64,
-    /// Bumped at each refactorisation, so influence columns of an old factor are not reused.
-    generation: u64,
-    factor: CholeskyFactor,
-}
-
-/// Relative difference within which a step length counts as the nominal one.
-const NOMINAL_TOLERANCE: f64 = 1e-12;
-
-/// How many distinct step lengths keep their factor (the nominal step and the cut sub-steps).
-const FACTOR_CACHE: usize = 3;
-
-/// The Newmark integrator over a structure.
-#[derive(Debug)]
-pub struct Newmark {
+pub struct GeneralizedAlpha {
     matrices: Arc<StructuralMatrices>,
     damping: Rayleigh,
-    params: NewmarkParameters,
+    params: GeneralizedAlphaParameters,
     symbolic: SymbolicFactor,
-    factors: Vec<CachedFactor>,
+    /// The step matrix's factors for the step lengths in use.
+    factors: StepFactors,
     mass_factor: CholeskyFactor,
-    clock: u64,
-    /// Scratch values of K_eff on the shared pattern.
-    effective: Vec<f64>,
     /// Displacement predictor q̂, with q_{n+1} = q̂ + c_q q_dd_{n+1}.
     q_hat: Vec<f64>,
     /// Velocity predictor v̂, with q_d_{n+1} = v̂ + c_v q_dd_{n+1}.
@@ -517,8 +221,6 @@ pub struct Newmark {
     /// -C and -K side by side: a step's right-hand side is f - C v̂ - K q̂ and the
     /// equilibrium residual at a forcing jump f - C q_d - K q, each one product.
     restoring: PairedProduct,
-    /// Step lengths this close (relative) to it use its factor: master step jitter.
-    nominal_dt: f64,
     b: Vec<f64>,
     solve: LowRankSolve,
     influence: InfluenceColumns,
@@ -538,28 +240,20 @@ pub struct Newmark {
     /// Whether the prepared solve is M's equilibrium (else a step's matrix: a step or a
     /// resolved equilibrium), which picks the influence columns.
     mass_solve: bool,
-    factorisations: usize,
 }
 
-impl Newmark {
+impl GeneralizedAlpha {
     /// Analyses the effective-stiffness pattern and factorises M (for consistent accelerations).
     pub fn new(
         matrices: Arc<StructuralMatrices>,
         damping: Rayleigh,
-        params: NewmarkParameters,
+        params: GeneralizedAlphaParameters,
     ) -> Result<Self, ModelError> {
         let n = matrices.dim();
         let symbolic = SymbolicFactor::analyse(&matrices.pattern, &matrices.dofs)?;
         let mut mass_factor = CholeskyFactor::new(&symbolic);
         mass_factor.factorize(&symbolic, &matrices.pattern, &matrices.mass)?;
-        let factors = (0..FACTOR_CACHE)
-            .map(|_| CachedFactor {
-                dt: f64::NAN,
-                last_used: 0,
-                generation: 0,
-                factor: CholeskyFactor::new(&symbolic),
-            })
-            .collect();
+        let factors = StepFactors::new(&symbolic, matrices.pattern.nnz());
         let (pattern, chain) = (&matrices.pattern, symbolic.block_chain());
         let damping_values: Vec<f64> = (matrices.mass.iter().zip(&matrices.stiffness))
             .map(|(m, k)| damping.alpha_m * m + damping.beta_k * k)
@@ -572,7 +266,6 @@ impl Newmark {
             &minus(&matrices.stiffness),
         );
         Ok(Self {
-            effective: vec![0.0; matrices.pattern.nnz()],
             restoring,
             matrices,
             damping,
@@ -580,11 +273,9 @@ impl Newmark {
             symbolic,
             factors,
             mass_factor,
-            clock: 0,
             q_hat: vec![0.0; n],
             v_hat: vec![0.0; n],
             b: vec![0.0; n],
-            nominal_dt: f64::NAN,
             solve: LowRankSolve::new(n),
             influence: InfluenceColumns::new(n),
             mass_influence: InfluenceColumns::new(n),
@@ -600,7 +291,6 @@ impl Newmark {
             ],
             active_base: None,
             mass_solve: false,
-            factorisations: 0,
         })
     }
 
@@ -616,22 +306,7 @@ impl Newmark {
 
     /// Sets the usual internal step: steps within 1e-12 of it (relative) reuse its factor.
     pub fn set_nominal_step(&mut self, dt: f64) {
-        self.nominal_dt = dt;
-    }
-
-    /// The step length that is integrated for a requested one: the nominal step for lengths
-    /// within 1e-12 of it, else the length rounded to 40 significant bits (a relative change of
-    /// at most 2^-41). Step sizes that differ only in their last bits (fmpy's t(k+1) - t(k), a
-    /// sub-step between cut points) thus share one factor instead of each costing a new one,
-    /// and, as a function of the length alone, a replay from an FMU state integrates the same
-    /// steps bit for bit whatever the cache held.
-    fn canonical_step(&self, dt: f64) -> f64 {
-        if (dt - self.nominal_dt).abs() <= NOMINAL_TOLERANCE * self.nominal_dt {
-            return self.nominal_dt;
-        }
-        const DROPPED_BITS: u32 = 12;
-        let half = 1u64 << (DROPPED_BITS - 1);
-        f64::from_bits((dt.to_bits() + half) & !((1u64 << DROPPED_BITS) - 1))
+        self.factors.set_nominal_step(dt);
     }
 
     /// Length of the prepared step (the nominal one when it was snapped to it).
@@ -641,39 +316,20 @@ impl Newmark {
 
     /// Number of numeric factorisations of the step matrix so far (for benchmarks and tests).
     pub fn factorisation_count(&self) -> usize {
-        self.factorisations
+        self.factors.count()
     }
 
     /// Index of the cached factor of the step matrix `A = M + h γ' C + h² β' K` for step h,
     /// factorising it if needed.
     fn effective_factor(&mut self, h: f64) -> Result<usize, ModelError> {
-        self.clock += 1;
-        if let Some(i) = self.factors.iter().position(|f| f.dt == h) {
-            self.factors[i].last_used = self.clock;
-            return Ok(i);
-        }
-        let i = (0..self.factors.len())
-            .min_by_key(|&i| self.factors[i].last_used)
-            .expect("cache is not empty");
         let c = self.params.step(h);
         // C = α_M M + β_K K, so A = (1 + c_v α_M) M + (c_v β_K + c_q) K.
-        let (cm, ck) = (
+        let combination = (
             1.0 + c.velocity * self.damping.alpha_m,
             c.velocity * self.damping.beta_k + c.displacement,
         );
-        let m = &self.matrices;
-        for ((e, k), mm) in self.effective.iter_mut().zip(&m.stiffness).zip(&m.mass) {
-            *e = ck * k + cm * mm;
-        }
-        let slot = &mut self.factors[i];
-        slot.dt = f64::NAN;
-        slot.factor
-            .factorize(&self.symbolic, &m.pattern, &self.effective)?;
-        slot.dt = h;
-        slot.generation += 1;
-        slot.last_used = self.clock;
-        self.factorisations += 1;
-        Ok(i)
+        self.factors
+            .slot_for(h, combination, &self.matrices, &self.symbolic)
     }
 
     /// Stage 1 of a step of length `dt` from `state` with external load `load` at t_{n+1}
@@ -711,7 +367,7 @@ impl Newmark {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(ModelError::parameter("time step", dt, "a finite value > 0"));
         }
-        let dt = self.canonical_step(dt);
+        let dt = self.factors.canonical_step(dt);
         let slot = self.effective_factor(dt)?;
         Ok((slot, self.params.step(dt)))
     }
@@ -733,10 +389,10 @@ impl Newmark {
             None => Coupling::None,
         };
         self.solve.load(&mut self.b, point, coupling);
-        let factor = &mut self.factors[slot].factor;
+        let factor = self.factors.factor_mut(slot);
         factor.solve_in_place(&self.symbolic, self.solve.rhs_mut());
         self.solve.finish_solve(&self.influence);
-        let key = (slot, self.factors[slot].generation);
+        let key = (slot, self.factors.generation(slot));
         self.activate_base(slot, key, point);
     }
 
@@ -762,7 +418,7 @@ impl Newmark {
             let factor = if index == FACTOR_CACHE {
                 &mut self.mass_factor
             } else {
-                &mut self.factors[index].factor
+                self.factors.factor_mut(index)
             };
             factor.solve_in_place(&self.symbolic, &mut cached.response);
             cached.key = Some(key);
@@ -801,8 +457,8 @@ impl Newmark {
 
     /// Influence columns for the point's DOFs under the factor in `slot`, built on a miss.
     fn coupling_for(&mut self, slot: usize, shape: &PointShape) -> Coupling {
-        let key = (slot, self.factors[slot].generation);
-        let factor = &mut self.factors[slot].factor;
+        let key = (slot, self.factors.generation(slot));
+        let factor = self.factors.factor_mut(slot);
         self.influence.refresh(key, shape, factor, &self.symbolic)
     }
 
