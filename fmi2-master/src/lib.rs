@@ -21,6 +21,7 @@ use fmi2::types::{
 };
 use libloading::Library;
 
+pub mod boundary_checks;
 pub mod model_checks;
 
 /// fmi2Status as the master receives it: an int, not fmi2's Rust enum, so that a value out of

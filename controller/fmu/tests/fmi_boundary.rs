@@ -3,8 +3,6 @@
 //! exported, every refusal an fmi2Error with a logged reason, and the closed loop on a rigid
 //! mass reaching its target.
 
-use std::ffi::c_void;
-
 use crane_drive_controller_fmu::table::VARIABLES;
 use crane_drive_controller_fmu::GUID;
 use fmi2_master::{beside_this_test, value_reference, Fmu, Vr, ERROR, OK};
@@ -18,52 +16,7 @@ fn vr(name: &str) -> Vr {
     value_reference(&VARIABLES, name)
 }
 
-#[test]
-fn all_34_functions_are_exported() {
-    assert_eq!(load().missing_functions(), Vec::<&str>::new());
-}
-
-#[test]
-fn instantiate_refuses_a_wrong_guid_type_or_name_with_a_message() {
-    let fmu = load();
-    let resources = Some("file:///tmp/resources");
-    let (inst, log) = fmu.instantiate_raw(Some("x"), 1, Some("{0}"), resources, true);
-    assert!(inst.is_none());
-    assert!(log[0].text.contains("does not match this binary's guid"));
-    let (inst, log) = fmu.instantiate_raw(Some("x"), 0, Some(GUID), resources, true);
-    assert!(inst.is_none() && log[0].text.contains("Co-Simulation"));
-    let (inst, log) = fmu.instantiate_raw(None, 1, Some(GUID), resources, true);
-    assert!(inst.is_none() && log[0].text.contains("instanceName is NULL"));
-}
-
-#[test]
-fn calls_out_of_order_and_bad_pointers_are_errors_with_a_reason() {
-    let fmu = load();
-    let inst = fmu.instantiate("drives");
-    assert_eq!(inst.do_step(0.0, 0.01), ERROR);
-    inst.expect_error(&["fmi2DoStep is not allowed in state instantiated"]);
-    assert_eq!(inst.exit(), ERROR);
-    assert_eq!(inst.errors().len(), 1);
-    assert_eq!(
-        fmu.call_raw("fmi2EnterInitializationMode", std::ptr::null_mut()),
-        ERROR
-    );
-    let mut not_an_instance = [0u64; 16];
-    let p = not_an_instance.as_mut_ptr() as *mut c_void;
-    assert_eq!(fmu.call_raw("fmi2EnterInitializationMode", p), ERROR);
-    assert_eq!(fmu.do_step_raw(p, 0.0, 0.01), ERROR);
-    inst.enter_initialization();
-    // NULL arrays with a count.
-    // SAFETY: NULL arrays the FMU must refuse.
-    let status = unsafe { inst.get_real_raw(std::ptr::null(), 1, std::ptr::null_mut()) };
-    assert_eq!(status, ERROR);
-    inst.expect_error(&["argument vr is NULL"]);
-    // FMU states are not provided.
-    let mut state = std::ptr::null_mut();
-    assert_eq!(inst.get_state(&mut state), ERROR);
-    inst.expect_error(&["canGetAndSetFMUstate"]);
-    fmu.free_raw(std::ptr::null_mut());
-}
+fmi2_master::boundary_tests!(load, GUID, "drives");
 
 #[test]
 fn bad_values_are_refused_naming_the_variable_and_nothing_changes() {

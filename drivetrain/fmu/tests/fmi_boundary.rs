@@ -15,26 +15,7 @@ fn vr(name: &str) -> Vr {
     value_reference(&VARIABLES, name)
 }
 
-#[test]
-fn all_34_functions_are_exported() {
-    assert_eq!(load().missing_functions(), Vec::<&str>::new());
-}
-
-#[test]
-fn instantiate_refuses_a_wrong_guid_and_calls_out_of_order_are_errors() {
-    let fmu = load();
-    let resources = Some("file:///tmp/resources");
-    let (inst, log) = fmu.instantiate_raw(Some("x"), 1, Some("{0}"), resources, true);
-    assert!(inst.is_none());
-    assert!(log[0].text.contains("does not match this binary's guid"));
-    let inst = fmu.instantiate("drivetrain");
-    assert_eq!(inst.do_step(0.0, 0.01), ERROR);
-    inst.expect_error(&["fmi2DoStep is not allowed in state instantiated"]);
-    let mut state = std::ptr::null_mut();
-    inst.enter_initialization();
-    assert_eq!(inst.get_state(&mut state), ERROR);
-    inst.expect_error(&["canGetAndSetFMUstate"]);
-}
+fmi2_master::boundary_tests!(load, GUID, "drivetrain");
 
 #[test]
 fn bad_values_are_refused_naming_the_variable_and_range() {
