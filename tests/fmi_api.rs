@@ -76,6 +76,16 @@ fn instantiate_refuses_a_wrong_guid_model_exchange_and_a_null_name_with_a_messag
 }
 
 #[test]
+fn it_passes_the_boundary_checks_every_fmu_of_the_workspace_passes() {
+    // The controller's and the drive train's tests run the same (fmi2_master::boundary_checks);
+    // the crane's own tests above and below check more.
+    let fmu = Fmu::load();
+    boundary_checks::exports_all_34_functions(&fmu);
+    boundary_checks::instantiation_refuses_a_wrong_guid_type_or_name(&fmu, gantry_crane::fmi::GUID);
+    boundary_checks::calls_out_of_order_and_bad_pointers_are_refused(&fmu, "crane");
+}
+
+#[test]
 fn instantiate_accepts_every_resource_location_form_and_any_name() {
     let fmu = Fmu::load();
     for uri in [
