@@ -319,17 +319,16 @@ impl GeneralizedAlpha {
         self.factors.count()
     }
 
-    /// Index of the cached factor of the step matrix `A = M + h γ' C + h² β' K` for step h,
-    /// factorising it if needed.
-    fn effective_factor(&mut self, h: f64) -> Result<usize, ModelError> {
-        let c = self.params.step(h);
+    /// Index of the cached factor of the step matrix `A = M + h γ' C + h² β' K` for the step
+    /// with coefficients `c`, factorising it if needed.
+    fn effective_factor(&mut self, c: &StepCoefficients) -> Result<usize, ModelError> {
         // C = α_M M + β_K K, so A = (1 + c_v α_M) M + (c_v β_K + c_q) K.
         let combination = (
             1.0 + c.velocity * self.damping.alpha_m,
             c.velocity * self.damping.beta_k + c.displacement,
         );
         self.factors
-            .slot_for(h, combination, &self.matrices, &self.symbolic)
+            .slot_for(c.h, combination, &self.matrices, &self.symbolic)
     }
 
     /// Stage 1 of a step of length `dt` from `state` with external load `load` at t_{n+1}
@@ -367,9 +366,8 @@ impl GeneralizedAlpha {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(ModelError::parameter("time step", dt, "a finite value > 0"));
         }
-        let dt = self.factors.canonical_step(dt);
-        let slot = self.effective_factor(dt)?;
-        Ok((slot, self.params.step(dt)))
+        let c = self.params.step(self.factors.canonical_step(dt));
+        Ok((self.effective_factor(&c)?, c))
     }
 
     /// The solve of a step or a resolved equilibrium with the step matrix in `slot`:
