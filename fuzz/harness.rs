@@ -469,7 +469,7 @@ fn fix_checksum(blob: &mut [u8]) {
 
 /// Offset of the first (value reference, type, value) entry in a serialized state.
 fn first_entry() -> usize {
-    8 + 4 + 4 + GUID.len() + 1 + 8 + 1 + 8 + 4
+    8 + 4 + 4 + GUID.len() + 1 + 8 + 1 + 8 + 8 + 4
 }
 
 // ---------------------------------------------------------------------------------------
@@ -1065,7 +1065,7 @@ impl Run<'_> {
     fn blob(&mut self) -> Vec<u8> {
         let i = &mut self.input;
         let mut b = if self.blobs.is_empty() || i.u8() >= 240 {
-            let mut raw = b"GCFMUST\0\x01\0\0\0".to_vec();
+            let mut raw = b"FMUSTAT\0\x07\0\0\0".to_vec();
             raw.extend(i.bytes(64));
             raw
         } else {

@@ -10,4 +10,4 @@ pub use gantry_crane_model as model;
 
 // The 34 exported C functions: the shared shell over this FMU's instance, once, at the root of
 // the FMU crate (in-process callers reach them as `fmi::api::*`).
-fmi2::export_fmi2!(fmu fmi::instance::Instance);
+fmi2::export_fmi2!(fmi::gantry_crane::GantryCrane);

@@ -1,4 +1,4 @@
-//! Checks every small FMU's binding must pass (an [`fmi2::shell::Model`] over its generated
+//! Checks every FMU's binding must pass (an [`fmi2::shell::Model`] over its generated
 //! table), for the FMU crates' unit tests: every variable bound with its type and start value,
 //! every settable variable reading back what was set and nothing else.
 
@@ -20,10 +20,10 @@ pub fn same(a: Value, b: Value) -> bool {
 /// Every variable of `variables` reads as its type, finite, and at its start value if it has
 /// one, from a new `M`; every settable variable has one. Returns how many started.
 pub fn every_variable_is_bound_at_its_start<M: Model>(variables: &[Variable]) -> usize {
-    let model = M::new();
+    let mut model = M::new();
     let mut started = 0;
     for v in variables {
-        let got = model.get(v);
+        let got = model.get(v).unwrap_or_else(|e| panic!("{}: {e}", v.name));
         assert_eq!(got.kind(), v.kind, "{}", v.name);
         assert!(got.number().is_finite(), "{}: {got:?}", v.name);
         if let Some(start) = v.start {
@@ -37,7 +37,7 @@ pub fn every_variable_is_bound_at_its_start<M: Model>(variables: &[Variable]) ->
 
 /// A value of its own for each settable variable, within its range and off its start: Reals
 /// an irrational step away (no two start values differ by a multiple of it), Integer and
-/// Boolean codes the other end of their range.
+/// Boolean codes the other end of their range (a count without a maximum one more).
 fn distinct_values(variables: &[Variable]) -> Vec<(&Variable, Value)> {
     variables
         .iter()
@@ -55,8 +55,9 @@ fn distinct_values(variables: &[Variable]) -> Vec<(&Variable, Value)> {
                     })
                 }
                 Kind::Integer => {
+                    // A code: the other end of its range; a count without a maximum: one more.
                     let other = if Some(start) == v.max { v.min } else { v.max };
-                    Value::of(v.kind, other.expect("a bounded code"))
+                    Value::of(v.kind, other.unwrap_or(start + 1.0))
                 }
                 Kind::Boolean => Value::of(v.kind, f64::from(start == 0.0)),
             };
@@ -89,6 +90,7 @@ pub fn every_settable_variable_reads_back_what_was_set<M: Model>(variables: &[Va
             .unwrap_or_else(|e| panic!("{}: {e}", v.name));
     }
     for &(v, value) in &values {
-        assert!(same(model.get(v), value), "{}: {:?}", v.name, model.get(v));
+        let got = model.get(v).unwrap_or_else(|e| panic!("{}: {e}", v.name));
+        assert!(same(got, value), "{}: {got:?}", v.name);
     }
 }

@@ -8,9 +8,10 @@
 //! - [`states`]: the state machine as data (allowed states per function).
 //! - [`table`]: the variable table an FMU's build generates from its model description.
 //! - [`shell`] and [`export_fmi2!`]: the 34 C functions over any instance that implements
-//!   [`shell::Fmu`] (GantryCrane's, with FMU states), and such an instance for a small model
-//!   described by the [`shell::Model`] trait (the Reference-FMUs split: the model supplies
-//!   variables, get/set and a step; the plumbing is the same for every model).
+//!   [`shell::Fmu`], and that instance for a model described by the [`shell::Model`] trait
+//!   (the Reference-FMUs split: the model supplies variables, get/set, a step and, if it
+//!   offers FMU states, its bytes; the plumbing is the same for every model). All three FMUs
+//!   of the workspace are `Model`s.
 //!
 //! No `#[no_mangle]` function lives in this library: two FMUs linking it would export the
 //! same symbols. An FMU crate gets its exports by invoking [`export_fmi2!`] once.
@@ -66,8 +67,8 @@ pub const FUNCTIONS: [&str; 34] = [
 
 /// Exports the 34 FMI 2.0 Co-Simulation functions from the invoking cdylib, in a module
 /// `fmi2_exports` (invoke it once, in the FMU crate, never in a library others link):
-/// `export_fmi2!(fmu T)` over the [`shell::Fmu`] `T`, `export_fmi2!(M)` over the instance
-/// of the small [`shell::Model`] `M`.
+/// `export_fmi2!(M)` over the [`shell::Instance`] of the [`shell::Model`] `M` (what every FMU of
+/// the workspace is), `export_fmi2!(fmu T)` over any [`shell::Fmu`] `T`.
 #[macro_export]
 macro_rules! export_fmi2 {
     (fmu $fmu:ty) => {

@@ -1,6 +1,6 @@
 //! The 34 exported functions of FMI 2.0 (25 common, 9 Co-Simulation), unprefixed, C calling
 //! convention: the shared shell's ([`fmi2::export_fmi2!`], invoked at the crate root) over this
-//! FMU's [`Instance`](super::instance::Instance), which checks the pointers, contains panics,
+//! FMU's [`GantryCrane`](super::gantry_crane::GantryCrane) model; the shell checks the pointers, contains panics,
 //! checks the allowed-state table and logs every refusal; the model's behaviour is the
 //! instance's. Re-exported here under one path for in-process callers (tests, the fuzzing
 //! harness).
@@ -14,10 +14,11 @@ mod tests {
     use fmi2::shell::{call_on, component};
 
     use super::*;
-    use crate::fmi::instance::Instance;
+    use crate::fmi::gantry_crane::GantryCrane;
     use crate::fmi::states::{Function, Phase};
     use crate::fmi::types::*;
     use crate::fmi::GUID;
+    use fmi2::shell::Instance;
 
     fn instance_ptr() -> Fmi2Component {
         let guid = CString::new(GUID).unwrap();
@@ -39,7 +40,7 @@ mod tests {
 
     fn phase(c: Fmi2Component) -> Phase {
         // SAFETY: `c` is a live instance and no other reference to it is held.
-        unsafe { component::<Instance>(c) }
+        unsafe { component::<Instance<GantryCrane>>(c) }
             .expect("live")
             .fmu
             .base
@@ -50,8 +51,9 @@ mod tests {
     fn a_panic_inside_a_call_is_contained_and_puts_the_instance_in_the_error_state() {
         let c = instance_ptr();
         // SAFETY: `c` is the live instance made above.
-        let status =
-            unsafe { call_on::<Instance>(c, Function::SetupExperiment, |_| panic!("a bug")) };
+        let status = unsafe {
+            call_on::<Instance<GantryCrane>>(c, Function::SetupExperiment, |_| panic!("a bug"))
+        };
         assert_eq!(status, Fmi2Status::Error);
         let phase_now = phase(c);
         assert_eq!(phase_now, Phase::Error);

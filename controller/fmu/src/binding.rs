@@ -10,10 +10,10 @@ use fmi2::shell::{not_settable, Info, Model, Value, Variable};
 
 use crate::table::{self, Var};
 
-// A small model provides no FMU states: the model description must not claim them.
+// This model provides no FMU states (no Model::save): the model description must not claim them.
 const _: () = assert!(
     !table::INFO.fmu_states,
-    "canGetAndSetFMUstate must be false: the shell's Model provides no FMU states"
+    "canGetAndSetFMUstate must be false: this model implements no Model::save and Model::restore"
 );
 
 /// The FMU's model: the drive controller seen through the model description's variables.
@@ -60,95 +60,12 @@ impl Model for DriveController {
         table::variable(vr)
     }
 
-    fn get(&self, v: &Variable) -> Value {
-        use Axis::{Gantry, Hoist, Trolley};
-        use Value::{Boolean as B, Integer as I, Real as R};
-        let c = &self.model;
-        let (p, i) = (&c.parameters, &c.inputs);
-        let out = |axis| c.axis_outputs(axis);
-        match Var::of(v) {
-            Var::G => R(p.g),
-            Var::ShaperType => I(p.shaper_type),
-            Var::ShaperDamping => R(p.shaper_damping),
-            Var::ShaperTracking => I(i32::from(p.shaper_tracking)),
-            Var::ControllerDt => R(p.dt),
-            Var::TrolleyDistance => R(p.trolley.profile.distance),
-            Var::TrolleyVmax => R(p.trolley.profile.vmax),
-            Var::TrolleyAmax => R(p.trolley.profile.amax),
-            Var::TrolleyTStart => R(p.trolley.profile.t_start),
-            Var::TrolleyTReturn => R(p.trolley.profile.t_return),
-            Var::TrolleyMass => R(p.trolley.mass),
-            Var::TrolleyKp => R(p.trolley.kp),
-            Var::TrolleyKpos => R(p.trolley.kpos),
-            Var::TrolleyKi => R(p.trolley.ki),
-            Var::TrolleyTau => R(p.trolley.tau),
-            Var::TrolleyForceMax => R(p.trolley.force_max),
-            Var::TrolleySMeasured => R(i.trolley_position),
-            Var::TrolleyVMeasured => R(i.trolley_speed),
-            Var::TrolleyAccelerationCmd => R(out(Trolley).acceleration_command),
-            Var::TrolleyDriveForce => R(out(Trolley).drive_force),
-            Var::TrolleyLoadForce => R(out(Trolley).load_force),
-            Var::TrolleyForceDemand => R(out(Trolley).force_demand),
-            Var::TrolleySReference => R(out(Trolley).position_reference),
-            Var::TrolleyVReference => R(out(Trolley).speed_reference),
-            Var::TrolleyVProfile => R(out(Trolley).speed_profile),
-            Var::TrolleyLimited => B(out(Trolley).limited),
-            Var::TrolleyBrake => R(out(Trolley).brake),
-            Var::GantryDistance => R(p.gantry.profile.distance),
-            Var::GantryVmax => R(p.gantry.profile.vmax),
-            Var::GantryAmax => R(p.gantry.profile.amax),
-            Var::GantryTStart => R(p.gantry.profile.t_start),
-            Var::GantryTReturn => R(p.gantry.profile.t_return),
-            Var::GantryMass => R(p.gantry.mass),
-            Var::GantryKp => R(p.gantry.kp),
-            Var::GantryKpos => R(p.gantry.kpos),
-            Var::GantryKi => R(p.gantry.ki),
-            Var::GantryTau => R(p.gantry.tau),
-            Var::GantryForceMax => R(p.gantry.force_max),
-            Var::GantrySMeasured => R(i.gantry_position),
-            Var::GantryVMeasured => R(i.gantry_speed),
-            Var::GantryAccelerationCmd => R(out(Gantry).acceleration_command),
-            Var::GantryDriveForce => R(out(Gantry).drive_force),
-            Var::GantryLoadForce => R(out(Gantry).load_force),
-            Var::GantryForceDemand => R(out(Gantry).force_demand),
-            Var::GantrySReference => R(out(Gantry).position_reference),
-            Var::GantryVReference => R(out(Gantry).speed_reference),
-            Var::GantryVProfile => R(out(Gantry).speed_profile),
-            Var::GantryLimited => B(out(Gantry).limited),
-            Var::GantryBrake => R(out(Gantry).brake),
-            Var::HoistLength => R(i.hoist_length),
-            Var::ShaperPeriod => R(c.shaper_period()),
-            Var::ShaperDuration => R(c.shaper_duration()),
-            Var::CableTension => R(i.cable_tension),
-            Var::PayloadThetaX => R(i.theta_x),
-            Var::PayloadThetaY => R(i.theta_y),
-            Var::HoistDistance => R(p.hoist.profile.distance),
-            Var::HoistVmax => R(p.hoist.profile.vmax),
-            Var::HoistAmax => R(p.hoist.profile.amax),
-            Var::HoistTStart => R(p.hoist.profile.t_start),
-            Var::HoistTReturn => R(p.hoist.profile.t_return),
-            Var::HoistMass => R(p.hoist.mass),
-            Var::HoistKp => R(p.hoist.kp),
-            Var::HoistKi => R(p.hoist.ki),
-            Var::HoistTau => R(p.hoist.tau),
-            Var::HoistForceMax => R(p.hoist.force_max),
-            Var::HoistKpos => R(p.hoist.kpos),
-            Var::HoistTauLoad => R(p.hoist.load_tau),
-            Var::HoistVMeasured => R(i.hoist_rate),
-            Var::HoistAMeasured => R(i.hoist_acceleration),
-            Var::HoistAccelerationCmd => R(out(Hoist).acceleration_command),
-            Var::HoistDriveForce => R(out(Hoist).drive_force),
-            Var::HoistLoadForce => R(out(Hoist).load_force),
-            Var::HoistForceDemand => R(out(Hoist).force_demand),
-            Var::HoistSReference => R(out(Hoist).position_reference),
-            Var::HoistVReference => R(out(Hoist).speed_reference),
-            Var::HoistVProfile => R(out(Hoist).speed_profile),
-            Var::HoistLimited => B(out(Hoist).limited),
-            Var::HoistBrake => R(out(Hoist).brake),
-            Var::BrakeRestSpeed => R(p.brake.rest_speed),
-            Var::BrakeDelay => R(p.brake.delay),
-            Var::EmergencyStop => B(i.emergency_stop),
-        }
+    fn copy(&self) -> Option<Self> {
+        Some(self.clone())
+    }
+
+    fn get(&mut self, v: &Variable) -> Result<Value, String> {
+        Ok(self.value(v))
     }
 
     fn set(&mut self, v: &Variable, value: Value) -> Result<(), String> {
@@ -249,12 +166,106 @@ impl Model for DriveController {
         self.model.initialize()
     }
 
-    fn do_step(&mut self, h: f64) -> Result<(), String> {
+    fn do_step(&mut self, _t: f64, h: f64) -> Result<(), String> {
         self.model.do_step(h)
     }
 
     fn time(&self) -> f64 {
         self.model.time()
+    }
+}
+
+impl DriveController {
+    /// The current value of `v`.
+    fn value(&self, v: &Variable) -> Value {
+        use Axis::{Gantry, Hoist, Trolley};
+        use Value::{Boolean as B, Integer as I, Real as R};
+        let c = &self.model;
+        let (p, i) = (&c.parameters, &c.inputs);
+        let out = |axis| c.axis_outputs(axis);
+        match Var::of(v) {
+            Var::G => R(p.g),
+            Var::ShaperType => I(p.shaper_type),
+            Var::ShaperDamping => R(p.shaper_damping),
+            Var::ShaperTracking => I(i32::from(p.shaper_tracking)),
+            Var::ControllerDt => R(p.dt),
+            Var::TrolleyDistance => R(p.trolley.profile.distance),
+            Var::TrolleyVmax => R(p.trolley.profile.vmax),
+            Var::TrolleyAmax => R(p.trolley.profile.amax),
+            Var::TrolleyTStart => R(p.trolley.profile.t_start),
+            Var::TrolleyTReturn => R(p.trolley.profile.t_return),
+            Var::TrolleyMass => R(p.trolley.mass),
+            Var::TrolleyKp => R(p.trolley.kp),
+            Var::TrolleyKpos => R(p.trolley.kpos),
+            Var::TrolleyKi => R(p.trolley.ki),
+            Var::TrolleyTau => R(p.trolley.tau),
+            Var::TrolleyForceMax => R(p.trolley.force_max),
+            Var::TrolleySMeasured => R(i.trolley_position),
+            Var::TrolleyVMeasured => R(i.trolley_speed),
+            Var::TrolleyAccelerationCmd => R(out(Trolley).acceleration_command),
+            Var::TrolleyDriveForce => R(out(Trolley).drive_force),
+            Var::TrolleyLoadForce => R(out(Trolley).load_force),
+            Var::TrolleyForceDemand => R(out(Trolley).force_demand),
+            Var::TrolleySReference => R(out(Trolley).position_reference),
+            Var::TrolleyVReference => R(out(Trolley).speed_reference),
+            Var::TrolleyVProfile => R(out(Trolley).speed_profile),
+            Var::TrolleyLimited => B(out(Trolley).limited),
+            Var::TrolleyBrake => R(out(Trolley).brake),
+            Var::GantryDistance => R(p.gantry.profile.distance),
+            Var::GantryVmax => R(p.gantry.profile.vmax),
+            Var::GantryAmax => R(p.gantry.profile.amax),
+            Var::GantryTStart => R(p.gantry.profile.t_start),
+            Var::GantryTReturn => R(p.gantry.profile.t_return),
+            Var::GantryMass => R(p.gantry.mass),
+            Var::GantryKp => R(p.gantry.kp),
+            Var::GantryKpos => R(p.gantry.kpos),
+            Var::GantryKi => R(p.gantry.ki),
+            Var::GantryTau => R(p.gantry.tau),
+            Var::GantryForceMax => R(p.gantry.force_max),
+            Var::GantrySMeasured => R(i.gantry_position),
+            Var::GantryVMeasured => R(i.gantry_speed),
+            Var::GantryAccelerationCmd => R(out(Gantry).acceleration_command),
+            Var::GantryDriveForce => R(out(Gantry).drive_force),
+            Var::GantryLoadForce => R(out(Gantry).load_force),
+            Var::GantryForceDemand => R(out(Gantry).force_demand),
+            Var::GantrySReference => R(out(Gantry).position_reference),
+            Var::GantryVReference => R(out(Gantry).speed_reference),
+            Var::GantryVProfile => R(out(Gantry).speed_profile),
+            Var::GantryLimited => B(out(Gantry).limited),
+            Var::GantryBrake => R(out(Gantry).brake),
+            Var::HoistLength => R(i.hoist_length),
+            Var::ShaperPeriod => R(c.shaper_period()),
+            Var::ShaperDuration => R(c.shaper_duration()),
+            Var::CableTension => R(i.cable_tension),
+            Var::PayloadThetaX => R(i.theta_x),
+            Var::PayloadThetaY => R(i.theta_y),
+            Var::HoistDistance => R(p.hoist.profile.distance),
+            Var::HoistVmax => R(p.hoist.profile.vmax),
+            Var::HoistAmax => R(p.hoist.profile.amax),
+            Var::HoistTStart => R(p.hoist.profile.t_start),
+            Var::HoistTReturn => R(p.hoist.profile.t_return),
+            Var::HoistMass => R(p.hoist.mass),
+            Var::HoistKp => R(p.hoist.kp),
+            Var::HoistKi => R(p.hoist.ki),
+            Var::HoistTau => R(p.hoist.tau),
+            Var::HoistForceMax => R(p.hoist.force_max),
+            Var::HoistKpos => R(p.hoist.kpos),
+            Var::HoistTauLoad => R(p.hoist.load_tau),
+            Var::HoistVMeasured => R(i.hoist_rate),
+            Var::HoistAMeasured => R(i.hoist_acceleration),
+            Var::HoistAccelerationCmd => R(out(Hoist).acceleration_command),
+            Var::HoistDriveForce => R(out(Hoist).drive_force),
+            Var::HoistLoadForce => R(out(Hoist).load_force),
+            Var::HoistForceDemand => R(out(Hoist).force_demand),
+            Var::HoistSReference => R(out(Hoist).position_reference),
+            Var::HoistVReference => R(out(Hoist).speed_reference),
+            Var::HoistVProfile => R(out(Hoist).speed_profile),
+            Var::HoistLimited => B(out(Hoist).limited),
+            Var::HoistBrake => R(out(Hoist).brake),
+            Var::BrakeRestSpeed => R(p.brake.rest_speed),
+            Var::BrakeDelay => R(p.brake.delay),
+            Var::EmergencyStop => B(i.emergency_stop),
+        }
     }
 }
 
@@ -290,14 +301,14 @@ mod tests {
         }
         let finite = |c: &DriveController| {
             for v in &outputs {
-                assert!(c.get(v).number().is_finite(), "{}", v.name);
+                assert!(c.value(v).number().is_finite(), "{}", v.name);
             }
         };
         finite(&c);
         c.initialize().unwrap();
         finite(&c);
         for _ in 0..300 {
-            c.do_step(0.01).unwrap();
+            c.do_step(0.0, 0.01).unwrap();
         }
         finite(&c);
         assert!((c.time() - 3.0).abs() < 1e-12);
@@ -312,16 +323,16 @@ mod tests {
         c.set(Var::CableTension.variable(), Value::Real(3924.0))
             .unwrap();
         c.initialize().unwrap();
-        c.do_step(0.01).unwrap();
+        c.do_step(0.0, 0.01).unwrap();
         // The hoist takes the payload's weight at the first step, reported as the rope's
         // pull (positive holding the payload).
-        let weight = c.get(Var::HoistDriveForce.variable()).number();
+        let weight = c.value(Var::HoistDriveForce.variable()).number();
         assert!((weight - 3924.0).abs() < 1e-9, "{weight}");
         for _ in 0..200 {
-            c.do_step(0.01).unwrap();
+            c.do_step(0.0, 0.01).unwrap();
         }
         let m = &c.model;
-        let get = |var: Var| c.get(var.variable());
+        let get = |var: Var| c.value(var.variable());
         for (axis, cmd, force, reference, limited) in [
             (
                 Axis::Trolley,

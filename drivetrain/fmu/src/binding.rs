@@ -10,10 +10,10 @@ use fmi2::shell::{not_settable, Info, Model, Value, Variable};
 
 use crate::table::{self, Var};
 
-// A small model provides no FMU states: the model description must not claim them.
+// This model provides no FMU states (no Model::save): the model description must not claim them.
 const _: () = assert!(
     !table::INFO.fmu_states,
-    "canGetAndSetFMUstate must be false: the shell's Model provides no FMU states"
+    "canGetAndSetFMUstate must be false: this model implements no Model::save and Model::restore"
 );
 
 /// The FMU's model: the drive trains seen through the model description's variables.
@@ -48,102 +48,12 @@ impl Model for DriveTrain {
         table::variable(vr)
     }
 
-    fn get(&self, v: &Variable) -> Value {
-        use Axis::{Gantry, Hoist, Trolley};
-        use Value::{Boolean as B, Real as R};
-        let d = &self.model;
-        let (p, i) = (&d.parameters, &d.inputs);
-        let out = |axis| d.axis_outputs(axis);
-        match Var::of(v) {
-            Var::DrivetrainDt => R(p.dt),
-            Var::TrolleyRatedTorque => R(p.trolley.rated_torque),
-            Var::TrolleyPeakTorque => R(p.trolley.peak_torque),
-            Var::TrolleyBaseSpeed => R(p.trolley.base_speed),
-            Var::TrolleyMaxSpeed => R(p.trolley.max_speed),
-            Var::TrolleyRotorInertia => R(p.trolley.rotor_inertia),
-            Var::TrolleyGearInertia => R(p.trolley.gear_inertia),
-            Var::TrolleyGearRatio => R(p.trolley.gear_ratio),
-            Var::TrolleyEfficiencyMotoring => R(p.trolley.efficiency_motoring),
-            Var::TrolleyEfficiencyRegenerating => R(p.trolley.efficiency_regenerating),
-            Var::TrolleyRadius => R(p.trolley.radius),
-            Var::TrolleyThermalTimeConstant => R(p.trolley.thermal_time_constant),
-            Var::TrolleyBrakeForce => R(p.trolley.brake_force),
-            Var::TrolleyReflectedMass => R(p.trolley.reflected_mass()),
-            Var::TrolleyRatedForce => R(p.trolley.rated_force()),
-            Var::TrolleyTorqueDemand => R(i.trolley.torque_demand),
-            Var::TrolleySpeed => R(i.trolley.speed),
-            Var::TrolleyBrake => R(i.trolley.brake),
-            Var::TrolleyForce => R(out(Trolley).force),
-            Var::TrolleyMotorSpeed => R(out(Trolley).motor_speed),
-            Var::TrolleyMotorTorque => R(out(Trolley).motor_torque),
-            Var::TrolleyTorqueLimit => R(out(Trolley).torque_limit),
-            Var::TrolleyElectricalPower => R(out(Trolley).electrical_power),
-            Var::TrolleyMechanicalPower => R(out(Trolley).mechanical_power),
-            Var::TrolleyEnergyDrawn => R(out(Trolley).energy_drawn),
-            Var::TrolleyEnergyRegenerated => R(out(Trolley).energy_regenerated),
-            Var::TrolleyWork => R(out(Trolley).work),
-            Var::TrolleyThermalState => R(out(Trolley).thermal_state),
-            Var::TrolleyTorqueLimited => B(out(Trolley).torque_limited),
-            Var::GantryRatedTorque => R(p.gantry.rated_torque),
-            Var::GantryPeakTorque => R(p.gantry.peak_torque),
-            Var::GantryBaseSpeed => R(p.gantry.base_speed),
-            Var::GantryMaxSpeed => R(p.gantry.max_speed),
-            Var::GantryRotorInertia => R(p.gantry.rotor_inertia),
-            Var::GantryGearInertia => R(p.gantry.gear_inertia),
-            Var::GantryGearRatio => R(p.gantry.gear_ratio),
-            Var::GantryEfficiencyMotoring => R(p.gantry.efficiency_motoring),
-            Var::GantryEfficiencyRegenerating => R(p.gantry.efficiency_regenerating),
-            Var::GantryRadius => R(p.gantry.radius),
-            Var::GantryThermalTimeConstant => R(p.gantry.thermal_time_constant),
-            Var::GantryBrakeForce => R(p.gantry.brake_force),
-            Var::GantryReflectedMass => R(p.gantry.reflected_mass()),
-            Var::GantryRatedForce => R(p.gantry.rated_force()),
-            Var::GantryTorqueDemand => R(i.gantry.torque_demand),
-            Var::GantrySpeed => R(i.gantry.speed),
-            Var::GantryBrake => R(i.gantry.brake),
-            Var::GantryForce => R(out(Gantry).force),
-            Var::GantryMotorSpeed => R(out(Gantry).motor_speed),
-            Var::GantryMotorTorque => R(out(Gantry).motor_torque),
-            Var::GantryTorqueLimit => R(out(Gantry).torque_limit),
-            Var::GantryElectricalPower => R(out(Gantry).electrical_power),
-            Var::GantryMechanicalPower => R(out(Gantry).mechanical_power),
-            Var::GantryEnergyDrawn => R(out(Gantry).energy_drawn),
-            Var::GantryEnergyRegenerated => R(out(Gantry).energy_regenerated),
-            Var::GantryWork => R(out(Gantry).work),
-            Var::GantryThermalState => R(out(Gantry).thermal_state),
-            Var::GantryTorqueLimited => B(out(Gantry).torque_limited),
-            Var::HoistRatedTorque => R(p.hoist.rated_torque),
-            Var::HoistPeakTorque => R(p.hoist.peak_torque),
-            Var::HoistBaseSpeed => R(p.hoist.base_speed),
-            Var::HoistMaxSpeed => R(p.hoist.max_speed),
-            Var::HoistRotorInertia => R(p.hoist.rotor_inertia),
-            Var::HoistGearInertia => R(p.hoist.gear_inertia),
-            Var::HoistGearRatio => R(p.hoist.gear_ratio),
-            Var::HoistEfficiencyMotoring => R(p.hoist.efficiency_motoring),
-            Var::HoistEfficiencyRegenerating => R(p.hoist.efficiency_regenerating),
-            Var::HoistRadius => R(p.hoist.radius),
-            Var::HoistThermalTimeConstant => R(p.hoist.thermal_time_constant),
-            Var::HoistBrakeForce => R(p.hoist.brake_force),
-            Var::HoistReflectedMass => R(p.hoist.reflected_mass()),
-            Var::HoistRatedForce => R(p.hoist.rated_force()),
-            Var::HoistTorqueDemand => R(i.hoist.torque_demand),
-            Var::HoistSpeed => R(i.hoist.speed),
-            Var::HoistBrake => R(i.hoist.brake),
-            Var::HoistForce => R(out(Hoist).force),
-            Var::HoistMotorSpeed => R(out(Hoist).motor_speed),
-            Var::HoistMotorTorque => R(out(Hoist).motor_torque),
-            Var::HoistTorqueLimit => R(out(Hoist).torque_limit),
-            Var::HoistElectricalPower => R(out(Hoist).electrical_power),
-            Var::HoistMechanicalPower => R(out(Hoist).mechanical_power),
-            Var::HoistEnergyDrawn => R(out(Hoist).energy_drawn),
-            Var::HoistEnergyRegenerated => R(out(Hoist).energy_regenerated),
-            Var::HoistWork => R(out(Hoist).work),
-            Var::HoistThermalState => R(out(Hoist).thermal_state),
-            Var::HoistTorqueLimited => B(out(Hoist).torque_limited),
-            Var::EnergyDrawn => R(d.energy_drawn()),
-            Var::EnergyRegenerated => R(d.energy_regenerated()),
-            Var::EmergencyStop => B(i.emergency_stop),
-        }
+    fn copy(&self) -> Option<Self> {
+        Some(self.clone())
+    }
+
+    fn get(&mut self, v: &Variable) -> Result<Value, String> {
+        Ok(self.value(v))
     }
 
     fn set(&mut self, v: &Variable, value: Value) -> Result<(), String> {
@@ -257,12 +167,113 @@ impl Model for DriveTrain {
         self.model.initialize()
     }
 
-    fn do_step(&mut self, h: f64) -> Result<(), String> {
+    fn do_step(&mut self, _t: f64, h: f64) -> Result<(), String> {
         self.model.do_step(h)
     }
 
     fn time(&self) -> f64 {
         self.model.time()
+    }
+}
+
+impl DriveTrain {
+    /// The current value of `v`.
+    fn value(&self, v: &Variable) -> Value {
+        use Axis::{Gantry, Hoist, Trolley};
+        use Value::{Boolean as B, Real as R};
+        let d = &self.model;
+        let (p, i) = (&d.parameters, &d.inputs);
+        let out = |axis| d.axis_outputs(axis);
+        match Var::of(v) {
+            Var::DrivetrainDt => R(p.dt),
+            Var::TrolleyRatedTorque => R(p.trolley.rated_torque),
+            Var::TrolleyPeakTorque => R(p.trolley.peak_torque),
+            Var::TrolleyBaseSpeed => R(p.trolley.base_speed),
+            Var::TrolleyMaxSpeed => R(p.trolley.max_speed),
+            Var::TrolleyRotorInertia => R(p.trolley.rotor_inertia),
+            Var::TrolleyGearInertia => R(p.trolley.gear_inertia),
+            Var::TrolleyGearRatio => R(p.trolley.gear_ratio),
+            Var::TrolleyEfficiencyMotoring => R(p.trolley.efficiency_motoring),
+            Var::TrolleyEfficiencyRegenerating => R(p.trolley.efficiency_regenerating),
+            Var::TrolleyRadius => R(p.trolley.radius),
+            Var::TrolleyThermalTimeConstant => R(p.trolley.thermal_time_constant),
+            Var::TrolleyBrakeForce => R(p.trolley.brake_force),
+            Var::TrolleyReflectedMass => R(p.trolley.reflected_mass()),
+            Var::TrolleyRatedForce => R(p.trolley.rated_force()),
+            Var::TrolleyTorqueDemand => R(i.trolley.torque_demand),
+            Var::TrolleySpeed => R(i.trolley.speed),
+            Var::TrolleyBrake => R(i.trolley.brake),
+            Var::TrolleyForce => R(out(Trolley).force),
+            Var::TrolleyMotorSpeed => R(out(Trolley).motor_speed),
+            Var::TrolleyMotorTorque => R(out(Trolley).motor_torque),
+            Var::TrolleyTorqueLimit => R(out(Trolley).torque_limit),
+            Var::TrolleyElectricalPower => R(out(Trolley).electrical_power),
+            Var::TrolleyMechanicalPower => R(out(Trolley).mechanical_power),
+            Var::TrolleyEnergyDrawn => R(out(Trolley).energy_drawn),
+            Var::TrolleyEnergyRegenerated => R(out(Trolley).energy_regenerated),
+            Var::TrolleyWork => R(out(Trolley).work),
+            Var::TrolleyThermalState => R(out(Trolley).thermal_state),
+            Var::TrolleyTorqueLimited => B(out(Trolley).torque_limited),
+            Var::GantryRatedTorque => R(p.gantry.rated_torque),
+            Var::GantryPeakTorque => R(p.gantry.peak_torque),
+            Var::GantryBaseSpeed => R(p.gantry.base_speed),
+            Var::GantryMaxSpeed => R(p.gantry.max_speed),
+            Var::GantryRotorInertia => R(p.gantry.rotor_inertia),
+            Var::GantryGearInertia => R(p.gantry.gear_inertia),
+            Var::GantryGearRatio => R(p.gantry.gear_ratio),
+            Var::GantryEfficiencyMotoring => R(p.gantry.efficiency_motoring),
+            Var::GantryEfficiencyRegenerating => R(p.gantry.efficiency_regenerating),
+            Var::GantryRadius => R(p.gantry.radius),
+            Var::GantryThermalTimeConstant => R(p.gantry.thermal_time_constant),
+            Var::GantryBrakeForce => R(p.gantry.brake_force),
+            Var::GantryReflectedMass => R(p.gantry.reflected_mass()),
+            Var::GantryRatedForce => R(p.gantry.rated_force()),
+            Var::GantryTorqueDemand => R(i.gantry.torque_demand),
+            Var::GantrySpeed => R(i.gantry.speed),
+            Var::GantryBrake => R(i.gantry.brake),
+            Var::GantryForce => R(out(Gantry).force),
+            Var::GantryMotorSpeed => R(out(Gantry).motor_speed),
+            Var::GantryMotorTorque => R(out(Gantry).motor_torque),
+            Var::GantryTorqueLimit => R(out(Gantry).torque_limit),
+            Var::GantryElectricalPower => R(out(Gantry).electrical_power),
+            Var::GantryMechanicalPower => R(out(Gantry).mechanical_power),
+            Var::GantryEnergyDrawn => R(out(Gantry).energy_drawn),
+            Var::GantryEnergyRegenerated => R(out(Gantry).energy_regenerated),
+            Var::GantryWork => R(out(Gantry).work),
+            Var::GantryThermalState => R(out(Gantry).thermal_state),
+            Var::GantryTorqueLimited => B(out(Gantry).torque_limited),
+            Var::HoistRatedTorque => R(p.hoist.rated_torque),
+            Var::HoistPeakTorque => R(p.hoist.peak_torque),
+            Var::HoistBaseSpeed => R(p.hoist.base_speed),
+            Var::HoistMaxSpeed => R(p.hoist.max_speed),
+            Var::HoistRotorInertia => R(p.hoist.rotor_inertia),
+            Var::HoistGearInertia => R(p.hoist.gear_inertia),
+            Var::HoistGearRatio => R(p.hoist.gear_ratio),
+            Var::HoistEfficiencyMotoring => R(p.hoist.efficiency_motoring),
+            Var::HoistEfficiencyRegenerating => R(p.hoist.efficiency_regenerating),
+            Var::HoistRadius => R(p.hoist.radius),
+            Var::HoistThermalTimeConstant => R(p.hoist.thermal_time_constant),
+            Var::HoistBrakeForce => R(p.hoist.brake_force),
+            Var::HoistReflectedMass => R(p.hoist.reflected_mass()),
+            Var::HoistRatedForce => R(p.hoist.rated_force()),
+            Var::HoistTorqueDemand => R(i.hoist.torque_demand),
+            Var::HoistSpeed => R(i.hoist.speed),
+            Var::HoistBrake => R(i.hoist.brake),
+            Var::HoistForce => R(out(Hoist).force),
+            Var::HoistMotorSpeed => R(out(Hoist).motor_speed),
+            Var::HoistMotorTorque => R(out(Hoist).motor_torque),
+            Var::HoistTorqueLimit => R(out(Hoist).torque_limit),
+            Var::HoistElectricalPower => R(out(Hoist).electrical_power),
+            Var::HoistMechanicalPower => R(out(Hoist).mechanical_power),
+            Var::HoistEnergyDrawn => R(out(Hoist).energy_drawn),
+            Var::HoistEnergyRegenerated => R(out(Hoist).energy_regenerated),
+            Var::HoistWork => R(out(Hoist).work),
+            Var::HoistThermalState => R(out(Hoist).thermal_state),
+            Var::HoistTorqueLimited => B(out(Hoist).torque_limited),
+            Var::EnergyDrawn => R(d.energy_drawn()),
+            Var::EnergyRegenerated => R(d.energy_regenerated()),
+            Var::EmergencyStop => B(i.emergency_stop),
+        }
     }
 }
 

@@ -9,6 +9,8 @@ use std::panic::catch_unwind;
 use super::fmu::{call, null, slice, slice_mut, text, Component};
 use super::*;
 use crate::logger::{Category, Logger};
+use crate::states::{Function, Phase};
+use crate::types::*;
 use crate::uri::resource_path;
 
 pub unsafe fn set_debug_logging<F: Fmu>(

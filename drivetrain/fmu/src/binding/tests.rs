@@ -29,7 +29,7 @@ fn calculated_parameters_and_outputs_cannot_be_set_and_are_the_models() {
         let e = d.set(v, Value::of(v.kind, 0.0)).unwrap_err();
         assert!(e.contains("it cannot be set"), "{e}");
     }
-    let get = |d: &DriveTrain, var: Var| d.get(var.variable()).number();
+    let get = |d: &DriveTrain, var: Var| d.value(var.variable()).number();
     // The calculated parameters follow the parameters they are calculated from.
     assert_eq!(get(&d, Var::TrolleyReflectedMass), 14.0625);
     assert_eq!(get(&d, Var::TrolleyRatedForce), 300.0);
@@ -48,7 +48,7 @@ fn calculated_parameters_and_outputs_cannot_be_set_and_are_the_models() {
         .unwrap();
     d.initialize().unwrap();
     for _ in 0..100 {
-        d.do_step(0.01).unwrap();
+        d.do_step(0.0, 0.01).unwrap();
     }
     let m = &d.model;
     for (axis, vars) in [
@@ -112,7 +112,7 @@ fn calculated_parameters_and_outputs_cannot_be_set_and_are_the_models() {
             o.thermal_state,
         ];
         for (var, x) in vars.into_iter().zip(expected) {
-            assert!(same(d.get(var.variable()), Value::Real(x)), "{var:?}");
+            assert!(same(d.value(var.variable()), Value::Real(x)), "{var:?}");
         }
     }
     let gantry = m.axis_outputs(Axis::Gantry);
@@ -127,7 +127,7 @@ fn calculated_parameters_and_outputs_cannot_be_set_and_are_the_models() {
         "{held}"
     );
     assert_eq!(
-        d.get(Var::GantryTorqueLimited.variable()),
+        d.value(Var::GantryTorqueLimited.variable()),
         Value::Boolean(false)
     );
     assert_eq!(get(&d, Var::EnergyDrawn), m.energy_drawn());
