@@ -17,7 +17,6 @@ use std::sync::Arc;
 use nalgebra::{Matrix3, Vector3};
 
 use super::error::ModelError;
-use super::observe::ReactionWork;
 use super::outputs::{CalculatedParameters, CraneInputs, CraneOutputs, EventLevel, ModelEvent};
 use super::parameters::MotionMode;
 use super::parameters::{CraneParameters, HoistMode};
@@ -40,7 +39,13 @@ use crate::structure::assembly::StructuralMatrices;
 use crate::structure::deformed_shape::DeformedShape;
 use crate::structure::frame::Frame;
 
+mod energy;
+mod ground;
+mod hook;
+mod observe;
 mod step;
+
+use observe::ReactionWork;
 
 /// Most internal steps one communication step may take (bounds the work of a single call).
 pub const MAX_INTERNAL_STEPS: usize = 10_000_000;

@@ -32,7 +32,6 @@ pub mod crane;
 pub mod energy;
 pub mod error;
 mod initial_state;
-mod observe;
 pub mod outputs;
 pub mod parameters;
 pub mod state;

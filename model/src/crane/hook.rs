@@ -7,7 +7,7 @@
 //! load (the support's own motion neglected, exact for a trolley at rest), its kinetic-energy
 //! loss dissipated.
 
-use crate::crane::Crane;
+use super::Crane;
 use crate::loads::payload::Swing;
 
 impl Crane {

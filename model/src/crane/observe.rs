@@ -3,9 +3,9 @@
 
 use nalgebra::Vector3;
 
-use super::crane::{cable_of, Crane};
-use super::outputs::{EventLevel, MechanicalEnergy};
+use super::{cable_of, Crane};
 use crate::loads::payload::Cable;
+use crate::outputs::{EventLevel, MechanicalEnergy};
 
 /// A station's value on a frame without stations.
 const NOT_A_PORTAL: Vector3<f64> = Vector3::new(f64::NAN, f64::NAN, f64::NAN);
@@ -351,7 +351,7 @@ impl Crane {
 /// Buffers of the support reactions, kept so that outputs are computed without allocating
 /// (sized at the first evaluation).
 #[derive(Clone, Debug, Default)]
-pub(super) struct ReactionWork {
+pub(crate) struct ReactionWork {
     /// Zero accelerations of the restrained DOFs relative to the base.
     restrained_at_rest: Vec<f64>,
     /// Reactions per unit gantry acceleration of the undeformed frame, M_rf r_f + M_rr r_r.
