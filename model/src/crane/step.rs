@@ -274,24 +274,15 @@ impl Crane {
             self.swing_payload(frame, it);
         }
         let guess = frame.deformation(&it.force, self.base_amplitude(&it.motion));
-        let mut axes = 0.0;
-        if frame.axes.trolley {
-            axes = self.balance_trolley(frame, it, &guess);
-        }
-        if let Some(momentum) = &frame.momentum {
-            axes = axes.max(self.balance_gantry(frame, it, &guess, momentum));
-        }
+        let trolley = self.balance::<TrolleyBalance>(frame, it, &guess);
+        let gantry = self.balance::<GantryBalance>(frame, it, &guess);
         let contact = self.respond_at_contact(frame, it, &guess);
         let ground = match &frame.ground {
             Some((ground, height)) => self.press_ground(frame, it, ground, height),
             None => 0.0,
         };
-        axes = axes.max(ground);
-        let hoist = if frame.axes.hoist {
-            self.balance_hoist(frame, it)
-        } else {
-            0.0
-        };
+        let axes = trolley.max(gantry).max(ground);
+        let hoist = self.balance::<HoistBalance>(frame, it, &guess);
         PassChange {
             contact,
             hoist,
@@ -325,58 +316,19 @@ impl Crane {
         self.load.payload.ground = it.ground_end;
     }
 
-    /// A force-driven trolley's acceleration at the step's end from its force balance; how far
-    /// it moved.
-    fn balance_trolley(
+    /// Balances axis `B` against the iterate if the step drives it by its force; how far its
+    /// acceleration moved (0 for an axis that follows its profile or input).
+    fn balance<B: ForceBalance>(
         &mut self,
         frame: &StepFrame,
         it: &mut Iterate,
         guess: &ContactDeformation,
     ) -> f64 {
-        let s_dd = self.trolley_step_acceleration(
-            (frame.ta, frame.tb),
-            (&frame.start.trolley, frame.start.buffers[0]),
-            (&it.motion, guess),
-            (&it.swing, &it.cable),
-            &mut it.trolley_stop,
-        );
-        let change = (s_dd.acceleration - it.end.trolley.acceleration).abs();
-        it.end.trolley = s_dd;
-        it.motion.trolley = s_dd;
-        change
-    }
-
-    /// A force-driven gantry's acceleration at the step's end from the balance of the frame's
-    /// Y momentum; how far it moved.
-    fn balance_gantry(
-        &mut self,
-        frame: &StepFrame,
-        it: &mut Iterate,
-        guess: &ContactDeformation,
-        momentum: &ScalarFunctional,
-    ) -> f64 {
-        let buffers = self.buffers.gantry.as_ref();
-        let buffer = super::BufferPush::of(
-            buffers,
-            &it.motion.gantry,
-            frame.start.buffers[1],
-            Some(frame.dt()),
-        );
-        let a_g = self.balanced_gantry_acceleration(
-            &it.motion,
-            guess,
-            (&it.swing, &it.cable),
-            (momentum, buffer),
-        );
-        let change = (a_g - it.end.gantry.acceleration).abs();
-        (it.end.gantry, _) = self.state.gantry.plan_average(
-            frame.ta,
-            frame.tb,
-            frame.start.gantry.acceleration,
-            a_g,
-        );
-        it.motion.gantry = it.end.gantry;
-        change
+        if B::drives(frame) {
+            B::balance(self, frame, it, guess)
+        } else {
+            0.0
+        }
     }
 
     /// The frame's response to the trolley's and the payload's load at the contact point (their
@@ -446,24 +398,6 @@ impl Crane {
         change
     }
 
-    /// A force-driven hoist's cable acceleration over the step: the mean of its values at the
-    /// ends (second order), iterated with the contact acceleration; how far it moved.
-    fn balance_hoist(&self, frame: &StepFrame, it: &mut Iterate) -> f64 {
-        let rope = self.rope_pull(&it.end.hoist, frame.start.rope_buffer);
-        let drum = self.params.hoist.drive_mass;
-        let r_dd_end = it.payload.cable_acceleration(
-            &it.swing,
-            it.cable.length,
-            &it.contact_acceleration,
-            rope,
-            drum,
-        );
-        let mean = 0.5 * (frame.cable_acceleration + r_dd_end);
-        let change = (mean - it.hoist_acceleration).abs();
-        it.hoist_acceleration = mean;
-        change
-    }
-
     /// Stage 4: the iterate into the state, the step's energy booked, the landed load's own
     /// step, the ground's events and the extremes.
     fn commit(
@@ -502,5 +436,124 @@ impl Crane {
         self.ground_events()?;
         self.track_extremes(&it.cable);
         Ok(())
+    }
+}
+
+/// A force-driven axis in the coupling pass: its acceleration from the balance of the drive's
+/// force with the iterate (the trolley's along the beam, the frame's Y momentum for the
+/// gantry, the rope's pull along the cable for the hoist). The trolley and the gantry are
+/// balanced before the frame responds at the contact point, the hoist after it (its cable
+/// acceleration needs the new contact acceleration).
+trait ForceBalance {
+    /// Whether the step drives the axis by its force.
+    fn drives(frame: &StepFrame) -> bool;
+    /// The axis's acceleration into the iterate, from the pass's `guess` of the contact
+    /// point's deformation; how far it moved.
+    fn balance(
+        crane: &mut Crane,
+        frame: &StepFrame,
+        it: &mut Iterate,
+        guess: &ContactDeformation,
+    ) -> f64;
+}
+
+/// The trolley's drive force against its inertia, the cable's pull and the beam's slope.
+struct TrolleyBalance;
+
+/// The gantry's drive force against the Y momentum rate of frame, trolley and payload.
+struct GantryBalance;
+
+/// The rope's pull against the payload's inertia along the cable and the drum's.
+struct HoistBalance;
+
+impl ForceBalance for TrolleyBalance {
+    fn drives(frame: &StepFrame) -> bool {
+        frame.axes.trolley
+    }
+
+    /// The trolley's acceleration at the step's end.
+    fn balance(
+        crane: &mut Crane,
+        frame: &StepFrame,
+        it: &mut Iterate,
+        guess: &ContactDeformation,
+    ) -> f64 {
+        let s_dd = crane.trolley_step_acceleration(
+            (frame.ta, frame.tb),
+            (&frame.start.trolley, frame.start.buffers[0]),
+            (&it.motion, guess),
+            (&it.swing, &it.cable),
+            &mut it.trolley_stop,
+        );
+        let change = (s_dd.acceleration - it.end.trolley.acceleration).abs();
+        it.end.trolley = s_dd;
+        it.motion.trolley = s_dd;
+        change
+    }
+}
+
+impl ForceBalance for GantryBalance {
+    fn drives(frame: &StepFrame) -> bool {
+        frame.momentum.is_some()
+    }
+
+    /// The gantry's acceleration at the step's end, its path over the step averaged.
+    fn balance(
+        crane: &mut Crane,
+        frame: &StepFrame,
+        it: &mut Iterate,
+        guess: &ContactDeformation,
+    ) -> f64 {
+        let momentum = frame.momentum.as_ref().expect("a force-driven gantry");
+        let buffer = super::BufferPush::of(
+            crane.buffers.gantry.as_ref(),
+            &it.motion.gantry,
+            frame.start.buffers[1],
+            Some(frame.dt()),
+        );
+        let a_g = crane.balanced_gantry_acceleration(
+            &it.motion,
+            guess,
+            (&it.swing, &it.cable),
+            (momentum, buffer),
+        );
+        let change = (a_g - it.end.gantry.acceleration).abs();
+        (it.end.gantry, _) = crane.state.gantry.plan_average(
+            frame.ta,
+            frame.tb,
+            frame.start.gantry.acceleration,
+            a_g,
+        );
+        it.motion.gantry = it.end.gantry;
+        change
+    }
+}
+
+impl ForceBalance for HoistBalance {
+    fn drives(frame: &StepFrame) -> bool {
+        frame.axes.hoist
+    }
+
+    /// The cable acceleration over the step: the mean of its values at the ends (second
+    /// order), iterated with the contact acceleration.
+    fn balance(
+        crane: &mut Crane,
+        frame: &StepFrame,
+        it: &mut Iterate,
+        _guess: &ContactDeformation,
+    ) -> f64 {
+        let rope = crane.rope_pull(&it.end.hoist, frame.start.rope_buffer);
+        let drum = crane.params.hoist.drive_mass;
+        let r_dd_end = it.payload.cable_acceleration(
+            &it.swing,
+            it.cable.length,
+            &it.contact_acceleration,
+            rope,
+            drum,
+        );
+        let mean = 0.5 * (frame.cable_acceleration + r_dd_end);
+        let change = (mean - it.hoist_acceleration).abs();
+        it.hoist_acceleration = mean;
+        change
     }
 }
