@@ -34,21 +34,8 @@ use axis::{AxisParameters, AxisState, Measured, Profile};
 use shaper::{PhaseClock, Shaper, ShaperKind, Taps};
 use variables::{max, min, names, start};
 
-/// One of the three drive axes.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Axis {
-    /// Along the top beam (the crane's X, `trolley.*`).
-    Trolley,
-    /// Along the rails (the crane's Y, `gantry.*`).
-    Gantry,
-    /// Along the cable (the cable length r, + lowering, `hoist.*`).
-    Hoist,
-}
-
-impl Axis {
-    /// Every axis, in the order of the controller's arrays.
-    pub const ALL: [Axis; 3] = [Axis::Trolley, Axis::Gantry, Axis::Hoist];
-}
+/// One of the three drive axes, with the sign convention every FMU of the workspace shares.
+pub use crane_axes::Axis;
 
 /// The controller's parameters (the FMU's fixed parameters), set before
 /// [`Controller::initialize`], which designs the shaper from them.
@@ -405,7 +392,7 @@ impl Controller {
         let taps = self.axis_taps(axis, &self.shaper_now(), self.time);
         let (position_reference, speed_reference, _) = p.reference(taps.as_slice(), origin);
         // The hoist reports its forces as the rope's pull, against its +r axis.
-        let sign = if axis == Axis::Hoist { -1.0 } else { 1.0 };
+        let sign = axis.reported_force_sign();
         AxisOutputs {
             acceleration_command: p.acceleration_command(s),
             drive_force: sign * s.force,

@@ -69,21 +69,8 @@ pub const EFFICIENCY_BLEND: f64 = 0.03;
 /// `1 - THERMAL_HYSTERESIS`.
 pub const THERMAL_HYSTERESIS: f64 = 0.05;
 
-/// One of the three drive axes.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Axis {
-    /// Along the top beam (the crane's X, `trolley.*`): a wheel.
-    Trolley,
-    /// Along the rails (the crane's Y, `gantry.*`): the wheels, lumped as one.
-    Gantry,
-    /// The rope on the drum (`hoist.*`): positive hoisting up.
-    Hoist,
-}
-
-impl Axis {
-    /// Every axis, in the order of the drive train's arrays.
-    pub const ALL: [Axis; 3] = [Axis::Trolley, Axis::Gantry, Axis::Hoist];
-}
+/// One of the three drive axes, with the sign convention every FMU of the workspace shares.
+pub use crane_axes::Axis;
 
 /// The parameters of one drive train (`<axis>.*`), all in SI units.
 #[derive(Clone, Copy, Debug, PartialEq)]
