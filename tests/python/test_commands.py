@@ -4,13 +4,17 @@ or package), and every console command the package installs answers --help.
 
 What the commands do is tested where their subject is (test_drive_system runs
 `python -m gantrycrane.cosim.drive.run_fmpy` exactly as written; .ci/run runs scripts/test and
-scripts/test-deep); this file catches a document that names a command nobody can run."""
+scripts/test-deep); this file catches a document that names a command nobody can run, and (in
+the deep tier) runs every command of the README's table exactly as written."""
 
 import pathlib
 import re
 import subprocess
 import sys
+import time
 import tomllib
+
+import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 DOCUMENTS = [ROOT / "README.md", ROOT / "ARCHITECTURE.md", *sorted((ROOT / "docs").glob("*.md"))]
@@ -144,3 +148,61 @@ def test_every_relative_link_of_the_documents_resolves():
                 if anchor not in {slug(h) for h in headings}:
                     broken.append(f"{doc.relative_to(ROOT)}: {target} (no such heading)")
     assert not broken, "\n".join(broken)
+
+
+def readme_table():
+    """The "run" column of the README's table of commands: the code spans of each row."""
+    section = (ROOT / "README.md").read_text(encoding="utf-8").split("\n## Commands\n", 1)[1]
+    section = section.split("\n## ", 1)[0]
+    rows = [line for line in section.splitlines()
+            if line.startswith("| ") and not line.startswith(("| to ", "|---"))]
+    return [re.findall(r"`([^`]+)`", row.split("|")[2]) for row in rows]
+
+
+def test_the_readme_table_names_a_script_first_in_every_row():
+    rows = readme_table()
+    assert len(rows) >= 9
+    for spans in rows:
+        assert spans and re.match(r"(\./)?scripts/", spans[0]), spans
+
+
+@pytest.mark.deep
+def test_every_command_of_the_readme_table_runs_as_written():
+    """Each row's command as the README writes it (`./scripts/sweep paper`, `./scripts/long-run`
+    with its default hour), from the repository root, exits 0; the reliability row's three
+    scripts are what scripts/test-deep runs (this test runs inside it). The commands regenerate
+    docs/figures: the committed figures are put back afterwards (only files that had no local
+    change before)."""
+    rows = readme_table()
+    deep = (ROOT / "scripts" / "test-deep").read_text(encoding="utf-8")
+    commands = []
+    for spans in rows:
+        if all(re.fullmatch(r"scripts/[\w-]+", s) for s in spans):
+            for s in spans:
+                assert f"./{s}" in deep, f"{s}: named by the README, not run by scripts/test-deep"
+        else:
+            commands.append(spans[0])
+    assert "./scripts/run-default" in commands and "./scripts/sweep paper" in commands
+
+    def changed():
+        done = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=ROOT,
+                              check=True, stdout=subprocess.PIPE, text=True)
+        return {line[3:] for line in done.stdout.splitlines()}
+
+    before = changed()
+    start = time.time()
+    failed = {}
+    try:
+        for command in commands:
+            done = subprocess.run(command, shell=True, cwd=ROOT, stdout=subprocess.PIPE,
+                                  stderr=subprocess.STDOUT, text=True, timeout=1800)
+            if done.returncode != 0:
+                failed[command] = (done.returncode, done.stdout[-2000:])
+    finally:
+        rewritten = sorted(changed() - before)
+        if rewritten:
+            subprocess.run(["git", "checkout", "--", *rewritten], cwd=ROOT, check=True)
+    assert not failed, failed
+    for output in ("out/default.csv", "out/default.png"):
+        written = (ROOT / output).stat()
+        assert written.st_size > 0 and written.st_mtime >= start, f"./scripts/run-default writes {output}"
