@@ -1,7 +1,8 @@
 //! The cost of the FMI layer: one fmi2DoStep through the C ABI of the real cdylib against one
 //! in-process `Crane::do_step_from`, both along the first 10 s of the default run, at the
-//! communication steps of 10 ms and of 1 ms (drive and control co-simulation). Prints medians
-//! and the conditions. `cargo bench --bench fmi_step`
+//! communication steps of 10 ms and of 1 ms (drive and control co-simulation); what reading
+//! the deformed shape and a rollback (fmi2GetFMUstate + fmi2SetFMUstate) cost beside a step.
+//! Prints medians and the conditions. `cargo bench --bench fmi_step`
 //!
 //! Each round runs the same steps once through the FMU and once in-process, one after the
 //! other, in alternating order (interleaving single steps would make the two models evict each other's data from
@@ -34,6 +35,36 @@ fn main() {
         measure(&fmu, h);
     }
     deformed_shape(&fmu);
+    rollback(&fmu);
+}
+
+/// Median of one fmi2GetFMUstate (into a kept handle) and fmi2SetFMUstate after each step of
+/// 10 ms, against the step itself: what a master that can roll back each step pays.
+fn rollback(fmu: &common::Fmu) {
+    let (mut steps, mut states) = (Vec::new(), Vec::new());
+    for _ in 0..ROUNDS {
+        let inst = fmu
+            .instantiate_with("bench", gantry_crane::fmi::GUID, None, false)
+            .expect("instantiate");
+        inst.initialize();
+        let mut kept: common::State = std::ptr::null_mut();
+        for k in 0..(SPAN / 0.01).round() as usize {
+            let start = Instant::now();
+            assert_eq!(inst.do_step(k as f64 * 0.01, 0.01), common::OK);
+            let stepped = Instant::now();
+            assert_eq!(inst.get_state(&mut kept), common::OK);
+            assert_eq!(inst.set_state(kept), common::OK);
+            states.push(stepped.elapsed());
+            steps.push(stepped - start);
+        }
+        assert_eq!(inst.free_state(&mut kept), common::OK);
+    }
+    let (s, r) = (median(steps), median(states));
+    println!(
+        "rollback: median fmi2GetFMUstate + fmi2SetFMUstate {r:?}, after a median fmi2DoStep \
+         of {s:?} (10 ms): {:.2} x the step",
+        r.as_secs_f64() / s.as_secs_f64()
+    );
 }
 
 /// Median of one fmi2GetReal of the 213 station displacements (`frame.ux[k]` ...) after each

@@ -167,6 +167,7 @@ impl Writer {
         self.u64(v.to_bits());
     }
     fn f64s(&mut self, v: &[f64]) {
+        self.bytes.reserve(8 * v.len());
         v.iter().for_each(|&x| self.f64(x));
     }
     fn segment(&mut self, s: &Segment) {
@@ -212,8 +213,19 @@ impl Reader<'_> {
     fn f64(&mut self) -> Result<f64, ModelError> {
         self.u64().map(f64::from_bits)
     }
+    /// `n` floats, bounds-checked once (a state is mostly four vectors of the frame's size).
     fn f64s(&mut self, n: usize) -> Result<Vec<f64>, ModelError> {
-        (0..n).map(|_| self.f64()).collect()
+        let end = n
+            .checked_mul(8)
+            .and_then(|len| self.at.checked_add(len))
+            .filter(|&end| end <= self.bytes.len())
+            .ok_or_else(|| self.malformed())?;
+        let floats = self.bytes[self.at..end]
+            .chunks_exact(8)
+            .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes")))
+            .collect();
+        self.at = end;
+        Ok(floats)
     }
     /// A count whose items of `item_bytes` each must fit in what is left.
     fn length(&mut self, item_bytes: usize) -> Result<usize, ModelError> {

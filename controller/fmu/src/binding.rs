@@ -49,6 +49,7 @@ fn wrong_type(v: &Variable, value: Value) -> String {
 
 impl Model for DriveController {
     const INFO: Info = table::INFO;
+    type Snapshot = ();
 
     fn new() -> Self {
         Self {

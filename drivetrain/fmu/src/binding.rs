@@ -37,6 +37,7 @@ fn real(v: &Variable, value: Value) -> Result<f64, String> {
 
 impl Model for DriveTrain {
     const INFO: Info = table::INFO;
+    type Snapshot = ();
 
     fn new() -> Self {
         Self {

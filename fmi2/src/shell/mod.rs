@@ -1,7 +1,7 @@
 //! The generic FMI 2.0 Co-Simulation shell: the bodies of the 34 C functions (`exports`)
 //! over any instance that implements [`Fmu`], and the [`Fmu`] ([`Instance`]) of a model
 //! described by the [`Model`] trait (the Reference-FMUs split: the model supplies its
-//! variable table and get/set/initialize/step, and its bytes if it offers FMU states).
+//! variable table and get/set/initialize/step, and its snapshot if it offers FMU states).
 //! Everything an FMU owes a master is in the shell, once: pointer checks, `catch_unwind`, the
 //! allowed-state table ([`Function::allowed`]), the state machine, all-or-nothing calls,
 //! FMU-state handles and their serialized form ([`saved`]), and a logged message for every

@@ -1,5 +1,5 @@
 //! A Co-Simulation model in plain Rust ([`Model`]: its variable table, get/set, initialize,
-//! step and, if it declares them, FMU states) and the [`Fmu`] the shell makes of it
+//! step and, if it declares them, FMU states as snapshots) and the [`Fmu`] the shell makes of it
 //! ([`Instance`]): the Reference-FMUs split, where the model supplies its behaviour and the
 //! shell everything an FMU owes a master once for every model (the checks on every set and
 //! step, all-or-nothing calls, events to the logger, FMU-state handles and their bytes).
@@ -67,20 +67,28 @@ pub trait Model: Sized + 'static {
     fn take_events(&mut self) -> Vec<Event> {
         Vec::new()
     }
-    /// The model's complete state as bytes (parameters, inputs and dynamic state), for
-    /// fmi2GetFMUstate; the shell adds the FMI state, the experiment, the guid, a version and
-    /// a checksum. Called only if `INFO.fmu_states`.
-    fn save(&self) -> Vec<u8> {
-        Vec::new()
-    }
-    /// Checks bytes of [`Model::save`] of this build, saved after fmi2ExitInitializationMode
-    /// or not (`initialized`), without restoring them: fmi2DeSerializeFMUstate refuses what
-    /// fmi2SetFMUstate could not restore.
-    fn check_saved(_bytes: &[u8], _initialized: bool) -> Result<(), String> {
+    /// A complete copy of the model's state (parameters, inputs and dynamic state): what an
+    /// `fmi2FMUstate` holds beside the FMI state and the experiment. `()` for a model without
+    /// FMU states (`INFO.fmu_states` false: the hooks below are then never called).
+    type Snapshot: 'static;
+
+    /// fmi2GetFMUstate: the model's complete state.
+    fn save(&self) -> Result<Self::Snapshot, String> {
         Err(NO_FMU_STATE.into())
     }
-    /// Restores bytes of [`Model::save`], all or nothing.
-    fn restore(&mut self, _bytes: &[u8]) -> Result<(), String> {
+    /// fmi2SetFMUstate: restores `snapshot`, all or nothing.
+    fn restore(&mut self, _snapshot: &Self::Snapshot) -> Result<(), String> {
+        Err(NO_FMU_STATE.into())
+    }
+    /// The snapshot's bytes for fmi2SerializeFMUstate; the shell adds the FMI state, the
+    /// experiment, the guid, a version and a checksum.
+    fn snapshot_bytes(_snapshot: &Self::Snapshot) -> Vec<u8> {
+        Vec::new()
+    }
+    /// fmi2DeSerializeFMUstate: a snapshot from bytes of [`Model::snapshot_bytes`] of this
+    /// build, saved after fmi2ExitInitializationMode or not (`initialized`), every field
+    /// checked, so that fmi2SetFMUstate never meets one it cannot restore.
+    fn snapshot_from_bytes(_bytes: &[u8], _initialized: bool) -> Result<Self::Snapshot, String> {
         Err(NO_FMU_STATE.into())
     }
 }
@@ -127,7 +135,7 @@ impl<M: Model> Fmu for Instance<M> {
     const MODEL_IDENTIFIER: &'static str = M::INFO.model_identifier;
     const GUID: &'static str = M::INFO.guid;
     const FMU_STATES: bool = M::INFO.fmu_states;
-    type State = Saved;
+    type State = Saved<M::Snapshot>;
 
     fn new(base: Base, _name: &str, _resources: Option<PathBuf>) -> Self {
         Self {
@@ -204,15 +212,15 @@ impl<M: Model> Fmu for Instance<M> {
         Ok(Fmi2Status::Ok)
     }
 
-    fn get_fmu_state(&self) -> Outcome<Saved> {
+    fn get_fmu_state(&self) -> Outcome<Self::State> {
         Ok(Saved {
             phase: self.base.phase,
             experiment: self.experiment,
-            model: self.model.save(),
+            model: self.model.save().map_err(Failure::error)?,
         })
     }
 
-    fn set_fmu_state(&mut self, saved: &Saved) -> Outcome {
+    fn set_fmu_state(&mut self, saved: &Self::State) -> Outcome {
         let restored = self.model.restore(&saved.model);
         self.forward_events();
         restored.map_err(|e| Failure::error(format!("the state cannot be restored: {e}")))?;
@@ -221,14 +229,15 @@ impl<M: Model> Fmu for Instance<M> {
         Ok(Fmi2Status::Ok)
     }
 
-    fn serialize_fmu_state(saved: &Saved) -> Outcome<Vec<u8>> {
-        Ok(saved.to_bytes(M::INFO.guid))
+    fn serialize_fmu_state(saved: &Self::State) -> Outcome<Vec<u8>> {
+        Ok(saved.to_bytes(M::INFO.guid, &M::snapshot_bytes(&saved.model)))
     }
 
-    fn deserialize_fmu_state(bytes: &[u8]) -> Outcome<Saved> {
-        let saved = Saved::from_bytes(bytes, M::INFO.guid, M::INFO.model_identifier)
+    fn deserialize_fmu_state(bytes: &[u8]) -> Outcome<Self::State> {
+        let (header, model) = Saved::from_bytes(bytes, M::INFO.guid, M::INFO.model_identifier)
             .map_err(Failure::error)?;
-        M::check_saved(&saved.model, saved.initialized()).map_err(Failure::error)?;
-        Ok(saved)
+        let snapshot =
+            M::snapshot_from_bytes(model, header.initialized()).map_err(Failure::error)?;
+        Ok(header.with(snapshot))
     }
 }

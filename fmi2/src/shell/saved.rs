@@ -1,6 +1,6 @@
 //! FMU states: what an `fmi2FMUstate` holds ([`Saved`]: the FMI state, the experiment, the
-//! model's own bytes) and its byte format for fmi2SerializeFMUstate, written once for every
-//! [`super::Model`].
+//! model's snapshot) and its byte format for fmi2SerializeFMUstate, written once for every
+//! [`super::Model`] (the model supplies its snapshot's bytes).
 //!
 //! Layout (little-endian): magic `FMUSTAT\0`, format version (u32), guid (u32 length + UTF-8),
 //! FMI state (u8), start time (f64), stop time defined (u8) and value (f64), the model's bytes
@@ -16,13 +16,13 @@ pub const MAGIC: &[u8; 8] = b"FMUSTAT\0";
 /// bytes carry their own checks).
 pub const FORMAT_VERSION: u32 = 7;
 
-/// A complete copy of an instance's state.
+/// A complete copy of an instance's state, the model's part as its snapshot `S`
+/// ([`super::Model::save`]).
 #[derive(Clone, Debug, PartialEq)]
-pub struct Saved {
+pub struct Saved<S> {
     pub phase: Phase,
     pub experiment: Experiment,
-    /// The model's bytes ([`super::Model::save`]).
-    pub model: Vec<u8>,
+    pub model: S,
 }
 
 /// The FMI states a state can be saved in (fmi2GetFMUstate is refused in the error state).
@@ -33,15 +33,24 @@ const PHASES: [Phase; 4] = [
     Phase::Terminated,
 ];
 
-impl Saved {
+impl<S> Saved<S> {
     /// Whether the state was saved after fmi2ExitInitializationMode.
     pub fn initialized(&self) -> bool {
         matches!(self.phase, Phase::StepComplete | Phase::Terminated)
     }
 
-    /// The serialized form, for the build with `guid`.
-    pub fn to_bytes(&self, guid: &str) -> Vec<u8> {
-        let mut b = Vec::with_capacity(64 + guid.len() + self.model.len());
+    /// The same FMI state and experiment with the model's part `model`.
+    pub fn with<T>(self, model: T) -> Saved<T> {
+        Saved {
+            phase: self.phase,
+            experiment: self.experiment,
+            model,
+        }
+    }
+
+    /// The serialized form, for the build with `guid`, with the model's part as `model`.
+    pub fn to_bytes(&self, guid: &str, model: &[u8]) -> Vec<u8> {
+        let mut b = Vec::with_capacity(64 + guid.len() + model.len());
         b.extend_from_slice(MAGIC);
         b.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
         b.extend_from_slice(&(guid.len() as u32).to_le_bytes());
@@ -50,17 +59,23 @@ impl Saved {
         b.extend_from_slice(&self.experiment.start.to_le_bytes());
         b.push(u8::from(self.experiment.stop.is_some()));
         b.extend_from_slice(&self.experiment.stop.unwrap_or(0.0).to_le_bytes());
-        b.extend_from_slice(&(self.model.len() as u64).to_le_bytes());
-        b.extend_from_slice(&self.model);
+        b.extend_from_slice(&(model.len() as u64).to_le_bytes());
+        b.extend_from_slice(model);
         let sum = fnv1a(&b);
         b.extend_from_slice(&sum.to_le_bytes());
         b
     }
+}
 
+impl Saved<()> {
     /// Reads a serialized state of the build with `guid` of FMU `identifier`, checking every
     /// field of the header; a truncated, corrupted or foreign blob is an error saying what is
-    /// wrong. The model's bytes are the model's to check.
-    pub fn from_bytes(bytes: &[u8], guid: &str, identifier: &str) -> Result<Self, String> {
+    /// wrong. Returns the header and the model's bytes, which are the model's to check.
+    pub fn from_bytes<'a>(
+        bytes: &'a [u8],
+        guid: &str,
+        identifier: &str,
+    ) -> Result<(Self, &'a [u8]), String> {
         if bytes.len() < MAGIC.len() + 4 + 8 || &bytes[..MAGIC.len()] != MAGIC {
             return Err(format!(
                 "not a serialized {identifier} FMU state (wrong magic bytes)"
@@ -101,15 +116,16 @@ impl Saved {
         };
         let experiment = Experiment::new(start, stop).map_err(|f| f.message)?;
         let len = usize::try_from(r.u64()?).map_err(|_| "model state too long")?;
-        let model = r.take(len)?.to_vec();
+        let model = r.take(len)?;
         if !r.is_at_end() {
             return Err("serialized state has trailing bytes".into());
         }
-        Ok(Self {
+        let header = Self {
             phase,
             experiment,
-            model,
-        })
+            model: (),
+        };
+        Ok((header, model))
     }
 }
 
@@ -169,7 +185,7 @@ mod tests {
 
     const GUID: &str = "{0123-test}";
 
-    fn sample() -> Saved {
+    fn sample() -> Saved<Vec<u8>> {
         Saved {
             phase: Phase::StepComplete,
             experiment: Experiment {
@@ -183,13 +199,16 @@ mod tests {
     #[test]
     fn a_state_survives_the_round_trip() {
         let s = sample();
-        assert_eq!(Saved::from_bytes(&s.to_bytes(GUID), GUID, "T").unwrap(), s);
+        let bytes = s.to_bytes(GUID, &s.model);
+        let (header, model) = Saved::from_bytes(&bytes, GUID, "T").unwrap();
+        assert_eq!(header.with(model.to_vec()), s);
         assert!(s.initialized());
     }
 
     #[test]
     fn every_truncation_every_flipped_byte_and_another_build_are_refused() {
-        let bytes = sample().to_bytes(GUID);
+        let s = sample();
+        let bytes = s.to_bytes(GUID, &s.model);
         for n in 0..bytes.len() {
             assert!(
                 Saved::from_bytes(&bytes[..n], GUID, "T").is_err(),

@@ -3,7 +3,7 @@
 //! fmi2ExitInitializationMode, and, in initialization mode, a provisional model that getters
 //! read so that calculated parameters and outputs are consistent. The shell
 //! ([`fmi2::shell::Instance`]) checks every call, keeps the state machine and the FMU-state
-//! handles and logs what [`Model::take_events`] returns; [`saved`] is the crane's part of an
+//! handles and logs what [`Model::take_events`] returns; `saved` is the crane's part of an
 //! FMU state.
 
 use fmi2::shell::{Event, Info, Model};
@@ -40,6 +40,7 @@ pub struct GantryCrane {
 
 impl Model for GantryCrane {
     const INFO: Info = table::INFO;
+    type Snapshot = CraneSaved;
 
     fn new() -> Self {
         Self {
@@ -148,20 +149,24 @@ impl Model for GantryCrane {
         events
     }
 
-    fn save(&self) -> Vec<u8> {
-        self.saved().to_bytes()
+    fn save(&self) -> Result<CraneSaved, String> {
+        Ok(self.saved())
     }
 
-    fn check_saved(bytes: &[u8], initialized: bool) -> Result<(), String> {
+    fn restore(&mut self, snapshot: &CraneSaved) -> Result<(), String> {
+        self.restore_saved(snapshot)
+    }
+
+    fn snapshot_bytes(snapshot: &CraneSaved) -> Vec<u8> {
+        snapshot.to_bytes()
+    }
+
+    fn snapshot_from_bytes(bytes: &[u8], initialized: bool) -> Result<CraneSaved, String> {
         let saved = CraneSaved::from_bytes(bytes)?;
         if saved.crane.is_some() != initialized {
             return Err("serialized state: model state and instance state disagree".into());
         }
-        Ok(())
-    }
-
-    fn restore(&mut self, bytes: &[u8]) -> Result<(), String> {
-        self.restore_saved(CraneSaved::from_bytes(bytes)?)
+        Ok(saved)
     }
 }
 

@@ -1,6 +1,7 @@
-//! The crane's part of an FMU state ([`CraneSaved`]): every parameter and input, and the
-//! model's dynamic state once it runs; its bytes, which the shell wraps in the FMU state's
-//! header and checksum ([`fmi2::shell::saved`]); taking and restoring it.
+//! The crane's part of an FMU state, its `Model::Snapshot` ([`CraneSaved`]): every parameter
+//! and input, and the model's dynamic state once it runs; taking and restoring it (a copy,
+//! no bytes); its bytes for fmi2SerializeFMUstate, which the shell wraps in the FMU state's
+//! header and checksum ([`fmi2::shell::saved`]).
 //!
 //! Layout (little-endian): every parameter and input as (value reference u32, type u8, 8
 //! value bytes) behind a u32 count, then the model snapshot behind a presence byte and a u64
@@ -9,7 +10,7 @@
 use fmi2::shell::saved::Reader;
 
 use super::GantryCrane;
-use crate::fmi::bindings::{binding, parameter_value, Binding, Value};
+use crate::fmi::bindings::{binding, Binding, Value};
 use crate::fmi::table::{variable, Causality, Kind, Var, VARIABLES};
 use crate::model::{Crane, CraneInputs, CraneParameters, CraneState};
 
@@ -25,15 +26,19 @@ pub struct CraneSaved {
 impl CraneSaved {
     /// The serialized form.
     pub fn to_bytes(&self) -> Vec<u8> {
-        let mut b = Vec::new();
+        // The slots read one copy each (a slot is a mutable view).
+        let (mut params, mut inputs) = (self.params, self.inputs);
         let values: Vec<(u32, Value)> = VARIABLES
             .iter()
             .filter_map(|v| match binding(Var::of(v)) {
-                Binding::Parameter(_) => Some((v.vr, parameter_value(&self.params, v)?)),
-                Binding::Input(f) => Some((v.vr, f(&mut self.inputs.clone()).value())),
+                Binding::Parameter(slot) => Some((v.vr, slot(&mut params).value())),
+                Binding::Input(slot) => Some((v.vr, slot(&mut inputs).value())),
                 _ => None,
             })
             .collect();
+        let model = self.crane.as_ref().map(CraneState::to_bytes);
+        let mut b =
+            Vec::with_capacity(4 + 13 * values.len() + 9 + model.as_ref().map_or(0, Vec::len));
         b.extend_from_slice(&(values.len() as u32).to_le_bytes());
         for (vr, value) in values {
             b.extend_from_slice(&vr.to_le_bytes());
@@ -45,9 +50,8 @@ impl CraneSaved {
             b.push(tag);
             b.extend_from_slice(&bits.to_le_bytes());
         }
-        match &self.crane {
-            Some(s) => {
-                let bytes = s.to_bytes();
+        match model {
+            Some(bytes) => {
                 b.push(1);
                 b.extend_from_slice(&(bytes.len() as u64).to_le_bytes());
                 b.extend_from_slice(&bytes);
@@ -98,17 +102,16 @@ fn read_values(r: &mut Reader) -> Result<(CraneParameters, CraneInputs), String>
             "serialized state holds {count} values, expected {expected}"
         ));
     }
-    let mut seen = Vec::with_capacity(count);
+    let mut seen = vec![false; VARIABLES.len()];
     for _ in 0..count {
         let vr = r.u32()?;
         let tag = r.u8()?;
         let bits = r.u64()?;
         let var = variable(vr)
             .ok_or_else(|| format!("serialized state names unknown value reference {vr}"))?;
-        if seen.contains(&vr) {
+        if std::mem::replace(&mut seen[var.index], true) {
             return Err(format!("serialized state holds {} twice", var.name));
         }
-        seen.push(vr);
         let value = match (tag, var.kind) {
             (0, Kind::Real) => Value::Real(f64::from_bits(bits)),
             (1, Kind::Integer) => Value::Integer(
@@ -143,7 +146,7 @@ impl GantryCrane {
     }
 
     /// Restores `saved`, all or nothing.
-    pub(super) fn restore_saved(&mut self, saved: CraneSaved) -> Result<(), String> {
+    pub(super) fn restore_saved(&mut self, saved: &CraneSaved) -> Result<(), String> {
         let crane = match &saved.crane {
             Some(snapshot) => Some(self.model_restored(&saved.params, saved.inputs, snapshot)?),
             None => None,
