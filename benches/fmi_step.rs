@@ -20,6 +20,16 @@ use gantry_crane::model::{Crane, CraneParameters};
 const SPAN: f64 = 10.0;
 const ROUNDS: usize = 6;
 
+/// An instance at the default parameters, initialized; logging off, as masters run by
+/// default (errors would still be reported).
+fn initialized(fmu: &common::Fmu) -> common::Instance<'_> {
+    let inst = fmu
+        .instantiate_with("bench", gantry_crane::fmi::GUID, None, false)
+        .expect("instantiate");
+    inst.initialize();
+    inst
+}
+
 fn median(mut v: Vec<Duration>) -> Duration {
     v.sort_unstable();
     v[v.len() / 2]
@@ -43,10 +53,7 @@ fn main() {
 fn rollback(fmu: &common::Fmu) {
     let (mut steps, mut states) = (Vec::new(), Vec::new());
     for _ in 0..ROUNDS {
-        let inst = fmu
-            .instantiate_with("bench", gantry_crane::fmi::GUID, None, false)
-            .expect("instantiate");
-        inst.initialize();
+        let inst = initialized(fmu);
         let mut kept: common::State = std::ptr::null_mut();
         for k in 0..(SPAN / 0.01).round() as usize {
             let start = Instant::now();
@@ -85,10 +92,7 @@ fn deformed_shape(fmu: &common::Fmu) {
     let mut values = vec![0.0; vrs.len()];
     let (mut steps, mut reads) = (Vec::new(), Vec::new());
     for _ in 0..ROUNDS {
-        let inst = fmu
-            .instantiate_with("bench", gantry_crane::fmi::GUID, None, false)
-            .expect("instantiate");
-        inst.initialize();
+        let inst = initialized(fmu);
         for k in 0..(SPAN / 0.01).round() as usize {
             let start = Instant::now();
             // SAFETY: a live instance pointer, as the C ABI expects.
@@ -127,11 +131,7 @@ fn measure(fmu: &common::Fmu, h: f64) {
         // Alternate which goes first, so that neither always runs on a warmer machine.
         for fmu_turn in [round % 2 == 0, round % 2 == 1] {
             if fmu_turn {
-                // Logging off, as masters run by default: errors would still be reported.
-                let inst = fmu
-                    .instantiate_with("bench", gantry_crane::fmi::GUID, None, false)
-                    .expect("instantiate");
-                inst.initialize();
+                let inst = initialized(fmu);
                 for k in 0..steps {
                     let t = k as f64 * h;
                     let start = Instant::now();

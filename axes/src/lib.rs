@@ -52,19 +52,11 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_reported_force_times_the_port_speed_is_the_power_along_the_coordinate() {
-        // Power is frame-independent: F_q q_d along the position coordinate equals the
-        // reported force times the port's speed, on every axis.
-        let (force_along_q, rate_of_q) = (250.0, -0.4);
-        for axis in Axis::ALL {
-            let reported = axis.reported_force_sign() * force_along_q;
-            let port_speed = axis.reported_force_sign() * rate_of_q;
-            assert_eq!(reported * port_speed, force_along_q * rate_of_q, "{axis:?}");
-        }
-        assert_eq!(
-            Axis::Hoist.reported_force_sign(),
-            -1.0,
-            "rope forces pull up"
-        );
+    fn only_the_hoist_reports_its_forces_against_its_position_coordinate() {
+        // The convention of the module docs: a force along +X or +Y is reported as is; a
+        // force along +r (down the cable) is the negative of the rope's pull.
+        let reported: Vec<f64> = Axis::ALL.iter().map(|a| a.reported_force_sign()).collect();
+        assert_eq!(reported, [1.0, 1.0, -1.0]);
+        assert_eq!(Axis::ALL, [Axis::Trolley, Axis::Gantry, Axis::Hoist]);
     }
 }

@@ -202,13 +202,12 @@ impl<M: Model> Fmu for Instance<M> {
         // The model steps from the master's point, not its own sum of step sizes: masters
         // that name the same times up to rounding then see the same cut points.
         let t = point - self.experiment.start;
-        self.change(|model| model.do_step(t, h))
-            .map_err(|failure| {
-                Failure::error(format!(
-                "the step from t = {now} s by {h} s failed: {}; the instance stays at t = {now} s",
-                failure.message
+        self.change(|model| model.do_step(t, h)).map_err(|failure| {
+            let why = failure.message;
+            Failure::error(format!(
+                "the step from t = {now} s by {h} s failed: {why}; the instance stays at t = {now} s"
             ))
-            })?;
+        })?;
         Ok(Fmi2Status::Ok)
     }
 

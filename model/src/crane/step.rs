@@ -494,7 +494,7 @@ impl ForceBalance for TrolleyBalance {
 
 impl ForceBalance for GantryBalance {
     fn drives(frame: &StepFrame) -> bool {
-        frame.momentum.is_some()
+        frame.axes.gantry
     }
 
     /// The gantry's acceleration at the step's end, its path over the step averaged.

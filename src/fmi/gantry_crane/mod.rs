@@ -256,11 +256,6 @@ impl GantryCrane {
             }
         }
     }
-
-    /// The parameters in effect.
-    pub fn parameters(&self) -> &CraneParameters {
-        &self.params
-    }
 }
 
 /// The drive-force inputs that act in one mode only.
