@@ -25,6 +25,7 @@ use crate::drives::buffer::EndBuffers;
 use crate::drives::motion::{Kinematics, LimitHit};
 use crate::drives::step_plan::{internal_steps, StepEnds};
 use crate::dynamics::damping::Rayleigh;
+use crate::dynamics::settling::Settling;
 use crate::dynamics::generalized_alpha::{
     GeneralizedAlpha, GeneralizedAlphaParameters, ScalarFunctional,
 };
@@ -88,6 +89,14 @@ pub(super) struct Structure {
     pub shape: Option<DeformedShape>,
     /// The members as the wind sees them.
     pub wind_members: WindMembers,
+}
+
+/// The grid of a communication step: its regular internal step, the settling window after a
+/// planned jump, and the merge distance of its step ends ([`StepEnds`]).
+struct GridStep {
+    regular: f64,
+    settling: Settling,
+    merge: f64,
 }
 
 /// The crane model.
@@ -541,8 +550,14 @@ impl Crane {
         let cuts = std::mem::take(&mut self.cuts);
         let mut ta = t0;
         let regular = h / steps as f64;
-        let result = StepEnds::new(t0, t1, steps, &cuts).try_for_each(|tb| {
-            let r = self.internal_step(ta, tb, regular);
+        let mut ends = StepEnds::new(t0, t1, steps, &cuts);
+        let grid = GridStep {
+            regular,
+            settling: Settling::new(self.damping(), regular),
+            merge: ends.merge(),
+        };
+        let result = ends.try_for_each(|tb| {
+            let r = self.grid_step(ta, tb, &grid);
             ta = tb;
             r
         });
@@ -555,6 +570,56 @@ impl Crane {
         self.state.alarms.end_step();
         self.update_outputs();
         Ok(())
+    }
+
+    /// One step [ta, tb] of the communication step's grid: an internal step, or, when it starts
+    /// in the settling window of a planned jump, the window's parts of it
+    /// ([`settling::Settling::parts`]). The integrator restarts ã at each change of the step
+    /// length; with the average-acceleration rule the first regular step after a window also
+    /// restarts from zero accelerations.
+    fn grid_step(&mut self, ta: f64, tb: f64, grid: &GridStep) -> Result<(), ModelError> {
+        let parts = self.settling_parts(ta, grid);
+        if parts == 1 {
+            return self.internal_step(ta, tb, grid.regular);
+        }
+        if parts != self.settling_parts(ta - grid.regular, grid) {
+            self.state.structure.restart_pseudo_acceleration();
+        }
+        let part = grid.regular / parts as f64;
+        let n = internal_steps(tb - ta, part) as usize;
+        let mut a = ta;
+        for k in 1..=n {
+            let b = if k == n {
+                tb
+            } else {
+                ta + (tb - ta) * k as f64 / n as f64
+            };
+            self.internal_step(a, b, part)?;
+            a = b;
+        }
+        if self.settling_parts(tb, grid) == 1 {
+            self.state.structure.restart_pseudo_acceleration();
+            // What the window leaves in the modes the regular step does not follow (at most
+            // 15 % of their transient) the dissipative method damps as it goes; the
+            // average-acceleration rule would keep it ringing (150-500 times the reference's
+            // after the default's stop at 8 s), so there it is made quasi-static at once.
+            self.state.restart_pending = self.params.solver.rho_inf >= 1.0;
+        }
+        Ok(())
+    }
+
+    /// The parts a grid step starting at `t` is divided into: those of the most recent
+    /// corner of a prescribed drive (one a merge distance ahead counts: the step ends were
+    /// moved onto it), 1 outside every settling window.
+    fn settling_parts(&self, t: f64, grid: &GridStep) -> usize {
+        let s = &self.state;
+        let at = t + grid.merge;
+        [&s.trolley, &s.gantry, &s.hoist]
+            .into_iter()
+            .filter_map(|drive| drive.last_corner(at))
+            .map(|corner| grid.settling.parts((t - corner).max(0.0)))
+            .max()
+            .unwrap_or(1)
     }
 
     /// Input-mode drives take their acceleration for [t0, t1]; end stops are reported once per

@@ -23,15 +23,43 @@ fn fitted_order(dts: &[f64], errors: &[f64]) -> f64 {
 
 type Pick = fn(&CraneOutputs) -> f64;
 
-/// Fitted orders of the named outputs over [0, duration], sampled every 0.01 s, for the runs
-/// at `dts` against one at `truth_dt`.
+/// Convergence of one output: its largest error at each dt against the finest run.
+#[derive(Debug)]
+struct Convergence {
+    errors: Vec<f64>,
+    /// The least-squares order over all dts.
+    fitted: f64,
+    /// The order between the two finest dts.
+    finest: f64,
+}
+
+impl Convergence {
+    /// Second order as the settling windows after the corners leave it (docs/model.md): they
+    /// refine a share of the steps that falls with dt (a window lasts 0.15 s at 10 and 5 ms,
+    /// 31 ms at 1.25 ms), so they take most off the coarse runs' errors and the fitted order
+    /// over all dts drops below 2 (the default's z_C: 1.55, errors 7.6e-7 to 3.0e-8; 1.97,
+    /// 1.86e-6 to 3.1e-8, without windows). The order that tells is the asymptotic one,
+    /// between the two finest dts, where the windows have shrunk to a step or two.
+    fn assert_second_order(&self, order: f64, what: &str) {
+        assert!(
+            self.finest >= order,
+            "{what}: order {:.3} between the finest dts (fitted {:.3}), errors {:?}",
+            self.finest,
+            self.fitted,
+            self.errors
+        );
+    }
+}
+
+/// Convergence of the named outputs over [0, duration], sampled every 0.01 s, for the runs at
+/// `dts` against one at `truth_dt`.
 fn orders_at(
     p: &CraneParameters,
     duration: f64,
     dts: &[f64],
     truth_dt: f64,
     picks: &[(&str, Pick)],
-) -> Vec<f64> {
+) -> Vec<Convergence> {
     let mut fine = *p;
     fine.solver.dt = truth_dt;
     let truth = run(&fine, duration, 0.01);
@@ -55,14 +83,20 @@ fn orders_at(
                         .fold(0.0, f64::max)
                 })
                 .collect();
-            let order = fitted_order(dts, &errors);
-            println!("{name}: max errors {errors:?}, fitted order {order:.3}");
-            order
+            let fitted = fitted_order(dts, &errors);
+            let n = errors.len();
+            let finest = (errors[n - 2] / errors[n - 1]).ln() / (dts[n - 2] / dts[n - 1]).ln();
+            println!("{name}: max errors {errors:?}, fitted order {fitted:.3}, finest {finest:.3}");
+            Convergence {
+                errors,
+                fitted,
+                finest,
+            }
         })
         .collect()
 }
 
-fn orders(p: &CraneParameters, duration: f64, picks: &[(&str, Pick)]) -> Vec<f64> {
+fn orders(p: &CraneParameters, duration: f64, picks: &[(&str, Pick)]) -> Vec<Convergence> {
     orders_at(p, duration, &DTS, 0.0003, picks)
 }
 
@@ -77,9 +111,10 @@ fn default_3d_scenario_converges_at_second_order() {
             ("theta_X", |o| o.payload_theta_x),
         ],
     );
-    assert!(o[0] >= 1.9 && o[1] >= 1.9, "{o:?}");
-    // theta_X's error is tiny (1e-7 rad) and not monotone there.
-    assert!(o[2] >= 1.8, "{o:?}");
+    for (c, what) in o.iter().zip(["z_C", "y_C", "theta_X"]) {
+        // theta_X's error is tiny, 1.2e-8 rad at the finest.
+        c.assert_second_order(1.9, what);
+    }
 }
 
 #[test]
@@ -98,8 +133,9 @@ fn the_coupled_scenario_converges_at_second_order_at_the_ends_of_the_rho_inf_ran
                 ("theta_X", |o| o.payload_theta_x),
             ],
         );
-        println!("rhoInf {rho_inf}: orders {o:?}");
-        assert!(o.iter().all(|&v| v >= 1.8), "rhoInf {rho_inf}: {o:?}");
+        for (c, what) in o.iter().zip(["z_C", "y_C", "theta_X"]) {
+            c.assert_second_order(1.8, &format!("rhoInf {rho_inf} {what}"));
+        }
     }
 }
 
@@ -115,23 +151,30 @@ fn moving_mass_with_profile_v3_converges_at_second_order() {
         8.0,
         &[("z_C", |o| o.midspan_z), ("x_C", |o| o.midspan_x)],
     );
-    assert!(o.iter().all(|&v| v >= 1.9), "{o:?}");
+    assert!(o.iter().all(|c| c.fitted >= 1.9), "{o:?}");
+    for (c, what) in o.iter().zip(["z_C", "x_C"]) {
+        c.assert_second_order(1.9, what);
+    }
 }
 
 #[test]
 fn braking_moving_mass_converges_at_second_order() {
     // docs/specification.md §9, fig. 8: 500 kg, 9 m/s, 900 m/s^2 braking to rest at L/2. The 10 ms pulse
     // excites modes with w tau ~ pi; the asymptotic dt^2 regime starts once dt resolves it
-    // (dt <= tau / 8): at dt = 0.01..0.00125 z_C's error after the pulse still falls only by
-    // about 3.1 per halving (order 1.6); from 0.00125 down it falls by 3.9 to 4.15. (With a
-    // 0.1 s braking, 90 m/s^2, the ratios are 4.0 already at dt = 0.005.)
+    // (dt <= tau / 8): at dt = 0.01..0.00125 z_C's error after the pulse still fell only by
+    // about 3.1 per halving before the settling windows (order 1.6), from 0.00125 down by 3.9
+    // to 4.15. (With a 0.1 s braking, 90 m/s^2, the ratios are 4.0 already at dt = 0.005.)
     let p = braking_mass(500.0);
     assert_eq!(p.trolley.mode, MotionMode::ConstantSpeedThenStop);
     let picks: [(&str, Pick); 2] = [("z_C", |o| o.midspan_z), ("x_C", |o| o.midspan_x)];
-    let o = orders_at(&p, 1.2, &[0.00125, 0.000625, 0.0003125], 0.00005, &picks);
-    assert!(o.iter().all(|&v| v >= 1.9), "{o:?}");
-    // At the coarse steps it converges still, faster than first order (docs/specification.md §7: without
-    // the cuts at the pulse's corners and the node crossings it drops to first order).
+    let fine = [0.00125, 0.000625, 0.0003125];
+    let o = orders_at(&p, 1.2, &fine, 0.00005, &picks);
+    for (c, what) in o.iter().zip(["z_C", "x_C"]) {
+        c.assert_second_order(1.9, what);
+    }
+    // At the coarse steps it converges still, faster than first order (docs/specification.md
+    // §7: without the cuts at the pulse's corners and the node crossings it drops to first
+    // order).
     let o = orders(&p, 1.2, &picks);
-    assert!(o.iter().all(|&v| v >= 1.5), "{o:?}");
+    assert!(o.iter().all(|c| c.fitted >= 1.5), "{o:?}");
 }

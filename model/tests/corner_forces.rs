@@ -93,45 +93,36 @@ fn all_cases() -> Vec<Measured> {
 }
 
 /// The largest pointwise distance each case's forces reach, as a fraction of their peaks, at
-/// about 1.3 times the measured (the figures in docs/verification.md), and the outputs that
-/// the 2 % and 1.5 times are not reached for yet, each with its own figure.
+/// about 1.3 times the measured (the figures in docs/verification.md; fig. 8's at the issue's
+/// 2 %, measured 1.6e-2 for f_Z and R_Z as the mass enters the beam at 9 m/s), and the outputs
+/// that the 2 % is not reached for at solver.dt = 10 ms, each with its own figure.
 const POINTWISE: [(&str, f64); 5] = [
-    ("default", 4e-3),
+    ("default", 9.5e-4),
     ("fig8", 2e-2),
-    ("fig9_v3", 5e-3),
-    ("fig15_v2", 1.1e-2),
-    ("fig16_v3", 2.5e-3),
+    ("fig9_v3", 2.6e-3),
+    ("fig15_v2", 3.3e-3),
+    ("fig16_v3", 1.2e-3),
 ];
 
-/// (case, output, pointwise, high-frequency ratio) where the targets are not met, measured:
-/// - fig. 8's 900 m/s^2 pulse falls inside one 10 ms step (model/tests/reference/README.md): the
-///   horizontal reaction and the drive force 40 ms after it, 31 % and 4.2 % (fall as dt^2);
-///   the moment's and vertical forces' high-frequency content 1.5 to 2.0 times.
-/// - fig. 9 V3 after the stop at the rail end: the drive force 4.5 % (the step response of the
-///   heavily damped 130 Hz mode the 500 kg trolley excites, which generalized-alpha at
-///   omega h = 8 renders as a decaying period-2 oscillation whatever its start), the base's
-///   horizontal reaction 5.0 % (the 10 ms step's period error of the sway: at 5 ms 4 times less).
-/// - fig. 15 V2 after the stop at 8 s: the vertical forces' and the drive force's high-frequency
-///   content 1.5 to 2.1 times (a partially resolved 30-40 Hz mode, same cause).
-const OPEN: [(&str, &str, f64, f64); 11] = [
-    ("fig8", "RX", 0.4, 1.5),
-    ("fig8", "driveT", 5.5e-2, 1.5),
-    ("fig8", "Mv_C", 2e-2, 2.5),
-    ("fig8", "RZ", 2e-2, 2.0),
-    ("fig8", "fZ", 2e-2, 2.0),
-    ("fig9_v3", "driveT", 6e-2, 1.5),
-    ("fig9_v3", "RX", 6.5e-2, 1.5),
-    ("fig15_v2", "tension", 1.1e-2, 2.2),
-    ("fig15_v2", "fZ", 1.1e-2, 2.2),
-    ("fig15_v2", "RZ", 1.1e-2, 2.7),
-    ("fig15_v2", "driveT", 1.1e-2, 1.8),
+/// (case, output, pointwise at dt = 10 ms, pointwise at dt = 5 ms) where the 2 % is not met at
+/// the default step: the lightly damped sway of the frame, free after fig. 8's pulse and fig.
+/// 9's stop at 6 s, which the 10 ms step resolves (omega h = 0.15) but whose period it
+/// shortens by (omega h)^2 / 12 = 0.2 %: after a few periods that is a phase error of 4 % of
+/// its amplitude (fig. 8's R_X at 3.3 s, fig. 9's R_X and drive force at 7.5 s), which halves
+/// the step divides by four. Measured 4.2e-2, 4.1e-2, 2.6e-2 at 10 ms (31 %, 5.0 % and 4.5 %
+/// before the settling windows, right after the pulse and the stop).
+const OPEN: [(&str, &str, f64, f64); 3] = [
+    ("fig8", "RX", 5.5e-2, 2e-2),
+    ("fig9_v3", "RX", 5.5e-2, 2e-2),
+    ("fig9_v3", "driveT", 3.5e-2, 2e-2),
 ];
 
 #[test]
 fn every_force_of_every_paper_case_stays_close_to_the_reference_at_every_sample() {
-    // Measured with the restart at jumps (before it: up to 2.3 % in the default scenario,
-    // 31 % for fig. 9's drive force after each corner, high-frequency content 1.4 to 4.8 times
-    // the reference's).
+    // Measured with the settling windows after planned jumps (before them, with the restart
+    // alone: up to 3.0e-3 in the default scenario, 31 % for fig. 8's horizontal reaction, 4.5 %
+    // for fig. 9's drive force after the stop, fig. 15's high-frequency content 2.1 times the
+    // reference's; with neither, 31 % for fig. 9's drive force after each corner).
     let rows = all_cases();
     for m in &rows {
         println!(
@@ -140,16 +131,30 @@ fn every_force_of_every_paper_case_stays_close_to_the_reference_at_every_sample(
         );
     }
     for m in &rows {
-        let open = OPEN.iter().find(|o| o.0 == m.case && o.1 == m.column);
-        let (pointwise, high_frequency) = match open {
-            Some(&(_, _, p, hf)) => (p, hf),
-            None => {
-                let case = POINTWISE.iter().find(|c| c.0 == m.case).unwrap();
-                (case.1, 1.5)
-            }
+        let pointwise = match OPEN.iter().find(|o| o.0 == m.case && o.1 == m.column) {
+            Some(open) => open.2,
+            None => POINTWISE.iter().find(|c| c.0 == m.case).unwrap().1,
         };
         assert!(m.pointwise < pointwise, "{m:?}");
-        assert!(m.high_frequency < high_frequency, "{m:?}");
+        assert!(m.high_frequency < 1.5, "{m:?}");
+    }
+}
+
+#[test]
+fn what_the_default_step_leaves_above_two_percent_is_the_sways_period_error() {
+    // The open outputs at half the step: within the 2 % (a phase error falls as dt^2).
+    // Measured 1.1e-2, 1.0e-2 and 6.5e-3.
+    for (case, column, _, at_half_step) in OPEN {
+        let (p, file) = match case {
+            "fig8" => (braking_mass(500.0), "fig8_m500.csv"),
+            _ => (support::scenarios::heavy_trolley(3), "fig9_v3.csv"),
+        };
+        let mut half = p;
+        half.solver.dt = 0.005;
+        let m = measure(case, &half, file);
+        let m = m.iter().find(|m| m.column == column).unwrap();
+        println!("{case} {column} at dt = 5 ms: {:.2e} at {:.2} s", m.pointwise, m.at);
+        assert!(m.pointwise < at_half_step, "{m:?}");
     }
 }
 
@@ -181,16 +186,14 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(16))]
 
     /// What a corner anywhere inside a step, at the master's 1, 2.5 or 10 ms, leaves of a
-    /// period-2 oscillation in the drive force, the output that rings most (fig. 9's); the
-    /// figures below are for 10 ms. The restart keeps the unresolved modes
-    /// quasi-static, what the step response of the partially resolved ones (omega h of 3 to 10)
-    /// adds decays at about rho_inf per step. Measured over 400 cases: fourth differences up
-    /// to 0.16 of the peak from 0.1 s after the corner (V3 with 500 kg: 2.7e-2 to 5.1e-2), up
-    /// to 8.4e-3 from 0.3 s (V3, 500 kg: 3.5e-3 to 5.5e-3; the converged run 4e-4 to 1.3e-3).
-    /// M's full re-equilibration left the sawtooth of the jump: 0.96 from 0.1 s. Without the
-    /// short sub-step's treatment (docs/model.md) a corner late in a step rang most, 0.39 and
-    /// 2.5e-2: the sub-step after it resolved, and released, modes the following steps cannot
-    /// follow.
+    /// period-2 oscillation in the drive force, the output that rang most (fig. 9's). The
+    /// settling window after the corner follows the modes the regular step cannot at a tenth
+    /// of it until they have settled, and the restart at the corner keeps what the window's
+    /// steps do not resolve quasi-static (docs/model.md). At 10 ms the fourth differences
+    /// reach 1.3e-2 of the peak from 0.1 s after the corner (in the window's 2 ms steps still)
+    /// and 2.8e-3 from 0.3 s, about what 1 and 2.5 ms steps leave (the converged run's 4e-4 to
+    /// 1.3e-3 is the sway's own content); with the restart alone they reached 0.16 and 8.4e-3
+    /// (400 cases), with M's full re-equilibration 0.96 from 0.1 s.
     #[test]
     fn a_corner_anywhere_in_a_step_leaves_a_period_two_oscillation_that_dies_out(
         profile in 1usize..=3,
@@ -203,9 +206,10 @@ proptest! {
         let corner = 2.0 + delay;
         let early = period_two_after(&history, (corner + 0.1, corner + 0.6));
         let late = period_two_after(&history, (corner + 0.3, corner + 0.8));
-        // At the master's 1 and 2.5 ms the steps resolve what a 10 ms step cannot: measured
-        // at most 1.8e-3 and 3.1e-3 from 0.1 s, 1.8e-3 and 2.7e-3 from 0.3 s (150 cases).
-        let (early_bound, late_bound) = if h < 0.005 { (8e-3, 6e-3) } else { (0.2, 1.2e-2) };
+        // Measured over 350 cases: at most 2.0e-3, 3.0e-3 and 1.26e-2 from 0.1 s after the
+        // corner at the master's 1, 2.5 and 10 ms (the largest for V3 corners late in a step),
+        // 2.0e-3, 2.9e-3 and 2.8e-3 from 0.3 s.
+        let (early_bound, late_bound) = if h < 0.005 { (4e-3, 3.8e-3) } else { (1.6e-2, 3.7e-3) };
         prop_assert!(early < early_bound, "from 0.1 s after the corner: {early:.2e} (h = {h})");
         prop_assert!(late < late_bound, "from 0.3 s after the corner: {late:.2e} (h = {h})");
     }

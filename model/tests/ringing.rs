@@ -105,15 +105,18 @@ fn forces_after_each_jump_ring_no_more_than_the_reference() {
 }
 
 #[test]
-fn the_average_acceleration_rule_rings_where_the_default_does_not() {
+fn neither_the_default_nor_the_average_acceleration_rule_rings_after_the_stops() {
     // The measure sees what the default's dissipation still does: the restart at each jump
     // (docs/model.md) leaves the unresolved modes quasi-static, so even rhoInf = 1 (the
     // paper's rule) no longer rings from a jump's accelerations (the cruise's node crossings,
-    // 3-4 s and 5-6 s: 1.4 to 12 times the reference's, as the default, where the paper's scheme reached
-    // 750 times). But what a step's coupling leaves in those modes, nothing in the paper's rule
-    // damps: after the trolley's stop at 8 s its forces ring 29-82 times the reference's until
-    // the gantry stops at 12 s (it was 4e4 times with M's full re-equilibration). The default
-    // stays within ten times the reference's but for the drive force in the cruise (below).
+    // 3-4 s and 5-6 s: 1.4 to 12 times the reference's, as the default, where the paper's
+    // scheme reached 750 times). What a stop excites the settling window follows at 1-2 ms
+    // steps while it settles, and with the paper's rule, which damps nothing, the first
+    // regular step after it makes the rest quasi-static: after the trolley's stop at 8 s its
+    // forces ring 1.0-1.2 times the reference's until the gantry stops at 12 s (29-82 times
+    // before the windows, 150-500 times with them but without that restart, 4e4 times with M's
+    // full re-equilibration). The default stays within ten times the reference's but for the
+    // drive force in the cruise (below; the paper's rule 13 times there).
     let windows = [(3.0, 4.0), (5.0, 6.0), (9.0, 12.0)];
     let mut paper = CraneParameters::default();
     paper.solver.rho_inf = 1.0;
@@ -137,7 +140,10 @@ fn the_average_acceleration_rule_rings_where_the_default_does_not() {
             "{what}: {b:e} against {reference:e}"
         );
         if what.contains("(9.00, 12.00)") {
-            assert!(*a > 20.0 * reference, "{what}: {a:e} against {reference:e}");
+            assert!(
+                *a <= 2.0 * reference + 1e-7,
+                "average acceleration {what}: {a:e} against {reference:e}"
+            );
         }
     }
 }

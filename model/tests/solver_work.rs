@@ -16,9 +16,14 @@ fn the_default_run_takes_3000_steps_plus_its_cuts_and_about_four_iterations_each
     println!("{s:?}: {per_step:.3} coupling iterations per internal step");
     // The cuts: the trolley crosses the 29 interior nodes of the top beam once, the two
     // profiles have three corners each and the hoist's two; a cut within the merge distance
-    // of a step end is no cut. Measured 3008.
+    // of a step end is no cut. The settling windows (docs/model.md): the profiles' corners
+    // fall at six times (0, 2, 4, 6, 8 and 12 s), and each divides the 15 grid steps that
+    // start in the 0.15 s after it, the first into ten parts, the others into five:
+    // 6 x (9 + 14 x 4) = 390 more (a window whose corner lies a rounding after a grid point
+    // takes one step more). Measured 3402 (3008 without the windows).
+    let windows = 6 * (9 + 14 * 4);
     assert!(
-        (3000..=3000 + 29 + 8).contains(&s.internal_steps),
+        (3000 + windows..=3000 + windows + 6 * 5 + 29 + 8).contains(&s.internal_steps),
         "{}",
         s.internal_steps
     );
@@ -26,9 +31,10 @@ fn the_default_run_takes_3000_steps_plus_its_cuts_and_about_four_iterations_each
     // acceleration: measured 3.25 per step; 10 % more is a slower fixed point, not noise
     // (the counts are deterministic).
     assert!(per_step > 2.0 && per_step < 3.6, "{per_step}");
-    // Measured 32 re-equilibrations (one per jump of the forcing) and 15 factorisations (one
-    // per distinct internal step length); each bounded by the cuts that cause them.
+    // Measured 37 re-equilibrations (one per jump of the forcing) and 25 factorisations (one
+    // per distinct internal step length: 15 without the windows' 1 and 2 ms steps and the
+    // lengths their cuts give); each bounded by the cuts that cause them.
     assert!(s.equilibrations <= 40, "{}", s.equilibrations);
-    assert!(s.factorisations <= 20, "{}", s.factorisations);
+    assert!(s.factorisations <= 30, "{}", s.factorisations);
     assert!(!crane.outputs().flag_not_converged);
 }

@@ -406,6 +406,28 @@ impl Drive {
         self.segment_at(inside).at(t)
     }
 
+    /// The latest corner of the drive's profile at or before `t`: a segment start where the
+    /// prescribed acceleration or speed jumps (a start with an acceleration included). `None`
+    /// for a drive off a profile (its input's jumps are the communication points').
+    pub fn last_corner(&self, t: f64) -> Option<f64> {
+        let Law::Profile(segments) = &self.law else {
+            return None;
+        };
+        let i = segments.partition_point(|s| s.start <= t);
+        let jumps_at = |k: usize| {
+            let seg = &segments[k];
+            match k.checked_sub(1) {
+                None => seg.acceleration != 0.0,
+                Some(before) => {
+                    let end = segments[before].at(seg.start);
+                    seg.acceleration != end.acceleration
+                        || (seg.velocity - end.velocity).abs() > 1e-12 * (1.0 + seg.velocity.abs())
+                }
+            }
+        };
+        (0..i).rev().find(|&k| jumps_at(k)).map(|k| segments[k].start)
+    }
+
     /// Segment boundaries strictly inside (t0, t1): where the acceleration or speed jumps.
     pub fn breakpoints(&self, t0: f64, t1: f64) -> impl Iterator<Item = f64> + '_ {
         self.segments()

@@ -149,6 +149,15 @@ impl StructuralState {
         }
     }
 
+    /// Sets ã to q̈, as the method starts at t = 0: at a change of the step length. ã − q̈ is
+    /// the method's shift (α_m − α_f) h q⃛ + O(h²) of the last step length plus what the
+    /// unresolved modes left in it; dropping it is an error of order h in ã and h² in the
+    /// result, where keeping it across a tenfold change made the result first order
+    /// (docs/model.md, "Settling after a planned jump").
+    pub fn restart_pseudo_acceleration(&mut self) {
+        self.pseudo_acceleration.clone_from(&self.q_dd);
+    }
+
     /// The structure at rest, undeformed.
     pub fn at_rest(n: usize) -> Self {
         Self {

@@ -6,5 +6,6 @@ pub mod damping;
 pub mod generalized_alpha;
 pub mod modal;
 pub mod point_coupling;
+pub mod settling;
 pub mod statics;
 mod step_factors;

@@ -6,8 +6,9 @@ use crate::error::ModelError;
 use crate::linalg::cholesky::{CholeskyFactor, SymbolicFactor};
 use crate::structure::assembly::StructuralMatrices;
 
-/// How many distinct step lengths keep their factor (the nominal step and the cut sub-steps).
-pub(super) const FACTOR_CACHE: usize = 3;
+/// How many distinct step lengths keep their factor (the nominal step, the settling windows'
+/// two refined ones, the cut sub-steps).
+pub(super) const FACTOR_CACHE: usize = 5;
 
 /// Relative difference within which a step length counts as the nominal one.
 const NOMINAL_TOLERANCE: f64 = 1e-12;
