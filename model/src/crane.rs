@@ -25,11 +25,11 @@ use crate::drives::buffer::EndBuffers;
 use crate::drives::motion::{Kinematics, LimitHit};
 use crate::drives::step_plan::{internal_steps, StepEnds};
 use crate::dynamics::damping::Rayleigh;
-use crate::dynamics::settling::Settling;
 use crate::dynamics::generalized_alpha::{
     GeneralizedAlpha, GeneralizedAlphaParameters, ScalarFunctional,
 };
 use crate::dynamics::modal::lowest_modes;
+use crate::dynamics::settling::Settling;
 use crate::dynamics::statics::solve_static;
 use crate::loads::ground::Ground;
 use crate::loads::payload::{Cable, Payload, Swing};
@@ -617,7 +617,7 @@ impl Crane {
         [&s.trolley, &s.gantry, &s.hoist]
             .into_iter()
             .filter_map(|drive| drive.last_corner(at))
-            .map(|corner| grid.settling.parts((t - corner).max(0.0)))
+            .map(|corner| grid.settling.parts(grid.settling.steps_since(corner, t)))
             .max()
             .unwrap_or(1)
     }

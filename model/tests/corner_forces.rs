@@ -153,7 +153,10 @@ fn what_the_default_step_leaves_above_two_percent_is_the_sways_period_error() {
         half.solver.dt = 0.005;
         let m = measure(case, &half, file);
         let m = m.iter().find(|m| m.column == column).unwrap();
-        println!("{case} {column} at dt = 5 ms: {:.2e} at {:.2} s", m.pointwise, m.at);
+        println!(
+            "{case} {column} at dt = 5 ms: {:.2e} at {:.2} s",
+            m.pointwise, m.at
+        );
         assert!(m.pointwise < at_half_step, "{m:?}");
     }
 }

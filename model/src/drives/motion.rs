@@ -425,7 +425,10 @@ impl Drive {
                 }
             }
         };
-        (0..i).rev().find(|&k| jumps_at(k)).map(|k| segments[k].start)
+        (0..i)
+            .rev()
+            .find(|&k| jumps_at(k))
+            .map(|k| segments[k].start)
     }
 
     /// Segment boundaries strictly inside (t0, t1): where the acceleration or speed jumps.

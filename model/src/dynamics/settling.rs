@@ -37,12 +37,15 @@ const SETTLED: f64 = 0.15;
 /// 0.1 s left fig. 8's horizontal reaction 2.0 % off at dt = 5 ms, 0.15 s 1.2 %.
 const LONGEST_WINDOW: f64 = 0.15;
 
-/// The settling window for a regular internal step `h` under `damping`.
+/// The settling window for a regular internal step `h` under `damping`, counted in the
+/// communication step's grid steps since the jump: whole steps, so that masters whose times
+/// differ by a rounding take the same steps.
 #[derive(Clone, Copy, Debug)]
 pub struct Settling {
     damping: Rayleigh,
     h: f64,
-    duration: f64,
+    /// Grid steps in the window.
+    steps: usize,
 }
 
 impl Settling {
@@ -50,27 +53,32 @@ impl Settling {
         let omega = RESOLVED_OMEGA_H / h;
         let decay_rate = damping.ratio_at(omega) * omega;
         let duration = (SETTLED.recip().ln() / decay_rate).min(LONGEST_WINDOW);
-        Self {
-            damping,
-            h,
-            duration,
-        }
+        // A duration a rounding above a whole number of steps takes no step more.
+        let steps = (duration / h * (1.0 - 1e-6)).ceil().max(0.0) as usize;
+        Self { damping, h, steps }
     }
 
     /// How long the window after a jump lasts [s]: until the mode at ω h = 0.5 has settled, at
-    /// most [`LONGEST_WINDOW`]. At the defaults (3 % on the planar frame's first two modes,
-    /// h = 10 ms) the longest; at h = 1 ms, 20 ms.
+    /// most [`LONGEST_WINDOW`], in whole steps. At the defaults (3 % on the planar frame's
+    /// first two modes, h = 10 ms) the longest; at h = 1 ms, 21 ms.
     pub fn duration(&self) -> f64 {
-        self.duration
+        self.steps as f64 * self.h
     }
 
-    /// The parts a step starting `since` seconds after the jump is divided into (1 outside
-    /// the window).
-    pub fn parts(&self, since: f64) -> usize {
-        if !(since < self.duration) {
+    /// The grid step `steps_since` jumps (0 for the one it starts) lies in: the count of whole
+    /// steps from the jump at `corner` to `t`, a rounding short of a whole number counting
+    /// as it.
+    pub fn steps_since(&self, corner: f64, t: f64) -> usize {
+        ((t - corner) / self.h + 1e-6).floor().max(0.0) as usize
+    }
+
+    /// The parts the grid step `steps_since` steps after the jump is divided into (1 outside
+    /// the window): enough for the modes not settled at its start.
+    pub fn parts(&self, steps_since: usize) -> usize {
+        if steps_since >= self.steps {
             return 1;
         }
-        let omega = self.unsettled_below(since);
+        let omega = self.unsettled_below(steps_since as f64 * self.h);
         let needed = self.h * omega / RESOLVED_OMEGA_H;
         PARTS
             .into_iter()
@@ -104,13 +112,21 @@ mod tests {
     #[test]
     fn the_window_lasts_until_the_mode_at_omega_h_one_half_has_settled() {
         let d = planar_frame();
-        // At 1 ms: the mode at 500 rad/s keeps exp(-zeta omega w) = 15 % at the window's end.
+        // At 1 ms: the mode at 500 rad/s keeps exp(-zeta omega w) = 15 % at the window's end
+        // (rounded up to whole steps).
         let w = Settling::new(d, 0.001).duration();
         let kept = (-d.ratio_at(500.0) * 500.0 * w).exp();
-        assert!((kept - SETTLED).abs() < 1e-12, "{kept}");
-        assert!((w - 0.020).abs() < 1e-3, "{w}");
-        // At 10 ms that mode, 50 rad/s, would take 1.3 s: the longest window instead.
-        assert_eq!(Settling::new(d, 0.01).duration(), LONGEST_WINDOW);
+        assert!(kept <= SETTLED && kept > 0.9 * SETTLED, "{kept}");
+        assert!((w - 0.021).abs() < 1e-9, "{w}");
+        // At 10 ms that mode, 50 rad/s, would take 1.3 s: the longest window instead, 15 steps
+        // whatever the rounding of the step.
+        for h in [0.01, 0.01 * (1.0 + 1e-12), 0.01 * (1.0 - 1e-12)] {
+            let s = Settling::new(d, h);
+            assert_eq!(s.steps, 15);
+            assert_eq!(s.parts(14) > 1, s.parts(15) == 1);
+            assert_eq!(s.steps_since(2.0, 2.0 + 15.0 * h - 1e-15), 15);
+            assert_eq!(s.steps_since(2.0, 2.0 - 1e-15), 0);
+        }
     }
 
     #[test]
@@ -119,24 +135,24 @@ mod tests {
         let s = Settling::new(d, 0.01);
         // Right after the jump the most parts; then fewer as the stiff modes settle, one past
         // the window.
-        assert_eq!(s.parts(0.0), REFINEMENT);
-        let parts: Vec<usize> = (0..15).map(|k| s.parts(0.01 * k as f64)).collect();
+        assert_eq!(s.parts(0), REFINEMENT);
+        let parts: Vec<usize> = (0..15).map(|k| s.parts(k)).collect();
         assert!(parts.windows(2).all(|w| w[1] <= w[0]), "{parts:?}");
         assert!(parts[14] < REFINEMENT && parts[14] > 1, "{parts:?}");
-        assert_eq!(s.parts(LONGEST_WINDOW), 1);
+        assert_eq!(s.parts(15), 1);
         // Each part resolves the highest mode not yet settled: omega_s h / parts <= 0.5.
         for k in 1..15 {
             let since = 0.01 * k as f64;
             let omega = s.unsettled_below(since);
             let kept = (-d.ratio_at(omega) * omega * since).exp();
             assert!((kept - SETTLED).abs() < 1e-9, "{kept}");
-            let p = s.parts(since);
+            let p = s.parts(k);
             assert!(p == REFINEMENT || omega * 0.01 / p as f64 <= RESOLVED_OMEGA_H + 1e-12);
             assert!(PARTS.contains(&p));
         }
         // No damping: nothing settles, the most parts over the longest window.
         let none = Settling::new(Rayleigh::NONE, 0.01);
-        assert_eq!(none.duration(), LONGEST_WINDOW);
-        assert_eq!(none.parts(0.1), REFINEMENT);
+        assert!((none.duration() - LONGEST_WINDOW).abs() < 1e-12);
+        assert_eq!(none.parts(10), REFINEMENT);
     }
 }
