@@ -133,20 +133,27 @@ def study_scenarios(fmu, tmp_path_factory):
     return recorder
 
 
-def away_from_jumps(run, settle=0.1):
-    """The 10 ms samples of a run not within `settle` after a jump of its forcing: a change of
-    the trolley's acceleration or the gantry's (a profile corner), or the trolley crossing a
-    node of the top beam (30 elements of 0.4 m). Right after a jump the forces carry the
-    integrator's decaying transient of the unresolved modes, which decays per step."""
+def away_from_jumps(run, settle=0.1, corner_settle=0.5):
+    """The 10 ms samples of a run not within `settle` after a jump of its forcing, the trolley
+    crossing a node of the top beam (30 elements of 0.4 m), or within `corner_settle` after a
+    change of the trolley's acceleration or the gantry's (a profile corner, the start). Right
+    after a node crossing the forces carry the integrator's decaying transient of the
+    unresolved modes, which decays per step; after a corner the model's settling window
+    (0.15 s at 10 and 5 ms, docs/model.md) follows what it excites at 1-2 ms steps and leaves
+    the regular step the modes it stops following at 15 % of their transient, which take a few
+    tenths of a second more to decay: there the coarse run gains most from the window, and the
+    fall as the step halves is not yet of second order."""
     t = run.t
     s, a, v = run["trolley.s"], run["trolley.a"], run["gantry.v"]
     gantry_a = np.diff(v) / np.diff(t)
-    jumps = list(t[1:][np.abs(np.diff(a)) > 1e-9])
-    jumps += list(t[1:-1][np.abs(np.diff(gantry_a)) > 1e-6])
-    jumps += list(t[1:][np.floor(s[1:] / 0.4) != np.floor(s[:-1] / 0.4)])
+    corners = [t[0]]  # the start from rest
+    corners += list(t[1:][np.abs(np.diff(a)) > 1e-9])
+    corners += list(t[1:-1][np.abs(np.diff(gantry_a)) > 1e-6])
+    crossings = list(t[1:][np.floor(s[1:] / 0.4) != np.floor(s[:-1] / 0.4)])
     keep = np.ones(len(t), dtype=bool)
-    for j in jumps:
-        keep &= ~((t >= j - 0.01) & (t <= j + settle))
+    for jumps, after in ((corners, corner_settle), (crossings, settle)):
+        for j in jumps:
+            keep &= ~((t >= j - 0.01) & (t <= j + after))
     return keep
 
 
@@ -176,14 +183,15 @@ def test_every_study_scenario_runs_at_one_millisecond_and_converges_to_it(study_
             e5 = np.abs(runs[0.005][name][::2] - reference) / peak
             assert e10.max() < 0.1, (label, name, e10.max())
             d10, d5 = e10[keep].max(), e5[keep].max()
-            # Second order gives 4. Measured over the 24 scenarios: displacements and angles
-            # 3.2 to 5.2 (held above 2.5 where the 10 ms error is above round-off, 1e-9); the
-            # forces 1.26 to 4 (1.26 for the contact force after fig. 8's 900 m/s^2 braking
-            # pulse, 1.5 in fig. 9 and 12: the ringing after corners that neither 10 nor 5 ms
-            # resolves, issue 22), held above 1.2 where their error is above 1e-5.
+            # Second order gives 4. Measured over the 47 scenarios: displacements and angles
+            # 3.2 to 4.95 (held above 2.8 where the 10 ms error is above round-off, 1e-9); the
+            # forces 2.5 to 4.7, held above 2.0 where their error is above 1e-5. (Before the
+            # settling windows after corners the forces fell by 1.26 to 4: 1.26 for the
+            # contact force after fig. 8's 900 m/s^2 braking pulse, 1.5 in fig. 9 and 12, the
+            # ringing after corners that neither 10 nor 5 ms resolved.)
             if name in ("contact.fz", "cable.tension"):
-                assert d10 < 1e-5 or d5 < d10 / 1.2, (label, name, d10, d5)
+                assert d10 < 1e-5 or d5 < d10 / 2.0, (label, name, d10, d5)
             else:
-                assert d10 < 1e-9 or d5 < d10 / 2.5, (label, name, d10, d5)
+                assert d10 < 1e-9 or d5 < d10 / 2.8, (label, name, d10, d5)
         warnings = [m for (s, _, m) in fine.messages if s >= 1 and "slack" in m]
         assert not warnings or runs[0.01].flag("flag.slackCable"), (label, warnings[:2])
