@@ -508,12 +508,15 @@ pub fn run(
     report.dissipated = e0 + account - crane.energy().total();
     report.sampled_work_error = work - account;
     // Rayleigh damping and the integrator's numerical damping take energy, never give it: what
-    // the drives put in and the crane no longer holds was dissipated.
-    assert!(
-        report.dissipated > 0.0,
-        "dissipated energy {} J < 0: the crane made energy (work {account} J)",
-        report.dissipated
-    );
+    // the drives put in and the crane no longer holds was dissipated, to the accuracy the
+    // running check above allows at every step (seed 3 over 20 s ends at -0.39 J, -1e-4 of the
+    // 3920 J of positive work, where a check without that allowance failed).
+    if report.dissipated < -DISSIPATION_TOLERANCE * positive_work.max(1.0) {
+        report.mismatches.push(format!(
+            "dissipated energy {} J < 0 at the end: the crane made energy (work {account} J)",
+            report.dissipated
+        ));
+    }
     report.end_stop_episodes = end_stop.episodes;
     report.end_stop_steps = end_stop.steps;
     report.slack_episodes = slack.episodes;
@@ -620,6 +623,9 @@ impl Report {
 /// How far the energy may rise above the drives' signed work, as a share of their positive work.
 const DISSIPATION_TOLERANCE: f64 = 2e-4;
 
+/// Simulated time [s] from which a run must have raised every guard rail's flag.
+const COVERING_RUN: f64 = 600.0;
+
 /// Relative error allowed between the rested crane and a fresh crane's static equilibrium, per
 /// output: about five times the largest of nine measured runs (seeds 1-8 over 600 s, seed 1 over
 /// an hour: docs/guard-rails.md). What is left is round-off and the stiffest modes' residual
@@ -651,7 +657,9 @@ pub fn check(r: &Report) -> Result<(), String> {
             r.min_length_messages,
         ),
     ] {
-        if episodes == 0 {
+        // A run this long drives into every guard rail (seeds 1-8 raise each within 600 s);
+        // a shorter one may not, and is checked for everything else.
+        if episodes == 0 && r.simulated >= COVERING_RUN {
             return fail(format!("{name} was never raised"));
         }
         if messages != episodes {
