@@ -5,10 +5,10 @@
 //! of 0.5 to 2 with a period error of 2 to 33 %, which within a few periods is as large as the
 //! mode's amplitude. So after a jump the internal steps are divided until those modes have
 //! settled under their own damping: a mode of Rayleigh damping decays at ζ ω = (α_M + β_K ω²)
-//! / 2, so at a time τ after the jump the modes that still carry more than [`SETTLED`] of
+//! / 2, so at a time τ after the jump the modes that still carry more than `SETTLED` (15 %) of
 //! their transient are those below ω_s(τ), where ζ ω τ = ln(1 / SETTLED), and each step is
-//! cut into enough parts that ω_s h_part ≤ [`RESOLVED_OMEGA_H`] (5 or [`REFINEMENT`]).
-//! The parts fall to one, the regular step, once ω_s h does, or after [`LONGEST_WINDOW`].
+//! cut into enough parts, 5 or [`REFINEMENT`], that ω_s h_part ≤ `RESOLVED_OMEGA_H` (0.5).
+//! The parts fall to one, the regular step, once ω_s h does, or after `LONGEST_WINDOW` (0.15 s).
 
 use super::damping::Rayleigh;
 
@@ -32,9 +32,10 @@ const RESOLVED_OMEGA_H: f64 = 0.5;
 /// The fraction of its transient a mode has kept when it counts as settled.
 const SETTLED: f64 = 0.15;
 
-/// The longest window [s]: what the frame's lightly damped modes keep longer is left to the
-/// regular step. At the default 10 ms the window lasts this long; measured on the paper cases,
-/// 0.1 s left fig. 8's horizontal reaction 2.0 % off at dt = 5 ms, 0.15 s 1.2 %.
+/// The longest window \[s\]: what the frame's lightly damped modes keep longer is left to the
+/// regular step. At the default 10 ms the window lasts this long. Measured at dt = 5 ms on
+/// fig. 8's horizontal reaction after the pulse: 3.0 % off with 60 ms, 2.0 % with 0.1 s, 1.1 %
+/// with 0.15 s (and 7.7 % with the window to the settling of ω h = 2 alone, 31 ms).
 const LONGEST_WINDOW: f64 = 0.15;
 
 /// The settling window for a regular internal step `h` under `damping`, counted in the
@@ -58,8 +59,8 @@ impl Settling {
         Self { damping, h, steps }
     }
 
-    /// How long the window after a jump lasts [s]: until the mode at ω h = 0.5 has settled, at
-    /// most [`LONGEST_WINDOW`], in whole steps. At the defaults (3 % on the planar frame's
+    /// How long the window after a jump lasts \[s\]: until the mode at ω h = 0.5 has settled, at
+    /// most `LONGEST_WINDOW` (0.15 s), in whole steps. At the defaults (3 % on the planar frame's
     /// first two modes, h = 10 ms) the longest; at h = 1 ms, 21 ms.
     pub fn duration(&self) -> f64 {
         self.steps as f64 * self.h
@@ -86,7 +87,7 @@ impl Settling {
             .unwrap_or(REFINEMENT)
     }
 
-    /// ω_s(τ): the angular frequency below which the modes still carry more than [`SETTLED`]
+    /// ω_s(τ): the angular frequency below which the modes still carry more than `SETTLED` (15 %)
     /// of their transient a time `tau` after the jump (infinite when even the stiffest have
     /// not settled, as without stiffness-proportional damping).
     fn unsettled_below(&self, tau: f64) -> f64 {
