@@ -225,13 +225,11 @@ fn braking_moment(p: &CraneParameters) -> [(f64, f64); 3] {
 }
 
 /// What both integrators must do with the moment: be at least as close as the paper's scheme at
-/// dt = 0.01 and 0.005, and fall outside the pulse from 0.01 to 0.0025 at least at the order the
-/// paper's scheme did from 0.005 to 0.0025 (1.45): measured 1.58 (rhoInf 0.9) and 1.59 (1),
-/// 4.8e-3 to 1.3e-3 to 5.4e-4. Not 2: the settling windows after the pulse's corners
-/// (docs/model.md) resolve what it excites, 20-150 Hz, at the 1 ms steps of dt = 0.01 (the
-/// distance at 0.01 is 5.0e-3, 7.3e-3 without them), so the coarse steps gain most, and from
-/// 0.005 down the reference's own distance, about 3.5e-4, is approached (the fall from 0.005
-/// to 0.0025 is 1.33).
+/// dt = 0.01 and 0.005, and fall outside the pulse from 0.01 to 0.0025 at an order above 1.7, where
+/// the paper's scheme fell at 1.45 from 0.005 to 0.0025: measured 1.85 for both rules, 5.0e-3,
+/// 1.3e-3 and 3.7e-4 over the run (before the settling windows after the pulse's corners,
+/// docs/model.md, 7.3e-3, 2.7e-3 and 9.3e-4, order 1.53 from 0.005: what the pulse excites,
+/// 20-150 Hz, no 10 or 5 ms step resolved, and the windows' 1-2 ms steps do).
 fn check_braking_moment(name: &str, p: &CraneParameters) {
     let m = braking_moment(p);
     let order = (m[0].1 / m[2].1).log2() / 2.0;
@@ -242,9 +240,9 @@ fn check_braking_moment(name: &str, p: &CraneParameters) {
     );
     assert!(m[0].0 <= PAPERS_SCHEME_MOMENT[0], "{name} {m:?}");
     assert!(m[1].0 <= PAPERS_SCHEME_MOMENT[1], "{name} {m:?}");
-    assert!(order > 1.45, "{name} Mv_C order {order:.2}");
-    // Measured 5.8e-4 and 5.7e-4 at 0.0025 (9.3e-4 before the settling windows).
-    assert!(m[2].0 < 7.5e-4, "{name} {m:?}");
+    assert!(order > 1.7, "{name} Mv_C order {order:.2}");
+    // Measured 3.7e-4 and 3.6e-4 at 0.0025 (9.3e-4 before the settling windows).
+    assert!(m[2].0 < 4.8e-4, "{name} {m:?}");
 }
 
 #[test]
