@@ -574,7 +574,7 @@ impl Crane {
 
     /// One step [ta, tb] of the communication step's grid: an internal step, or, when it starts
     /// in the settling window of a planned jump, the window's parts of it
-    /// ([`settling::Settling::parts`]). The integrator restarts ã at each change of the step
+    /// ([`Settling::parts`]). The integrator restarts ã at each change of the step
     /// length; with the average-acceleration rule the first regular step after a window also
     /// restarts from zero accelerations.
     fn grid_step(&mut self, ta: f64, tb: f64, grid: &GridStep) -> Result<(), ModelError> {

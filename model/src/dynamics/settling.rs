@@ -53,7 +53,12 @@ impl Settling {
     pub fn new(damping: Rayleigh, h: f64) -> Self {
         let omega = RESOLVED_OMEGA_H / h;
         let decay_rate = damping.ratio_at(omega) * omega;
-        let duration = (SETTLED.recip().ln() / decay_rate).min(LONGEST_WINDOW);
+        // (A fit that leaves the mode undamped, or worse, settles nothing: the longest window.)
+        let duration = if decay_rate > 0.0 {
+            (SETTLED.recip().ln() / decay_rate).min(LONGEST_WINDOW)
+        } else {
+            LONGEST_WINDOW
+        };
         // A duration a rounding above a whole number of steps takes no step more.
         let steps = (duration / h * (1.0 - 1e-6)).ceil().max(0.0) as usize;
         Self { damping, h, steps }
@@ -151,9 +156,17 @@ mod tests {
             assert!(p == REFINEMENT || omega * 0.01 / p as f64 <= RESOLVED_OMEGA_H + 1e-12);
             assert!(PARTS.contains(&p));
         }
-        // No damping: nothing settles, the most parts over the longest window.
+        // No damping: nothing settles, the most parts over the longest window; the same for a
+        // fit whose stiffness term is negative.
         let none = Settling::new(Rayleigh::NONE, 0.01);
         assert!((none.duration() - LONGEST_WINDOW).abs() < 1e-12);
         assert_eq!(none.parts(10), REFINEMENT);
+        let negative = Rayleigh {
+            alpha_m: 1.0,
+            beta_k: -1e-4,
+        };
+        let s = Settling::new(negative, 0.01);
+        assert!((s.duration() - LONGEST_WINDOW).abs() < 1e-12);
+        assert_eq!(s.parts(10), REFINEMENT);
     }
 }
