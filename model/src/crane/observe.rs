@@ -55,7 +55,7 @@ impl Crane {
     }
 
     /// After an internal step: running maxima and the slack-cable and minimum-length alarms,
-    /// each logged once per episode (see [`Alarms`](super::state::Alarms)).
+    /// each logged once per episode (see [`Alarms`](crate::state::Alarms)).
     pub(super) fn track_extremes(&mut self, cable: &Cable) {
         let mid = self.midspan();
         let tension = self.tension(cable);
