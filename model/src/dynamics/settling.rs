@@ -93,13 +93,14 @@ impl Settling {
     }
 
     /// ω_s(τ): the angular frequency below which the modes still carry more than `SETTLED` (15 %)
-    /// of their transient a time `tau` after the jump (infinite when even the stiffest have
-    /// not settled, as without stiffness-proportional damping).
+    /// of their transient a time `tau` after the jump: those with (α_M + β_K ω²) τ / 2 below
+    /// ln(1 / SETTLED). Zero when the mass-proportional term alone has settled every mode,
+    /// infinite when even the stiffest have not (no stiffness-proportional damping).
     fn unsettled_below(&self, tau: f64) -> f64 {
         let Rayleigh { alpha_m, beta_k } = self.damping;
         let twice_rate = 2.0 * SETTLED.recip().ln() / tau.max(f64::MIN_POSITIVE);
         if twice_rate <= alpha_m {
-            return f64::INFINITY;
+            return 0.0;
         }
         ((twice_rate - alpha_m) / beta_k).sqrt()
     }
@@ -168,5 +169,15 @@ mod tests {
         let s = Settling::new(negative, 0.01);
         assert!((s.duration() - LONGEST_WINDOW).abs() < 1e-12);
         assert_eq!(s.parts(10), REFINEMENT);
+        // Mass-proportional damping alone, strong enough that every mode has settled 0.1 s
+        // after the jump (alpha_M tau / 2 = ln(1 / 0.15) at tau = 0.095 s): one part from there.
+        let mass_only = Rayleigh {
+            alpha_m: 40.0,
+            beta_k: 0.0,
+        };
+        let s = Settling::new(mass_only, 0.01);
+        assert_eq!(s.parts(5), REFINEMENT);
+        assert_eq!(s.parts(10), 1);
+        assert_eq!(s.unsettled_below(0.1), 0.0);
     }
 }
