@@ -588,15 +588,11 @@ impl Crane {
         let part = grid.regular / parts as f64;
         let n = internal_steps(tb - ta, part) as usize;
         let mut a = ta;
-        for k in 1..=n {
-            let b = if k == n {
-                tb
-            } else {
-                ta + (tb - ta) * k as f64 / n as f64
-            };
-            self.internal_step(a, b, part)?;
+        StepEnds::new(ta, tb, n, &[]).try_for_each(|b| {
+            let r = self.internal_step(a, b, part);
             a = b;
-        }
+            r
+        })?;
         if self.settling_parts(tb, grid) == 1 {
             self.state.structure.restart_pseudo_acceleration();
             // What the window leaves in the modes the regular step does not follow (at most

@@ -3,6 +3,7 @@
 //! They are the cost model's counts, so a change that leaves the results but slows the
 //! coupling's convergence (a stricter stopping test, a worse predictor) shows here first.
 
+use gantry_crane_model::dynamics::settling::Settling;
 use gantry_crane_model::{Crane, CraneParameters};
 
 #[test]
@@ -21,7 +22,14 @@ fn the_default_run_takes_3000_steps_plus_its_cuts_and_about_four_iterations_each
     // start in the 0.15 s after it, the first into ten parts, the others into five:
     // 6 x (9 + 14 x 4) = 390 more (a window whose corner lies a rounding after a grid point
     // takes one step more). Measured 3402 (3008 without the windows).
-    let windows = 6 * (9 + 14 * 4);
+    let settling = Settling::new(crane.damping(), 0.01);
+    let per_window: u64 = (0..)
+        .map(|k| settling.parts(k) as u64)
+        .take_while(|&parts| parts > 1)
+        .map(|parts| parts - 1)
+        .sum();
+    assert_eq!(per_window, 9 + 14 * 4);
+    let windows = 6 * per_window;
     assert!(
         (3000 + windows..=3000 + windows + 6 * 5 + 29 + 8).contains(&s.internal_steps),
         "{}",
