@@ -29,6 +29,7 @@ use crate::dynamics::generalized_alpha::{
     GeneralizedAlpha, GeneralizedAlphaParameters, ScalarFunctional,
 };
 use crate::dynamics::modal::lowest_modes;
+use crate::dynamics::period_correction::{PeriodCorrection, CORRECTED_MODES};
 use crate::dynamics::settling::Settling;
 use crate::dynamics::statics::solve_static;
 use crate::loads::ground::Ground;
@@ -327,7 +328,7 @@ impl Crane {
                 format!("a mode number up to frame.nDof = {}", matrices.dim()),
             ));
         }
-        let modes = lowest_modes(&matrices, count)?;
+        let modes = lowest_modes(&matrices, count.max(CORRECTED_MODES).min(matrices.dim()))?;
         let d = &params.damping;
         let damping = if d.by_frequency {
             let w = d.frequencies.map(|f| 2.0 * std::f64::consts::PI * f);
@@ -339,6 +340,14 @@ impl Crane {
         let method = GeneralizedAlphaParameters::generalized_alpha(params.solver.rho_inf);
         let mut integrator = GeneralizedAlpha::new(matrices.clone(), damping, method)?;
         integrator.set_nominal_step(params.solver.dt);
+        if params.solver.period_correction {
+            integrator.set_period_correction(PeriodCorrection::new(
+                &matrices,
+                &modes,
+                &method,
+                params.solver.dt,
+            ));
+        }
         let structure = Structure::new(frame, beam, matrices, params)?;
         if params.gantry.mode == MotionMode::Force && params.options.gantry_inertia {
             // The gantry's acceleration is an unknown of each step: its inertial load on the

@@ -145,6 +145,9 @@ pub struct SolverParameters {
     /// average-acceleration rule, no numerical dissipation; below 1 the unresolved high modes
     /// are damped out after a forcing jump instead of ringing).
     pub rho_inf: f64,
+    /// Whether the step corrects the period of the resolved low modes (docs/model.md, "Period
+    /// of the resolved modes"); false gives the plain generalized-α step.
+    pub period_correction: bool,
 }
 
 /// Trolley, cable and payload.
@@ -320,6 +323,7 @@ impl Default for CraneParameters {
                 max_iterations: start::SOLVER_MAX_ITERATIONS as usize,
                 tolerance: start::SOLVER_TOLERANCE,
                 rho_inf: start::SOLVER_RHO_INF,
+                period_correction: start::SOLVER_PERIOD_CORRECTION,
             },
             buffers: BufferParameters {
                 trolley_stroke: start::BUFFER_TROLLEY_STROKE,

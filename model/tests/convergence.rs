@@ -164,17 +164,37 @@ fn braking_moving_mass_converges_at_second_order() {
     // (dt <= tau / 8): at dt = 0.01..0.00125 z_C's error after the pulse still fell only by
     // about 3.1 per halving before the settling windows (order 1.6), from 0.00125 down by 3.9
     // to 4.15. (With a 0.1 s braking, 90 m/s^2, the ratios are 4.0 already at dt = 0.005.)
-    let p = braking_mass(500.0);
-    assert_eq!(p.trolley.mode, MotionMode::ConstantSpeedThenStop);
+    // That is the plain step's (solver.periodCorrection = false). The period correction
+    // changes the dt^2 term's constant, not the order: it takes the sways' period error out,
+    // so what is left after the pulse is the pulse's own error and the correction's opposite
+    // share, which partly cancel down to dt = 40 us (x_C's largest error falls by 5.3, 1.1 and
+    // 1.5 per halving from 0.3 ms, by 4.0 for the plain step); its errors are held to at most
+    // the plain step's at every dt instead.
+    let mut plain = braking_mass(500.0);
+    assert_eq!(plain.trolley.mode, MotionMode::ConstantSpeedThenStop);
+    plain.solver.period_correction = false;
     let picks: [(&str, Pick); 2] = [("z_C", |o| o.midspan_z), ("x_C", |o| o.midspan_x)];
     let fine = [0.00125, 0.000625, 0.0003125];
-    let o = orders_at(&p, 1.2, &fine, 0.00005, &picks);
+    let o = orders_at(&plain, 1.2, &fine, 0.00005, &picks);
     for (c, what) in o.iter().zip(["z_C", "x_C"]) {
         c.assert_second_order(1.9, what);
+    }
+    let corrected = orders_at(&braking_mass(500.0), 1.2, &fine, 0.00005, &picks);
+    for ((c, p), what) in corrected.iter().zip(&o).zip(["z_C", "x_C"]) {
+        for (e, e_plain) in c.errors.iter().zip(&p.errors) {
+            assert!(
+                e <= e_plain,
+                "{what}: {:?} against the plain step's {:?}",
+                c.errors,
+                p.errors
+            );
+        }
     }
     // At the coarse steps it converges still, faster than first order (docs/specification.md
     // §7: without the cuts at the pulse's corners and the node crossings it drops to first
     // order).
-    let o = orders(&p, 1.2, &picks);
-    assert!(o.iter().all(|c| c.fitted >= 1.5), "{o:?}");
+    for p in [plain, braking_mass(500.0)] {
+        let o = orders(&p, 1.2, &picks);
+        assert!(o.iter().all(|c| c.fitted >= 1.5), "{o:?}");
+    }
 }

@@ -94,35 +94,23 @@ fn all_cases() -> Vec<Measured> {
 
 /// The largest pointwise distance each case's forces reach, as a fraction of their peaks, at
 /// about 1.3 times the measured (the figures in docs/verification.md; fig. 8's at the issue's
-/// 2 %, measured 1.6e-2 for f_Z and R_Z as the mass enters the beam at 9 m/s), and the outputs
-/// that the 2 % is not reached for at solver.dt = 10 ms, each with its own figure.
+/// 2 %, measured 1.6e-2 for f_Z and R_Z as the mass enters the beam at 9 m/s).
 const POINTWISE: [(&str, f64); 5] = [
-    ("default", 9.5e-4),
+    ("default", 5.7e-4),
     ("fig8", 2e-2),
-    ("fig9_v3", 2.6e-3),
+    ("fig9_v3", 3.7e-3),
     ("fig15_v2", 3.3e-3),
-    ("fig16_v3", 1.2e-3),
-];
-
-/// (case, output, pointwise at dt = 10 ms, pointwise at dt = 5 ms) where the 2 % is not met at
-/// the default step: the lightly damped sway of the frame, free after fig. 8's pulse and fig.
-/// 9's stop at 6 s, which the 10 ms step resolves (omega h = 0.15) but whose period it
-/// shortens by (omega h)^2 / 12 = 0.2 %: after a few periods that is a phase error of 4 % of
-/// its amplitude (fig. 8's R_X at 3.3 s, fig. 9's R_X and drive force at 7.5 s), which halves
-/// the step divides by four. Measured 4.2e-2, 4.1e-2, 2.6e-2 at 10 ms (31 %, 5.0 % and 4.5 %
-/// before the settling windows, right after the pulse and the stop).
-const OPEN: [(&str, &str, f64, f64); 3] = [
-    ("fig8", "RX", 5.5e-2, 2e-2),
-    ("fig9_v3", "RX", 5.5e-2, 2e-2),
-    ("fig9_v3", "driveT", 3.5e-2, 2e-2),
+    ("fig16_v3", 9.6e-4),
 ];
 
 #[test]
 fn every_force_of_every_paper_case_stays_close_to_the_reference_at_every_sample() {
-    // Measured with the settling windows after planned jumps (before them, with the restart
-    // alone: up to 3.0e-3 in the default scenario, 31 % for fig. 8's horizontal reaction, 4.5 %
-    // for fig. 9's drive force after the stop, fig. 15's high-frequency content 2.1 times the
-    // reference's; with neither, 31 % for fig. 9's drive force after each corner).
+    // Measured with the settling windows after planned jumps and the period correction of the
+    // resolved modes (before the windows, with the restart alone: up to 3.0e-3 in the default
+    // scenario, 31 % for fig. 8's horizontal reaction, 4.5 % for fig. 9's drive force after
+    // the stop, fig. 15's high-frequency content 2.1 times the reference's; with neither, 31 %
+    // for fig. 9's drive force after each corner; with the windows but no period correction,
+    // the three sway outputs of `the_period_correction_keeps_the_free_sway_in_phase`).
     let rows = all_cases();
     for m in &rows {
         println!(
@@ -131,33 +119,53 @@ fn every_force_of_every_paper_case_stays_close_to_the_reference_at_every_sample(
         );
     }
     for m in &rows {
-        let pointwise = match OPEN.iter().find(|o| o.0 == m.case && o.1 == m.column) {
-            Some(open) => open.2,
-            None => POINTWISE.iter().find(|c| c.0 == m.case).unwrap().1,
-        };
+        let pointwise = POINTWISE.iter().find(|c| c.0 == m.case).unwrap().1;
         assert!(m.pointwise < pointwise, "{m:?}");
         assert!(m.high_frequency < 1.5, "{m:?}");
     }
 }
 
 #[test]
-fn what_the_default_step_leaves_above_two_percent_is_the_sways_period_error() {
-    // The open outputs at half the step: within the 2 % (a phase error falls as dt^2).
-    // Measured 1.1e-2, 1.0e-2 and 6.5e-3.
-    for (case, column, _, at_half_step) in OPEN {
-        let (p, file) = match case {
-            "fig8" => (braking_mass(500.0), "fig8_m500.csv"),
-            _ => (support::scenarios::heavy_trolley(3), "fig9_v3.csv"),
+fn the_period_correction_keeps_the_free_sway_in_phase() {
+    // The frame's lightly damped sway, free after fig. 8's pulse and fig. 9's stop at 6 s: the
+    // plain 10 ms step resolves it (omega h = 0.15 to 0.24) but lengthens its period by
+    // c (omega h)^2 (0.2-0.5 %), a phase error of 4 % of its amplitude after a few periods
+    // (measured 4.2e-2, 4.1e-2 and 2.6e-2 of the peaks: fig. 8's R_X at 3.3 s, fig. 9's R_X
+    // and drive force at 7.5 s). With the correction: 1.29e-2 (at 0.89 s, no longer the
+    // sway's), 1.7e-3 and 2.8e-3.
+    let open = [
+        ("fig8", "RX", braking_mass(500.0), "fig8_m500.csv"),
+        (
+            "fig9_v3",
+            "RX",
+            support::scenarios::heavy_trolley(3),
+            "fig9_v3.csv",
+        ),
+        (
+            "fig9_v3",
+            "driveT",
+            support::scenarios::heavy_trolley(3),
+            "fig9_v3.csv",
+        ),
+    ];
+    for (case, column, p, file) in open {
+        let mut plain = p;
+        plain.solver.period_correction = false;
+        let pick = |p: &CraneParameters| {
+            let rows = measure(case, p, file);
+            rows.into_iter().find(|m| m.column == column).unwrap()
         };
-        let mut half = p;
-        half.solver.dt = 0.005;
-        let m = measure(case, &half, file);
-        let m = m.iter().find(|m| m.column == column).unwrap();
+        let (with, without) = (pick(&p), pick(&plain));
         println!(
-            "{case} {column} at dt = 5 ms: {:.2e} at {:.2} s",
-            m.pointwise, m.at
+            "{case} {column}: {:.2e} at {:.2} s, without the correction {:.2e} at {:.2} s",
+            with.pointwise, with.at, without.pointwise, without.at
         );
-        assert!(m.pointwise < at_half_step, "{m:?}");
+        assert!(without.pointwise > 2e-2, "{without:?}");
+        assert!(with.pointwise < 2e-2, "{with:?}");
+        assert!(
+            with.pointwise < without.pointwise / 3.0,
+            "{with:?} against {without:?}"
+        );
     }
 }
 

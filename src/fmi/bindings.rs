@@ -124,6 +124,7 @@ pub fn binding(v: Var) -> Binding {
         Var::SolverMaxIterations => P(|p| N(&mut p.solver.max_iterations)),
         Var::SolverTolerance => P(|p| R(&mut p.solver.tolerance)),
         Var::SolverRhoInf => P(|p| R(&mut p.solver.rho_inf)),
+        Var::SolverPeriodCorrection => P(|p| B(&mut p.solver.period_correction)),
         Var::FrameNDof => C(|c| OI(i32::try_from(c.n_dof).unwrap_or(i32::MAX))),
         Var::FrameF1 => C(|c| OR(c.f1)),
         Var::FrameF2 => C(|c| OR(c.f2)),
@@ -335,7 +336,7 @@ mod tests {
             }
             checked += 1;
         }
-        assert_eq!(checked, 95, "every parameter and input");
+        assert_eq!(checked, 96, "every parameter and input");
     }
 
     #[test]

@@ -115,6 +115,7 @@ impl Crane {
         tb: f64,
         regular: f64,
     ) -> Result<(), ModelError> {
+        self.integrator.set_period_step(regular);
         let start = self.begin_step(ta, tb, regular)?;
         let bookings = StartBookings {
             dampers: self.buffer_dampers(),

@@ -36,6 +36,7 @@ use crate::linalg::block_chain::{BlockChainLayout, BlockChainPair};
 use crate::linalg::cholesky::{CholeskyFactor, SymbolicFactor};
 use crate::linalg::sparse::{PairedEntry, Pattern};
 
+pub use super::period_correction::PeriodCorrection;
 use super::point_coupling::{BaseResponse, Coupling, InfluenceColumns, LowRankSolve};
 pub use super::point_coupling::{PointFunctional, PointResponse, ScalarFunctional};
 use super::step_factors::{StepFactors, FACTOR_CACHE};
@@ -318,6 +319,18 @@ impl GeneralizedAlpha {
         self.factors.set_nominal_step(dt);
     }
 
+    /// Corrects the period of the resolved low modes in every step from now on
+    /// ([`PeriodCorrection`]).
+    pub fn set_period_correction(&mut self, correction: PeriodCorrection) {
+        self.factors.set_period_correction(correction);
+    }
+
+    /// The step length whose period error the correction takes off in the steps from now on:
+    /// the grid's step, of which a cut sub-step is a part.
+    pub fn set_period_step(&mut self, h: f64) {
+        self.factors.set_period_step(h);
+    }
+
     /// Length of the prepared step (the nominal one when it was snapped to it).
     pub fn prepared_step(&self) -> f64 {
         self.step.h
@@ -396,8 +409,8 @@ impl GeneralizedAlpha {
             None => Coupling::None,
         };
         self.solve.load(&mut self.b, point, coupling);
-        let factor = self.factors.factor_mut(slot);
-        factor.solve_in_place(&self.symbolic, self.solve.rhs_mut());
+        self.factors
+            .solve_in_place(slot, &self.symbolic, self.solve.rhs_mut());
         self.solve.finish_solve(&self.influence);
         let key = (slot, self.factors.generation(slot));
         self.activate_base(slot, key, point);
@@ -422,12 +435,13 @@ impl GeneralizedAlpha {
         let cached = &mut self.base_responses[index];
         if cached.key != Some(key) {
             cached.response.clone_from(&self.base_load);
-            let factor = if index == FACTOR_CACHE {
-                &mut self.mass_factor
+            if index == FACTOR_CACHE {
+                self.mass_factor
+                    .solve_in_place(&self.symbolic, &mut cached.response);
             } else {
-                self.factors.factor_mut(index)
-            };
-            factor.solve_in_place(&self.symbolic, &mut cached.response);
+                self.factors
+                    .solve_in_place(index, &self.symbolic, &mut cached.response);
+            }
             cached.key = Some(key);
         }
         self.active_base = Some(index);
@@ -465,8 +479,10 @@ impl GeneralizedAlpha {
     /// Influence columns for the point's DOFs under the factor in `slot`, built on a miss.
     fn coupling_for(&mut self, slot: usize, shape: &PointShape) -> Coupling {
         let key = (slot, self.factors.generation(slot));
-        let factor = self.factors.factor_mut(slot);
-        self.influence.refresh(key, shape, factor, &self.symbolic)
+        let (factors, symbolic) = (&mut self.factors, &self.symbolic);
+        self.influence.refresh(key, shape, |column| {
+            factors.solve_in_place(slot, symbolic, column)
+        })
     }
 
     /// Stage 2: the point's motion at t_{n+1} if it carries inertia `inertia` (M_p, symmetric
@@ -613,12 +629,11 @@ impl GeneralizedAlpha {
         // M's factor never changes: its influence columns stay valid while the point stays in
         // one element, so a forcing jump costs one solve (input mode has one every step).
         let coupling = point.map_or(Coupling::None, |shape| {
-            self.mass_influence.refresh(
-                MASS_FACTOR_KEY,
-                shape,
-                &mut self.mass_factor,
-                &self.symbolic,
-            )
+            let (factor, symbolic) = (&mut self.mass_factor, &self.symbolic);
+            self.mass_influence
+                .refresh(MASS_FACTOR_KEY, shape, |column| {
+                    factor.solve_in_place(symbolic, column)
+                })
         });
         self.solve.load(&mut self.b, point, coupling);
         self.mass_factor

@@ -5,6 +5,7 @@
 pub mod damping;
 pub mod generalized_alpha;
 pub mod modal;
+pub mod period_correction;
 pub mod point_coupling;
 pub mod settling;
 pub mod statics;

@@ -6,7 +6,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::linalg::cholesky::{CholeskyFactor, SymbolicFactor, MAX_RHS};
+use crate::linalg::cholesky::MAX_RHS;
 use crate::moving_contact::point::PointShape;
 
 /// The point's motion at the end of the step for a given inertia and force.
@@ -60,8 +60,7 @@ impl InfluenceColumns {
         &mut self,
         key: (usize, u64),
         shape: &PointShape,
-        factor: &mut CholeskyFactor,
-        symbolic: &SymbolicFactor,
+        mut solve: impl FnMut(&mut [f64]),
     ) -> Coupling {
         if self.covers(key, shape) {
             return Coupling::Cached;
@@ -79,7 +78,7 @@ impl InfluenceColumns {
             g[d] = 1.0;
         }
         for chunk in self.columns[..len * n].chunks_mut(MAX_RHS * n) {
-            factor.solve_in_place(symbolic, chunk);
+            solve(chunk);
         }
         self.key = Some(key);
         self.dofs = dofs;

@@ -6,6 +6,8 @@ use crate::error::ModelError;
 use crate::linalg::cholesky::{CholeskyFactor, SymbolicFactor};
 use crate::structure::assembly::StructuralMatrices;
 
+use super::period_correction::{LowRankUpdate, PeriodCorrection};
+
 /// How many distinct step lengths keep their factor (the nominal step, the settling windows'
 /// two refined ones, the cut sub-steps).
 pub(super) const FACTOR_CACHE: usize = 5;
@@ -17,10 +19,14 @@ const NOMINAL_TOLERANCE: f64 = 1e-12;
 #[derive(Debug)]
 struct CachedFactor {
     dt: f64,
+    /// The step length whose period the factor corrects (0 without a correction).
+    period_step: f64,
     last_used: u64,
     /// Bumped at each refactorisation, so influence columns of an old factor are not reused.
     generation: u64,
     factor: CholeskyFactor,
+    /// The period correction's Woodbury terms for this factor.
+    update: LowRankUpdate,
 }
 
 /// The cache of step-matrix factors, least recently used out.
@@ -33,6 +39,12 @@ pub(super) struct StepFactors {
     /// Step lengths this close (relative) to it use its factor: master step jitter.
     nominal_dt: f64,
     factorisations: usize,
+    /// The resolved low modes whose period the step matrices correct.
+    correction: PeriodCorrection,
+    /// The step length whose period error the correction takes off: the grid's step, shared
+    /// by the sub-steps it is cut into, so that M' stays one matrix through a cut step
+    /// (0 without a correction).
+    period_step: f64,
 }
 
 impl StepFactors {
@@ -41,9 +53,11 @@ impl StepFactors {
         let factors = (0..FACTOR_CACHE)
             .map(|_| CachedFactor {
                 dt: f64::NAN,
+                period_step: f64::NAN,
                 last_used: 0,
                 generation: 0,
                 factor: CholeskyFactor::new(symbolic),
+                update: LowRankUpdate::default(),
             })
             .collect();
         Self {
@@ -52,7 +66,20 @@ impl StepFactors {
             effective: vec![0.0; nnz],
             nominal_dt: f64::NAN,
             factorisations: 0,
+            correction: PeriodCorrection::none(),
+            period_step: 0.0,
         }
+    }
+
+    /// Corrects the period of these modes in every step matrix factorised from now on.
+    pub(super) fn set_period_correction(&mut self, correction: PeriodCorrection) {
+        for f in &mut self.factors {
+            f.dt = f64::NAN;
+            f.update = correction.empty_update();
+        }
+        self.correction = correction;
+        self.period_step = 0.0;
+        self.set_period_step(self.nominal_dt);
     }
 
     /// Sets the usual internal step: steps within 1e-12 of it (relative) reuse its factor.
@@ -75,6 +102,14 @@ impl StepFactors {
         f64::from_bits((dt.to_bits() + half) & !((1u64 << DROPPED_BITS) - 1))
     }
 
+    /// Sets the step length whose period error the factors from now on correct (snapped as
+    /// [`canonical_step`](Self::canonical_step)); ignored without a correction.
+    pub(super) fn set_period_step(&mut self, h: f64) {
+        if !self.correction.is_empty() {
+            self.period_step = self.canonical_step(h);
+        }
+    }
+
     /// Number of numeric factorisations so far.
     pub(super) fn count(&self) -> usize {
         self.factorisations
@@ -90,7 +125,9 @@ impl StepFactors {
         symbolic: &SymbolicFactor,
     ) -> Result<usize, ModelError> {
         self.clock += 1;
-        if let Some(i) = self.factors.iter().position(|f| f.dt == h) {
+        let period_step = self.period_step;
+        let held = |f: &CachedFactor| f.dt == h && f.period_step == period_step;
+        if let Some(i) = self.factors.iter().position(held) {
             self.factors[i].last_used = self.clock;
             return Ok(i);
         }
@@ -104,16 +141,29 @@ impl StepFactors {
         slot.dt = f64::NAN;
         slot.factor
             .factorize(symbolic, &m.pattern, &self.effective)?;
+        let factor = &mut slot.factor;
+        self.correction
+            .refresh(&mut slot.update, period_step, |column| {
+                factor.solve_in_place(symbolic, column)
+            });
         slot.dt = h;
+        slot.period_step = period_step;
         slot.generation += 1;
         slot.last_used = self.clock;
         self.factorisations += 1;
         Ok(i)
     }
 
-    /// The factor in `slot`.
-    pub(super) fn factor_mut(&mut self, slot: usize) -> &mut CholeskyFactor {
-        &mut self.factors[slot].factor
+    /// Solves the (period-corrected) step matrix in `slot` in place, for each column of `rhs`.
+    pub(super) fn solve_in_place(
+        &mut self,
+        slot: usize,
+        symbolic: &SymbolicFactor,
+        rhs: &mut [f64],
+    ) {
+        let slot = &mut self.factors[slot];
+        slot.factor.solve_in_place(symbolic, rhs);
+        self.correction.apply(&slot.update, rhs);
     }
 
     /// How often the factor in `slot` was refactorised (the key of what was solved with it).

@@ -1,0 +1,253 @@
+//! The period correction of the resolved low modes (docs/model.md, "Period of the resolved
+//! modes"). Generalized-α lengthens a mode's period by c (ω h)², c = 1/12 + (3/8) (γ − 1/2)²
+//! (0.48 % for the planar sway at the default 10 ms): a lightly damped sway drifts out of phase
+//! by a few percent of its amplitude within seconds. Integrating the mode with its modal mass
+//! lowered to μ = (1 + c (ω h)²)⁻² raises its frequency by what the step takes off, so that
+//! the discrete period is the true one to O((ω h)⁴) (2.8e-5 at ω h = 0.24).
+//!
+//! Only the inertia of the step's equation changes, `M' = M − Σ ε_i (M φ_i)(M φ_i)^T` with
+//! ε_i = 1 − μ_i over the few lowest M-orthonormal modes φ_i: statics, damping (C = α_M M +
+//! β_K K), the support rows, gravity and the point's inertia keep M. It is a rank-r update of
+//! the step matrix, solved by Woodbury beside its banded factor: with W = A⁻¹ U (U = M Φ) and
+//! S = E⁻¹ − U^T W, `A'⁻¹ b = A⁻¹ b + W S⁻¹ U^T A⁻¹ b`, 2 r n operations a solve. Because ε
+//! scales with the mode's static stiffness ω_i² h², the same ε corrects the mode when the
+//! trolley's or payload's mass rides on it.
+
+use nalgebra::{SMatrix, SVector};
+
+use super::generalized_alpha::GeneralizedAlphaParameters;
+use super::modal::Modes;
+use crate::structure::assembly::StructuralMatrices;
+
+/// Modes with ω h above this at the nominal step are left alone: beyond it the step does not
+/// follow them (the settling windows' `RESOLVED_OMEGA_H`, a period error of 2 %).
+pub const CORRECTED_OMEGA_H: f64 = 0.5;
+
+/// At most this many modes are corrected: the sways and first bendings that stay in phase for
+/// seconds; higher ones are damped before their phase matters.
+pub const CORRECTED_MODES: usize = 6;
+
+/// The corrected modes: their ω² and M φ, and the method's period-error coefficient c.
+#[derive(Clone, Debug, Default)]
+pub struct PeriodCorrection {
+    eigenvalues: Vec<f64>,
+    /// M φ_i, one free-DOF vector per mode.
+    mass_shapes: Vec<Vec<f64>>,
+    coefficient: f64,
+}
+
+impl PeriodCorrection {
+    /// No correction (the plain generalized-α step).
+    pub fn none() -> Self {
+        Self::default()
+    }
+
+    /// The correction of the modes of `modes` (lowest first, M-orthonormal) that the nominal
+    /// step `dt` resolves (ω dt ≤ [`CORRECTED_OMEGA_H`]), at most [`CORRECTED_MODES`].
+    pub fn new(
+        matrices: &StructuralMatrices,
+        modes: &Modes,
+        method: &GeneralizedAlphaParameters,
+        dt: f64,
+    ) -> Self {
+        let limit = (CORRECTED_OMEGA_H / dt).powi(2);
+        let kept = (0..modes.len().min(CORRECTED_MODES))
+            .take_while(|&i| modes.eigenvalues[i] <= limit)
+            .collect::<Vec<_>>();
+        let mass_shapes = kept
+            .iter()
+            .map(|&i| {
+                let phi = without_round_off(&modes.shapes[i]);
+                let mut u = vec![0.0; matrices.dim()];
+                matrices.pattern.mul_vec(&matrices.mass, &phi, &mut u);
+                u
+            })
+            .collect();
+        Self {
+            eigenvalues: kept.iter().map(|&i| modes.eigenvalues[i]).collect(),
+            mass_shapes,
+            coefficient: period_error_coefficient(method),
+        }
+    }
+
+    /// Number of corrected modes.
+    pub fn len(&self) -> usize {
+        self.eigenvalues.len()
+    }
+
+    /// True when no mode is corrected.
+    pub fn is_empty(&self) -> bool {
+        self.eigenvalues.is_empty()
+    }
+
+    /// Empty Woodbury terms sized for this correction (allocated once, not per step).
+    pub(super) fn empty_update(&self) -> LowRankUpdate {
+        let n = self.mass_shapes.first().map_or(0, Vec::len);
+        LowRankUpdate {
+            influence: vec![0.0; self.len() * n],
+            inverse: Inverse::zeros(),
+        }
+    }
+
+    /// Fills `update` with the Woodbury terms for a step of length `h` whose uncorrected step
+    /// matrix A solves with `solve` (in place, one column).
+    pub(super) fn refresh(
+        &self,
+        update: &mut LowRankUpdate,
+        h: f64,
+        mut solve: impl FnMut(&mut [f64]),
+    ) {
+        let r = self.len();
+        let Some(n) = self.mass_shapes.first().map(Vec::len) else {
+            return;
+        };
+        for (w, u) in update.influence.chunks_exact_mut(n).zip(&self.mass_shapes) {
+            w.copy_from_slice(u);
+            solve(w);
+        }
+        // S = E⁻¹ − U^T A⁻¹ U, positive definite (u^T A⁻¹ u < 1 ≤ 1/ε for M-unit φ); the
+        // unused rows and columns of the fixed-size matrix are the identity's.
+        let mut s = Inverse::identity();
+        for i in 0..r {
+            let defect = 1.0 - (1.0 + self.coefficient * self.eigenvalues[i] * h * h).powi(-2);
+            for j in 0..r {
+                let cross = 0.5
+                    * (dot(&self.mass_shapes[i], &update.influence[j * n..][..n])
+                        + dot(&self.mass_shapes[j], &update.influence[i * n..][..n]));
+                s[(i, j)] = if i == j { 1.0 / defect - cross } else { -cross };
+            }
+        }
+        update.inverse = s.cholesky().map_or(Inverse::zeros(), |c| c.inverse());
+    }
+
+    /// Turns `x = A⁻¹ b` into `A'⁻¹ b` with `update`'s terms, for each column of `rhs`.
+    pub(super) fn apply(&self, update: &LowRankUpdate, rhs: &mut [f64]) {
+        let Some(n) = self.mass_shapes.first().map(Vec::len) else {
+            return;
+        };
+        for x in rhs.chunks_exact_mut(n) {
+            let mut projected = Weights::zeros();
+            for (p, u) in projected.iter_mut().zip(&self.mass_shapes) {
+                *p = dot(u, x);
+            }
+            let weights = update.inverse * projected;
+            for (w, &z) in update.influence.chunks_exact(n).zip(weights.iter()) {
+                x.iter_mut().zip(w).for_each(|(xi, wi)| *xi += z * wi);
+            }
+        }
+    }
+}
+
+type Inverse = SMatrix<f64, CORRECTED_MODES, CORRECTED_MODES>;
+type Weights = SVector<f64, CORRECTED_MODES>;
+
+/// The Woodbury terms of one factor of the step matrix: W = A⁻¹ U and S⁻¹.
+#[derive(Clone, Debug, Default)]
+pub(super) struct LowRankUpdate {
+    /// W column by column (mode i at i n..(i + 1) n).
+    influence: Vec<f64>,
+    inverse: Inverse,
+}
+
+/// c in the period error c (ω h)² of generalized-α with these parameters: 1/12 for the
+/// average-acceleration rule, (3/8) (γ − 1/2)² more for the dissipative ones (fitted to the
+/// amplification matrix's eigenvalues to 1e-5 over ρ∞ in [0, 1]; `tests`).
+pub fn period_error_coefficient(method: &GeneralizedAlphaParameters) -> f64 {
+    1.0 / 12.0 + 0.375 * (method.gamma - 0.5).powi(2)
+}
+
+/// Below this fraction of its largest entry a mode's entry is the subspace iteration's
+/// round-off (an out-of-plane sway's in-plane entries reach 1e-13 of it).
+const ROUND_OFF: f64 = 1e-10;
+
+/// The mode with its round-off entries exactly zero: where the frame's two planes decouple
+/// (through exact zeros of K and M), a correction of one plane's modes then leaves the other
+/// plane's motion exactly zero, as the plain step does.
+fn without_round_off(phi: &[f64]) -> Vec<f64> {
+    let largest = phi.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    phi.iter()
+        .map(|&v| {
+            if v.abs() < ROUND_OFF * largest {
+                0.0
+            } else {
+                v
+            }
+        })
+        .collect()
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{Matrix4, Vector4};
+
+    /// The discrete angular frequency (per step) of an undamped oscillator of modal mass `mu`
+    /// and ω h = `wh` under the method: the argument of the amplification matrix's oscillating
+    /// eigenvalue pair, from its powers (the phase advance of a long free run).
+    fn discrete_frequency(method: &GeneralizedAlphaParameters, wh: f64, mu: f64) -> f64 {
+        let p = *method;
+        let weight = (1.0 - p.alpha_f) / (1.0 - p.alpha_m);
+        let (old_a, old_p) = (p.alpha_f / (1.0 - p.alpha_m), p.alpha_m / (1.0 - p.alpha_m));
+        let (cq, cv) = (p.beta * weight, p.gamma * weight);
+        let k = wh * wh;
+        let mut step = Matrix4::zeros();
+        for j in 0..4 {
+            let mut x = Vector4::zeros();
+            x[j] = 1.0;
+            let (q, v, a, pseudo) = (x[0], x[1], x[2], x[3]);
+            let pseudo_new = old_a * a - old_p * pseudo;
+            let q_hat = q + v + (0.5 - p.beta) * pseudo + p.beta * pseudo_new;
+            let v_hat = v + (1.0 - p.gamma) * pseudo + p.gamma * pseudo_new;
+            let a_new = -k * q_hat / (mu + k * cq);
+            let column = Vector4::new(
+                q_hat + cq * a_new,
+                v_hat + cv * a_new,
+                a_new,
+                weight * a_new + pseudo_new,
+            );
+            step.set_column(j, &column);
+        }
+        let eigen = step.complex_eigenvalues();
+        eigen
+            .iter()
+            .filter(|l| l.im.abs() > 1e-12)
+            .map(|l| l.im.atan2(l.re).abs())
+            .fold(0.0, f64::max)
+    }
+
+    #[test]
+    fn the_coefficient_is_the_methods_period_error() {
+        for rho in [1.0, 0.95, 0.9, 0.8, 0.6, 0.3, 0.0] {
+            let method = GeneralizedAlphaParameters::generalized_alpha(rho);
+            // e(x) = c x² + d x⁴ at x and 2x: c = (16 e(x) − e(2x)) / (12 x²).
+            let error = |wh: f64| wh / discrete_frequency(&method, wh, 1.0) - 1.0;
+            let x: f64 = 0.01;
+            let fitted = (16.0 * error(x) - error(2.0 * x)) / (12.0 * x * x);
+            let c = period_error_coefficient(&method);
+            assert!(
+                (fitted - c).abs() < 1e-5 * c,
+                "ρ∞ = {rho}: {fitted} against {c}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_corrected_mass_leaves_a_fourth_order_period_error() {
+        // Without: c (ω h)²; with: O((ω h)⁴), so halving ω h divides it by about 16.
+        let method = GeneralizedAlphaParameters::generalized_alpha(0.9);
+        let c = period_error_coefficient(&method);
+        let corrected = |wh: f64| {
+            let mu = (1.0 + c * wh * wh).powi(-2);
+            (wh / discrete_frequency(&method, wh, mu) - 1.0).abs()
+        };
+        let plain = 0.24 / discrete_frequency(&method, 0.24, 1.0) - 1.0;
+        assert!((plain - 4.84e-3).abs() < 1e-5, "{plain}");
+        assert!(corrected(0.24) < 3e-5, "{}", corrected(0.24));
+        let ratio = corrected(0.4) / corrected(0.2);
+        assert!((14.0..18.0).contains(&ratio), "order ratio {ratio}");
+    }
+}
