@@ -1,7 +1,10 @@
-//! Runs the default scenario in-process (for profiling).
+//! Runs the default scenario in-process (for profiling); `default_run plain` without the
+//! period correction of the resolved modes (`solver.periodCorrection = false`), to measure
+//! its cost side by side.
 use gantry_crane::model::{Crane, CraneParameters};
 fn main() {
-    let p = CraneParameters::default();
+    let mut p = CraneParameters::default();
+    p.solver.period_correction = std::env::args().nth(1).as_deref() != Some("plain");
     let t = std::time::Instant::now();
     let mut c = Crane::new(&p).unwrap();
     let setup = t.elapsed();

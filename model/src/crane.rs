@@ -328,7 +328,13 @@ impl Crane {
                 format!("a mode number up to frame.nDof = {}", matrices.dim()),
             ));
         }
-        let modes = lowest_modes(&matrices, count.max(CORRECTED_MODES).min(matrices.dim()))?;
+        // The period correction takes the lowest modes the step resolves, up to six.
+        let corrected = if params.solver.period_correction {
+            CORRECTED_MODES.min(matrices.dim())
+        } else {
+            0
+        };
+        let modes = lowest_modes(&matrices, count.max(corrected))?;
         let d = &params.damping;
         let damping = if d.by_frequency {
             let w = d.frequencies.map(|f| 2.0 * std::f64::consts::PI * f);

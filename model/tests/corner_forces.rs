@@ -219,7 +219,8 @@ proptest! {
         let late = period_two_after(&history, (corner + 0.3, corner + 0.8));
         // Measured over 3000 cases: at most 2.4e-3, 3.2e-3 and 1.26e-2 from 0.1 s after the
         // corner at the master's 1, 2.5 and 10 ms (the largest for V3 corners late in a step),
-        // 2.1e-3, 2.9e-3 and 3.0e-3 from 0.3 s.
+        // 2.1e-3, 2.9e-3 and 3.0e-3 from 0.3 s; with the period correction of the resolved
+        // modes over 1500 more: 2.4e-3, 3.2e-3, 1.25e-2 and 2.0e-3, 3.0e-3, 3.0e-3.
         let (early_bound, late_bound) = if h < 0.005 { (4e-3, 3.8e-3) } else { (1.6e-2, 3.7e-3) };
         prop_assert!(early < early_bound, "from 0.1 s after the corner: {early:.2e} (h = {h})");
         prop_assert!(late < late_bound, "from 0.3 s after the corner: {late:.2e} (h = {h})");

@@ -98,15 +98,22 @@ fn check(
     name: &str,
     p: &CraneParameters,
     file: &str,
-    limits: &[(&str, Pick, f64, bool)],
+    limits: &[(&str, Pick, f64, f64, bool)],
     jumps: &[(f64, f64)],
 ) {
     let outputs: Vec<(&str, Pick)> = limits.iter().map(|l| (l.0, l.1)).collect();
     let measured = agreements(name, p, file, &outputs, jumps);
-    for (&(column, _, figure, second_order), a) in limits.iter().zip(&measured) {
+    for (&(column, _, figure, ours, second_order), a) in limits.iter().zip(&measured) {
         assert!(
             a.coarse < quoted(figure),
             "{name} {column}: {:.3e} (quoted {figure:.0e})",
+            a.coarse
+        );
+        // Ours: the figure docs/verification.md gives for the default integrator or the
+        // paper's, whichever is larger, and 30 % on it.
+        assert!(
+            a.coarse < 1.3 * ours,
+            "{name} {column}: {:.3e} (measured {ours:.2e})",
             a.coarse
         );
         if second_order {
@@ -137,28 +144,31 @@ const DEFAULT_JUMPS: [(f64, f64); 6] = [
 ];
 
 /// The reference README's figures for the default scenario (the drive forces, which it does
-/// not quote, at the tension's).
-const DEFAULT_FIGURES: [(&str, Pick, f64); 11] = [
-    ("zC", |o| o.midspan_z, 4e-4),
-    ("Mv_C", |o| o.midspan_moment, 4e-4),
-    ("xC", |o| o.midspan_x, 7e-4),
-    ("yC", |o| o.midspan_y, 6e-4),
-    ("thetaX", |o| o.payload_theta_x, 1e-4),
-    ("thetaY", |o| o.payload_theta_y, 2e-4),
-    ("tension", |o| o.cable_tension, 2e-2),
-    ("fZ", |o| o.contact_fz, 2e-2),
-    ("RZ", |o| o.base_rz, 2e-2),
-    ("driveT", |o| o.drive_trolley_force, 2e-2),
-    ("driveG", |o| o.drive_gantry_force, 2e-2),
+/// not quote, at the tension's), and ours at dt = 0.01, the larger of ρ∞ = 0.9 and 1: with the
+/// period correction of the resolved modes x_C, y_C and θ_Y are 6.7, 11.6 and 4.4 times closer
+/// than before it (5.62e-4, 6.27e-4, 1.72e-4), z_C and M_v as close.
+const DEFAULT_FIGURES: [(&str, Pick, f64, f64); 11] = [
+    ("zC", |o| o.midspan_z, 4e-4, 1.50e-4),
+    ("Mv_C", |o| o.midspan_moment, 4e-4, 1.09e-4),
+    ("xC", |o| o.midspan_x, 7e-4, 8.39e-5),
+    ("yC", |o| o.midspan_y, 6e-4, 5.40e-5),
+    ("thetaX", |o| o.payload_theta_x, 1e-4, 2.30e-6),
+    ("thetaY", |o| o.payload_theta_y, 2e-4, 3.92e-5),
+    ("tension", |o| o.cable_tension, 2e-2, 1.17e-4),
+    ("fZ", |o| o.contact_fz, 2e-2, 1.08e-4),
+    ("RZ", |o| o.base_rz, 2e-2, 1.78e-4),
+    ("driveT", |o| o.drive_trolley_force, 2e-2, 6.59e-5),
+    ("driveG", |o| o.drive_gantry_force, 2e-2, 4.36e-4),
 ];
 
-/// Its figures for the braking mass.
-const BRAKING_FIGURES: [(&str, Pick, f64); 5] = [
-    ("zC", |o| o.midspan_z, 8e-3),
-    ("Mv_C", |o| o.midspan_moment, 8e-3),
-    ("xC", |o| o.midspan_x, 6e-2),
-    ("fZ", |o| o.contact_fz, 2e-2),
-    ("RZ", |o| o.base_rz, 2e-2),
+/// Its figures for the braking mass, and ours (f_Z and R_Z as the mass enters the beam at
+/// 9 m/s, which no 10 ms step resolves).
+const BRAKING_FIGURES: [(&str, Pick, f64, f64); 5] = [
+    ("zC", |o| o.midspan_z, 8e-3, 5.44e-3),
+    ("Mv_C", |o| o.midspan_moment, 8e-3, 5.03e-3),
+    ("xC", |o| o.midspan_x, 6e-2, 2.48e-3),
+    ("fZ", |o| o.contact_fz, 2e-2, 1.52e-2),
+    ("RZ", |o| o.base_rz, 2e-2, 1.58e-2),
 ];
 
 /// Forces that contain accelerations.
@@ -169,12 +179,15 @@ fn is_force(column: &str) -> bool {
 /// The figures as limits, the second order asked of displacements, angles and moments, and of
 /// the forces when `forces_too`.
 fn limits(
-    figures: &[(&'static str, Pick, f64)],
+    figures: &[(&'static str, Pick, f64, f64)],
     forces_too: bool,
-) -> Vec<(&'static str, Pick, f64, bool)> {
+) -> Vec<(&'static str, Pick, f64, f64, bool)> {
     figures
         .iter()
-        .map(|&(column, pick, figure)| (column, pick, figure, forces_too || !is_force(column)))
+        .map(|&(column, pick, figure, ours)| {
+            let second_order = forces_too || !is_force(column);
+            (column, pick, figure, ours, second_order)
+        })
         .collect()
 }
 
@@ -226,8 +239,9 @@ fn braking_moment(p: &CraneParameters) -> [(f64, f64); 3] {
 
 /// What both integrators must do with the moment: be at least as close as the paper's scheme at
 /// dt = 0.01 and 0.005, and fall outside the pulse from 0.01 to 0.0025 at an order above 1.7, where
-/// the paper's scheme fell at 1.45 from 0.005 to 0.0025: measured 1.85 for both rules, 5.0e-3,
-/// 1.3e-3 and 3.7e-4 over the run (before the settling windows after the pulse's corners,
+/// the paper's scheme fell at 1.45 from 0.005 to 0.0025: measured 2.56 and 2.59, 5.0e-3, 9.1e-4
+/// and 1.36e-4 over the run (before the period correction of the resolved modes 5.0e-3, 1.3e-3
+/// and 3.7e-4, order 1.85; before the settling windows after the pulse's corners,
 /// docs/model.md, 7.3e-3, 2.7e-3 and 9.3e-4, order 1.53 from 0.005: what the pulse excites,
 /// 20-150 Hz, no 10 or 5 ms step resolved, and the windows' 1-2 ms steps do).
 fn check_braking_moment(name: &str, p: &CraneParameters) {
@@ -241,8 +255,9 @@ fn check_braking_moment(name: &str, p: &CraneParameters) {
     assert!(m[0].0 <= PAPERS_SCHEME_MOMENT[0], "{name} {m:?}");
     assert!(m[1].0 <= PAPERS_SCHEME_MOMENT[1], "{name} {m:?}");
     assert!(order > 1.7, "{name} Mv_C order {order:.2}");
-    // Measured 3.7e-4 and 3.6e-4 at 0.0025 (9.3e-4 before the settling windows).
-    assert!(m[2].0 < 4.8e-4, "{name} {m:?}");
+    // Measured 1.36e-4 and 1.31e-4 at 0.0025 (3.7e-4 before the period correction, 9.3e-4
+    // before the settling windows).
+    assert!(m[2].0 < 1.8e-4, "{name} {m:?}");
 }
 
 #[test]
@@ -284,14 +299,16 @@ fn drive_kinematics_and_payload_position_match_the_reference_exactly_or_closely(
             "{column}"
         );
     }
+    // At 1.3 times the measured: 2.85e-7, 1.63e-6, 3.96e-7 of the payload's positions' peaks,
+    // 9.0e-5, 3.66e-4, 6.59e-5, 4.36e-4 of the forces'.
     let close: [(&str, Pick, f64); 7] = [
-        ("pX", |o| o.payload_x, 1e-4),
-        ("pY", |o| o.payload_y, 1e-4),
-        ("pZ", |o| o.payload_z, 1e-4),
-        ("RX", |o| o.base_rx, 2e-3),
-        ("RY", |o| o.base_ry, 2e-2),
-        ("driveT", |o| o.drive_trolley_force, 3e-2),
-        ("driveG", |o| o.drive_gantry_force, 2e-2),
+        ("pX", |o| o.payload_x, 3.7e-7),
+        ("pY", |o| o.payload_y, 2.1e-6),
+        ("pZ", |o| o.payload_z, 5.2e-7),
+        ("RX", |o| o.base_rx, 1.2e-4),
+        ("RY", |o| o.base_ry, 4.8e-4),
+        ("driveT", |o| o.drive_trolley_force, 8.6e-5),
+        ("driveG", |o| o.drive_gantry_force, 5.7e-4),
     ];
     for (column, pick, limit) in close {
         let d = distance(&history, &reference, column, pick);

@@ -33,6 +33,9 @@ pub struct PeriodCorrection {
     eigenvalues: Vec<f64>,
     /// M φ_i, one free-DOF vector per mode.
     mass_shapes: Vec<Vec<f64>>,
+    /// The same by DOF, the modes side by side (zero beyond the corrected ones): a solve's
+    /// projections and update each take one pass over the DOFs.
+    mass_rows: Vec<Modal>,
     coefficient: f64,
 }
 
@@ -54,7 +57,7 @@ impl PeriodCorrection {
         let kept = (0..modes.len().min(CORRECTED_MODES))
             .take_while(|&i| modes.eigenvalues[i] <= limit)
             .collect::<Vec<_>>();
-        let mass_shapes = kept
+        let mass_shapes: Vec<Vec<f64>> = kept
             .iter()
             .map(|&i| {
                 let phi = without_round_off(&modes.shapes[i]);
@@ -63,9 +66,11 @@ impl PeriodCorrection {
                 u
             })
             .collect();
+        let mass_rows = by_dof(&mass_shapes, matrices.dim());
         Self {
             eigenvalues: kept.iter().map(|&i| modes.eigenvalues[i]).collect(),
             mass_shapes,
+            mass_rows,
             coefficient: period_error_coefficient(method),
         }
     }
@@ -84,7 +89,8 @@ impl PeriodCorrection {
     pub(super) fn empty_update(&self) -> LowRankUpdate {
         let n = self.mass_shapes.first().map_or(0, Vec::len);
         LowRankUpdate {
-            influence: vec![0.0; self.len() * n],
+            columns: vec![0.0; self.len() * n],
+            influence: vec![Modal::zeros(); n],
             inverse: Inverse::zeros(),
         }
     }
@@ -101,7 +107,7 @@ impl PeriodCorrection {
         let Some(n) = self.mass_shapes.first().map(Vec::len) else {
             return;
         };
-        for (w, u) in update.influence.chunks_exact_mut(n).zip(&self.mass_shapes) {
+        for (w, u) in update.columns.chunks_exact_mut(n).zip(&self.mass_shapes) {
             w.copy_from_slice(u);
             solve(w);
         }
@@ -112,12 +118,17 @@ impl PeriodCorrection {
             let defect = 1.0 - (1.0 + self.coefficient * self.eigenvalues[i] * h * h).powi(-2);
             for j in 0..r {
                 let cross = 0.5
-                    * (dot(&self.mass_shapes[i], &update.influence[j * n..][..n])
-                        + dot(&self.mass_shapes[j], &update.influence[i * n..][..n]));
+                    * (dot(&self.mass_shapes[i], &update.columns[j * n..][..n])
+                        + dot(&self.mass_shapes[j], &update.columns[i * n..][..n]));
                 s[(i, j)] = if i == j { 1.0 / defect - cross } else { -cross };
             }
         }
         update.inverse = s.cholesky().map_or(Inverse::zeros(), |c| c.inverse());
+        for (d, row) in update.influence.iter_mut().enumerate() {
+            for (k, w) in row.iter_mut().enumerate().take(r) {
+                *w = update.columns[k * n + d];
+            }
+        }
     }
 
     /// Turns `x = A⁻¹ b` into `A'⁻¹ b` with `update`'s terms, for each column of `rhs`.
@@ -126,26 +137,28 @@ impl PeriodCorrection {
             return;
         };
         for x in rhs.chunks_exact_mut(n) {
-            let mut projected = Weights::zeros();
-            for (p, u) in projected.iter_mut().zip(&self.mass_shapes) {
-                *p = dot(u, x);
+            let mut projected = Modal::zeros();
+            for (u, &xi) in self.mass_rows.iter().zip(x.iter()) {
+                projected += u * xi;
             }
             let weights = update.inverse * projected;
-            for (w, &z) in update.influence.chunks_exact(n).zip(weights.iter()) {
-                x.iter_mut().zip(w).for_each(|(xi, wi)| *xi += z * wi);
+            for (w, xi) in update.influence.iter().zip(x.iter_mut()) {
+                *xi += w.dot(&weights);
             }
         }
     }
 }
 
 type Inverse = SMatrix<f64, CORRECTED_MODES, CORRECTED_MODES>;
-type Weights = SVector<f64, CORRECTED_MODES>;
+type Modal = SVector<f64, CORRECTED_MODES>;
 
 /// The Woodbury terms of one factor of the step matrix: W = A⁻¹ U and S⁻¹.
 #[derive(Clone, Debug, Default)]
 pub(super) struct LowRankUpdate {
-    /// W column by column (mode i at i n..(i + 1) n).
-    influence: Vec<f64>,
+    /// W column by column (mode i at i n..(i + 1) n), as solved.
+    columns: Vec<f64>,
+    /// W by DOF, the modes side by side.
+    influence: Vec<Modal>,
     inverse: Inverse,
 }
 
@@ -173,6 +186,13 @@ fn without_round_off(phi: &[f64]) -> Vec<f64> {
                 v
             }
         })
+        .collect()
+}
+
+/// Column vectors (one per mode) as rows by DOF, zero-padded to [`CORRECTED_MODES`].
+fn by_dof(columns: &[Vec<f64>], n: usize) -> Vec<Modal> {
+    (0..n)
+        .map(|d| Modal::from_fn(|k, _| columns.get(k).map_or(0.0, |c| c[d])))
         .collect()
 }
 
