@@ -1,8 +1,9 @@
 //! The structural integrator (generalized-alpha; rhoInf = 1 is Newmark's average-acceleration
 //! rule): energy conservation, second-order convergence on a damped oscillator for every
 //! spectral radius, the decay of unresolved modes by rhoInf per step, exactness on steps of any
-//! length, Rayleigh damping ratios on the fitted modes, and the Woodbury point inertia against
-//! the same inertia assembled into M.
+//! length, Rayleigh damping ratios on the fitted modes, the Woodbury point inertia against
+//! the same inertia assembled into M, and the period correction of the resolved modes on a free
+//! sway.
 
 use std::sync::Arc;
 
@@ -11,6 +12,7 @@ use gantry_crane_model::dynamics::generalized_alpha::{
     GeneralizedAlpha, GeneralizedAlphaParameters, StructuralState,
 };
 use gantry_crane_model::dynamics::modal::lowest_modes;
+use gantry_crane_model::dynamics::period_correction::{period_error_coefficient, PeriodCorrection};
 use gantry_crane_model::dynamics::statics::solve_static;
 use gantry_crane_model::linalg::sparse::Pattern;
 use gantry_crane_model::moving_contact::contact::{BeamLine, Travel};
@@ -488,4 +490,65 @@ fn step_lengths_a_few_ulps_apart_share_one_factor_and_one_length() {
         .prepare(&state, 0.01 * (1.0 + 5e-13), &zero, None)
         .unwrap();
     assert_eq!(scheme.prepared_step(), 0.01);
+}
+
+/// The period of the planar portal's free sway, started in its mode shape, from the upward zero
+/// crossings of its modal coordinate φ^T M q (linearly interpolated) over 40 periods at 10 ms
+/// steps (ω h = 0.24), with and without the period correction (docs/model.md, "Period of the
+/// resolved modes"), as a relative error against 2π/ω.
+fn sway_period_error(rho_inf: f64, corrected: bool) -> f64 {
+    let (_, matrices) = portal(true);
+    let n = matrices.dim();
+    let modes = lowest_modes(&matrices, 6).unwrap();
+    let method = GeneralizedAlphaParameters::generalized_alpha(rho_inf);
+    let mut scheme = GeneralizedAlpha::new(matrices.clone(), Rayleigh::NONE, method).unwrap();
+    let dt = 0.01;
+    scheme.set_nominal_step(dt);
+    if corrected {
+        scheme.set_period_correction(PeriodCorrection::new(&matrices, &modes, &method, dt));
+        scheme.set_period_step(dt);
+    }
+    let (shape, omega) = (&modes.shapes[0], modes.angular_frequency(0));
+    let mut state = StructuralState::at_rest(n);
+    state.q = shape.iter().map(|v| 1e-3 * v).collect();
+    let zero = vec![0.0; n];
+    scheme.equilibrate_acceleration(&mut state, &zero, None);
+    let mut m_phi = vec![0.0; n];
+    matrices.pattern.mul_vec(&matrices.mass, shape, &mut m_phi);
+    let modal = |q: &[f64]| q.iter().zip(&m_phi).map(|(a, b)| a * b).sum::<f64>();
+    let period = 2.0 * std::f64::consts::PI / omega;
+    let steps = (40.0 * period / dt) as usize;
+    let (mut previous, mut crossings) = (modal(&state.q), Vec::new());
+    for k in 1..=steps {
+        scheme.step(&mut state, dt, &zero).unwrap();
+        let now = modal(&state.q);
+        if previous < 0.0 && now >= 0.0 {
+            crossings.push(dt * ((k - 1) as f64 + previous / (previous - now)));
+        }
+        previous = now;
+    }
+    let measured = (crossings.last().unwrap() - crossings[0]) / (crossings.len() - 1) as f64;
+    measured / period - 1.0
+}
+
+#[test]
+fn the_period_correction_keeps_a_free_sway_in_phase() {
+    // The plain step lengthens the sway's period (3.874 Hz, ω h = 0.243) by c (ω h)², c = 1/12
+    // for the average-acceleration rule and 0.0844 at rhoInf = 0.9: 4.9e-3 and 5.0e-3. The
+    // corrected step leaves O((ω h)^4), 2.7e-5 and 2.8e-5 from the amplification matrix of a
+    // single mode (`period_correction.rs`); measured 2.82e-5 and 2.91e-5.
+    for rho_inf in [1.0, 0.9] {
+        let (plain, corrected) = (
+            sway_period_error(rho_inf, false),
+            sway_period_error(rho_inf, true),
+        );
+        println!("rhoInf {rho_inf}: period error {plain:.3e} plain, {corrected:.3e} corrected");
+        let method = GeneralizedAlphaParameters::generalized_alpha(rho_inf);
+        let expected = period_error_coefficient(&method) * (0.01f64 * 24.34).powi(2);
+        assert!(
+            (plain / expected - 1.0).abs() < 0.05,
+            "{plain} against {expected}"
+        );
+        assert!(corrected.abs() < 4e-5, "{corrected}");
+    }
 }

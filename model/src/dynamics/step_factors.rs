@@ -1,6 +1,8 @@
 //! The factors of the step matrix `A = M + h γ' C + h² β' K` for the step lengths in use: the
 //! nominal internal step and the sub-steps cut at jumps, each factorised once and kept while it
 //! is among the most recently used, so that a run refactorises only when a new length appears.
+//! Each factor carries the period correction's Woodbury terms for the grid step it belongs to
+//! (`period_correction.rs`), and its solves apply them.
 
 use crate::error::ModelError;
 use crate::linalg::cholesky::{CholeskyFactor, SymbolicFactor};
