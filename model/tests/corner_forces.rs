@@ -5,7 +5,8 @@
 
 mod support;
 
-use gantry_crane_model::{CraneOutputs, CraneParameters};
+use gantry_crane_model::parameters::MotionMode;
+use gantry_crane_model::{Crane, CraneInputs, CraneOutputs, CraneParameters};
 use proptest::prelude::*;
 use support::reference::Reference;
 use support::scenarios::{braking_mass, fine_reference_cases, run};
@@ -167,6 +168,73 @@ fn the_period_correction_keeps_the_free_sway_in_phase() {
             "{with:?} against {without:?}"
         );
     }
+}
+
+/// Fig. 9's V3 move in input mode: the trolley's acceleration input 1.5 m/s^2 until 2 s, 0 until
+/// 3 s, -1.5 m/s^2 until 5 s (at rest at 9 m), held over each 10 ms communication step, with
+/// the internal step `dt`.
+fn input_v3(dt: f64, corrected: bool) -> Vec<CraneOutputs> {
+    let mut p = support::scenarios::heavy_trolley(3);
+    p.trolley.mode = MotionMode::Input;
+    p.solver.dt = dt;
+    p.solver.period_correction = corrected;
+    let input = |t: f64| match t {
+        t if t < 2.0 => 1.5,
+        t if t < 3.0 => 0.0,
+        t if t < 5.0 => -1.5,
+        _ => 0.0,
+    };
+    let mut crane = Crane::new(&p).unwrap();
+    let h = 0.01;
+    let mut out = vec![*crane.outputs()];
+    for k in 0..900 {
+        let t = k as f64 * h;
+        let inputs = CraneInputs {
+            trolley_acceleration: input(t + 0.5 * h),
+            ..CraneInputs::default()
+        };
+        crane.set_inputs(inputs).unwrap();
+        crane.do_step_from(t, h).unwrap();
+        out.push(*crane.outputs());
+    }
+    out
+}
+
+#[test]
+fn input_jumps_leave_every_force_within_two_percent() {
+    // The same corners as fig. 9's profile, as jumps of a master's input: they take the
+    // restart alone, no settling window (docs/model.md). Against the same inputs at a 0.2 ms
+    // internal step, every force at every 10 ms sample: measured 1.97e-2 (the drive force
+    // 0.05 s after the start from rest with 1.5 m/s^2), 1.73e-2 (R_X after the stop at 5 s),
+    // 3.3e-3 (f_Z), 1.4e-3 (R_Z), 1.1e-3 (M_v); without the period correction the sway after
+    // the stop carries R_X 5.3e-2 and the drive force 3.2e-2 (at 5.0 s). A profile's corners
+    // with their windows reach 1.7e-3 and 2.8e-3 there.
+    let fine = input_v3(0.0002, true);
+    let plain = input_v3(0.01, false);
+    let corrected = input_v3(0.01, true);
+    let forces: [(&str, Pick); 5] = [
+        ("driveT", |o| o.drive_trolley_force),
+        ("RX", |o| o.base_rx),
+        ("RZ", |o| o.base_rz),
+        ("fZ", |o| o.contact_fz),
+        ("Mv_C", |o| o.midspan_moment),
+    ];
+    let worst = |run: &[CraneOutputs], pick: Pick| {
+        let scale = fine.iter().map(|o| pick(o).abs()).fold(0.0, f64::max);
+        run.iter()
+            .zip(&fine)
+            .map(|(a, b)| (pick(a) - pick(b)).abs() / scale)
+            .fold(0.0, f64::max)
+    };
+    for (name, pick) in forces {
+        let (with, without) = (worst(&corrected, pick), worst(&plain, pick));
+        println!("input-mode V3 {name}: {with:.2e} ({without:.2e} without the period correction)");
+        assert!(with < 2e-2, "{name}: {with:.3e}");
+    }
+    assert!(
+        worst(&plain, forces[1].1) > 4e-2,
+        "the sway's period error is what it corrects"
+    );
 }
 
 /// The largest fourth difference of the drive force over the samples in `window` (a sawtooth
