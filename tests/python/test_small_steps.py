@@ -121,6 +121,28 @@ class Recorder(common.Crane):
         return super().run(label, start, stop, h=h, tag=tag)
 
 
+def test_the_period_correction_keeps_the_free_sway_in_phase_through_fmpy(md, unzipdir):
+    # Fig. 9's V3 case (planar, 500 kg trolley, no payload) at the master's 10 ms: after the
+    # stop at 6 s the frame's sway swings free, and the plain step's period error puts the
+    # drive force 2.6 % of its peak off a converged run (docs/model.md, "Period of the resolved
+    # modes"); solver.periodCorrection, set through fmpy, takes it to 2.8e-3 (corner_forces.rs).
+    start = {"options.planar": True, "gantry.mode": 0, "payload.mass": 0.0,
+             "trolley.mass": 500.0, "trolley.s1": 12.0, "trolley.vmax": 3.0,
+             "trolley.accel": 1.5, "trolley.decel": 1.5}
+    force = WATCHED.index("drive.trolleyForce")
+    fine, _, _ = run_accumulating(md, unzipdir, 0.01, 10.0, {**start, "solver.dt": 0.0005})
+    peak = np.abs(fine[:, force]).max()
+    errors = {}
+    for corrected in (True, False):
+        rows, raised, _ = run_accumulating(
+            md, unzipdir, 0.01, 10.0, {**start, "solver.periodCorrection": corrected})
+        assert not raised, raised
+        errors[corrected] = np.abs(rows[:, force] - fine[:, force]).max() / peak
+    print(f"drive force off the 0.5 ms run: {errors[True]:.2e} corrected, {errors[False]:.2e} plain")
+    assert errors[False] > 2e-2, errors
+    assert errors[True] < min(5e-3, errors[False] / 3.0), errors
+
+
 @pytest.fixture(scope="module")
 def study_scenarios(fmu, tmp_path_factory):
     """Every scenario of every figure module (the full sets of profiles and masses, simulated
