@@ -212,27 +212,22 @@ fn input_jumps_leave_every_force_within_two_percent() {
     let fine = input_v3(0.0002, true);
     let plain = input_v3(0.01, false);
     let corrected = input_v3(0.01, true);
-    let forces: [(&str, Pick); 5] = [
-        ("driveT", |o| o.drive_trolley_force),
-        ("RX", |o| o.base_rx),
-        ("RZ", |o| o.base_rz),
-        ("fZ", |o| o.contact_fz),
-        ("Mv_C", |o| o.midspan_moment),
-    ];
+    let scale = |pick: Pick| peak(&fine.iter().map(pick).collect::<Vec<_>>());
     let worst = |run: &[CraneOutputs], pick: Pick| {
-        let scale = fine.iter().map(|o| pick(o).abs()).fold(0.0, f64::max);
         run.iter()
             .zip(&fine)
-            .map(|(a, b)| (pick(a) - pick(b)).abs() / scale)
+            .map(|(a, b)| (pick(a) - pick(b)).abs() / scale(pick))
             .fold(0.0, f64::max)
     };
-    for (name, pick) in forces {
+    // Every force the case has (no payload: no tension; no gantry drive).
+    for &(name, pick) in FORCES.iter().filter(|(_, pick)| scale(*pick) > 1e-9) {
         let (with, without) = (worst(&corrected, pick), worst(&plain, pick));
         println!("input-mode V3 {name}: {with:.2e} ({without:.2e} without the period correction)");
         assert!(with < 2e-2, "{name}: {with:.3e}");
     }
+    let rx = FORCES.iter().find(|f| f.0 == "RX").unwrap().1;
     assert!(
-        worst(&plain, forces[1].1) > 4e-2,
+        worst(&plain, rx) > 4e-2,
         "the sway's period error is what it corrects"
     );
 }

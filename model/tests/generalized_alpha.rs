@@ -496,7 +496,7 @@ fn step_lengths_a_few_ulps_apart_share_one_factor_and_one_length() {
 /// crossings of its modal coordinate φ^T M q (linearly interpolated) over 40 periods at 10 ms
 /// steps (ω h = 0.24), with and without the period correction (docs/model.md, "Period of the
 /// resolved modes"), as a relative error against 2π/ω.
-fn sway_period_error(rho_inf: f64, corrected: bool) -> f64 {
+fn sway_period_error(rho_inf: f64, corrected: bool) -> (f64, f64) {
     let (_, matrices) = portal(true);
     let n = matrices.dim();
     let modes = lowest_modes(&matrices, 6).unwrap();
@@ -528,7 +528,7 @@ fn sway_period_error(rho_inf: f64, corrected: bool) -> f64 {
         previous = now;
     }
     let measured = (crossings.last().unwrap() - crossings[0]) / (crossings.len() - 1) as f64;
-    measured / period - 1.0
+    (measured / period - 1.0, omega * dt)
 }
 
 #[test]
@@ -538,13 +538,13 @@ fn the_period_correction_keeps_a_free_sway_in_phase() {
     // corrected step leaves O((ω h)^4), 2.7e-5 and 2.8e-5 from the amplification matrix of a
     // single mode (`period_correction.rs`); measured 2.82e-5 and 2.91e-5.
     for rho_inf in [1.0, 0.9] {
-        let (plain, corrected) = (
+        let ((plain, omega_h), (corrected, _)) = (
             sway_period_error(rho_inf, false),
             sway_period_error(rho_inf, true),
         );
         println!("rhoInf {rho_inf}: period error {plain:.3e} plain, {corrected:.3e} corrected");
         let method = GeneralizedAlphaParameters::generalized_alpha(rho_inf);
-        let expected = period_error_coefficient(&method) * (0.01f64 * 24.34).powi(2);
+        let expected = period_error_coefficient(&method) * omega_h * omega_h;
         assert!(
             (plain / expected - 1.0).abs() < 0.05,
             "{plain} against {expected}"

@@ -115,7 +115,10 @@ impl PeriodCorrection {
         // unused rows and columns of the fixed-size matrix are the identity's.
         let mut s = Inverse::identity();
         for i in 0..r {
-            let defect = 1.0 - (1.0 + self.coefficient * self.eigenvalues[i] * h * h).powi(-2);
+            // ε = 1 − (1 + x)⁻² written without the cancellation that made it zero (and S
+            // infinite) for grid steps of nanoseconds.
+            let x = self.coefficient * self.eigenvalues[i] * h * h;
+            let defect = (x * (2.0 + x) / ((1.0 + x) * (1.0 + x))).max(f64::MIN_POSITIVE);
             for j in 0..r {
                 let cross = 0.5
                     * (dot(&self.mass_shapes[i], &update.columns[j * n..][..n])
