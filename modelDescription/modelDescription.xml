@@ -344,7 +344,7 @@
     <!-- 85 --><ScalarVariable name="solver.rhoInf" valueReference="60" causality="parameter" variability="fixed" description="Spectral radius at infinite frequency of the generalized-alpha integrator (1 = Newmark average acceleration, no numerical damping; lower damps the unresolved high modes after forcing jumps)">
       <Real min="0" max="1" start="0.9"/>
     </ScalarVariable>
-    <!-- 86 --><ScalarVariable name="solver.periodCorrection" valueReference="86" causality="parameter" variability="fixed" description="Correct the period error of the frame modes the internal step resolves (up to six lowest, omega h up to 0.5) by a modal mass correction of the step; false gives the plain generalized-alpha step">
+    <!-- 86 --><ScalarVariable name="solver.periodCorrection" valueReference="86" causality="parameter" variability="fixed" description="Correct the period error of the frame modes the internal step resolves (of the six lowest, those with omega h up to 1 in each internal step) by a modal mass correction of the step; false gives the plain generalized-alpha step">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- 87 --><ScalarVariable name="frame.nDof" valueReference="101" causality="calculatedParameter" variability="fixed" initial="calculated" description="Free structural degrees of freedom">

@@ -72,9 +72,6 @@ struct Scenario {
     inputs: Option<fn(f64) -> [f64; 3]>,
     stop: f64,
     checkpoints: &'static [f64],
-    /// The internal step from which the error falls as dt² (10 ms but for the braking pulse,
-    /// which a step resolves at second order once dt ≤ 1.25 ms, docs/model.md).
-    asymptotic: f64,
 }
 
 const DEFAULT: Scenario = Scenario {
@@ -84,7 +81,6 @@ const DEFAULT: Scenario = Scenario {
     stop: 12.0,
     // Corners at 2, 4, 6, 8 s; the trolley crosses nodes every 0.4 m.
     checkpoints: &[1.5, 3.3, 5.2, 7.1, 8.5, 9.9, 11.6, 12.0],
-    asymptotic: 0.01,
 };
 
 /// The planar frame with profile V3 (1.5 m/s^2 to 3 m/s) and the 400 kg payload.
@@ -100,7 +96,6 @@ const PLANAR_V3: Scenario = Scenario {
     inputs: None,
     stop: 10.0,
     checkpoints: &[1.5, 3.1, 5.1, 7.5, 10.0],
-    asymptotic: 0.01,
 };
 
 /// The paper's 500 kg moving mass at 9 m/s braked in 10 ms (900 m/s^2) to rest at mid-span.
@@ -119,7 +114,6 @@ const BRAKING: Scenario = Scenario {
     inputs: None,
     stop: 3.0,
     checkpoints: &[0.4, 0.9, 1.6, 3.0],
-    asymptotic: 0.00125,
 };
 
 /// Input mode: all three drives follow accelerations that change at every communication step
@@ -141,7 +135,6 @@ const INPUTS: Scenario = Scenario {
     }),
     stop: 6.0,
     checkpoints: &[1.5, 3.0, 4.5, 6.0],
-    asymptotic: 0.01,
 };
 
 /// Sets a parameter by name with the type the model description gives it.
@@ -300,24 +293,21 @@ fn fine(fmu: &Fmu, scenario: &Scenario, cache: &'static OnceLock<Run>) -> &'stat
 
 /// Runs a scenario at every step of `steps` and checks each against the fine-step solution:
 /// its distance must not exceed twice the 10 ms run's, scaled by the square of its internal
-/// step (second order, never away from the fine solution); below the scenario's asymptotic
-/// step, twice that step's run's, scaled the same way. (The braking pulse is pre-asymptotic
-/// above 1.25 ms: with the period correction its 10 ms error, 6.2e-3, lies below the dt² line
-/// through the fine steps.)
+/// step (second order, never away from the fine solution). For the braking pulse this holds
+/// since the steps inside a pulse keep the settling window's parts (docs/model.md): before, the
+/// window after its first corner ended inside the pulse at steps of 0.3 to 0.8 ms, and the
+/// error rose from 9.9e-6 of a peak at 1.25 ms to 5.1e-5 at 0.5 ms, above this line.
 fn check_grid(scenario: &Scenario, cache: &'static OnceLock<Run>, steps: &[Stepping]) {
     let fmu = Fmu::load();
     let reference = fine(&fmu, scenario, cache);
     let fine_step = 0.01 / 16.0;
     let e10 = distance(&simulate(&fmu, scenario, fixed(0.01)), reference);
     assert!(e10 > 0.0);
-    let a = scenario.asymptotic;
-    let ea = distance(&simulate(&fmu, scenario, fixed(a)), reference);
     for &stepping in steps {
         let run = simulate(&fmu, scenario, stepping);
         let d = distance(&run, reference);
         let dt = internal_step(stepping.h).max(fine_step);
-        let (scale, step) = if dt < a { (ea, a) } else { (e10, 0.01) };
-        let allowed = 2.0 * scale * (dt / step).powi(2) + 1e-9;
+        let allowed = 2.0 * e10 * (dt / 0.01).powi(2) + 1e-9;
         println!(
             "{:>15} h = {:8.2e} {:>13?}{}: {d:.2e} from the fine solution (10 ms: {e10:.2e}, allowed {allowed:.2e})",
             scenario.name,

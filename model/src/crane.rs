@@ -328,7 +328,8 @@ impl Crane {
                 format!("a mode number up to frame.nDof = {}", matrices.dim()),
             ));
         }
-        // The period correction takes the lowest modes the step resolves, up to six.
+        // The period correction keeps the six lowest modes; each grid step corrects those it
+        // resolves.
         let corrected = if params.solver.period_correction {
             CORRECTED_MODES.min(matrices.dim())
         } else {
@@ -347,12 +348,7 @@ impl Crane {
         let mut integrator = GeneralizedAlpha::new(matrices.clone(), damping, method)?;
         integrator.set_nominal_step(params.solver.dt);
         if params.solver.period_correction {
-            integrator.set_period_correction(PeriodCorrection::new(
-                &matrices,
-                &modes,
-                &method,
-                params.solver.dt,
-            ));
+            integrator.set_period_correction(PeriodCorrection::new(&matrices, &modes, &method));
         }
         let structure = Structure::new(frame, beam, matrices, params)?;
         if params.gantry.mode == MotionMode::Force && params.options.gantry_inertia {
@@ -627,8 +623,11 @@ impl Crane {
         let at = t + grid.merge;
         [&s.trolley, &s.gantry, &s.hoist]
             .into_iter()
-            .filter_map(|drive| drive.last_corner(at))
-            .map(|corner| grid.settling.parts(grid.settling.steps_since(corner, t)))
+            .filter_map(|drive| drive.last_corner(at).map(|corner| (drive, corner)))
+            .map(|(drive, corner)| {
+                let window = grid.settling.parts(grid.settling.steps_since(corner, t));
+                window.max(grid.settling.pulse_parts(corner, drive.next_corner(at)))
+            })
             .max()
             .unwrap_or(1)
     }

@@ -94,13 +94,13 @@ fn all_cases() -> Vec<Measured> {
 }
 
 /// The largest pointwise distance each case's forces reach, as a fraction of their peaks, at
-/// about 1.3 times the measured (the figures in docs/verification.md; fig. 8's at the issue's
-/// 2 %, measured 1.6e-2 for f_Z and R_Z as the mass enters the beam at 9 m/s).
+/// about 1.3 times the measured (the figures in docs/verification.md; fig. 8's R_X 1.36e-2
+/// after the pulse, its f_Z and R_Z 1.35e-2 and 1.28e-2 as the mass enters the beam at 9 m/s).
 const POINTWISE: [(&str, f64); 5] = [
     ("default", 5.7e-4),
-    ("fig8", 2e-2),
-    ("fig9_v3", 3.7e-3),
-    ("fig15_v2", 3.3e-3),
+    ("fig8", 1.8e-2),
+    ("fig9_v3", 3.5e-3),
+    ("fig15_v2", 1.75e-3),
     ("fig16_v3", 9.6e-4),
 ];
 

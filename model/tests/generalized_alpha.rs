@@ -505,7 +505,7 @@ fn sway_period_error(rho_inf: f64, corrected: bool) -> (f64, f64) {
     let dt = 0.01;
     scheme.set_nominal_step(dt);
     if corrected {
-        scheme.set_period_correction(PeriodCorrection::new(&matrices, &modes, &method, dt));
+        scheme.set_period_correction(PeriodCorrection::new(&matrices, &modes, &method));
         scheme.set_period_step(dt);
     }
     let (shape, omega) = (&modes.shapes[0], modes.angular_frequency(0));

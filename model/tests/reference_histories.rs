@@ -162,13 +162,14 @@ const DEFAULT_FIGURES: [(&str, Pick, f64, f64); 11] = [
 ];
 
 /// Its figures for the braking mass, and ours (f_Z and R_Z as the mass enters the beam at
-/// 9 m/s, which no 10 ms step resolves).
+/// 9 m/s, which no 10 ms step resolves; z_C 5.44e-3 before the period correction took in the
+/// planar frame's 8.79 Hz bending at ω h = 0.55).
 const BRAKING_FIGURES: [(&str, Pick, f64, f64); 5] = [
-    ("zC", |o| o.midspan_z, 8e-3, 5.44e-3),
-    ("Mv_C", |o| o.midspan_moment, 8e-3, 5.03e-3),
-    ("xC", |o| o.midspan_x, 6e-2, 2.48e-3),
-    ("fZ", |o| o.contact_fz, 2e-2, 1.52e-2),
-    ("RZ", |o| o.base_rz, 2e-2, 1.58e-2),
+    ("zC", |o| o.midspan_z, 8e-3, 1.14e-3),
+    ("Mv_C", |o| o.midspan_moment, 8e-3, 1.78e-3),
+    ("xC", |o| o.midspan_x, 6e-2, 2.49e-3),
+    ("fZ", |o| o.contact_fz, 2e-2, 1.45e-2),
+    ("RZ", |o| o.base_rz, 2e-2, 1.35e-2),
 ];
 
 /// Forces that contain accelerations.
@@ -239,9 +240,10 @@ fn braking_moment(p: &CraneParameters) -> [(f64, f64); 3] {
 
 /// What both integrators must do with the moment: be at least as close as the paper's scheme at
 /// dt = 0.01 and 0.005, and fall outside the pulse from 0.01 to 0.0025 at an order above 1.7, where
-/// the paper's scheme fell at 1.45 from 0.005 to 0.0025: measured 2.56 and 2.59, 5.0e-3, 9.1e-4
-/// and 1.36e-4 over the run (before the period correction of the resolved modes 5.0e-3, 1.3e-3
-/// and 3.7e-4, order 1.85; before the settling windows after the pulse's corners,
+/// the paper's scheme fell at 1.45 from 0.005 to 0.0025: measured 1.98 and 2.02, 1.78e-3,
+/// 9.1e-4 and 1.14e-4 over the run (with the period correction of the sway alone at 10 ms,
+/// 5.0e-3, 9.1e-4 and 1.36e-4, order 2.56; before the period correction of the resolved modes
+/// 5.0e-3, 1.3e-3 and 3.7e-4, order 1.85; before the settling windows after the pulse's corners,
 /// docs/model.md, 7.3e-3, 2.7e-3 and 9.3e-4, order 1.53 from 0.005: what the pulse excites,
 /// 20-150 Hz, no 10 or 5 ms step resolved, and the windows' 1-2 ms steps do).
 fn check_braking_moment(name: &str, p: &CraneParameters) {
@@ -255,9 +257,9 @@ fn check_braking_moment(name: &str, p: &CraneParameters) {
     assert!(m[0].0 <= PAPERS_SCHEME_MOMENT[0], "{name} {m:?}");
     assert!(m[1].0 <= PAPERS_SCHEME_MOMENT[1], "{name} {m:?}");
     assert!(order > 1.7, "{name} Mv_C order {order:.2}");
-    // Measured 1.36e-4 and 1.31e-4 at 0.0025 (3.7e-4 before the period correction, 9.3e-4
+    // Measured 1.14e-4 and 1.09e-4 at 0.0025 (3.7e-4 before the period correction, 9.3e-4
     // before the settling windows).
-    assert!(m[2].0 < 1.8e-4, "{name} {m:?}");
+    assert!(m[2].0 < 1.5e-4, "{name} {m:?}");
 }
 
 #[test]
@@ -277,7 +279,7 @@ fn braking_500_kg_mass_agrees_with_the_reference() {
     check("fig8", &p, "fig8_m500.csv", &limits, &BRAKING_PULSE);
     // The 10 ms pulse falls inside one 10 ms step and excites modes of 20-150 Hz that no such
     // step resolves; the settling windows after its corners integrate them at 1 ms steps
-    // (5.0e-3 at dt = 0.01 against the paper scheme's 7.6e-3; docs/verification.md).
+    // (1.78e-3 at dt = 0.01 against the paper scheme's 7.6e-3; docs/verification.md).
     check_braking_moment("default", &p);
 }
 

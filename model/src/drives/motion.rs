@@ -414,20 +414,21 @@ impl Drive {
             return None;
         };
         let i = segments.partition_point(|s| s.start <= t);
-        let jumps_at = |k: usize| {
-            let seg = &segments[k];
-            match k.checked_sub(1) {
-                None => seg.acceleration != 0.0,
-                Some(before) => {
-                    let end = segments[before].at(seg.start);
-                    seg.acceleration != end.acceleration
-                        || (seg.velocity - end.velocity).abs() > 1e-12 * (1.0 + seg.velocity.abs())
-                }
-            }
-        };
         (0..i)
             .rev()
-            .find(|&k| jumps_at(k))
+            .find(|&k| corner_at(segments, k))
+            .map(|k| segments[k].start)
+    }
+
+    /// The first corner of the drive's profile after `t` (`None` off a profile or past its
+    /// last corner).
+    pub fn next_corner(&self, t: f64) -> Option<f64> {
+        let Law::Profile(segments) = &self.law else {
+            return None;
+        };
+        let i = segments.partition_point(|s| s.start <= t);
+        (i..segments.len())
+            .find(|&k| corner_at(segments, k))
             .map(|k| segments[k].start)
     }
 
@@ -533,6 +534,20 @@ fn profile_segments(p: &DriveProfile) -> Vec<Segment> {
     }
 }
 
+/// True when segment `k` starts at a corner: its prescribed acceleration or speed jumps there
+/// (a start with an acceleration included).
+fn corner_at(segments: &[Segment], k: usize) -> bool {
+    let seg = &segments[k];
+    match k.checked_sub(1) {
+        None => seg.acceleration != 0.0,
+        Some(before) => {
+            let end = segments[before].at(seg.start);
+            seg.acceleration != end.acceleration
+                || (seg.velocity - end.velocity).abs() > 1e-12 * (1.0 + seg.velocity.abs())
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -551,6 +566,14 @@ mod tests {
             (mid.position, mid.velocity, mid.acceleration),
             (6.0, 2.0, 0.0)
         );
+        // The corners on both sides of a time: the start (with an acceleration) and the three.
+        let last: Vec<_> = [0.0, 1.0, 2.0, 7.0, 9.0].map(|t| d.last_corner(t)).into();
+        assert_eq!(
+            last,
+            [Some(0.0), Some(0.0), Some(2.0), Some(6.0), Some(8.0)]
+        );
+        let next: Vec<_> = [0.0, 1.0, 2.0, 7.0, 9.0].map(|t| d.next_corner(t)).into();
+        assert_eq!(next, [Some(2.0), Some(2.0), Some(6.0), Some(8.0), None]);
         // Left and right limits at a corner.
         assert_eq!(d.kinematics(2.0, 1.99).acceleration, 1.0);
         assert_eq!(d.kinematics(2.0, 2.01).acceleration, 0.0);

@@ -19,9 +19,11 @@ use super::generalized_alpha::GeneralizedAlphaParameters;
 use super::modal::Modes;
 use crate::structure::assembly::StructuralMatrices;
 
-/// Modes with ω h above this at the nominal step are left alone: beyond it the step does not
-/// follow them (the settling windows' `RESOLVED_OMEGA_H`, a period error of 2 %).
-pub const CORRECTED_OMEGA_H: f64 = 0.5;
+/// Modes with ω h above this at a grid step are left alone in it. Up to it the corrected
+/// mass takes the period error down at least tenfold (the amplification matrix at ρ∞ = 0.9:
+/// 2.1e-2 → 5.2e-4 at ω h = 0.5, 7.9e-2 → 7.4e-3 at 1; 2.8e-1 → 8.1e-2 at 2, where the series
+/// that gives μ no longer holds).
+pub const CORRECTED_OMEGA_H: f64 = 1.0;
 
 /// At most this many modes are corrected: the sways and first bendings that stay in phase for
 /// seconds; higher ones are damped before their phase matters.
@@ -45,18 +47,15 @@ impl PeriodCorrection {
         Self::default()
     }
 
-    /// The correction of the modes of `modes` (lowest first, M-orthonormal) that the nominal
-    /// step `dt` resolves (ω dt ≤ [`CORRECTED_OMEGA_H`]), at most [`CORRECTED_MODES`].
+    /// The correction of the lowest [`CORRECTED_MODES`] of `modes` (lowest first,
+    /// M-orthonormal). Each grid step corrects those it resolves (ω h ≤ [`CORRECTED_OMEGA_H`]):
+    /// a master's steps shorter than `solver.dt` resolve, and correct, more of them.
     pub fn new(
         matrices: &StructuralMatrices,
         modes: &Modes,
         method: &GeneralizedAlphaParameters,
-        dt: f64,
     ) -> Self {
-        let limit = (CORRECTED_OMEGA_H / dt).powi(2);
-        let kept = (0..modes.len().min(CORRECTED_MODES))
-            .take_while(|&i| modes.eigenvalues[i] <= limit)
-            .collect::<Vec<_>>();
+        let kept = (0..modes.len().min(CORRECTED_MODES)).collect::<Vec<_>>();
         let mass_shapes: Vec<Vec<f64>> = kept
             .iter()
             .map(|&i| {
@@ -95,21 +94,41 @@ impl PeriodCorrection {
         }
     }
 
-    /// Fills `update` with the Woodbury terms for a step of length `h` whose uncorrected step
-    /// matrix A solves with `solve` (in place, one column).
+    /// The number of modes a grid step of length `h` corrects: the lowest, up to the first
+    /// with ω h > [`CORRECTED_OMEGA_H`].
+    pub fn resolved_by(&self, h: f64) -> usize {
+        let limit = (CORRECTED_OMEGA_H / h).powi(2);
+        self.eigenvalues
+            .iter()
+            .take_while(|&&w2| w2 <= limit)
+            .count()
+    }
+
+    /// Fills `update` with the Woodbury terms for a grid step of length `h` whose uncorrected
+    /// step matrix A solves with `solve` (in place, one column). The modes `h` does not resolve
+    /// get ε = 0: a zero column of W and the identity's row of S⁻¹.
     pub(super) fn refresh(
         &self,
         update: &mut LowRankUpdate,
         h: f64,
         mut solve: impl FnMut(&mut [f64]),
     ) {
-        let r = self.len();
+        let r = self.resolved_by(h);
         let Some(n) = self.mass_shapes.first().map(Vec::len) else {
             return;
         };
-        for (w, u) in update.columns.chunks_exact_mut(n).zip(&self.mass_shapes) {
-            w.copy_from_slice(u);
-            solve(w);
+        for (k, (w, u)) in update
+            .columns
+            .chunks_exact_mut(n)
+            .zip(&self.mass_shapes)
+            .enumerate()
+        {
+            if k < r {
+                w.copy_from_slice(u);
+                solve(w);
+            } else {
+                w.fill(0.0);
+            }
         }
         // S = E⁻¹ − U^T A⁻¹ U, positive definite (u^T A⁻¹ u < 1 ≤ 1/ε for M-unit φ); the
         // unused rows and columns of the fixed-size matrix are the identity's.
@@ -128,7 +147,9 @@ impl PeriodCorrection {
         }
         update.inverse = s.cholesky().map_or(Inverse::zeros(), |c| c.inverse());
         for (d, row) in update.influence.iter_mut().enumerate() {
-            for (k, w) in row.iter_mut().enumerate().take(r) {
+            // Every mode's entry, so that the unresolved ones' zeros replace what a longer
+            // step kept here.
+            for (k, w) in row.iter_mut().enumerate().take(self.len()) {
                 *w = update.columns[k * n + d];
             }
         }
@@ -272,5 +293,22 @@ mod tests {
         assert!(corrected(0.24) < 3e-5, "{}", corrected(0.24));
         let ratio = corrected(0.4) / corrected(0.2);
         assert!((14.0..18.0).contains(&ratio), "order ratio {ratio}");
+    }
+
+    #[test]
+    fn up_to_the_corrected_limit_the_period_error_falls_at_least_tenfold() {
+        // Why CORRECTED_OMEGA_H is 1: the planar frame's 8.79 Hz bending at 10 ms (ω h = 0.55)
+        // is inside, with 2.5e-2 of its period lost without the correction.
+        let method = GeneralizedAlphaParameters::generalized_alpha(0.9);
+        let c = period_error_coefficient(&method);
+        for wh in [0.25, 0.5, 0.55, 0.75, CORRECTED_OMEGA_H] {
+            let mu = (1.0 + c * wh * wh).powi(-2);
+            let plain = wh / discrete_frequency(&method, wh, 1.0) - 1.0;
+            let corrected = (wh / discrete_frequency(&method, wh, mu) - 1.0).abs();
+            assert!(
+                corrected < 0.1 * plain,
+                "ω h = {wh}: {corrected} against {plain}"
+            );
+        }
     }
 }

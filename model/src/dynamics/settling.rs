@@ -92,6 +92,19 @@ impl Settling {
             .unwrap_or(REFINEMENT)
     }
 
+    /// The parts of a grid step between two corners less than the longest window apart (a
+    /// pulse, as fig. 8's 10 ms braking) once the first corner's window has ended: the
+    /// window's coarsest refinement, kept to the second corner. A regular step there, where
+    /// the modes the window stopped following still carry their transient and the forcing
+    /// jumps again, left the braked mass's z_C 5.1e-5 of its peak off a 0.05 ms run at steps of
+    /// 0.5 ms against 9.9e-6 at 1.25 ms, whose window covers the pulse whole.
+    pub fn pulse_parts(&self, corner: f64, next_corner: Option<f64>) -> usize {
+        match next_corner {
+            Some(next) if next - corner <= LONGEST_WINDOW => PARTS[1],
+            _ => 1,
+        }
+    }
+
     /// ω_s(τ): the angular frequency below which the modes still carry more than `SETTLED` (15 %)
     /// of their transient a time `tau` after the jump: those with (α_M + β_K ω²) τ / 2 below
     /// ln(1 / SETTLED). Zero when the mass-proportional term alone has settled every mode,
