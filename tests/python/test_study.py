@@ -86,20 +86,26 @@ def test_fig09_moving_mass_profiles(crane, out):
     outputs_exist(out, "fig09")
     assert finite(s)
     assert s["influence_min"] == pytest.approx(s["static"], rel=1e-9)  # worst position: mid-span
-    dyn = []
+    dyn, dafs = [], []
     for v, accel in (("V1", 0.5), ("V2", 1.0), ("V3", 1.5)):
         p = s[v]
         print(f"fig09 {v}: peak/static {p['DAF']:.6f} at s = {p['s_at_min']:.2f} m, max dynamic part "
               f"{p['max_dyn']*1e6:.1f} um ({p['max_dyn']/abs(s['static']):.2%}), x_C {p['x_peak']*1e3:.2f} mm")
-        # A slow crossing (speed parameter v/(2 f L) <= 0.025) follows the influence line: measured
-        # peak / static - 1 = 1.2e-4 to 1.5e-4, dynamic part 0.09 to 0.74 % of static; 3x those.
-        assert 1.0 < p["DAF"] < 1 + 5e-4
+        # A slow crossing (speed parameter v/(2 f L) <= 0.025) follows the influence line, less
+        # the centripetal relief m v^2 w'' of the mass riding the sagging beam (w'' about
+        # 12 delta / L^2: 6e-5 to 5e-4 of its weight at 1 to 3 m/s) and plus its small dynamic
+        # part: peak / static measured 1.000110, 0.999906, 0.99985 (converged at 0.2 ms steps:
+        # 1.000111, 0.999893, 0.999878). Before the period correction took in the beam's
+        # 8.79 Hz bending at 10 ms, V2 and V3 read 1.00009 and 1.00009, 2e-4 of numerical error.
+        assert abs(p["DAF"] - 1) < 5e-4
+        dafs.append(p["DAF"])
         assert p["max_dyn"] < 3 * 0.0074 * abs(s["static"])
         # x_C: the axial inertia force m a on the portal's sway stiffness (about 355 kN/m, fig.
         # 13/14's k_sway), doubled by its sudden onset; measured within 5 % of that
         assert p["x_peak"] == pytest.approx(2 * 500.0 * accel / 355e3, rel=0.1)
         dyn.append(p["max_dyn"])
     assert dyn[0] < dyn[1] < dyn[2]  # the corner kicks grow with the acceleration jumps
+    assert dafs[0] > dafs[1] > dafs[2]  # the relief grows with v^2
 
 
 def test_fig12_payload_to_midspan(crane, out):
