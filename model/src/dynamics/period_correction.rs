@@ -20,9 +20,10 @@ use super::modal::Modes;
 use crate::structure::assembly::StructuralMatrices;
 
 /// Modes with ω h above this at a grid step are left alone in it. Up to it the corrected
-/// mass takes the period error down at least tenfold (the amplification matrix at ρ∞ = 0.9:
-/// 2.1e-2 → 5.2e-4 at ω h = 0.5, 7.9e-2 → 7.4e-3 at 1; 2.8e-1 → 8.1e-2 at 2, where the series
-/// that gives μ no longer holds).
+/// mass takes the period error down at least tenfold at the default ρ∞ = 0.9 (the
+/// amplification matrix: 2.1e-2 → 5.2e-4 at ω h = 0.5, 7.9e-2 → 7.4e-3 at 1; 2.8e-1 → 8.1e-2
+/// at 2, where the series that gives μ no longer holds), and at least sixfold at every ρ∞
+/// (ρ∞ = 0: 6.7 times at ω h = 0.75).
 pub const CORRECTED_OMEGA_H: f64 = 1.0;
 
 /// At most this many modes are corrected: the sways and first bendings that stay in phase for
@@ -55,10 +56,10 @@ impl PeriodCorrection {
         modes: &Modes,
         method: &GeneralizedAlphaParameters,
     ) -> Self {
-        let kept = (0..modes.len().min(CORRECTED_MODES)).collect::<Vec<_>>();
+        let kept = 0..modes.len().min(CORRECTED_MODES);
         let mass_shapes: Vec<Vec<f64>> = kept
-            .iter()
-            .map(|&i| {
+            .clone()
+            .map(|i| {
                 let phi = without_round_off(&modes.shapes[i]);
                 let mut u = vec![0.0; matrices.dim()];
                 matrices.pattern.mul_vec(&matrices.mass, &phi, &mut u);
@@ -67,7 +68,7 @@ impl PeriodCorrection {
             .collect();
         let mass_rows = by_dof(&mass_shapes, matrices.dim());
         Self {
-            eigenvalues: kept.iter().map(|&i| modes.eigenvalues[i]).collect(),
+            eigenvalues: modes.eigenvalues[kept].to_vec(),
             mass_shapes,
             mass_rows,
             coefficient: period_error_coefficient(method),
@@ -298,17 +299,27 @@ mod tests {
     #[test]
     fn up_to_the_corrected_limit_the_period_error_falls_at_least_tenfold() {
         // Why CORRECTED_OMEGA_H is 1: the planar frame's 8.79 Hz bending at 10 ms (ω h = 0.55)
-        // is inside, with 2.5e-2 of its period lost without the correction.
-        let method = GeneralizedAlphaParameters::generalized_alpha(0.9);
-        let c = period_error_coefficient(&method);
-        for wh in [0.25, 0.5, 0.55, 0.75, CORRECTED_OMEGA_H] {
-            let mu = (1.0 + c * wh * wh).powi(-2);
-            let plain = wh / discrete_frequency(&method, wh, 1.0) - 1.0;
-            let corrected = (wh / discrete_frequency(&method, wh, mu) - 1.0).abs();
-            assert!(
-                corrected < 0.1 * plain,
-                "ω h = {wh}: {corrected} against {plain}"
-            );
+        // is inside, with 2.5e-2 of its period lost without the correction. Tenfold at the
+        // default ρ∞ = 0.9 (0.094 of the plain error at ω h = 1), sixfold over the whole range
+        // of solver.rhoInf (ρ∞ = 0: 0.15 at ω h = 0.75; 0.6: 0.10 at 1).
+        for (rho, fraction) in [
+            (0.9, 0.1),
+            (0.0, 0.16),
+            (0.3, 0.16),
+            (0.6, 0.16),
+            (1.0, 0.16),
+        ] {
+            let method = GeneralizedAlphaParameters::generalized_alpha(rho);
+            let c = period_error_coefficient(&method);
+            for wh in [0.25, 0.5, 0.55, 0.75, CORRECTED_OMEGA_H] {
+                let mu = (1.0 + c * wh * wh).powi(-2);
+                let plain = wh / discrete_frequency(&method, wh, 1.0) - 1.0;
+                let corrected = (wh / discrete_frequency(&method, wh, mu) - 1.0).abs();
+                assert!(
+                    corrected < fraction * plain,
+                    "ρ∞ = {rho}, ω h = {wh}: {corrected} against {plain}"
+                );
+            }
         }
     }
 }
