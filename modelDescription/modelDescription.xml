@@ -323,1321 +323,1323 @@
     <!-- 78 --><ScalarVariable name="options.convectiveTerms" valueReference="53" causality="parameter" variability="fixed" description="Include the convective terms of the moving contact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 79 --><ScalarVariable name="options.gantryInertia" valueReference="54" causality="parameter" variability="fixed" description="Include the gantry&apos;s inertial load">
+    <!-- 79 --><ScalarVariable name="options.smoothContact" valueReference="87" causality="parameter" variability="fixed" description="Carry the moving contact&apos;s axial share along the top beam by a C2 interpolation (a quintic on the nodal strains), so that node crossings leave no ringing; false gives the element&apos;s linear axial functions. Bending always uses the element&apos;s Hermite cubics">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 80 --><ScalarVariable name="options.selfWeight" valueReference="55" causality="parameter" variability="fixed" description="Include the frame&apos;s self weight">
+    <!-- 80 --><ScalarVariable name="options.gantryInertia" valueReference="54" causality="parameter" variability="fixed" description="Include the gantry&apos;s inertial load">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- 81 --><ScalarVariable name="options.selfWeight" valueReference="55" causality="parameter" variability="fixed" description="Include the frame&apos;s self weight">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- 81 --><ScalarVariable name="options.initialEquilibrium" valueReference="56" causality="parameter" variability="fixed" description="Start from static equilibrium">
+    <!-- 82 --><ScalarVariable name="options.initialEquilibrium" valueReference="56" causality="parameter" variability="fixed" description="Start from static equilibrium">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 82 --><ScalarVariable name="solver.dt" valueReference="57" causality="parameter" variability="fixed" description="Internal time step">
+    <!-- 83 --><ScalarVariable name="solver.dt" valueReference="57" causality="parameter" variability="fixed" description="Internal time step">
       <Real unit="s" start="0.01"/>
     </ScalarVariable>
-    <!-- 83 --><ScalarVariable name="solver.maxIterations" valueReference="58" causality="parameter" variability="fixed" description="Coupling iterations per internal step">
+    <!-- 84 --><ScalarVariable name="solver.maxIterations" valueReference="58" causality="parameter" variability="fixed" description="Coupling iterations per internal step">
       <Integer min="1" max="1000" start="20"/>
     </ScalarVariable>
-    <!-- 84 --><ScalarVariable name="solver.tolerance" valueReference="59" causality="parameter" variability="fixed" description="Relative convergence tolerance of the coupling iteration">
+    <!-- 85 --><ScalarVariable name="solver.tolerance" valueReference="59" causality="parameter" variability="fixed" description="Relative convergence tolerance of the coupling iteration">
       <Real start="1e-10"/>
     </ScalarVariable>
-    <!-- 85 --><ScalarVariable name="solver.rhoInf" valueReference="60" causality="parameter" variability="fixed" description="Spectral radius at infinite frequency of the generalized-alpha integrator (1 = Newmark average acceleration, no numerical damping; lower damps the unresolved high modes after forcing jumps)">
+    <!-- 86 --><ScalarVariable name="solver.rhoInf" valueReference="60" causality="parameter" variability="fixed" description="Spectral radius at infinite frequency of the generalized-alpha integrator (1 = Newmark average acceleration, no numerical damping; lower damps the unresolved high modes after forcing jumps)">
       <Real min="0" max="1" start="0.9"/>
     </ScalarVariable>
-    <!-- 86 --><ScalarVariable name="solver.periodCorrection" valueReference="86" causality="parameter" variability="fixed" description="Correct the period error of the frame modes the internal step resolves (of the six lowest, those with omega h up to 1 in each internal step) by a modal mass correction of the step; false gives the plain generalized-alpha step">
+    <!-- 87 --><ScalarVariable name="solver.periodCorrection" valueReference="86" causality="parameter" variability="fixed" description="Correct the period error of the frame modes the internal step resolves (of the six lowest, those with omega h up to 1 in each internal step) by a modal mass correction of the step; false gives the plain generalized-alpha step">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 87 --><ScalarVariable name="frame.nDof" valueReference="101" causality="calculatedParameter" variability="fixed" initial="calculated" description="Free structural degrees of freedom">
+    <!-- 88 --><ScalarVariable name="frame.nDof" valueReference="101" causality="calculatedParameter" variability="fixed" initial="calculated" description="Free structural degrees of freedom">
       <Integer/>
     </ScalarVariable>
-    <!-- 88 --><ScalarVariable name="frame.f1" valueReference="102" causality="calculatedParameter" variability="fixed" initial="calculated" description="Lowest natural frequency of the bare frame">
+    <!-- 89 --><ScalarVariable name="frame.f1" valueReference="102" causality="calculatedParameter" variability="fixed" initial="calculated" description="Lowest natural frequency of the bare frame">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 89 --><ScalarVariable name="frame.f2" valueReference="103" causality="calculatedParameter" variability="fixed" initial="calculated" description="Second natural frequency of the bare frame">
+    <!-- 90 --><ScalarVariable name="frame.f2" valueReference="103" causality="calculatedParameter" variability="fixed" initial="calculated" description="Second natural frequency of the bare frame">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 90 --><ScalarVariable name="damping.alphaM" valueReference="104" causality="calculatedParameter" variability="fixed" initial="calculated" description="Rayleigh mass coefficient">
+    <!-- 91 --><ScalarVariable name="damping.alphaM" valueReference="104" causality="calculatedParameter" variability="fixed" initial="calculated" description="Rayleigh mass coefficient">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 91 --><ScalarVariable name="damping.betaK" valueReference="105" causality="calculatedParameter" variability="fixed" initial="calculated" description="Rayleigh stiffness coefficient">
+    <!-- 92 --><ScalarVariable name="damping.betaK" valueReference="105" causality="calculatedParameter" variability="fixed" initial="calculated" description="Rayleigh stiffness coefficient">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- 92 --><ScalarVariable name="static.midspanZ" valueReference="106" causality="calculatedParameter" variability="fixed" initial="calculated" description="Static mid-span deflection with trolley and payload at mid-span">
+    <!-- 93 --><ScalarVariable name="static.midspanZ" valueReference="106" causality="calculatedParameter" variability="fixed" initial="calculated" description="Static mid-span deflection with trolley and payload at mid-span">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 93 --><ScalarVariable name="trolley.accelerationIn" valueReference="201" causality="input" variability="continuous" description="Trolley acceleration (trolley.mode = 3)">
+    <!-- 94 --><ScalarVariable name="trolley.accelerationIn" valueReference="201" causality="input" variability="continuous" description="Trolley acceleration (trolley.mode = 3)">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <!-- 94 --><ScalarVariable name="gantry.accelerationIn" valueReference="202" causality="input" variability="continuous" description="Gantry acceleration (gantry.mode = 3)">
+    <!-- 95 --><ScalarVariable name="gantry.accelerationIn" valueReference="202" causality="input" variability="continuous" description="Gantry acceleration (gantry.mode = 3)">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <!-- 95 --><ScalarVariable name="hoist.accelerationIn" valueReference="203" causality="input" variability="continuous" description="Cable length acceleration (hoist.mode = 1)">
+    <!-- 96 --><ScalarVariable name="hoist.accelerationIn" valueReference="203" causality="input" variability="continuous" description="Cable length acceleration (hoist.mode = 1)">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <!-- 96 --><ScalarVariable name="hoist.forceIn" valueReference="204" causality="input" variability="continuous" description="Rope pull of the hoist drive on the cable (hoist.mode = 2): positive holds the payload up, payload.mass g holds it at rest; the start value holds the default 400 kg">
+    <!-- 97 --><ScalarVariable name="hoist.forceIn" valueReference="204" causality="input" variability="continuous" description="Rope pull of the hoist drive on the cable (hoist.mode = 2): positive holds the payload up, payload.mass g holds it at rest; the start value holds the default 400 kg">
       <Real unit="N" start="3924"/>
     </ScalarVariable>
-    <!-- 97 --><ScalarVariable name="trolley.forceIn" valueReference="205" causality="input" variability="continuous" description="Drive force on the trolley along +X of the beam (trolley.mode = 4): the trolley moves under it, the cable's pull and the frame's motion">
+    <!-- 98 --><ScalarVariable name="trolley.forceIn" valueReference="205" causality="input" variability="continuous" description="Drive force on the trolley along +X of the beam (trolley.mode = 4): the trolley moves under it, the cable's pull and the frame's motion">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <!-- 98 --><ScalarVariable name="gantry.forceIn" valueReference="206" causality="input" variability="continuous" description="Drive force on the gantry along +Y of the rails (gantry.mode = 4): the whole portal with trolley and payload moves under it">
+    <!-- 99 --><ScalarVariable name="gantry.forceIn" valueReference="206" causality="input" variability="continuous" description="Drive force on the gantry along +Y of the rails (gantry.mode = 4): the whole portal with trolley and payload moves under it">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <!-- 99 --><ScalarVariable name="emergencyStop" valueReference="207" causality="input" variability="discrete" description="Emergency stop: while true, every axis in profile or acceleration mode brakes at its brakeDecel to rest and holds; a profile-driven axis stays held after it turns false, an acceleration-driven one follows its input again; force-driven axes are braked by their drive train">
+    <!-- 100 --><ScalarVariable name="emergencyStop" valueReference="207" causality="input" variability="discrete" description="Emergency stop: while true, every axis in profile or acceleration mode brakes at its brakeDecel to rest and holds; a profile-driven axis stays held after it turns false, an acceleration-driven one follows its input again; force-driven axes are braked by their drive train">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- 100 --><ScalarVariable name="wind.speed" valueReference="208" causality="input" variability="continuous" description="In-service wind speed, uniform and horizontal (its drag acts on the load: wind.payloadArea)">
+    <!-- 101 --><ScalarVariable name="wind.speed" valueReference="208" causality="input" variability="continuous" description="In-service wind speed, uniform and horizontal (its drag acts on the load: wind.payloadArea)">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <!-- 101 --><ScalarVariable name="wind.direction" valueReference="209" causality="input" variability="continuous" description="Direction the wind blows towards, from +X towards +Y">
+    <!-- 102 --><ScalarVariable name="wind.direction" valueReference="209" causality="input" variability="continuous" description="Direction the wind blows towards, from +X towards +Y">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <!-- 102 --><ScalarVariable name="payload.attached" valueReference="210" causality="input" variability="discrete" description="The load hangs on the hook; false releases it at once (the hoist-load release of EN 13001-2: the hook alone stays on the cable, the load takes its energy away, energy.released); true picks a load at rest up at the hook (a plastic catch)">
+    <!-- 103 --><ScalarVariable name="payload.attached" valueReference="210" causality="input" variability="discrete" description="The load hangs on the hook; false releases it at once (the hoist-load release of EN 13001-2: the hook alone stays on the cable, the load takes its energy away, energy.released); true picks a load at rest up at the hook (a plastic catch)">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 103 --><ScalarVariable name="midspan.x" valueReference="301" causality="output" variability="continuous" description="Displacement of the mid-span point C_P along X">
+    <!-- 104 --><ScalarVariable name="midspan.x" valueReference="301" causality="output" variability="continuous" description="Displacement of the mid-span point C_P along X">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 104 --><ScalarVariable name="midspan.y" valueReference="302" causality="output" variability="continuous" description="Displacement of C_P along Y">
+    <!-- 105 --><ScalarVariable name="midspan.y" valueReference="302" causality="output" variability="continuous" description="Displacement of C_P along Y">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 105 --><ScalarVariable name="midspan.z" valueReference="303" causality="output" variability="continuous" description="Displacement of C_P along Z (up)">
+    <!-- 106 --><ScalarVariable name="midspan.z" valueReference="303" causality="output" variability="continuous" description="Displacement of C_P along Z (up)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 106 --><ScalarVariable name="midspan.moment" valueReference="304" causality="output" variability="continuous" description="Vertical-plane bending moment at C_P, sagging positive">
+    <!-- 107 --><ScalarVariable name="midspan.moment" valueReference="304" causality="output" variability="continuous" description="Vertical-plane bending moment at C_P, sagging positive">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 107 --><ScalarVariable name="midspan.lateralMoment" valueReference="305" causality="output" variability="continuous" description="Lateral-plane bending moment at C_P">
+    <!-- 108 --><ScalarVariable name="midspan.lateralMoment" valueReference="305" causality="output" variability="continuous" description="Lateral-plane bending moment at C_P">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 108 --><ScalarVariable name="midspan.axialForce" valueReference="306" causality="output" variability="continuous" description="Axial force at C_P, tension positive">
+    <!-- 109 --><ScalarVariable name="midspan.axialForce" valueReference="306" causality="output" variability="continuous" description="Axial force at C_P, tension positive">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 109 --><ScalarVariable name="midspan.stress" valueReference="307" causality="output" variability="continuous" description="Combined normal stress at C_P">
+    <!-- 110 --><ScalarVariable name="midspan.stress" valueReference="307" causality="output" variability="continuous" description="Combined normal stress at C_P">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- 110 --><ScalarVariable name="trolley.s" valueReference="308" causality="output" variability="continuous" description="Trolley position along the beam">
+    <!-- 111 --><ScalarVariable name="trolley.s" valueReference="308" causality="output" variability="continuous" description="Trolley position along the beam">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 111 --><ScalarVariable name="trolley.v" valueReference="309" causality="output" variability="continuous" description="Trolley speed">
+    <!-- 112 --><ScalarVariable name="trolley.v" valueReference="309" causality="output" variability="continuous" description="Trolley speed">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 112 --><ScalarVariable name="trolley.a" valueReference="310" causality="output" variability="continuous" description="Trolley acceleration">
+    <!-- 113 --><ScalarVariable name="trolley.a" valueReference="310" causality="output" variability="continuous" description="Trolley acceleration">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 113 --><ScalarVariable name="gantry.y" valueReference="311" causality="output" variability="continuous" description="Gantry position along the rails">
+    <!-- 114 --><ScalarVariable name="gantry.y" valueReference="311" causality="output" variability="continuous" description="Gantry position along the rails">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 114 --><ScalarVariable name="gantry.v" valueReference="312" causality="output" variability="continuous" description="Gantry speed">
+    <!-- 115 --><ScalarVariable name="gantry.v" valueReference="312" causality="output" variability="continuous" description="Gantry speed">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 115 --><ScalarVariable name="gantry.a" valueReference="313" causality="output" variability="continuous" description="Gantry acceleration">
+    <!-- 116 --><ScalarVariable name="gantry.a" valueReference="313" causality="output" variability="continuous" description="Gantry acceleration">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 116 --><ScalarVariable name="hoist.length" valueReference="314" causality="output" variability="continuous" description="Cable length">
+    <!-- 117 --><ScalarVariable name="hoist.length" valueReference="314" causality="output" variability="continuous" description="Cable length">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 117 --><ScalarVariable name="hoist.rate" valueReference="315" causality="output" variability="continuous" description="Cable length rate">
+    <!-- 118 --><ScalarVariable name="hoist.rate" valueReference="315" causality="output" variability="continuous" description="Cable length rate">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 118 --><ScalarVariable name="hoist.acceleration" valueReference="316" causality="output" variability="continuous" description="Cable length acceleration">
+    <!-- 119 --><ScalarVariable name="hoist.acceleration" valueReference="316" causality="output" variability="continuous" description="Cable length acceleration">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 119 --><ScalarVariable name="hoist.liftSpeed" valueReference="351" causality="output" variability="continuous" description="Hoisting speed of the payload's cable, positive hoisting up: -hoist.rate (the velocity of the hoist's mechanical port, whose force is hoist.forceIn; hoist.power is their product)">
+    <!-- 120 --><ScalarVariable name="hoist.liftSpeed" valueReference="351" causality="output" variability="continuous" description="Hoisting speed of the payload's cable, positive hoisting up: -hoist.rate (the velocity of the hoist's mechanical port, whose force is hoist.forceIn; hoist.power is their product)">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 120 --><ScalarVariable name="payload.thetaX" valueReference="317" causality="output" variability="continuous" description="Swing angle from the vertical towards +X">
+    <!-- 121 --><ScalarVariable name="payload.thetaX" valueReference="317" causality="output" variability="continuous" description="Swing angle from the vertical towards +X">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 121 --><ScalarVariable name="payload.thetaY" valueReference="318" causality="output" variability="continuous" description="Swing angle from the vertical towards +Y">
+    <!-- 122 --><ScalarVariable name="payload.thetaY" valueReference="318" causality="output" variability="continuous" description="Swing angle from the vertical towards +Y">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 122 --><ScalarVariable name="payload.x" valueReference="319" causality="output" variability="continuous" description="Payload position X (ground frame)">
+    <!-- 123 --><ScalarVariable name="payload.x" valueReference="319" causality="output" variability="continuous" description="Payload position X (ground frame)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 123 --><ScalarVariable name="payload.y" valueReference="320" causality="output" variability="continuous" description="Payload position Y (ground frame)">
+    <!-- 124 --><ScalarVariable name="payload.y" valueReference="320" causality="output" variability="continuous" description="Payload position Y (ground frame)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 124 --><ScalarVariable name="payload.z" valueReference="321" causality="output" variability="continuous" description="Payload position Z (ground frame)">
+    <!-- 125 --><ScalarVariable name="payload.z" valueReference="321" causality="output" variability="continuous" description="Payload position Z (ground frame)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 125 --><ScalarVariable name="cable.tension" valueReference="322" causality="output" variability="continuous" description="Cable tension">
+    <!-- 126 --><ScalarVariable name="cable.tension" valueReference="322" causality="output" variability="continuous" description="Cable tension">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 126 --><ScalarVariable name="payload.groundForce" valueReference="357" causality="output" variability="continuous" description="Force of the ground on the load, upward (0 off the ground); its spring's energy is in energy.strain, its damper's work in energy.dissipated">
+    <!-- 127 --><ScalarVariable name="payload.groundForce" valueReference="357" causality="output" variability="continuous" description="Force of the ground on the load, upward (0 off the ground); its spring's energy is in energy.strain, its damper's work in energy.dissipated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 127 --><ScalarVariable name="contact.fx" valueReference="323" causality="output" variability="continuous" description="Force of trolley and cable on the beam, X">
+    <!-- 128 --><ScalarVariable name="contact.fx" valueReference="323" causality="output" variability="continuous" description="Force of trolley and cable on the beam, X">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 128 --><ScalarVariable name="contact.fy" valueReference="324" causality="output" variability="continuous" description="Force of trolley and cable on the beam, Y">
+    <!-- 129 --><ScalarVariable name="contact.fy" valueReference="324" causality="output" variability="continuous" description="Force of trolley and cable on the beam, Y">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 129 --><ScalarVariable name="contact.fz" valueReference="325" causality="output" variability="continuous" description="Force of trolley and cable on the beam, Z">
+    <!-- 130 --><ScalarVariable name="contact.fz" valueReference="325" causality="output" variability="continuous" description="Force of trolley and cable on the beam, Z">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 130 --><ScalarVariable name="drive.trolleyForce" valueReference="326" causality="output" variability="continuous" description="Force the trolley drive must deliver">
+    <!-- 131 --><ScalarVariable name="drive.trolleyForce" valueReference="326" causality="output" variability="continuous" description="Force the trolley drive must deliver">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 131 --><ScalarVariable name="drive.gantryForce" valueReference="327" causality="output" variability="continuous" description="Force the gantry drive must deliver">
+    <!-- 132 --><ScalarVariable name="drive.gantryForce" valueReference="327" causality="output" variability="continuous" description="Force the gantry drive must deliver">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 132 --><ScalarVariable name="drive.hoistForce" valueReference="328" causality="output" variability="continuous" description="Force the hoist must deliver">
+    <!-- 133 --><ScalarVariable name="drive.hoistForce" valueReference="328" causality="output" variability="continuous" description="Force the hoist must deliver">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 133 --><ScalarVariable name="trolley.bufferForce" valueReference="353" causality="output" variability="continuous" description="Force of the end buffers on the trolley along +X (0 off contact); its spring's energy is in energy.strain, its damper's work in energy.dissipated">
+    <!-- 134 --><ScalarVariable name="trolley.bufferForce" valueReference="353" causality="output" variability="continuous" description="Force of the end buffers on the trolley along +X (0 off contact); its spring's energy is in energy.strain, its damper's work in energy.dissipated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 134 --><ScalarVariable name="gantry.bufferForce" valueReference="354" causality="output" variability="continuous" description="Force of the end buffers on the gantry along +Y (0 off contact); its spring's energy is in energy.strain, its damper's work in energy.dissipated">
+    <!-- 135 --><ScalarVariable name="gantry.bufferForce" valueReference="354" causality="output" variability="continuous" description="Force of the end buffers on the gantry along +Y (0 off contact); its spring's energy is in energy.strain, its damper's work in energy.dissipated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 135 --><ScalarVariable name="hoist.bufferForce" valueReference="358" causality="output" variability="continuous" description="Force of the rope-limit buffers along the rope, + paying out (0 off contact or without them); its spring's energy is in energy.strain, its damper's work in energy.dissipated">
+    <!-- 136 --><ScalarVariable name="hoist.bufferForce" valueReference="358" causality="output" variability="continuous" description="Force of the rope-limit buffers along the rope, + paying out (0 off contact or without them); its spring's energy is in energy.strain, its damper's work in energy.dissipated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 136 --><ScalarVariable name="wind.work" valueReference="355" causality="output" variability="continuous" description="Work of the wind on the load since t = 0: drive work + wind.work = the change of kinetic + strain + potential energy + energy.dissipated">
+    <!-- 137 --><ScalarVariable name="wind.work" valueReference="355" causality="output" variability="continuous" description="Work of the wind on the load since t = 0: drive work + wind.work = the change of kinetic + strain + potential energy + energy.dissipated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 137 --><ScalarVariable name="energy.released" valueReference="356" causality="output" variability="continuous" description="Energy the released loads took with them (kinetic, and potential above z = 0), less that the picked-up loads brought: drive work + wind.work = the change of kinetic + strain + potential energy + energy.dissipated + energy.released">
+    <!-- 138 --><ScalarVariable name="energy.released" valueReference="356" causality="output" variability="continuous" description="Energy the released loads took with them (kinetic, and potential above z = 0), less that the picked-up loads brought: drive work + wind.work = the change of kinetic + strain + potential energy + energy.dissipated + energy.released">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 138 --><ScalarVariable name="base.Rx" valueReference="329" causality="output" variability="continuous" description="Sum of both base reactions, X">
+    <!-- 139 --><ScalarVariable name="base.Rx" valueReference="329" causality="output" variability="continuous" description="Sum of both base reactions, X">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 139 --><ScalarVariable name="base.Ry" valueReference="330" causality="output" variability="continuous" description="Sum of both base reactions, Y">
+    <!-- 140 --><ScalarVariable name="base.Ry" valueReference="330" causality="output" variability="continuous" description="Sum of both base reactions, Y">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 140 --><ScalarVariable name="base.Rz" valueReference="331" causality="output" variability="continuous" description="Sum of both base reactions, Z">
+    <!-- 141 --><ScalarVariable name="base.Rz" valueReference="331" causality="output" variability="continuous" description="Sum of both base reactions, Z">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 141 --><ScalarVariable name="max.midspanZ" valueReference="332" causality="output" variability="continuous" description="Running maximum of |midspan.z| since t = 0">
+    <!-- 142 --><ScalarVariable name="max.midspanZ" valueReference="332" causality="output" variability="continuous" description="Running maximum of |midspan.z| since t = 0">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 142 --><ScalarVariable name="max.swing" valueReference="333" causality="output" variability="continuous" description="Running maximum swing angle since t = 0">
+    <!-- 143 --><ScalarVariable name="max.swing" valueReference="333" causality="output" variability="continuous" description="Running maximum swing angle since t = 0">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 143 --><ScalarVariable name="max.tension" valueReference="334" causality="output" variability="continuous" description="Running maximum of the cable tension since t = 0">
+    <!-- 144 --><ScalarVariable name="max.tension" valueReference="334" causality="output" variability="continuous" description="Running maximum of the cable tension since t = 0">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 144 --><ScalarVariable name="max.stress" valueReference="335" causality="output" variability="continuous" description="Running maximum of |midspan.stress| since t = 0">
+    <!-- 145 --><ScalarVariable name="max.stress" valueReference="335" causality="output" variability="continuous" description="Running maximum of |midspan.stress| since t = 0">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- 145 --><ScalarVariable name="trolley.power" valueReference="341" causality="output" variability="continuous" description="Mechanical power the trolley drive delivers: the force along the deformed beam times the trolley's speed along it">
+    <!-- 146 --><ScalarVariable name="trolley.power" valueReference="341" causality="output" variability="continuous" description="Mechanical power the trolley drive delivers: the force along the deformed beam times the trolley's speed along it">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- 146 --><ScalarVariable name="gantry.power" valueReference="342" causality="output" variability="continuous" description="Mechanical power the gantry drive delivers: drive.gantryForce times gantry.v">
+    <!-- 147 --><ScalarVariable name="gantry.power" valueReference="342" causality="output" variability="continuous" description="Mechanical power the gantry drive delivers: drive.gantryForce times gantry.v">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- 147 --><ScalarVariable name="hoist.power" valueReference="343" causality="output" variability="continuous" description="Mechanical power the hoist delivers to the cable: cable.tension times the hoisting speed (-hoist.rate), positive while hoisting up">
+    <!-- 148 --><ScalarVariable name="hoist.power" valueReference="343" causality="output" variability="continuous" description="Mechanical power the hoist delivers to the cable: cable.tension times the hoisting speed (-hoist.rate), positive while hoisting up">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- 148 --><ScalarVariable name="trolley.work" valueReference="344" causality="output" variability="continuous" description="Work of the trolley drive since t = 0 (trolley.power integrated over every internal step)">
+    <!-- 149 --><ScalarVariable name="trolley.work" valueReference="344" causality="output" variability="continuous" description="Work of the trolley drive since t = 0 (trolley.power integrated over every internal step)">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 149 --><ScalarVariable name="gantry.work" valueReference="345" causality="output" variability="continuous" description="Work of the gantry drive since t = 0">
+    <!-- 150 --><ScalarVariable name="gantry.work" valueReference="345" causality="output" variability="continuous" description="Work of the gantry drive since t = 0">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 150 --><ScalarVariable name="hoist.work" valueReference="346" causality="output" variability="continuous" description="Work of the hoist since t = 0">
+    <!-- 151 --><ScalarVariable name="hoist.work" valueReference="346" causality="output" variability="continuous" description="Work of the hoist since t = 0">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 151 --><ScalarVariable name="energy.kinetic" valueReference="347" causality="output" variability="continuous" description="Kinetic energy of frame, trolley and payload in the ground frame">
+    <!-- 152 --><ScalarVariable name="energy.kinetic" valueReference="347" causality="output" variability="continuous" description="Kinetic energy of frame, trolley and payload in the ground frame">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 152 --><ScalarVariable name="energy.strain" valueReference="348" causality="output" variability="continuous" description="Strain energy of the frame, 1/2 q^T K q">
+    <!-- 153 --><ScalarVariable name="energy.strain" valueReference="348" causality="output" variability="continuous" description="Strain energy of the frame, 1/2 q^T K q">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 153 --><ScalarVariable name="energy.potential" valueReference="349" causality="output" variability="continuous" description="Gravity potential of trolley and payload (and of the frame with options.selfWeight) relative to t = 0">
+    <!-- 154 --><ScalarVariable name="energy.potential" valueReference="349" causality="output" variability="continuous" description="Gravity potential of trolley and payload (and of the frame with options.selfWeight) relative to t = 0">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 154 --><ScalarVariable name="energy.dissipated" valueReference="350" causality="output" variability="continuous" description="Work of the Rayleigh damping since t = 0; drive work = change of kinetic + strain + potential + dissipated">
+    <!-- 155 --><ScalarVariable name="energy.dissipated" valueReference="350" causality="output" variability="continuous" description="Work of the Rayleigh damping since t = 0; drive work = change of kinetic + strain + potential + dissipated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 155 --><ScalarVariable name="flag.slackCable" valueReference="336" causality="output" variability="discrete" description="Alarm: the cable went slack">
+    <!-- 156 --><ScalarVariable name="flag.slackCable" valueReference="336" causality="output" variability="discrete" description="Alarm: the cable went slack">
       <Boolean/>
     </ScalarVariable>
-    <!-- 156 --><ScalarVariable name="flag.endStop" valueReference="337" causality="output" variability="discrete" description="Alarm: a drive reached an end stop">
+    <!-- 157 --><ScalarVariable name="flag.endStop" valueReference="337" causality="output" variability="discrete" description="Alarm: a drive reached an end stop">
       <Boolean/>
     </ScalarVariable>
-    <!-- 157 --><ScalarVariable name="flag.notConverged" valueReference="338" causality="output" variability="discrete" description="Alarm: the coupling iteration did not converge">
+    <!-- 158 --><ScalarVariable name="flag.notConverged" valueReference="338" causality="output" variability="discrete" description="Alarm: the coupling iteration did not converge">
       <Boolean/>
     </ScalarVariable>
-    <!-- 158 --><ScalarVariable name="flag.minLength" valueReference="339" causality="output" variability="discrete" description="Alarm: the cable reached hoist.minLength">
+    <!-- 159 --><ScalarVariable name="flag.minLength" valueReference="339" causality="output" variability="discrete" description="Alarm: the cable reached hoist.minLength">
       <Boolean/>
     </ScalarVariable>
-    <!-- 159 --><ScalarVariable name="flag.maxLength" valueReference="352" causality="output" variability="discrete" description="Alarm: the cable reached hoist.maxLength">
+    <!-- 160 --><ScalarVariable name="flag.maxLength" valueReference="352" causality="output" variability="discrete" description="Alarm: the cable reached hoist.maxLength">
       <Boolean/>
     </ScalarVariable>
-    <!-- 160 --><ScalarVariable name="flag.coarseStep" valueReference="340" causality="output" variability="discrete" description="Alarm: solver.dt exceeds a tenth of the payload's swing period">
+    <!-- 161 --><ScalarVariable name="flag.coarseStep" valueReference="340" causality="output" variability="discrete" description="Alarm: solver.dt exceeds a tenth of the payload's swing period">
       <Boolean/>
     </ScalarVariable>
-    <!-- 161 --><ScalarVariable name="frame.x0[1]" valueReference="1301" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 162 --><ScalarVariable name="frame.x0[1]" valueReference="1301" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 162 --><ScalarVariable name="frame.x0[2]" valueReference="1302" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 163 --><ScalarVariable name="frame.x0[2]" valueReference="1302" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 163 --><ScalarVariable name="frame.x0[3]" valueReference="1303" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 164 --><ScalarVariable name="frame.x0[3]" valueReference="1303" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 164 --><ScalarVariable name="frame.x0[4]" valueReference="1304" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 165 --><ScalarVariable name="frame.x0[4]" valueReference="1304" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 165 --><ScalarVariable name="frame.x0[5]" valueReference="1305" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 166 --><ScalarVariable name="frame.x0[5]" valueReference="1305" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 166 --><ScalarVariable name="frame.x0[6]" valueReference="1306" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 167 --><ScalarVariable name="frame.x0[6]" valueReference="1306" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 167 --><ScalarVariable name="frame.x0[7]" valueReference="1307" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 168 --><ScalarVariable name="frame.x0[7]" valueReference="1307" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 168 --><ScalarVariable name="frame.x0[8]" valueReference="1308" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 169 --><ScalarVariable name="frame.x0[8]" valueReference="1308" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 169 --><ScalarVariable name="frame.x0[9]" valueReference="1309" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 170 --><ScalarVariable name="frame.x0[9]" valueReference="1309" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 170 --><ScalarVariable name="frame.x0[10]" valueReference="1310" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 171 --><ScalarVariable name="frame.x0[10]" valueReference="1310" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 171 --><ScalarVariable name="frame.x0[11]" valueReference="1311" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 172 --><ScalarVariable name="frame.x0[11]" valueReference="1311" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 172 --><ScalarVariable name="frame.x0[12]" valueReference="1312" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 173 --><ScalarVariable name="frame.x0[12]" valueReference="1312" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 173 --><ScalarVariable name="frame.x0[13]" valueReference="1313" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 174 --><ScalarVariable name="frame.x0[13]" valueReference="1313" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 174 --><ScalarVariable name="frame.x0[14]" valueReference="1314" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 175 --><ScalarVariable name="frame.x0[14]" valueReference="1314" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 175 --><ScalarVariable name="frame.x0[15]" valueReference="1315" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 176 --><ScalarVariable name="frame.x0[15]" valueReference="1315" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 176 --><ScalarVariable name="frame.x0[16]" valueReference="1316" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 177 --><ScalarVariable name="frame.x0[16]" valueReference="1316" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 177 --><ScalarVariable name="frame.x0[17]" valueReference="1317" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 178 --><ScalarVariable name="frame.x0[17]" valueReference="1317" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 178 --><ScalarVariable name="frame.x0[18]" valueReference="1318" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 179 --><ScalarVariable name="frame.x0[18]" valueReference="1318" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 179 --><ScalarVariable name="frame.x0[19]" valueReference="1319" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 180 --><ScalarVariable name="frame.x0[19]" valueReference="1319" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 180 --><ScalarVariable name="frame.x0[20]" valueReference="1320" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 181 --><ScalarVariable name="frame.x0[20]" valueReference="1320" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 181 --><ScalarVariable name="frame.x0[21]" valueReference="1321" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 182 --><ScalarVariable name="frame.x0[21]" valueReference="1321" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 182 --><ScalarVariable name="frame.x0[22]" valueReference="1322" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 183 --><ScalarVariable name="frame.x0[22]" valueReference="1322" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 183 --><ScalarVariable name="frame.x0[23]" valueReference="1323" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 184 --><ScalarVariable name="frame.x0[23]" valueReference="1323" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 184 --><ScalarVariable name="frame.x0[24]" valueReference="1324" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 185 --><ScalarVariable name="frame.x0[24]" valueReference="1324" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 185 --><ScalarVariable name="frame.x0[25]" valueReference="1325" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 186 --><ScalarVariable name="frame.x0[25]" valueReference="1325" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 186 --><ScalarVariable name="frame.x0[26]" valueReference="1326" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 187 --><ScalarVariable name="frame.x0[26]" valueReference="1326" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 187 --><ScalarVariable name="frame.x0[27]" valueReference="1327" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 188 --><ScalarVariable name="frame.x0[27]" valueReference="1327" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 188 --><ScalarVariable name="frame.x0[28]" valueReference="1328" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 189 --><ScalarVariable name="frame.x0[28]" valueReference="1328" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 189 --><ScalarVariable name="frame.x0[29]" valueReference="1329" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 190 --><ScalarVariable name="frame.x0[29]" valueReference="1329" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 190 --><ScalarVariable name="frame.x0[30]" valueReference="1330" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 191 --><ScalarVariable name="frame.x0[30]" valueReference="1330" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 191 --><ScalarVariable name="frame.x0[31]" valueReference="1331" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 192 --><ScalarVariable name="frame.x0[31]" valueReference="1331" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 192 --><ScalarVariable name="frame.x0[32]" valueReference="1332" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 193 --><ScalarVariable name="frame.x0[32]" valueReference="1332" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 193 --><ScalarVariable name="frame.x0[33]" valueReference="1333" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 194 --><ScalarVariable name="frame.x0[33]" valueReference="1333" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 194 --><ScalarVariable name="frame.x0[34]" valueReference="1334" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 195 --><ScalarVariable name="frame.x0[34]" valueReference="1334" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 195 --><ScalarVariable name="frame.x0[35]" valueReference="1335" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 196 --><ScalarVariable name="frame.x0[35]" valueReference="1335" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 196 --><ScalarVariable name="frame.x0[36]" valueReference="1336" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 197 --><ScalarVariable name="frame.x0[36]" valueReference="1336" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 197 --><ScalarVariable name="frame.x0[37]" valueReference="1337" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 198 --><ScalarVariable name="frame.x0[37]" valueReference="1337" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 198 --><ScalarVariable name="frame.x0[38]" valueReference="1338" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 199 --><ScalarVariable name="frame.x0[38]" valueReference="1338" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 199 --><ScalarVariable name="frame.x0[39]" valueReference="1339" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 200 --><ScalarVariable name="frame.x0[39]" valueReference="1339" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 200 --><ScalarVariable name="frame.x0[40]" valueReference="1340" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 201 --><ScalarVariable name="frame.x0[40]" valueReference="1340" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 201 --><ScalarVariable name="frame.x0[41]" valueReference="1341" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 202 --><ScalarVariable name="frame.x0[41]" valueReference="1341" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 202 --><ScalarVariable name="frame.x0[42]" valueReference="1342" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 203 --><ScalarVariable name="frame.x0[42]" valueReference="1342" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 203 --><ScalarVariable name="frame.x0[43]" valueReference="1343" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 204 --><ScalarVariable name="frame.x0[43]" valueReference="1343" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 204 --><ScalarVariable name="frame.x0[44]" valueReference="1344" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 205 --><ScalarVariable name="frame.x0[44]" valueReference="1344" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 205 --><ScalarVariable name="frame.x0[45]" valueReference="1345" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 206 --><ScalarVariable name="frame.x0[45]" valueReference="1345" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 206 --><ScalarVariable name="frame.x0[46]" valueReference="1346" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 207 --><ScalarVariable name="frame.x0[46]" valueReference="1346" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 207 --><ScalarVariable name="frame.x0[47]" valueReference="1347" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 208 --><ScalarVariable name="frame.x0[47]" valueReference="1347" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 208 --><ScalarVariable name="frame.x0[48]" valueReference="1348" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 209 --><ScalarVariable name="frame.x0[48]" valueReference="1348" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 209 --><ScalarVariable name="frame.x0[49]" valueReference="1349" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 210 --><ScalarVariable name="frame.x0[49]" valueReference="1349" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 210 --><ScalarVariable name="frame.x0[50]" valueReference="1350" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 211 --><ScalarVariable name="frame.x0[50]" valueReference="1350" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 211 --><ScalarVariable name="frame.x0[51]" valueReference="1351" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 212 --><ScalarVariable name="frame.x0[51]" valueReference="1351" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 212 --><ScalarVariable name="frame.x0[52]" valueReference="1352" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 213 --><ScalarVariable name="frame.x0[52]" valueReference="1352" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 213 --><ScalarVariable name="frame.x0[53]" valueReference="1353" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 214 --><ScalarVariable name="frame.x0[53]" valueReference="1353" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 214 --><ScalarVariable name="frame.x0[54]" valueReference="1354" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 215 --><ScalarVariable name="frame.x0[54]" valueReference="1354" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 215 --><ScalarVariable name="frame.x0[55]" valueReference="1355" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 216 --><ScalarVariable name="frame.x0[55]" valueReference="1355" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 216 --><ScalarVariable name="frame.x0[56]" valueReference="1356" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 217 --><ScalarVariable name="frame.x0[56]" valueReference="1356" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 217 --><ScalarVariable name="frame.x0[57]" valueReference="1357" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 218 --><ScalarVariable name="frame.x0[57]" valueReference="1357" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 218 --><ScalarVariable name="frame.x0[58]" valueReference="1358" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 219 --><ScalarVariable name="frame.x0[58]" valueReference="1358" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 219 --><ScalarVariable name="frame.x0[59]" valueReference="1359" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 220 --><ScalarVariable name="frame.x0[59]" valueReference="1359" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 220 --><ScalarVariable name="frame.x0[60]" valueReference="1360" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 221 --><ScalarVariable name="frame.x0[60]" valueReference="1360" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 221 --><ScalarVariable name="frame.x0[61]" valueReference="1361" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 222 --><ScalarVariable name="frame.x0[61]" valueReference="1361" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 222 --><ScalarVariable name="frame.x0[62]" valueReference="1362" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 223 --><ScalarVariable name="frame.x0[62]" valueReference="1362" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 223 --><ScalarVariable name="frame.x0[63]" valueReference="1363" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 224 --><ScalarVariable name="frame.x0[63]" valueReference="1363" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 224 --><ScalarVariable name="frame.x0[64]" valueReference="1364" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 225 --><ScalarVariable name="frame.x0[64]" valueReference="1364" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 225 --><ScalarVariable name="frame.x0[65]" valueReference="1365" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 226 --><ScalarVariable name="frame.x0[65]" valueReference="1365" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 226 --><ScalarVariable name="frame.x0[66]" valueReference="1366" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 227 --><ScalarVariable name="frame.x0[66]" valueReference="1366" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 227 --><ScalarVariable name="frame.x0[67]" valueReference="1367" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 228 --><ScalarVariable name="frame.x0[67]" valueReference="1367" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 228 --><ScalarVariable name="frame.x0[68]" valueReference="1368" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 229 --><ScalarVariable name="frame.x0[68]" valueReference="1368" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 229 --><ScalarVariable name="frame.x0[69]" valueReference="1369" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 230 --><ScalarVariable name="frame.x0[69]" valueReference="1369" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 230 --><ScalarVariable name="frame.x0[70]" valueReference="1370" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 231 --><ScalarVariable name="frame.x0[70]" valueReference="1370" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 231 --><ScalarVariable name="frame.x0[71]" valueReference="1371" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 232 --><ScalarVariable name="frame.x0[71]" valueReference="1371" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed X of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 232 --><ScalarVariable name="frame.z0[1]" valueReference="1401" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 233 --><ScalarVariable name="frame.z0[1]" valueReference="1401" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 233 --><ScalarVariable name="frame.z0[2]" valueReference="1402" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 234 --><ScalarVariable name="frame.z0[2]" valueReference="1402" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 234 --><ScalarVariable name="frame.z0[3]" valueReference="1403" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 235 --><ScalarVariable name="frame.z0[3]" valueReference="1403" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 235 --><ScalarVariable name="frame.z0[4]" valueReference="1404" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 236 --><ScalarVariable name="frame.z0[4]" valueReference="1404" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 236 --><ScalarVariable name="frame.z0[5]" valueReference="1405" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 237 --><ScalarVariable name="frame.z0[5]" valueReference="1405" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 237 --><ScalarVariable name="frame.z0[6]" valueReference="1406" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 238 --><ScalarVariable name="frame.z0[6]" valueReference="1406" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 238 --><ScalarVariable name="frame.z0[7]" valueReference="1407" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 239 --><ScalarVariable name="frame.z0[7]" valueReference="1407" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 239 --><ScalarVariable name="frame.z0[8]" valueReference="1408" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 240 --><ScalarVariable name="frame.z0[8]" valueReference="1408" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 240 --><ScalarVariable name="frame.z0[9]" valueReference="1409" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 241 --><ScalarVariable name="frame.z0[9]" valueReference="1409" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 241 --><ScalarVariable name="frame.z0[10]" valueReference="1410" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 242 --><ScalarVariable name="frame.z0[10]" valueReference="1410" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 242 --><ScalarVariable name="frame.z0[11]" valueReference="1411" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 243 --><ScalarVariable name="frame.z0[11]" valueReference="1411" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 243 --><ScalarVariable name="frame.z0[12]" valueReference="1412" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 244 --><ScalarVariable name="frame.z0[12]" valueReference="1412" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 244 --><ScalarVariable name="frame.z0[13]" valueReference="1413" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 245 --><ScalarVariable name="frame.z0[13]" valueReference="1413" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 245 --><ScalarVariable name="frame.z0[14]" valueReference="1414" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 246 --><ScalarVariable name="frame.z0[14]" valueReference="1414" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 246 --><ScalarVariable name="frame.z0[15]" valueReference="1415" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 247 --><ScalarVariable name="frame.z0[15]" valueReference="1415" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 247 --><ScalarVariable name="frame.z0[16]" valueReference="1416" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 248 --><ScalarVariable name="frame.z0[16]" valueReference="1416" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 248 --><ScalarVariable name="frame.z0[17]" valueReference="1417" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 249 --><ScalarVariable name="frame.z0[17]" valueReference="1417" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 249 --><ScalarVariable name="frame.z0[18]" valueReference="1418" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 250 --><ScalarVariable name="frame.z0[18]" valueReference="1418" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 250 --><ScalarVariable name="frame.z0[19]" valueReference="1419" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 251 --><ScalarVariable name="frame.z0[19]" valueReference="1419" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 251 --><ScalarVariable name="frame.z0[20]" valueReference="1420" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 252 --><ScalarVariable name="frame.z0[20]" valueReference="1420" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 252 --><ScalarVariable name="frame.z0[21]" valueReference="1421" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 253 --><ScalarVariable name="frame.z0[21]" valueReference="1421" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 253 --><ScalarVariable name="frame.z0[22]" valueReference="1422" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 254 --><ScalarVariable name="frame.z0[22]" valueReference="1422" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 254 --><ScalarVariable name="frame.z0[23]" valueReference="1423" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 255 --><ScalarVariable name="frame.z0[23]" valueReference="1423" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 255 --><ScalarVariable name="frame.z0[24]" valueReference="1424" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 256 --><ScalarVariable name="frame.z0[24]" valueReference="1424" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 256 --><ScalarVariable name="frame.z0[25]" valueReference="1425" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 257 --><ScalarVariable name="frame.z0[25]" valueReference="1425" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 257 --><ScalarVariable name="frame.z0[26]" valueReference="1426" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 258 --><ScalarVariable name="frame.z0[26]" valueReference="1426" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 258 --><ScalarVariable name="frame.z0[27]" valueReference="1427" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 259 --><ScalarVariable name="frame.z0[27]" valueReference="1427" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 259 --><ScalarVariable name="frame.z0[28]" valueReference="1428" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 260 --><ScalarVariable name="frame.z0[28]" valueReference="1428" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 260 --><ScalarVariable name="frame.z0[29]" valueReference="1429" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 261 --><ScalarVariable name="frame.z0[29]" valueReference="1429" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 261 --><ScalarVariable name="frame.z0[30]" valueReference="1430" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 262 --><ScalarVariable name="frame.z0[30]" valueReference="1430" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 262 --><ScalarVariable name="frame.z0[31]" valueReference="1431" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 263 --><ScalarVariable name="frame.z0[31]" valueReference="1431" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 263 --><ScalarVariable name="frame.z0[32]" valueReference="1432" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 264 --><ScalarVariable name="frame.z0[32]" valueReference="1432" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 264 --><ScalarVariable name="frame.z0[33]" valueReference="1433" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 265 --><ScalarVariable name="frame.z0[33]" valueReference="1433" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 265 --><ScalarVariable name="frame.z0[34]" valueReference="1434" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 266 --><ScalarVariable name="frame.z0[34]" valueReference="1434" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 266 --><ScalarVariable name="frame.z0[35]" valueReference="1435" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 267 --><ScalarVariable name="frame.z0[35]" valueReference="1435" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 267 --><ScalarVariable name="frame.z0[36]" valueReference="1436" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 268 --><ScalarVariable name="frame.z0[36]" valueReference="1436" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 268 --><ScalarVariable name="frame.z0[37]" valueReference="1437" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 269 --><ScalarVariable name="frame.z0[37]" valueReference="1437" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 269 --><ScalarVariable name="frame.z0[38]" valueReference="1438" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 270 --><ScalarVariable name="frame.z0[38]" valueReference="1438" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 270 --><ScalarVariable name="frame.z0[39]" valueReference="1439" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 271 --><ScalarVariable name="frame.z0[39]" valueReference="1439" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 271 --><ScalarVariable name="frame.z0[40]" valueReference="1440" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 272 --><ScalarVariable name="frame.z0[40]" valueReference="1440" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 272 --><ScalarVariable name="frame.z0[41]" valueReference="1441" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 273 --><ScalarVariable name="frame.z0[41]" valueReference="1441" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 273 --><ScalarVariable name="frame.z0[42]" valueReference="1442" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 274 --><ScalarVariable name="frame.z0[42]" valueReference="1442" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 274 --><ScalarVariable name="frame.z0[43]" valueReference="1443" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 275 --><ScalarVariable name="frame.z0[43]" valueReference="1443" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 275 --><ScalarVariable name="frame.z0[44]" valueReference="1444" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 276 --><ScalarVariable name="frame.z0[44]" valueReference="1444" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 276 --><ScalarVariable name="frame.z0[45]" valueReference="1445" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 277 --><ScalarVariable name="frame.z0[45]" valueReference="1445" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 277 --><ScalarVariable name="frame.z0[46]" valueReference="1446" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 278 --><ScalarVariable name="frame.z0[46]" valueReference="1446" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 278 --><ScalarVariable name="frame.z0[47]" valueReference="1447" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 279 --><ScalarVariable name="frame.z0[47]" valueReference="1447" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 279 --><ScalarVariable name="frame.z0[48]" valueReference="1448" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 280 --><ScalarVariable name="frame.z0[48]" valueReference="1448" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 280 --><ScalarVariable name="frame.z0[49]" valueReference="1449" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 281 --><ScalarVariable name="frame.z0[49]" valueReference="1449" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 281 --><ScalarVariable name="frame.z0[50]" valueReference="1450" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 282 --><ScalarVariable name="frame.z0[50]" valueReference="1450" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 282 --><ScalarVariable name="frame.z0[51]" valueReference="1451" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 283 --><ScalarVariable name="frame.z0[51]" valueReference="1451" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 283 --><ScalarVariable name="frame.z0[52]" valueReference="1452" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 284 --><ScalarVariable name="frame.z0[52]" valueReference="1452" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 284 --><ScalarVariable name="frame.z0[53]" valueReference="1453" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 285 --><ScalarVariable name="frame.z0[53]" valueReference="1453" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 285 --><ScalarVariable name="frame.z0[54]" valueReference="1454" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 286 --><ScalarVariable name="frame.z0[54]" valueReference="1454" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 286 --><ScalarVariable name="frame.z0[55]" valueReference="1455" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 287 --><ScalarVariable name="frame.z0[55]" valueReference="1455" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 287 --><ScalarVariable name="frame.z0[56]" valueReference="1456" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 288 --><ScalarVariable name="frame.z0[56]" valueReference="1456" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 288 --><ScalarVariable name="frame.z0[57]" valueReference="1457" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 289 --><ScalarVariable name="frame.z0[57]" valueReference="1457" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 289 --><ScalarVariable name="frame.z0[58]" valueReference="1458" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 290 --><ScalarVariable name="frame.z0[58]" valueReference="1458" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 290 --><ScalarVariable name="frame.z0[59]" valueReference="1459" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 291 --><ScalarVariable name="frame.z0[59]" valueReference="1459" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 291 --><ScalarVariable name="frame.z0[60]" valueReference="1460" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 292 --><ScalarVariable name="frame.z0[60]" valueReference="1460" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 292 --><ScalarVariable name="frame.z0[61]" valueReference="1461" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 293 --><ScalarVariable name="frame.z0[61]" valueReference="1461" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 293 --><ScalarVariable name="frame.z0[62]" valueReference="1462" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 294 --><ScalarVariable name="frame.z0[62]" valueReference="1462" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 294 --><ScalarVariable name="frame.z0[63]" valueReference="1463" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 295 --><ScalarVariable name="frame.z0[63]" valueReference="1463" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 295 --><ScalarVariable name="frame.z0[64]" valueReference="1464" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 296 --><ScalarVariable name="frame.z0[64]" valueReference="1464" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 296 --><ScalarVariable name="frame.z0[65]" valueReference="1465" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 297 --><ScalarVariable name="frame.z0[65]" valueReference="1465" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 297 --><ScalarVariable name="frame.z0[66]" valueReference="1466" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 298 --><ScalarVariable name="frame.z0[66]" valueReference="1466" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 298 --><ScalarVariable name="frame.z0[67]" valueReference="1467" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 299 --><ScalarVariable name="frame.z0[67]" valueReference="1467" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 299 --><ScalarVariable name="frame.z0[68]" valueReference="1468" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 300 --><ScalarVariable name="frame.z0[68]" valueReference="1468" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 300 --><ScalarVariable name="frame.z0[69]" valueReference="1469" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 301 --><ScalarVariable name="frame.z0[69]" valueReference="1469" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 301 --><ScalarVariable name="frame.z0[70]" valueReference="1470" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 302 --><ScalarVariable name="frame.z0[70]" valueReference="1470" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 302 --><ScalarVariable name="frame.z0[71]" valueReference="1471" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 303 --><ScalarVariable name="frame.z0[71]" valueReference="1471" causality="calculatedParameter" variability="fixed" initial="calculated" description="Undeformed Z of frame station k in the gantry frame; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 303 --><ScalarVariable name="frame.ux[1]" valueReference="1001" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 304 --><ScalarVariable name="frame.ux[1]" valueReference="1001" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 304 --><ScalarVariable name="frame.ux[2]" valueReference="1002" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 305 --><ScalarVariable name="frame.ux[2]" valueReference="1002" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 305 --><ScalarVariable name="frame.ux[3]" valueReference="1003" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 306 --><ScalarVariable name="frame.ux[3]" valueReference="1003" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 306 --><ScalarVariable name="frame.ux[4]" valueReference="1004" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 307 --><ScalarVariable name="frame.ux[4]" valueReference="1004" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 307 --><ScalarVariable name="frame.ux[5]" valueReference="1005" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 308 --><ScalarVariable name="frame.ux[5]" valueReference="1005" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 308 --><ScalarVariable name="frame.ux[6]" valueReference="1006" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 309 --><ScalarVariable name="frame.ux[6]" valueReference="1006" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 309 --><ScalarVariable name="frame.ux[7]" valueReference="1007" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 310 --><ScalarVariable name="frame.ux[7]" valueReference="1007" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 310 --><ScalarVariable name="frame.ux[8]" valueReference="1008" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 311 --><ScalarVariable name="frame.ux[8]" valueReference="1008" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 311 --><ScalarVariable name="frame.ux[9]" valueReference="1009" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 312 --><ScalarVariable name="frame.ux[9]" valueReference="1009" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 312 --><ScalarVariable name="frame.ux[10]" valueReference="1010" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 313 --><ScalarVariable name="frame.ux[10]" valueReference="1010" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 313 --><ScalarVariable name="frame.ux[11]" valueReference="1011" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 314 --><ScalarVariable name="frame.ux[11]" valueReference="1011" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 314 --><ScalarVariable name="frame.ux[12]" valueReference="1012" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 315 --><ScalarVariable name="frame.ux[12]" valueReference="1012" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 315 --><ScalarVariable name="frame.ux[13]" valueReference="1013" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 316 --><ScalarVariable name="frame.ux[13]" valueReference="1013" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 316 --><ScalarVariable name="frame.ux[14]" valueReference="1014" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 317 --><ScalarVariable name="frame.ux[14]" valueReference="1014" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 317 --><ScalarVariable name="frame.ux[15]" valueReference="1015" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 318 --><ScalarVariable name="frame.ux[15]" valueReference="1015" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 318 --><ScalarVariable name="frame.ux[16]" valueReference="1016" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 319 --><ScalarVariable name="frame.ux[16]" valueReference="1016" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 319 --><ScalarVariable name="frame.ux[17]" valueReference="1017" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 320 --><ScalarVariable name="frame.ux[17]" valueReference="1017" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 320 --><ScalarVariable name="frame.ux[18]" valueReference="1018" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 321 --><ScalarVariable name="frame.ux[18]" valueReference="1018" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 321 --><ScalarVariable name="frame.ux[19]" valueReference="1019" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 322 --><ScalarVariable name="frame.ux[19]" valueReference="1019" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 322 --><ScalarVariable name="frame.ux[20]" valueReference="1020" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 323 --><ScalarVariable name="frame.ux[20]" valueReference="1020" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 323 --><ScalarVariable name="frame.ux[21]" valueReference="1021" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 324 --><ScalarVariable name="frame.ux[21]" valueReference="1021" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 324 --><ScalarVariable name="frame.ux[22]" valueReference="1022" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 325 --><ScalarVariable name="frame.ux[22]" valueReference="1022" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 325 --><ScalarVariable name="frame.ux[23]" valueReference="1023" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 326 --><ScalarVariable name="frame.ux[23]" valueReference="1023" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 326 --><ScalarVariable name="frame.ux[24]" valueReference="1024" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 327 --><ScalarVariable name="frame.ux[24]" valueReference="1024" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 327 --><ScalarVariable name="frame.ux[25]" valueReference="1025" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 328 --><ScalarVariable name="frame.ux[25]" valueReference="1025" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 328 --><ScalarVariable name="frame.ux[26]" valueReference="1026" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 329 --><ScalarVariable name="frame.ux[26]" valueReference="1026" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 329 --><ScalarVariable name="frame.ux[27]" valueReference="1027" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 330 --><ScalarVariable name="frame.ux[27]" valueReference="1027" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 330 --><ScalarVariable name="frame.ux[28]" valueReference="1028" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 331 --><ScalarVariable name="frame.ux[28]" valueReference="1028" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 331 --><ScalarVariable name="frame.ux[29]" valueReference="1029" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 332 --><ScalarVariable name="frame.ux[29]" valueReference="1029" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 332 --><ScalarVariable name="frame.ux[30]" valueReference="1030" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 333 --><ScalarVariable name="frame.ux[30]" valueReference="1030" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 333 --><ScalarVariable name="frame.ux[31]" valueReference="1031" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 334 --><ScalarVariable name="frame.ux[31]" valueReference="1031" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 334 --><ScalarVariable name="frame.ux[32]" valueReference="1032" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 335 --><ScalarVariable name="frame.ux[32]" valueReference="1032" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 335 --><ScalarVariable name="frame.ux[33]" valueReference="1033" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 336 --><ScalarVariable name="frame.ux[33]" valueReference="1033" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 336 --><ScalarVariable name="frame.ux[34]" valueReference="1034" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 337 --><ScalarVariable name="frame.ux[34]" valueReference="1034" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 337 --><ScalarVariable name="frame.ux[35]" valueReference="1035" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 338 --><ScalarVariable name="frame.ux[35]" valueReference="1035" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 338 --><ScalarVariable name="frame.ux[36]" valueReference="1036" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 339 --><ScalarVariable name="frame.ux[36]" valueReference="1036" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 339 --><ScalarVariable name="frame.ux[37]" valueReference="1037" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 340 --><ScalarVariable name="frame.ux[37]" valueReference="1037" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 340 --><ScalarVariable name="frame.ux[38]" valueReference="1038" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 341 --><ScalarVariable name="frame.ux[38]" valueReference="1038" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 341 --><ScalarVariable name="frame.ux[39]" valueReference="1039" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 342 --><ScalarVariable name="frame.ux[39]" valueReference="1039" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 342 --><ScalarVariable name="frame.ux[40]" valueReference="1040" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 343 --><ScalarVariable name="frame.ux[40]" valueReference="1040" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 343 --><ScalarVariable name="frame.ux[41]" valueReference="1041" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 344 --><ScalarVariable name="frame.ux[41]" valueReference="1041" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 344 --><ScalarVariable name="frame.ux[42]" valueReference="1042" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 345 --><ScalarVariable name="frame.ux[42]" valueReference="1042" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 345 --><ScalarVariable name="frame.ux[43]" valueReference="1043" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 346 --><ScalarVariable name="frame.ux[43]" valueReference="1043" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 346 --><ScalarVariable name="frame.ux[44]" valueReference="1044" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 347 --><ScalarVariable name="frame.ux[44]" valueReference="1044" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 347 --><ScalarVariable name="frame.ux[45]" valueReference="1045" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 348 --><ScalarVariable name="frame.ux[45]" valueReference="1045" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 348 --><ScalarVariable name="frame.ux[46]" valueReference="1046" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 349 --><ScalarVariable name="frame.ux[46]" valueReference="1046" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 349 --><ScalarVariable name="frame.ux[47]" valueReference="1047" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 350 --><ScalarVariable name="frame.ux[47]" valueReference="1047" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 350 --><ScalarVariable name="frame.ux[48]" valueReference="1048" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 351 --><ScalarVariable name="frame.ux[48]" valueReference="1048" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 351 --><ScalarVariable name="frame.ux[49]" valueReference="1049" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 352 --><ScalarVariable name="frame.ux[49]" valueReference="1049" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 352 --><ScalarVariable name="frame.ux[50]" valueReference="1050" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 353 --><ScalarVariable name="frame.ux[50]" valueReference="1050" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 353 --><ScalarVariable name="frame.ux[51]" valueReference="1051" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 354 --><ScalarVariable name="frame.ux[51]" valueReference="1051" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 354 --><ScalarVariable name="frame.ux[52]" valueReference="1052" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 355 --><ScalarVariable name="frame.ux[52]" valueReference="1052" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 355 --><ScalarVariable name="frame.ux[53]" valueReference="1053" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 356 --><ScalarVariable name="frame.ux[53]" valueReference="1053" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 356 --><ScalarVariable name="frame.ux[54]" valueReference="1054" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 357 --><ScalarVariable name="frame.ux[54]" valueReference="1054" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 357 --><ScalarVariable name="frame.ux[55]" valueReference="1055" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 358 --><ScalarVariable name="frame.ux[55]" valueReference="1055" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 358 --><ScalarVariable name="frame.ux[56]" valueReference="1056" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 359 --><ScalarVariable name="frame.ux[56]" valueReference="1056" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 359 --><ScalarVariable name="frame.ux[57]" valueReference="1057" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 360 --><ScalarVariable name="frame.ux[57]" valueReference="1057" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 360 --><ScalarVariable name="frame.ux[58]" valueReference="1058" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 361 --><ScalarVariable name="frame.ux[58]" valueReference="1058" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 361 --><ScalarVariable name="frame.ux[59]" valueReference="1059" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 362 --><ScalarVariable name="frame.ux[59]" valueReference="1059" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 362 --><ScalarVariable name="frame.ux[60]" valueReference="1060" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 363 --><ScalarVariable name="frame.ux[60]" valueReference="1060" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 363 --><ScalarVariable name="frame.ux[61]" valueReference="1061" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 364 --><ScalarVariable name="frame.ux[61]" valueReference="1061" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 364 --><ScalarVariable name="frame.ux[62]" valueReference="1062" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 365 --><ScalarVariable name="frame.ux[62]" valueReference="1062" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 365 --><ScalarVariable name="frame.ux[63]" valueReference="1063" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 366 --><ScalarVariable name="frame.ux[63]" valueReference="1063" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 366 --><ScalarVariable name="frame.ux[64]" valueReference="1064" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 367 --><ScalarVariable name="frame.ux[64]" valueReference="1064" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 367 --><ScalarVariable name="frame.ux[65]" valueReference="1065" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 368 --><ScalarVariable name="frame.ux[65]" valueReference="1065" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 368 --><ScalarVariable name="frame.ux[66]" valueReference="1066" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 369 --><ScalarVariable name="frame.ux[66]" valueReference="1066" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 369 --><ScalarVariable name="frame.ux[67]" valueReference="1067" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 370 --><ScalarVariable name="frame.ux[67]" valueReference="1067" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 370 --><ScalarVariable name="frame.ux[68]" valueReference="1068" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 371 --><ScalarVariable name="frame.ux[68]" valueReference="1068" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 371 --><ScalarVariable name="frame.ux[69]" valueReference="1069" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 372 --><ScalarVariable name="frame.ux[69]" valueReference="1069" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 372 --><ScalarVariable name="frame.ux[70]" valueReference="1070" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 373 --><ScalarVariable name="frame.ux[70]" valueReference="1070" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 373 --><ScalarVariable name="frame.ux[71]" valueReference="1071" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 374 --><ScalarVariable name="frame.ux[71]" valueReference="1071" causality="output" variability="continuous" description="Elastic displacement along X of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 374 --><ScalarVariable name="frame.uy[1]" valueReference="1101" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 375 --><ScalarVariable name="frame.uy[1]" valueReference="1101" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 375 --><ScalarVariable name="frame.uy[2]" valueReference="1102" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 376 --><ScalarVariable name="frame.uy[2]" valueReference="1102" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 376 --><ScalarVariable name="frame.uy[3]" valueReference="1103" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 377 --><ScalarVariable name="frame.uy[3]" valueReference="1103" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 377 --><ScalarVariable name="frame.uy[4]" valueReference="1104" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 378 --><ScalarVariable name="frame.uy[4]" valueReference="1104" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 378 --><ScalarVariable name="frame.uy[5]" valueReference="1105" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 379 --><ScalarVariable name="frame.uy[5]" valueReference="1105" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 379 --><ScalarVariable name="frame.uy[6]" valueReference="1106" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 380 --><ScalarVariable name="frame.uy[6]" valueReference="1106" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 380 --><ScalarVariable name="frame.uy[7]" valueReference="1107" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 381 --><ScalarVariable name="frame.uy[7]" valueReference="1107" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 381 --><ScalarVariable name="frame.uy[8]" valueReference="1108" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 382 --><ScalarVariable name="frame.uy[8]" valueReference="1108" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 382 --><ScalarVariable name="frame.uy[9]" valueReference="1109" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 383 --><ScalarVariable name="frame.uy[9]" valueReference="1109" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 383 --><ScalarVariable name="frame.uy[10]" valueReference="1110" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 384 --><ScalarVariable name="frame.uy[10]" valueReference="1110" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 384 --><ScalarVariable name="frame.uy[11]" valueReference="1111" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 385 --><ScalarVariable name="frame.uy[11]" valueReference="1111" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 385 --><ScalarVariable name="frame.uy[12]" valueReference="1112" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 386 --><ScalarVariable name="frame.uy[12]" valueReference="1112" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 386 --><ScalarVariable name="frame.uy[13]" valueReference="1113" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 387 --><ScalarVariable name="frame.uy[13]" valueReference="1113" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 387 --><ScalarVariable name="frame.uy[14]" valueReference="1114" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 388 --><ScalarVariable name="frame.uy[14]" valueReference="1114" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 388 --><ScalarVariable name="frame.uy[15]" valueReference="1115" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 389 --><ScalarVariable name="frame.uy[15]" valueReference="1115" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 389 --><ScalarVariable name="frame.uy[16]" valueReference="1116" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 390 --><ScalarVariable name="frame.uy[16]" valueReference="1116" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 390 --><ScalarVariable name="frame.uy[17]" valueReference="1117" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 391 --><ScalarVariable name="frame.uy[17]" valueReference="1117" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 391 --><ScalarVariable name="frame.uy[18]" valueReference="1118" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 392 --><ScalarVariable name="frame.uy[18]" valueReference="1118" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 392 --><ScalarVariable name="frame.uy[19]" valueReference="1119" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 393 --><ScalarVariable name="frame.uy[19]" valueReference="1119" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 393 --><ScalarVariable name="frame.uy[20]" valueReference="1120" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 394 --><ScalarVariable name="frame.uy[20]" valueReference="1120" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 394 --><ScalarVariable name="frame.uy[21]" valueReference="1121" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 395 --><ScalarVariable name="frame.uy[21]" valueReference="1121" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 395 --><ScalarVariable name="frame.uy[22]" valueReference="1122" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 396 --><ScalarVariable name="frame.uy[22]" valueReference="1122" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 396 --><ScalarVariable name="frame.uy[23]" valueReference="1123" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 397 --><ScalarVariable name="frame.uy[23]" valueReference="1123" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 397 --><ScalarVariable name="frame.uy[24]" valueReference="1124" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 398 --><ScalarVariable name="frame.uy[24]" valueReference="1124" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 398 --><ScalarVariable name="frame.uy[25]" valueReference="1125" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 399 --><ScalarVariable name="frame.uy[25]" valueReference="1125" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 399 --><ScalarVariable name="frame.uy[26]" valueReference="1126" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 400 --><ScalarVariable name="frame.uy[26]" valueReference="1126" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 400 --><ScalarVariable name="frame.uy[27]" valueReference="1127" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 401 --><ScalarVariable name="frame.uy[27]" valueReference="1127" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 401 --><ScalarVariable name="frame.uy[28]" valueReference="1128" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 402 --><ScalarVariable name="frame.uy[28]" valueReference="1128" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 402 --><ScalarVariable name="frame.uy[29]" valueReference="1129" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 403 --><ScalarVariable name="frame.uy[29]" valueReference="1129" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 403 --><ScalarVariable name="frame.uy[30]" valueReference="1130" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 404 --><ScalarVariable name="frame.uy[30]" valueReference="1130" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 404 --><ScalarVariable name="frame.uy[31]" valueReference="1131" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 405 --><ScalarVariable name="frame.uy[31]" valueReference="1131" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 405 --><ScalarVariable name="frame.uy[32]" valueReference="1132" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 406 --><ScalarVariable name="frame.uy[32]" valueReference="1132" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 406 --><ScalarVariable name="frame.uy[33]" valueReference="1133" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 407 --><ScalarVariable name="frame.uy[33]" valueReference="1133" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 407 --><ScalarVariable name="frame.uy[34]" valueReference="1134" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 408 --><ScalarVariable name="frame.uy[34]" valueReference="1134" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 408 --><ScalarVariable name="frame.uy[35]" valueReference="1135" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 409 --><ScalarVariable name="frame.uy[35]" valueReference="1135" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 409 --><ScalarVariable name="frame.uy[36]" valueReference="1136" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 410 --><ScalarVariable name="frame.uy[36]" valueReference="1136" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 410 --><ScalarVariable name="frame.uy[37]" valueReference="1137" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 411 --><ScalarVariable name="frame.uy[37]" valueReference="1137" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 411 --><ScalarVariable name="frame.uy[38]" valueReference="1138" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 412 --><ScalarVariable name="frame.uy[38]" valueReference="1138" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 412 --><ScalarVariable name="frame.uy[39]" valueReference="1139" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 413 --><ScalarVariable name="frame.uy[39]" valueReference="1139" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 413 --><ScalarVariable name="frame.uy[40]" valueReference="1140" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 414 --><ScalarVariable name="frame.uy[40]" valueReference="1140" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 414 --><ScalarVariable name="frame.uy[41]" valueReference="1141" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 415 --><ScalarVariable name="frame.uy[41]" valueReference="1141" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 415 --><ScalarVariable name="frame.uy[42]" valueReference="1142" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 416 --><ScalarVariable name="frame.uy[42]" valueReference="1142" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 416 --><ScalarVariable name="frame.uy[43]" valueReference="1143" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 417 --><ScalarVariable name="frame.uy[43]" valueReference="1143" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 417 --><ScalarVariable name="frame.uy[44]" valueReference="1144" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 418 --><ScalarVariable name="frame.uy[44]" valueReference="1144" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 418 --><ScalarVariable name="frame.uy[45]" valueReference="1145" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 419 --><ScalarVariable name="frame.uy[45]" valueReference="1145" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 419 --><ScalarVariable name="frame.uy[46]" valueReference="1146" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 420 --><ScalarVariable name="frame.uy[46]" valueReference="1146" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 420 --><ScalarVariable name="frame.uy[47]" valueReference="1147" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 421 --><ScalarVariable name="frame.uy[47]" valueReference="1147" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 421 --><ScalarVariable name="frame.uy[48]" valueReference="1148" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 422 --><ScalarVariable name="frame.uy[48]" valueReference="1148" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 422 --><ScalarVariable name="frame.uy[49]" valueReference="1149" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 423 --><ScalarVariable name="frame.uy[49]" valueReference="1149" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 423 --><ScalarVariable name="frame.uy[50]" valueReference="1150" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 424 --><ScalarVariable name="frame.uy[50]" valueReference="1150" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 424 --><ScalarVariable name="frame.uy[51]" valueReference="1151" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 425 --><ScalarVariable name="frame.uy[51]" valueReference="1151" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 425 --><ScalarVariable name="frame.uy[52]" valueReference="1152" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 426 --><ScalarVariable name="frame.uy[52]" valueReference="1152" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 426 --><ScalarVariable name="frame.uy[53]" valueReference="1153" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 427 --><ScalarVariable name="frame.uy[53]" valueReference="1153" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 427 --><ScalarVariable name="frame.uy[54]" valueReference="1154" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 428 --><ScalarVariable name="frame.uy[54]" valueReference="1154" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 428 --><ScalarVariable name="frame.uy[55]" valueReference="1155" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 429 --><ScalarVariable name="frame.uy[55]" valueReference="1155" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 429 --><ScalarVariable name="frame.uy[56]" valueReference="1156" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 430 --><ScalarVariable name="frame.uy[56]" valueReference="1156" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 430 --><ScalarVariable name="frame.uy[57]" valueReference="1157" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 431 --><ScalarVariable name="frame.uy[57]" valueReference="1157" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 431 --><ScalarVariable name="frame.uy[58]" valueReference="1158" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 432 --><ScalarVariable name="frame.uy[58]" valueReference="1158" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 432 --><ScalarVariable name="frame.uy[59]" valueReference="1159" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 433 --><ScalarVariable name="frame.uy[59]" valueReference="1159" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 433 --><ScalarVariable name="frame.uy[60]" valueReference="1160" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 434 --><ScalarVariable name="frame.uy[60]" valueReference="1160" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 434 --><ScalarVariable name="frame.uy[61]" valueReference="1161" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 435 --><ScalarVariable name="frame.uy[61]" valueReference="1161" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 435 --><ScalarVariable name="frame.uy[62]" valueReference="1162" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 436 --><ScalarVariable name="frame.uy[62]" valueReference="1162" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 436 --><ScalarVariable name="frame.uy[63]" valueReference="1163" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 437 --><ScalarVariable name="frame.uy[63]" valueReference="1163" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 437 --><ScalarVariable name="frame.uy[64]" valueReference="1164" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 438 --><ScalarVariable name="frame.uy[64]" valueReference="1164" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 438 --><ScalarVariable name="frame.uy[65]" valueReference="1165" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 439 --><ScalarVariable name="frame.uy[65]" valueReference="1165" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 439 --><ScalarVariable name="frame.uy[66]" valueReference="1166" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 440 --><ScalarVariable name="frame.uy[66]" valueReference="1166" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 440 --><ScalarVariable name="frame.uy[67]" valueReference="1167" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 441 --><ScalarVariable name="frame.uy[67]" valueReference="1167" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 441 --><ScalarVariable name="frame.uy[68]" valueReference="1168" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 442 --><ScalarVariable name="frame.uy[68]" valueReference="1168" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 442 --><ScalarVariable name="frame.uy[69]" valueReference="1169" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 443 --><ScalarVariable name="frame.uy[69]" valueReference="1169" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 443 --><ScalarVariable name="frame.uy[70]" valueReference="1170" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 444 --><ScalarVariable name="frame.uy[70]" valueReference="1170" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 444 --><ScalarVariable name="frame.uy[71]" valueReference="1171" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 445 --><ScalarVariable name="frame.uy[71]" valueReference="1171" causality="output" variability="continuous" description="Elastic displacement along Y of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 445 --><ScalarVariable name="frame.uz[1]" valueReference="1201" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 446 --><ScalarVariable name="frame.uz[1]" valueReference="1201" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 446 --><ScalarVariable name="frame.uz[2]" valueReference="1202" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 447 --><ScalarVariable name="frame.uz[2]" valueReference="1202" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 447 --><ScalarVariable name="frame.uz[3]" valueReference="1203" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 448 --><ScalarVariable name="frame.uz[3]" valueReference="1203" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 448 --><ScalarVariable name="frame.uz[4]" valueReference="1204" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 449 --><ScalarVariable name="frame.uz[4]" valueReference="1204" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 449 --><ScalarVariable name="frame.uz[5]" valueReference="1205" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 450 --><ScalarVariable name="frame.uz[5]" valueReference="1205" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 450 --><ScalarVariable name="frame.uz[6]" valueReference="1206" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 451 --><ScalarVariable name="frame.uz[6]" valueReference="1206" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 451 --><ScalarVariable name="frame.uz[7]" valueReference="1207" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 452 --><ScalarVariable name="frame.uz[7]" valueReference="1207" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 452 --><ScalarVariable name="frame.uz[8]" valueReference="1208" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 453 --><ScalarVariable name="frame.uz[8]" valueReference="1208" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 453 --><ScalarVariable name="frame.uz[9]" valueReference="1209" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 454 --><ScalarVariable name="frame.uz[9]" valueReference="1209" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 454 --><ScalarVariable name="frame.uz[10]" valueReference="1210" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 455 --><ScalarVariable name="frame.uz[10]" valueReference="1210" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 455 --><ScalarVariable name="frame.uz[11]" valueReference="1211" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 456 --><ScalarVariable name="frame.uz[11]" valueReference="1211" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 456 --><ScalarVariable name="frame.uz[12]" valueReference="1212" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 457 --><ScalarVariable name="frame.uz[12]" valueReference="1212" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 457 --><ScalarVariable name="frame.uz[13]" valueReference="1213" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 458 --><ScalarVariable name="frame.uz[13]" valueReference="1213" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 458 --><ScalarVariable name="frame.uz[14]" valueReference="1214" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 459 --><ScalarVariable name="frame.uz[14]" valueReference="1214" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 459 --><ScalarVariable name="frame.uz[15]" valueReference="1215" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 460 --><ScalarVariable name="frame.uz[15]" valueReference="1215" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 460 --><ScalarVariable name="frame.uz[16]" valueReference="1216" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 461 --><ScalarVariable name="frame.uz[16]" valueReference="1216" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 461 --><ScalarVariable name="frame.uz[17]" valueReference="1217" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 462 --><ScalarVariable name="frame.uz[17]" valueReference="1217" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 462 --><ScalarVariable name="frame.uz[18]" valueReference="1218" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 463 --><ScalarVariable name="frame.uz[18]" valueReference="1218" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 463 --><ScalarVariable name="frame.uz[19]" valueReference="1219" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 464 --><ScalarVariable name="frame.uz[19]" valueReference="1219" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 464 --><ScalarVariable name="frame.uz[20]" valueReference="1220" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 465 --><ScalarVariable name="frame.uz[20]" valueReference="1220" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 465 --><ScalarVariable name="frame.uz[21]" valueReference="1221" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 466 --><ScalarVariable name="frame.uz[21]" valueReference="1221" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 466 --><ScalarVariable name="frame.uz[22]" valueReference="1222" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 467 --><ScalarVariable name="frame.uz[22]" valueReference="1222" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 467 --><ScalarVariable name="frame.uz[23]" valueReference="1223" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 468 --><ScalarVariable name="frame.uz[23]" valueReference="1223" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 468 --><ScalarVariable name="frame.uz[24]" valueReference="1224" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 469 --><ScalarVariable name="frame.uz[24]" valueReference="1224" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 469 --><ScalarVariable name="frame.uz[25]" valueReference="1225" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 470 --><ScalarVariable name="frame.uz[25]" valueReference="1225" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 470 --><ScalarVariable name="frame.uz[26]" valueReference="1226" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 471 --><ScalarVariable name="frame.uz[26]" valueReference="1226" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 471 --><ScalarVariable name="frame.uz[27]" valueReference="1227" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 472 --><ScalarVariable name="frame.uz[27]" valueReference="1227" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 472 --><ScalarVariable name="frame.uz[28]" valueReference="1228" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 473 --><ScalarVariable name="frame.uz[28]" valueReference="1228" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 473 --><ScalarVariable name="frame.uz[29]" valueReference="1229" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 474 --><ScalarVariable name="frame.uz[29]" valueReference="1229" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 474 --><ScalarVariable name="frame.uz[30]" valueReference="1230" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 475 --><ScalarVariable name="frame.uz[30]" valueReference="1230" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 475 --><ScalarVariable name="frame.uz[31]" valueReference="1231" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 476 --><ScalarVariable name="frame.uz[31]" valueReference="1231" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 476 --><ScalarVariable name="frame.uz[32]" valueReference="1232" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 477 --><ScalarVariable name="frame.uz[32]" valueReference="1232" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 477 --><ScalarVariable name="frame.uz[33]" valueReference="1233" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 478 --><ScalarVariable name="frame.uz[33]" valueReference="1233" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 478 --><ScalarVariable name="frame.uz[34]" valueReference="1234" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 479 --><ScalarVariable name="frame.uz[34]" valueReference="1234" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 479 --><ScalarVariable name="frame.uz[35]" valueReference="1235" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 480 --><ScalarVariable name="frame.uz[35]" valueReference="1235" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 480 --><ScalarVariable name="frame.uz[36]" valueReference="1236" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 481 --><ScalarVariable name="frame.uz[36]" valueReference="1236" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 481 --><ScalarVariable name="frame.uz[37]" valueReference="1237" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 482 --><ScalarVariable name="frame.uz[37]" valueReference="1237" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 482 --><ScalarVariable name="frame.uz[38]" valueReference="1238" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 483 --><ScalarVariable name="frame.uz[38]" valueReference="1238" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 483 --><ScalarVariable name="frame.uz[39]" valueReference="1239" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 484 --><ScalarVariable name="frame.uz[39]" valueReference="1239" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 484 --><ScalarVariable name="frame.uz[40]" valueReference="1240" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 485 --><ScalarVariable name="frame.uz[40]" valueReference="1240" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 485 --><ScalarVariable name="frame.uz[41]" valueReference="1241" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 486 --><ScalarVariable name="frame.uz[41]" valueReference="1241" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 486 --><ScalarVariable name="frame.uz[42]" valueReference="1242" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 487 --><ScalarVariable name="frame.uz[42]" valueReference="1242" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 487 --><ScalarVariable name="frame.uz[43]" valueReference="1243" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 488 --><ScalarVariable name="frame.uz[43]" valueReference="1243" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 488 --><ScalarVariable name="frame.uz[44]" valueReference="1244" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 489 --><ScalarVariable name="frame.uz[44]" valueReference="1244" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 489 --><ScalarVariable name="frame.uz[45]" valueReference="1245" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 490 --><ScalarVariable name="frame.uz[45]" valueReference="1245" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 490 --><ScalarVariable name="frame.uz[46]" valueReference="1246" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 491 --><ScalarVariable name="frame.uz[46]" valueReference="1246" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 491 --><ScalarVariable name="frame.uz[47]" valueReference="1247" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 492 --><ScalarVariable name="frame.uz[47]" valueReference="1247" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 492 --><ScalarVariable name="frame.uz[48]" valueReference="1248" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 493 --><ScalarVariable name="frame.uz[48]" valueReference="1248" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 493 --><ScalarVariable name="frame.uz[49]" valueReference="1249" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 494 --><ScalarVariable name="frame.uz[49]" valueReference="1249" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 494 --><ScalarVariable name="frame.uz[50]" valueReference="1250" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 495 --><ScalarVariable name="frame.uz[50]" valueReference="1250" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 495 --><ScalarVariable name="frame.uz[51]" valueReference="1251" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 496 --><ScalarVariable name="frame.uz[51]" valueReference="1251" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 496 --><ScalarVariable name="frame.uz[52]" valueReference="1252" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 497 --><ScalarVariable name="frame.uz[52]" valueReference="1252" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 497 --><ScalarVariable name="frame.uz[53]" valueReference="1253" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 498 --><ScalarVariable name="frame.uz[53]" valueReference="1253" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 498 --><ScalarVariable name="frame.uz[54]" valueReference="1254" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 499 --><ScalarVariable name="frame.uz[54]" valueReference="1254" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 499 --><ScalarVariable name="frame.uz[55]" valueReference="1255" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 500 --><ScalarVariable name="frame.uz[55]" valueReference="1255" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 500 --><ScalarVariable name="frame.uz[56]" valueReference="1256" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 501 --><ScalarVariable name="frame.uz[56]" valueReference="1256" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 501 --><ScalarVariable name="frame.uz[57]" valueReference="1257" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 502 --><ScalarVariable name="frame.uz[57]" valueReference="1257" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 502 --><ScalarVariable name="frame.uz[58]" valueReference="1258" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 503 --><ScalarVariable name="frame.uz[58]" valueReference="1258" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 503 --><ScalarVariable name="frame.uz[59]" valueReference="1259" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 504 --><ScalarVariable name="frame.uz[59]" valueReference="1259" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 504 --><ScalarVariable name="frame.uz[60]" valueReference="1260" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 505 --><ScalarVariable name="frame.uz[60]" valueReference="1260" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 505 --><ScalarVariable name="frame.uz[61]" valueReference="1261" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 506 --><ScalarVariable name="frame.uz[61]" valueReference="1261" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 506 --><ScalarVariable name="frame.uz[62]" valueReference="1262" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 507 --><ScalarVariable name="frame.uz[62]" valueReference="1262" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 507 --><ScalarVariable name="frame.uz[63]" valueReference="1263" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 508 --><ScalarVariable name="frame.uz[63]" valueReference="1263" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 508 --><ScalarVariable name="frame.uz[64]" valueReference="1264" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 509 --><ScalarVariable name="frame.uz[64]" valueReference="1264" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 509 --><ScalarVariable name="frame.uz[65]" valueReference="1265" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 510 --><ScalarVariable name="frame.uz[65]" valueReference="1265" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 510 --><ScalarVariable name="frame.uz[66]" valueReference="1266" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 511 --><ScalarVariable name="frame.uz[66]" valueReference="1266" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 511 --><ScalarVariable name="frame.uz[67]" valueReference="1267" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 512 --><ScalarVariable name="frame.uz[67]" valueReference="1267" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 512 --><ScalarVariable name="frame.uz[68]" valueReference="1268" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 513 --><ScalarVariable name="frame.uz[68]" valueReference="1268" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 513 --><ScalarVariable name="frame.uz[69]" valueReference="1269" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 514 --><ScalarVariable name="frame.uz[69]" valueReference="1269" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 514 --><ScalarVariable name="frame.uz[70]" valueReference="1270" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 515 --><ScalarVariable name="frame.uz[70]" valueReference="1270" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 515 --><ScalarVariable name="frame.uz[71]" valueReference="1271" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
+    <!-- 516 --><ScalarVariable name="frame.uz[71]" valueReference="1271" causality="output" variability="continuous" description="Elastic displacement along Z of frame station k; stations k = 1 (left base), 21 (left corner), 36 (mid-span), 51 (right corner), 71 (right base)">
       <Real unit="m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="103"/>
       <Unknown index="104"/>
       <Unknown index="105"/>
       <Unknown index="106"/>
@@ -1695,7 +1697,7 @@
       <Unknown index="158"/>
       <Unknown index="159"/>
       <Unknown index="160"/>
-      <Unknown index="303"/>
+      <Unknown index="161"/>
       <Unknown index="304"/>
       <Unknown index="305"/>
       <Unknown index="306"/>
@@ -1908,15 +1910,15 @@
       <Unknown index="513"/>
       <Unknown index="514"/>
       <Unknown index="515"/>
+      <Unknown index="516"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="87"/>
       <Unknown index="88"/>
       <Unknown index="89"/>
       <Unknown index="90"/>
       <Unknown index="91"/>
       <Unknown index="92"/>
-      <Unknown index="103"/>
+      <Unknown index="93"/>
       <Unknown index="104"/>
       <Unknown index="105"/>
       <Unknown index="106"/>
@@ -2329,6 +2331,7 @@
       <Unknown index="513"/>
       <Unknown index="514"/>
       <Unknown index="515"/>
+      <Unknown index="516"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -35,7 +35,7 @@ use crate::dynamics::statics::solve_static;
 use crate::loads::ground::Ground;
 use crate::loads::payload::{Cable, Payload, Swing};
 use crate::loads::wind::{MemberLoad, WindMembers};
-use crate::moving_contact::contact::{BeamLine, ContactPoint, LastContact, Travel};
+use crate::moving_contact::contact::{BeamLine, ContactPoint, Interpolation, LastContact, Travel};
 use crate::moving_contact::coupling::{CarriageMotion, ContactDeformation, ContactLoad};
 use crate::structure::assembly::StructuralMatrices;
 use crate::structure::deformed_shape::DeformedShape;
@@ -1042,7 +1042,12 @@ impl Structure {
         matrices: Arc<StructuralMatrices>,
         params: &CraneParameters,
     ) -> Result<Self, ModelError> {
-        let line = BeamLine::new(frame, beam)?;
+        let interpolation = if params.options.smooth_contact {
+            Interpolation::SmoothAxial
+        } else {
+            Interpolation::Element
+        };
+        let line = BeamLine::new(frame, beam)?.with_interpolation(interpolation);
         let shape = DeformedShape::new(frame, beam)?;
         let nodes = line.node_positions();
         let interior_nodes = nodes[1..nodes.len() - 1].to_vec();

@@ -127,6 +127,9 @@ pub struct DampingParameters {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ModelOptions {
     pub convective_terms: bool,
+    /// The moving contact's axial field C² along the top beam (`options.smoothContact`;
+    /// docs/model.md, *The contact interpolation*); false: the element's linear functions.
+    pub smooth_contact: bool,
     pub gantry_inertia: bool,
     pub self_weight: bool,
     pub initial_equilibrium: bool,
@@ -314,6 +317,7 @@ impl Default for CraneParameters {
             },
             options: ModelOptions {
                 convective_terms: start::OPTIONS_CONVECTIVE_TERMS,
+                smooth_contact: start::OPTIONS_SMOOTH_CONTACT,
                 gantry_inertia: start::OPTIONS_GANTRY_INERTIA,
                 self_weight: start::OPTIONS_SELF_WEIGHT,
                 initial_equilibrium: start::OPTIONS_INITIAL_EQUILIBRIUM,

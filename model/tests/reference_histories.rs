@@ -2,6 +2,9 @@
 //! dt = 1e-3): the default 3D scenario and the 500 kg braking mass, every output both have,
 //! over the whole run, and the distance falling at second order as dt halves; with the default
 //! integrator (generalized-alpha, solver.rhoInf = 0.9) and with the paper's (rhoInf = 1).
+//! The reference integrates the specification's model, the element's own contact functions
+//! (`options.smoothContact = false`); the default smooth axial field is held to the same
+//! distances, apart from the one it moves (docs/model.md, *The contact interpolation*).
 
 mod support;
 
@@ -192,13 +195,53 @@ fn limits(
         .collect()
 }
 
+/// The default parameters with the specification's contact functions, the model the reference
+/// integrates.
+fn specification_model() -> CraneParameters {
+    let mut p = CraneParameters::default();
+    p.options.smooth_contact = false;
+    p
+}
+
 #[test]
 fn default_scenario_agrees_with_the_reference() {
     // With the default numerical dissipation (solver.rhoInf = 0.9) the forces that contain
     // accelerations converge at second order too, outside the steps right after a jump.
-    let p = CraneParameters::default();
     let limits = limits(&DEFAULT_FIGURES, true);
-    check("default", &p, "default.csv", &limits, &DEFAULT_JUMPS);
+    check(
+        "default",
+        &specification_model(),
+        "default.csv",
+        &limits,
+        &DEFAULT_JUMPS,
+    );
+}
+
+/// θ_X's distance with the smooth axial contact: the two models' difference, 6.02e-6 of its
+/// peak at dt = 0.01 and at 0.005 alike (6.13e-6 with ρ∞ = 1), where the specification's
+/// model is 2.30e-6 and 5.4e-7 off.
+const SMOOTH_CONTACT_THETA_X: f64 = 6.13e-6;
+
+#[test]
+fn the_smooth_axial_contact_stays_as_close_to_the_reference() {
+    // The default model: every figure of the specification's model within the same 30 %
+    // (x_C 8.77e-5 against 8.39e-5, the drive force 6.18e-5 against 6.59e-5, the rest within
+    // 1 %) but θ_X's. Distances only: against a reference of the other model the difference
+    // floors the fall with dt (the model's own convergence: tests/communication_steps.rs).
+    // With ρ∞ = 1 the forces the paper's integrator leaves ringing are left out, as for the
+    // specification's model.
+    for (rho, figures) in [(0.9, &DEFAULT_FIGURES[..]), (1.0, &DEFAULT_FIGURES[..9])] {
+        let mut p = CraneParameters::default();
+        p.solver.rho_inf = rho;
+        let limits: Vec<_> = limits(figures, false)
+            .into_iter()
+            .map(|(column, pick, figure, ours, _)| match column {
+                "thetaX" => (column, pick, figure, SMOOTH_CONTACT_THETA_X, false),
+                _ => (column, pick, figure, ours, false),
+            })
+            .collect();
+        check("smooth contact", &p, "default.csv", &limits, &DEFAULT_JUMPS);
+    }
 }
 
 #[test]
@@ -208,7 +251,7 @@ fn default_scenario_with_the_papers_integrator_agrees_with_the_reference() {
     // damped high modes ringing with alternating sign (per-step factor about
     // -1 + 4/(2 xi w dt)), so their accelerations converge more slowly than dt^2 there; the
     // L-stable Radau reference damps them at once.
-    let p = average_acceleration(CraneParameters::default());
+    let p = average_acceleration(specification_model());
     let limits = limits(&DEFAULT_FIGURES[..9], false);
     check("default", &p, "default.csv", &limits, &DEFAULT_JUMPS);
 }
@@ -285,8 +328,20 @@ fn braking_500_kg_mass_agrees_with_the_reference() {
 
 #[test]
 fn drive_kinematics_and_payload_position_match_the_reference_exactly_or_closely() {
+    // At 1.3 times the measured: 2.85e-7, 1.63e-6, 3.96e-7 of the payload's positions' peaks,
+    // 9.0e-5, 3.66e-4, 6.59e-5, 4.36e-4 of the forces' with the specification's contact
+    // functions; the smooth axial field moves p_X to 9.16e-7 and p_Z to 1.14e-6 (p_Y to 1.54e-6,
+    // the drive force to 6.18e-5).
+    for (smooth, p_x, p_z) in [(false, 3.7e-7, 5.2e-7), (true, 1.2e-6, 1.5e-6)] {
+        let mut p = CraneParameters::default();
+        p.options.smooth_contact = smooth;
+        payload_and_drives_match(&p, p_x, p_z);
+    }
+}
+
+fn payload_and_drives_match(p: &CraneParameters, p_x: f64, p_z: f64) {
     let reference = Reference::load("default.csv");
-    let history = run(&CraneParameters::default(), 30.0, 0.01);
+    let history = run(p, 30.0, 0.01);
     let exact: [(&str, Pick); 6] = [
         ("s", |o| o.trolley_s),
         ("s_dd", |o| o.trolley_a),
@@ -301,12 +356,10 @@ fn drive_kinematics_and_payload_position_match_the_reference_exactly_or_closely(
             "{column}"
         );
     }
-    // At 1.3 times the measured: 2.85e-7, 1.63e-6, 3.96e-7 of the payload's positions' peaks,
-    // 9.0e-5, 3.66e-4, 6.59e-5, 4.36e-4 of the forces'.
     let close: [(&str, Pick, f64); 7] = [
-        ("pX", |o| o.payload_x, 3.7e-7),
+        ("pX", |o| o.payload_x, p_x),
         ("pY", |o| o.payload_y, 2.1e-6),
-        ("pZ", |o| o.payload_z, 5.2e-7),
+        ("pZ", |o| o.payload_z, p_z),
         ("RX", |o| o.base_rx, 1.2e-4),
         ("RY", |o| o.base_ry, 4.8e-4),
         ("driveT", |o| o.drive_trolley_force, 8.6e-5),
@@ -314,7 +367,10 @@ fn drive_kinematics_and_payload_position_match_the_reference_exactly_or_closely(
     ];
     for (column, pick, limit) in close {
         let d = distance(&history, &reference, column, pick);
-        println!("{column:>8}: {d:.2e}");
+        println!(
+            "smooth contact {} {column:>8}: {d:.2e}",
+            p.options.smooth_contact
+        );
         assert!(d < limit, "{column}: {d:.3e}");
     }
 }

@@ -117,6 +117,7 @@ pub fn binding(v: Var) -> Binding {
         Var::HoistDriveMass => P(|p| R(&mut p.hoist.drive_mass)),
         Var::OptionsPlanar => P(|p| B(&mut p.portal.planar)),
         Var::OptionsConvectiveTerms => P(|p| B(&mut p.options.convective_terms)),
+        Var::OptionsSmoothContact => P(|p| B(&mut p.options.smooth_contact)),
         Var::OptionsGantryInertia => P(|p| B(&mut p.options.gantry_inertia)),
         Var::OptionsSelfWeight => P(|p| B(&mut p.options.self_weight)),
         Var::OptionsInitialEquilibrium => P(|p| B(&mut p.options.initial_equilibrium)),
@@ -336,7 +337,7 @@ mod tests {
             }
             checked += 1;
         }
-        assert_eq!(checked, 96, "every parameter and input");
+        assert_eq!(checked, 97, "every parameter and input");
     }
 
     #[test]

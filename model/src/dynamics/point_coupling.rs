@@ -7,7 +7,7 @@
 use nalgebra::{Matrix3, Vector3};
 
 use crate::linalg::cholesky::MAX_RHS;
-use crate::moving_contact::point::PointShape;
+use crate::moving_contact::point::{PointShape, MAX_ENTRIES};
 
 /// The point's motion at the end of the step for a given inertia and force.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -26,7 +26,7 @@ pub struct PointResponse {
 pub(super) struct InfluenceColumns {
     /// Factor slot and its generation the columns belong to.
     pub(super) key: Option<(usize, u64)>,
-    pub(super) dofs: [usize; 12],
+    pub(super) dofs: [usize; MAX_ENTRIES],
     pub(super) len: usize,
     /// Column j (for `dofs[j]`) at `j * n..(j + 1) * n`.
     pub(super) columns: Vec<f64>,
@@ -36,9 +36,9 @@ impl InfluenceColumns {
     pub(super) fn new(n: usize) -> Self {
         Self {
             key: None,
-            dofs: [0; 12],
+            dofs: [0; MAX_ENTRIES],
             len: 0,
-            columns: vec![0.0; 12 * n],
+            columns: vec![0.0; MAX_ENTRIES * n],
         }
     }
 
@@ -65,13 +65,13 @@ impl InfluenceColumns {
         if self.covers(key, shape) {
             return Coupling::Cached;
         }
-        let mut dofs = [0; 12];
+        let mut dofs = [0; MAX_ENTRIES];
         let mut len = 0;
         for (d, _) in shape.entries() {
             dofs[len] = d;
             len += 1;
         }
-        let n = self.columns.len() / 12;
+        let n = self.columns.len() / MAX_ENTRIES;
         for (j, &d) in dofs[..len].iter().enumerate() {
             let g = &mut self.columns[j * n..(j + 1) * n];
             g.iter_mut().for_each(|v| *v = 0.0);

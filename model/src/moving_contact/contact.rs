@@ -1,14 +1,18 @@
 //! The moving contact point on a straight beam: element search, shape functions for the three
 //! translations and their first and second derivatives along the arc length s (docs/specification.md §3).
 //!
-//! In each element's local axes: axial u linear (1 - xi, xi); lateral v and vertical w Hermite
-//! cubics H1..H4 on the end displacements and slopes, with dv/dx = +theta_z and dw/dx = -theta_y.
+//! In the line's local axes the point's axial u and its lateral v and vertical w are weighted
+//! sums of the nodes' displacements and slopes (dv/dx = +theta_z, dw/dx = -theta_y), by the
+//! element's own functions or by the smooth interpolation ([`super::interpolation`]).
 
 #[cfg(test)]
 use nalgebra::SMatrix;
 use nalgebra::{Matrix3, Vector3};
 
 use crate::error::ModelError;
+use crate::moving_contact::interpolation::{
+    element_weights, smooth_axial_weights, Neighbourhood, NodeWeights,
+};
 use crate::moving_contact::point::PointShape;
 use crate::structure::frame::Frame;
 
@@ -58,6 +62,17 @@ fn projections(rotation: &Matrix3<f64>) -> [Matrix3<f64>; 3] {
     ]
 }
 
+/// Which functions carry the point along the line (`options.smoothContact`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Interpolation {
+    /// The element's own: axial linear, Hermite cubics in bending (docs/specification.md §3).
+    #[default]
+    Element,
+    /// The axial field C² along the line (a quintic Hermite on recovered nodal strains and
+    /// their change), bending the element's own (docs/model.md, *The contact interpolation*).
+    SmoothAxial,
+}
+
 /// A chain of collinear elements along which a point travels (the crane's top beam).
 #[derive(Clone, Debug)]
 pub struct BeamLine {
@@ -65,6 +80,7 @@ pub struct BeamLine {
     length: f64,
     origin: Vector3<f64>,
     direction: Vector3<f64>,
+    interpolation: Interpolation,
 }
 
 /// The contact point at one position: where it is and its three shape matrices.
@@ -117,7 +133,7 @@ impl BeamLine {
             .first()
             .ok_or_else(|| ModelError::parameter("beam line", "empty", "at least one element"))?;
         let origin = frame.nodes[frame.elements[*first].nodes[0]];
-        let mut line = Vec::with_capacity(elements.len());
+        let mut line: Vec<LineElement> = Vec::with_capacity(elements.len());
         let mut start = 0.0;
         let mut direction = Vector3::zeros();
         let mut previous_end = None;
@@ -132,11 +148,16 @@ impl BeamLine {
                         "consecutive elements, each starting at the previous one's end node",
                     ));
                 }
-                if (axis - direction).norm() > 1e-9 {
+                // One set of local axes: the smooth interpolation mixes the elements' DOFs.
+                if (fe.element.rotation - line[line.len() - 1].rotation)
+                    .abs()
+                    .max()
+                    > 1e-9
+                {
                     return Err(ModelError::parameter(
                         "beam line",
                         format!("element {e}"),
-                        "collinear elements",
+                        "collinear elements with the same local axes",
                     ));
                 }
             }
@@ -157,7 +178,14 @@ impl BeamLine {
             length: start,
             origin,
             direction,
+            interpolation: Interpolation::Element,
         })
+    }
+
+    /// The same line with the point carried by `interpolation`.
+    pub fn with_interpolation(mut self, interpolation: Interpolation) -> Self {
+        self.interpolation = interpolation;
+        self
     }
 
     /// Total length of the line.
@@ -208,16 +236,40 @@ impl BeamLine {
     pub fn contact_point_in(&self, index: usize, s: f64) -> ContactPoint {
         let e = &self.elements[index];
         let xi = ((s - e.start) / e.length).clamp(0.0, 1.0);
-        let values = hermite_values(xi, e.length);
+        let (before, after) = (
+            index.checked_sub(1).map(|i| &self.elements[i]),
+            self.elements.get(index + 1),
+        );
+        let weights = match self.interpolation {
+            Interpolation::Element => element_weights(xi, e.length),
+            Interpolation::SmoothAxial => smooth_axial_weights(
+                xi,
+                &Neighbourhood {
+                    before: before.map(|b| b.length),
+                    length: e.length,
+                    after: after.map(|a| a.length),
+                },
+            ),
+        };
+        // The free DOFs of the four nodes: before the element, its ends, after it.
+        let nodes: [Option<&[Option<usize>]>; 4] = [
+            before.map(|b| &b.free[..6]),
+            Some(&e.free[..6]),
+            Some(&e.free[6..]),
+            after.map(|a| &a.free[6..]),
+        ];
         let global = |derivative: usize| {
-            let blocks = global_blocks(&e.projections, &values, derivative);
+            let blocks = global_blocks(&e.projections, &weights[derivative]);
             let mut shape = PointShape::default();
-            for (block, n_block) in blocks.iter().enumerate() {
-                for component in 0..3 {
-                    let row = n_block.row(component).transpose();
-                    if let Some(dof) = e.free[3 * block + component] {
-                        if row != Vector3::zeros() {
-                            shape.push(dof, row);
+            for (node, free) in nodes.iter().enumerate() {
+                let Some(free) = free else { continue };
+                for (half, block) in blocks[2 * node..2 * node + 2].iter().enumerate() {
+                    for component in 0..3 {
+                        let row = block.row(component).transpose();
+                        if let Some(dof) = free[3 * half + component] {
+                            if row != Vector3::zeros() {
+                                shape.push(dof, row);
+                            }
                         }
                     }
                 }
@@ -235,101 +287,57 @@ impl BeamLine {
     }
 }
 
-/// N_global = T^T N_local R of one derivative of the shape functions, one 3 x 3 block per
-/// node translation or rotation triple (a, rotations a, b, rotations b): R^T N_block R is the
-/// sum of N_block(i, j) r_i r_j^T, the element's projections scaled by the function values.
+/// N_global = T^T N_local R of one derivative, one 3 x 3 block per node translation and
+/// rotation triple of the four nodes: R^T N_block R is the sum of N_block(i, j) r_i r_j^T, the
+/// element's projections scaled by the weights (the line's elements share their local axes).
 fn global_blocks(
     [along, across, turning]: &[Matrix3<f64>; 3],
-    (bending, axial): &([[f64; 4]; 3], [[f64; 2]; 3]),
-    derivative: usize,
-) -> [Matrix3<f64>; 4] {
-    let (h, a) = (bending[derivative], axial[derivative]);
-    [
-        along * a[0] + across * h[0],
-        turning * h[1],
-        along * a[1] + across * h[2],
-        turning * h[3],
-    ]
-}
-
-/// The Hermite cubics H1..H4 on (w_a, slope_a, w_b, slope_b) and the linear axial functions
-/// on (u_a, u_b), with their first and second derivatives along the element (x = xi l):
-/// `[value, d/dx, d2/dx2]` of each.
-fn hermite_values(xi: f64, l: f64) -> ([[f64; 4]; 3], [[f64; 2]; 3]) {
-    let (x2, x3) = (xi * xi, xi * xi * xi);
-    let h = [
-        1.0 - 3.0 * x2 + 2.0 * x3,
-        l * (xi - 2.0 * x2 + x3),
-        3.0 * x2 - 2.0 * x3,
-        l * (-x2 + x3),
-    ];
-    let h1 = [
-        (-6.0 * xi + 6.0 * x2) / l,
-        1.0 - 4.0 * xi + 3.0 * x2,
-        (6.0 * xi - 6.0 * x2) / l,
-        -2.0 * xi + 3.0 * x2,
-    ];
-    let h2 = [
-        (-6.0 + 12.0 * xi) / (l * l),
-        (-4.0 + 6.0 * xi) / l,
-        (6.0 - 12.0 * xi) / (l * l),
-        (-2.0 + 6.0 * xi) / l,
-    ];
-    let axial = [[1.0 - xi, xi], [-1.0 / l, 1.0 / l], [0.0, 0.0]];
-    ([h, h1, h2], axial)
-}
-
-/// N, N' and N'' in local axes: row = local DOF (u v w thx thy thz per node), column = local
-/// displacement component (axial, v, w); derivatives along the element axis.
-#[cfg(test)]
-fn local_shape_functions(xi: f64, l: f64) -> [SMatrix<f64, 12, 3>; 3] {
-    let (bending, axial) = hermite_values(xi, l);
-    let mut out = [SMatrix::<f64, 12, 3>::zeros(); 3];
-    for (k, hk) in bending.iter().enumerate() {
-        let n = &mut out[k];
-        n[(0, 0)] = axial[k][0];
-        n[(6, 0)] = axial[k][1];
-        // v (column 1): DOFs v1, thz1, v2, thz2.
-        n[(1, 1)] = hk[0];
-        n[(5, 1)] = hk[1];
-        n[(7, 1)] = hk[2];
-        n[(11, 1)] = hk[3];
-        // w (column 2): DOFs w1, -thy1, w2, -thy2.
-        n[(2, 2)] = hk[0];
-        n[(4, 2)] = -hk[1];
-        n[(8, 2)] = hk[2];
-        n[(10, 2)] = -hk[3];
-    }
-    out
+    weights: &NodeWeights,
+) -> [Matrix3<f64>; 8] {
+    std::array::from_fn(|block| {
+        let node = block / 2;
+        if block % 2 == 0 {
+            along * weights.axial[node] + across * weights.transverse[node]
+        } else {
+            turning * weights.slope[node]
+        }
+    })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    #[test]
-    fn hermite_functions_interpolate_end_values_and_slopes() {
-        let l = 0.4;
-        let [n0, n1, _] = local_shape_functions(0.0, l);
-        assert_eq!(n0[(2, 2)], 1.0); // w at node a
-        assert_eq!(n1[(4, 2)], -1.0); // dw/dx = -theta_y
-        assert_eq!(n1[(5, 1)], 1.0); // dv/dx = +theta_z
-        let [n0, n1, _] = local_shape_functions(1.0, l);
-        assert!((n0[(8, 2)] - 1.0).abs() < 1e-15);
-        assert!((n1[(10, 2)] + 1.0).abs() < 1e-15);
-        assert!(n0[(2, 2)].abs() < 1e-15);
+    /// N in local axes for the four nodes: row = local DOF (u v w thx thy thz per node),
+    /// column = local displacement component (axial, v, w).
+    fn local_shape(weights: &NodeWeights) -> SMatrix<f64, 24, 3> {
+        let mut n = SMatrix::<f64, 24, 3>::zeros();
+        for node in 0..4 {
+            let r = 6 * node;
+            n[(r, 0)] = weights.axial[node];
+            // v (column 1) on v and thz; w (column 2) on w and -thy.
+            n[(r + 1, 1)] = weights.transverse[node];
+            n[(r + 5, 1)] = weights.slope[node];
+            n[(r + 2, 2)] = weights.transverse[node];
+            n[(r + 4, 2)] = -weights.slope[node];
+        }
+        n
     }
 
     #[test]
     fn projections_give_the_rotated_local_blocks() {
         // R^T N_block R for a skew element (any orientation) against the projections scaled
-        // by the shape-function values, for every block and derivative.
+        // by the weights, for every block and derivative.
         let rotation = *nalgebra::Rotation3::from_euler_angles(0.3, -0.7, 1.1).matrix();
         let projections = projections(&rotation);
-        let (l, xi) = (0.6, 0.37);
-        let values = hermite_values(xi, l);
-        for (k, n) in local_shape_functions(xi, l).iter().enumerate() {
-            let expected = global_blocks(&projections, &values, k);
+        let neighbours = Neighbourhood {
+            before: Some(0.5),
+            length: 0.6,
+            after: Some(0.4),
+        };
+        for (k, weights) in smooth_axial_weights(0.37, &neighbours).iter().enumerate() {
+            let n = local_shape(weights);
+            let expected = global_blocks(&projections, weights);
             for (block, projected) in expected.iter().enumerate() {
                 let direct = rotation.transpose() * n.fixed_view::<3, 3>(3 * block, 0) * rotation;
                 assert!(
@@ -341,17 +349,15 @@ mod tests {
     }
 
     #[test]
-    fn derivatives_match_finite_differences() {
-        let l = 0.7;
-        let d = 1e-6;
-        for &xi in &[0.13, 0.5, 0.91] {
-            let [_, n1, n2] = local_shape_functions(xi, l);
-            let [p0, p1, _] = local_shape_functions(xi + d, l);
-            let [m0, m1, _] = local_shape_functions(xi - d, l);
-            let fd1 = (p0 - m0) / (2.0 * d * l);
-            let fd2 = (p1 - m1) / (2.0 * d * l);
-            assert!((fd1 - n1).abs().max() < 1e-7);
-            assert!((fd2 - n2).abs().max() < 1e-6);
-        }
+    fn the_elements_own_functions_interpolate_end_values_and_slopes() {
+        let l = 0.4;
+        let [n0, n1, _] = element_weights(0.0, l).map(|w| local_shape(&w));
+        assert_eq!(n0[(8, 2)], 1.0); // w at node a
+        assert_eq!(n1[(10, 2)], -1.0); // dw/dx = -theta_y
+        assert_eq!(n1[(11, 1)], 1.0); // dv/dx = +theta_z
+        let [n0, n1, _] = element_weights(1.0, l).map(|w| local_shape(&w));
+        assert!((n0[(14, 2)] - 1.0).abs() < 1e-15);
+        assert!((n1[(16, 2)] + 1.0).abs() < 1e-15);
+        assert!(n0[(8, 2)].abs() < 1e-15);
     }
 }

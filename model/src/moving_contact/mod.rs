@@ -2,4 +2,5 @@
 
 pub mod contact;
 pub mod coupling;
+pub mod interpolation;
 pub mod point;

@@ -4,8 +4,9 @@
 
 use nalgebra::Vector3;
 
-/// At most the 12 DOFs of one element contribute.
-const MAX_ENTRIES: usize = 12;
+/// At most the DOFs of four nodes contribute: an element's and its neighbours' far ends (the
+/// smooth interpolation).
+pub const MAX_ENTRIES: usize = 24;
 
 /// Sparse 3-column shape matrix N over the free DOFs.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -30,7 +31,7 @@ impl PointShape {
     pub fn push(&mut self, dof: usize, row: Vector3<f64>) {
         assert!(
             self.len < MAX_ENTRIES,
-            "a point shape spans at most one element"
+            "a point shape spans at most four nodes"
         );
         self.dofs[self.len] = dof;
         self.rows[self.len] = row;

@@ -298,7 +298,7 @@ mod tests {
     #[test]
     fn every_variable_is_bound_at_its_start() {
         let started = model_checks::every_variable_is_bound_at_its_start::<GantryCrane>(&VARIABLES);
-        assert_eq!(started, 96, "every parameter and input");
+        assert_eq!(started, 97, "every parameter and input");
     }
 
     #[test]
