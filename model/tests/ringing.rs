@@ -108,15 +108,16 @@ fn forces_after_each_jump_ring_no_more_than_the_reference() {
 fn neither_the_default_nor_the_average_acceleration_rule_rings_after_the_stops() {
     // The measure sees what the default's dissipation still does: the restart at each jump
     // (docs/model.md) leaves the unresolved modes quasi-static, so even rhoInf = 1 (the
-    // paper's rule) no longer rings from a jump's accelerations (the cruise's node crossings,
-    // 3-4 s and 5-6 s: 1.4 to 12 times the reference's, as the default, where the paper's
-    // scheme reached 750 times). What a stop excites the settling window follows at 1-2 ms
-    // steps while it settles, and with the paper's rule, which damps nothing, the first
-    // regular step after it makes the rest quasi-static: after the trolley's stop at 8 s its
-    // forces ring 1.0-1.2 times the reference's until the gantry stops at 12 s (29-82 times
-    // before the windows, 150-500 times with them but without that restart, 4e4 times with M's
-    // full re-equilibration). The default stays within ten times the reference's but for the
-    // drive force in the cruise (below; the paper's rule 13 times there).
+    // paper's rule) no longer rings from a jump's accelerations. In the cruise's node
+    // crossings, 3-4 s and 5-6 s, both are within 1.14 times the reference's with the smooth
+    // axial contact field (docs/model.md, "The contact interpolation"; with the element's
+    // linear functions the drive force rang 8.5 and 10.4 times the reference's, the paper's
+    // scheme 750 times). What a stop excites the settling window follows at 1-2 ms steps while
+    // it settles, and with the paper's rule, which damps nothing, the first regular step after
+    // it makes the rest quasi-static: after the trolley's stop at 8 s its forces ring 1.0-1.2
+    // times the reference's until the gantry stops at 12 s (29-82 times before the windows,
+    // 150-500 times with them but without that restart, 4e4 times with M's full
+    // re-equilibration).
     let windows = [(3.0, 4.0), (5.0, 6.0), (9.0, 12.0)];
     let mut paper = CraneParameters::default();
     paper.solver.rho_inf = 1.0;
@@ -126,25 +127,21 @@ fn neither_the_default_nor_the_average_acceleration_rule_rings_after_the_stops()
         println!(
             "{what:>24}: average acceleration {a:.1e}, default {b:.1e} (reference {reference:.1e})"
         );
-        // The cruise's node crossings leave the drive force 8.5 and 10.4 times the
-        // reference's (1.7e-5 and 1.2e-5 of its peak, 0.02 N): N'' of the Hermite cubics
-        // jumps at each node, which a contact interpolation with continuous curvature would
-        // remove (docs/model.md, open).
-        let allowed = if what.starts_with("driveT") {
-            12.0
-        } else {
-            10.0
-        };
+        // Measured at most 1.08 times the reference's (the default) and 1.14 times (the
+        // paper's rule), the gantry's drive force at 5-6 s.
         assert!(
-            *b <= allowed * reference + 1e-7,
+            *b <= 1.5 * reference + 1e-7,
             "{what}: {b:e} against {reference:e}"
         );
-        if what.contains("(9.00, 12.00)") {
-            assert!(
-                *a <= 2.0 * reference + 1e-7,
-                "average acceleration {what}: {a:e} against {reference:e}"
-            );
-        }
+        let allowed = if what.contains("(9.00, 12.00)") {
+            2.0
+        } else {
+            1.5
+        };
+        assert!(
+            *a <= allowed * reference + 1e-7,
+            "average acceleration {what}: {a:e} against {reference:e}"
+        );
     }
 }
 
