@@ -350,20 +350,26 @@ fn jittered_steps_and_rollbacks_run_and_converge() {
         }
     }
     check_grid(&DEFAULT, &FINE, &steps);
-    // A rolled-back step leaves no trace: the run equals the one without rollbacks bit for bit.
+    rollbacks_leave_no_trace(&DEFAULT, steps[3]);
+}
+
+/// A rolled-back step leaves no trace: the run with rollbacks equals the one without bit for
+/// bit.
+fn rollbacks_leave_no_trace(scenario: &Scenario, stepping: Stepping) {
+    assert!(stepping.rollbacks);
     let fmu = Fmu::load();
-    let with = simulate(&fmu, &DEFAULT, steps[3]);
+    let with = simulate(&fmu, scenario, stepping);
     let without = simulate(
         &fmu,
-        &DEFAULT,
+        scenario,
         Stepping {
             rollbacks: false,
-            ..steps[3]
+            ..stepping
         },
     );
     let bits =
         |r: &Run| -> Vec<u64> { r.every_step.iter().flatten().map(|x| x.to_bits()).collect() };
-    assert_eq!(bits(&with), bits(&without));
+    assert_eq!(bits(&with), bits(&without), "{}", scenario.name);
 }
 
 #[test]
@@ -376,6 +382,28 @@ fn planar_v3_and_the_braked_mass_run_and_converge_at_small_steps() {
         .collect();
     check_grid(&PLANAR_V3, &PLANAR, &steps);
     check_grid(&BRAKING, &BRAKED, &steps);
+}
+
+#[test]
+fn the_braking_pulse_converges_under_jittered_steps_rollbacks_and_steps_across_it() {
+    // The steps inside the 10 ms pulse keep the settling window's parts up to its second
+    // corner, counted in whole grid steps from each corner (docs/model.md): with jittered
+    // clocks, with rollbacks, and at communication steps of 23 and 37 ms, which hold both
+    // corners of the pulse, the run stays on the second-order line to the fine solution.
+    static BRAKED: OnceLock<Run> = OnceLock::new();
+    let mut steps = Vec::new();
+    for h in [3e-4, 1e-3, 7e-3, 0.023, 0.037] {
+        for (clock, rollbacks) in [(Clock::Jittered(7), false), (Clock::Accumulated, true)] {
+            steps.push(Stepping {
+                clock,
+                h,
+                rollbacks,
+            });
+        }
+    }
+    check_grid(&BRAKING, &BRAKED, &steps);
+    // Rolled back inside the pulse's windows as anywhere.
+    rollbacks_leave_no_trace(&BRAKING, steps[3]);
 }
 
 #[test]
