@@ -62,6 +62,15 @@ pub const TIME_TOLERANCE: f64 = 1e-9;
 /// mass of fig. 8 further from the reference than the paper's scheme; six were no better.
 pub(super) const RESOLVED_PASSES: usize = 4;
 
+/// A jump of the drives alone (an input's new sample) whose first pass moves the contact
+/// point's acceleration by at most this fraction of g takes that pass alone: a master's held
+/// samples of a smooth signal (0.2-0.3 % of g per 10 ms step), whose one-pass restart leaves
+/// every output within 1.7 times the four passes' distance to a fine solution of the same held
+/// inputs (docs/model.md) at a quarter of the solves. A profile's corner fed as an input (15 %
+/// of g) takes all four, as does every other jump (a buffer's contact, the hook, the ground,
+/// the wind, a node crossing), whose load need not reach the contact point at once.
+const SMALL_JUMP: f64 = 0.01;
+
 /// A step after a jump shorter than this fraction of the communication step's regular one
 /// would resolve modes the following steps cannot: its restart keeps quasi-static what the
 /// regular steps do not resolve, and the next step restarts from zero accelerations.
@@ -846,10 +855,21 @@ impl Crane {
 
     /// At a jump of the forcing before a step of length `dt`: the accelerations' jump in the
     /// modes that step resolves ([`GeneralizedAlpha::prepare_resolved_equilibrium`], in
-    /// [`RESOLVED_PASSES`] passes); the unresolved modes stay quasi-static.
-    fn restart_at_jump(&mut self, start: &Forcing, dt: f64) -> Result<(), ModelError> {
-        for _ in 0..RESOLVED_PASSES {
+    /// [`RESOLVED_PASSES`] passes; one for a [`SMALL_JUMP`] of the `drives_only`); the
+    /// unresolved modes stay quasi-static.
+    fn restart_at_jump(
+        &mut self,
+        start: &Forcing,
+        dt: f64,
+        drives_only: bool,
+    ) -> Result<(), ModelError> {
+        for pass in 0..RESOLVED_PASSES {
+            let before = self.state.contact_acceleration;
             self.balance_accelerations(start, Some(dt))?;
+            let moved = (self.state.contact_acceleration - before).norm();
+            if pass == 0 && drives_only && moved <= SMALL_JUMP * self.params.gravity {
+                break;
+            }
         }
         self.retake_energy_rates();
         self.statistics.equilibrations += 1;
@@ -875,10 +895,10 @@ impl Crane {
                 .swing
                 .after_support_velocity_jump(&dv, start.hoist.position);
         }
+        // Kept for the restart's later passes and the energy rates after them.
         let cp = self
-            .structure
-            .line
-            .contact_point_in(start.element, start.trolley.position);
+            .last_contact
+            .at(&self.structure.line, start.element, start.trolley.position);
         let q = &self.state.structure;
         let deformation = ContactDeformation {
             slope: cp.slope.interpolate(&q.q),

@@ -45,6 +45,24 @@ impl Forcing {
     /// True when the forcing at the start of a step differs from the end of the previous one:
     /// an acceleration or speed jump, or another element (N' and N'' jump at a node).
     pub fn jumps_from(&self, previous: &Forcing) -> bool {
+        self.setting_jumps_from(previous) || self.drives_jump_from(previous)
+    }
+
+    /// True when what jumped is at most the drives' accelerations and forces (an input's new
+    /// sample): element, buffers, wind, hook, ground and speeds as before.
+    pub fn only_drives_jump_from(&self, previous: &Forcing) -> bool {
+        !self.setting_jumps_from(previous)
+    }
+
+    fn drives_jump_from(&self, previous: &Forcing) -> bool {
+        self.trolley_force != previous.trolley_force
+            || self.gantry_force != previous.gantry_force
+            || self.trolley.acceleration != previous.trolley.acceleration
+            || self.gantry.acceleration != previous.gantry.acceleration
+            || self.hoist.acceleration != previous.hoist.acceleration
+    }
+
+    fn setting_jumps_from(&self, previous: &Forcing) -> bool {
         let speed_jump = |a: &Kinematics, b: &Kinematics| {
             (a.velocity - b.velocity).abs() > 1e-12 * (1.0 + a.velocity.abs())
         };
@@ -54,11 +72,6 @@ impl Forcing {
             || self.wind != previous.wind
             || self.attached != previous.attached
             || self.landed != previous.landed
-            || self.trolley_force != previous.trolley_force
-            || self.gantry_force != previous.gantry_force
-            || self.trolley.acceleration != previous.trolley.acceleration
-            || self.gantry.acceleration != previous.gantry.acceleration
-            || self.hoist.acceleration != previous.hoist.acceleration
             || speed_jump(&self.trolley, &previous.trolley)
             || speed_jump(&self.gantry, &previous.gantry)
             || speed_jump(&self.hoist, &previous.hoist)

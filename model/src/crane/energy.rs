@@ -24,10 +24,16 @@ impl Crane {
         let f = s.forcing;
         let st = &self.structure;
         let q = &s.structure;
-        let cp = st.line.contact_point_in(
-            f.element.min(st.line.element_count() - 1),
-            f.trolley.position,
-        );
+        // The step's end point, kept by the step (evaluated afresh only before the first).
+        let element = f.element.min(st.line.element_count() - 1);
+        let evaluated;
+        let cp = match self.last_contact.cached(element, f.trolley.position) {
+            Some(cp) => cp,
+            None => {
+                evaluated = st.line.contact_point_in(element, f.trolley.position);
+                &evaluated
+            }
+        };
         let along = st.line.position(1.0) - st.line.position(0.0);
         let tangent = along + cp.slope.interpolate(&q.q);
         ContactMotion {

@@ -145,12 +145,13 @@ impl Crane {
             // quasi-static again (the short sub-step resolved and released them).
             self.state.restart_pending = false;
             self.state.structure.release_accelerations();
-            self.restart_at_jump(&start, dt)?;
+            self.restart_at_jump(&start, dt, false)?;
         } else if load_changed || start.jumps_from(&self.state.forcing) {
             // A short sub-step up to the next step end: the modes the regular steps after it
             // cannot follow stay quasi-static through it, and it releases what it resolved.
             let short = dt < SHORT_SUB_STEP * regular;
-            self.restart_at_jump(&start, if short { regular } else { dt })?;
+            let drives_only = !load_changed && start.only_drives_jump_from(&self.state.forcing);
+            self.restart_at_jump(&start, if short { regular } else { dt }, drives_only)?;
             self.state.restart_pending = short;
         } else {
             return Ok(start);

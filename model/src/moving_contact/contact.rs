@@ -111,6 +111,13 @@ pub struct LastContact {
 }
 
 impl LastContact {
+    /// The point kept for element `index` at s, if it is the one kept.
+    pub fn cached(&self, index: usize, s: f64) -> Option<&ContactPoint> {
+        self.point
+            .as_ref()
+            .filter(|_| self.key == Some((index, s.to_bits())))
+    }
+
     /// [`BeamLine::contact_point_in`], evaluated only when element or position changed.
     pub fn at(&mut self, line: &BeamLine, index: usize, s: f64) -> ContactPoint {
         let key = Some((index, s.to_bits()));
