@@ -264,6 +264,9 @@ pub struct SolverStatistics {
     pub coupling_iterations: u64,
     /// Re-equilibrations at jumps of the forcing.
     pub equilibrations: u64,
+    /// Passes of the resolved-mode balance over all restarts at jumps: four each, one for a
+    /// small jump of the drives (docs/model.md, "At a jump of the forcing").
+    pub restart_passes: u64,
     /// Numeric factorisations of the effective stiffness.
     pub factorisations: u64,
 }
@@ -866,6 +869,7 @@ impl Crane {
         for pass in 0..RESOLVED_PASSES {
             let before = self.state.contact_acceleration;
             self.balance_accelerations(start, Some(dt))?;
+            self.statistics.restart_passes += 1;
             let moved = (self.state.contact_acceleration - before).norm();
             if pass == 0 && drives_only && moved <= SMALL_JUMP * self.params.gravity {
                 break;
