@@ -339,18 +339,25 @@ fn default_scenario_runs_and_converges_at_every_master_step() {
 #[test]
 fn jittered_steps_and_rollbacks_run_and_converge() {
     static FINE: OnceLock<Run> = OnceLock::new();
-    let mut steps = Vec::new();
-    for h in [3e-4, 1e-3, 7e-3, 0.023] {
-        for (clock, rollbacks) in [(Clock::Jittered(7), false), (Clock::Accumulated, true)] {
-            steps.push(Stepping {
-                clock,
-                h,
-                rollbacks,
-            });
-        }
-    }
+    let steps = jittered_and_rolled_back(&[3e-4, 1e-3, 7e-3, 0.023]);
     check_grid(&DEFAULT, &FINE, &steps);
     rollbacks_leave_no_trace(&DEFAULT, steps[3]);
+}
+
+/// Each step size twice: on a jittered clock, and on the accumulated clock with rollbacks.
+fn jittered_and_rolled_back(sizes: &[f64]) -> Vec<Stepping> {
+    sizes
+        .iter()
+        .flat_map(|&h| {
+            [(Clock::Jittered(7), false), (Clock::Accumulated, true)].map(|(clock, rollbacks)| {
+                Stepping {
+                    clock,
+                    h,
+                    rollbacks,
+                }
+            })
+        })
+        .collect()
 }
 
 /// A rolled-back step leaves no trace: the run with rollbacks equals the one without bit for
@@ -391,16 +398,7 @@ fn the_braking_pulse_converges_under_jittered_steps_rollbacks_and_steps_across_i
     // clocks, with rollbacks, and at communication steps of 23 and 37 ms, which hold both
     // corners of the pulse, the run stays on the second-order line to the fine solution.
     static BRAKED: OnceLock<Run> = OnceLock::new();
-    let mut steps = Vec::new();
-    for h in [3e-4, 1e-3, 7e-3, 0.023, 0.037] {
-        for (clock, rollbacks) in [(Clock::Jittered(7), false), (Clock::Accumulated, true)] {
-            steps.push(Stepping {
-                clock,
-                h,
-                rollbacks,
-            });
-        }
-    }
+    let steps = jittered_and_rolled_back(&[3e-4, 1e-3, 7e-3, 0.023, 0.037]);
     check_grid(&BRAKING, &BRAKED, &steps);
     // Rolled back inside the pulse's windows as anywhere.
     rollbacks_leave_no_trace(&BRAKING, steps[3]);

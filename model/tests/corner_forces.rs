@@ -8,22 +8,8 @@ mod support;
 use gantry_crane_model::parameters::MotionMode;
 use gantry_crane_model::{Crane, CraneInputs, CraneOutputs, CraneParameters};
 use proptest::prelude::*;
-use support::reference::Reference;
+use support::reference::{Pick, Reference, FORCES};
 use support::scenarios::{braking_mass, fine_reference_cases, run};
-
-type Pick = fn(&CraneOutputs) -> f64;
-
-/// The force outputs (those that contain accelerations) and the mid-span moment, by
-/// reference column.
-const FORCES: [(&str, Pick); 7] = [
-    ("tension", |o| o.cable_tension),
-    ("fZ", |o| o.contact_fz),
-    ("RX", |o| o.base_rx),
-    ("RZ", |o| o.base_rz),
-    ("Mv_C", |o| o.midspan_moment),
-    ("driveT", |o| o.drive_trolley_force),
-    ("driveG", |o| o.drive_gantry_force),
-];
 
 /// One output of one run against its reference.
 #[derive(Debug)]

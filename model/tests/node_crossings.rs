@@ -9,21 +9,9 @@
 
 mod support;
 
-use gantry_crane_model::{CraneOutputs, CraneParameters};
-use support::reference::Reference;
+use gantry_crane_model::CraneParameters;
+use support::reference::{Reference, FORCES};
 use support::scenarios::run;
-
-type Pick = fn(&CraneOutputs) -> f64;
-
-const FORCES: [(&str, Pick); 7] = [
-    ("tension", |o| o.cable_tension),
-    ("fZ", |o| o.contact_fz),
-    ("RX", |o| o.base_rx),
-    ("RZ", |o| o.base_rz),
-    ("Mv_C", |o| o.midspan_moment),
-    ("driveT", |o| o.drive_trolley_force),
-    ("driveG", |o| o.drive_gantry_force),
-];
 
 const CRUISE: (f64, f64) = (4.2, 5.9);
 const SAMPLE: f64 = 0.01;
