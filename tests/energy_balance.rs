@@ -466,3 +466,30 @@ fn smooth_zero_mean_forces_on_every_axis_balance_over_thirty_seconds() {
     println!("at worst {:.2e} of the work moved", b.worst);
     assert!(b.worst < 3e-6, "{b:?}");
 }
+
+#[test]
+fn the_smooth_contact_field_balances_at_every_top_beam_element_count() {
+    // The smooth axial contact field reaches into the neighbours of the trolley's element; on a
+    // top beam of one element it has none and is the element's own functions (to round-off:
+    // 6.5e-15 of the work moved apart). The default move at the master's 1 ms, 12 s, frame.nTop
+    // from its lower limit up: measured 2.36e-8, 2.33e-8, 2.33e-8, 2.23e-8 of the work moved
+    // for 1, 2, 3, 7 elements (the element's own functions 2.36e-8, 1.45e-7, 7.0e-8, 1.9e-7:
+    // the axial share's kink at the crossings).
+    for n in [1, 2, 3, 7] {
+        let mut p = CraneParameters::default();
+        p.portal.top_elements = n;
+        let b = run(&p, 12.0, 0.001, no_input);
+        println!(
+            "frame.nTop = {n}: at worst {:.2e} of the work moved",
+            b.worst
+        );
+        assert!(b.worst < 3.1e-8, "frame.nTop = {n}: {b:?}");
+        if n == 1 {
+            p.options.smooth_contact = false;
+            let element = run(&p, 12.0, 0.001, no_input);
+            let d = (element.work - b.work).abs() / b.moved;
+            println!("one element: the two fields {d:.1e} of the work moved apart");
+            assert!(d < 1e-12, "{d:e}");
+        }
+    }
+}

@@ -9,27 +9,31 @@
 
 mod support;
 
-use gantry_crane_model::CraneParameters;
+use gantry_crane_model::{CraneOutputs, CraneParameters};
 use support::reference::{Reference, FORCES};
 use support::scenarios::run;
 
 const CRUISE: (f64, f64) = (4.2, 5.9);
 const SAMPLE: f64 = 0.01;
-/// Samples between two crossings.
-const CROSSING_PERIOD: i64 = 20;
+
+/// The samples just after the trolley crossed a node of the top beam: its element changed
+/// since the sample before (a crossing on a sample counts on it).
+fn crossings(history: &[(f64, CraneOutputs)], p: &CraneParameters) -> Vec<usize> {
+    let element_length = p.portal.span / p.portal.top_elements as f64;
+    let element = |k: usize| (history[k].1.trolley_s / element_length + 1e-9).floor();
+    (1..history.len())
+        .filter(|&k| element(k) != element(k - 1))
+        .collect()
+}
 
 /// Fourth differences x_k - 4 x_{k+1} + 6 x_{k+2} - 4 x_{k+3} + x_{k+4} of the stencils inside
 /// the cruise; with `between`, only those that hold neither a crossing's sample nor the one
 /// after it.
-fn fourth_differences(x: &[f64], between: bool) -> Vec<f64> {
+fn fourth_differences(x: &[f64], crossings: &[usize], between: bool) -> Vec<f64> {
     let first = (CRUISE.0 / SAMPLE).round() as usize;
     let last = (CRUISE.1 / SAMPLE).round() as usize - 4;
     (first..=last)
-        .filter(|&k| {
-            // Samples since the last crossing at the stencil's first and last sample.
-            let since = |j: usize| (j as i64 - 200).rem_euclid(CROSSING_PERIOD);
-            !between || (since(k) >= 2 && since(k + 4) >= since(k))
-        })
+        .filter(|&k| !between || !crossings.iter().any(|&c| c + 1 >= k && c <= k + 4))
         .map(|k| x[k] - 4.0 * x[k + 1] + 6.0 * x[k + 2] - 4.0 * x[k + 3] + x[k + 4])
         .collect()
 }
@@ -49,15 +53,29 @@ fn cruise_content(smooth: bool) -> Vec<(&'static str, f64, f64)> {
     let mut p = CraneParameters::default();
     p.options.smooth_contact = smooth;
     let history = run(&p, CRUISE.1 + 0.1, SAMPLE);
+    let crossings = crossings(&history, &p);
+    // The cruise at trolley.vmax: a crossing every element length's travel (20 samples at
+    // 2 m/s over 0.4 m), on a sample.
+    let period = p.portal.span / p.portal.top_elements as f64 / p.trolley.max_speed / SAMPLE;
+    let inside: Vec<usize> = crossings
+        .iter()
+        .copied()
+        .filter(|&c| c as f64 * SAMPLE > CRUISE.0 && (c as f64 * SAMPLE) < CRUISE.1)
+        .collect();
+    assert!(inside.len() >= 8, "{crossings:?}");
+    assert!(
+        inside.windows(2).all(|w| w[1] - w[0] == 20),
+        "{crossings:?}"
+    );
     FORCES
         .iter()
         .map(|&(column, pick)| {
             let ours: Vec<f64> = history.iter().map(|(_, o)| pick(o)).collect();
             let theirs = &reference.column(column)[..ours.len()];
-            let between =
-                rms(&fourth_differences(&ours, true)) / rms(&fourth_differences(theirs, true));
-            let whole = largest(&fourth_differences(&ours, false))
-                / largest(&fourth_differences(theirs, false));
+            let between = rms(&fourth_differences(&ours, &crossings, true))
+                / rms(&fourth_differences(theirs, &crossings, true));
+            let whole = largest(&fourth_differences(&ours, &crossings, false))
+                / largest(&fourth_differences(theirs, &crossings, false));
             println!(
                 "smooth contact {smooth} {column:>8}: between crossings {between:.2} x, whole \
                  cruise {whole:.2} x the reference's"

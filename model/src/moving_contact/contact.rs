@@ -142,12 +142,10 @@ impl BeamLine {
         let origin = frame.nodes[frame.elements[*first].nodes[0]];
         let mut line: Vec<LineElement> = Vec::with_capacity(elements.len());
         let mut start = 0.0;
-        let mut direction = Vector3::zeros();
         let mut previous_end = None;
         for &e in elements {
             let fe = &frame.elements[e];
-            let axis = fe.element.rotation.row(0).transpose();
-            if let Some(end) = previous_end {
+            if let (Some(end), Some(previous)) = (previous_end, line.last()) {
                 if end != fe.nodes[0] {
                     return Err(ModelError::parameter(
                         "beam line",
@@ -156,11 +154,7 @@ impl BeamLine {
                     ));
                 }
                 // One set of local axes: the smooth interpolation mixes the elements' DOFs.
-                if (fe.element.rotation - line[line.len() - 1].rotation)
-                    .abs()
-                    .max()
-                    > 1e-9
-                {
+                if (fe.element.rotation - previous.rotation).abs().max() > 1e-9 {
                     return Err(ModelError::parameter(
                         "beam line",
                         format!("element {e}"),
@@ -168,7 +162,6 @@ impl BeamLine {
                     ));
                 }
             }
-            direction = axis;
             previous_end = Some(fe.nodes[1]);
             let free = frame.element_dofs(e).map(|d| frame.free_index(d));
             line.push(LineElement {
@@ -180,6 +173,8 @@ impl BeamLine {
             });
             start += fe.element.length;
         }
+        // The elements share their local axes: the line runs along the first one's.
+        let direction = line[0].rotation.row(0).transpose();
         Ok(Self {
             elements: line,
             length: start,
