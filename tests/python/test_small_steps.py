@@ -143,6 +143,29 @@ def test_the_period_correction_keeps_the_free_sway_in_phase_through_fmpy(md, unz
     assert errors[True] < min(5e-3, errors[False] / 3.0), errors
 
 
+def test_the_smooth_contact_field_leaves_the_cruise_quiet_through_fmpy(md, unzipdir):
+    # The default move at the master's 10 ms: in the cruise (4.2-5.9 s) the trolley crosses a
+    # node of the top beam every 0.2 s. With the element's linear axial functions
+    # (options.smoothContact = false, set through fmpy) the axial share of the contact load
+    # kinks at each node and the drive force rings after every crossing (docs/model.md, "The
+    # contact interpolation"); the smooth field takes its period-2 content down to the 10 ms
+    # step's own (tests/node_crossings.rs: 196 -> 2.3 times the reference's between crossings).
+    # Measured over the whole cruise, crossings included: 4.84e-7 of the peak smooth, 1.71e-5
+    # with the element's functions (35 times).
+    force = WATCHED.index("drive.trolleyForce")
+    content = {}
+    for smooth in (True, False):
+        rows, raised, _ = run_accumulating(
+            md, unzipdir, 0.01, 6.0, {"options.smoothContact": smooth})
+        assert not raised, raised
+        cruise = rows[419:590, force]  # t = 4.2 ... 5.9 s (rows[k] at (k + 1) h)
+        fourth = cruise[:-4] - 4 * cruise[1:-3] + 6 * cruise[2:-2] - 4 * cruise[3:-1] + cruise[4:]
+        content[smooth] = np.sqrt(np.mean(fourth ** 2)) / np.abs(rows[:, force]).max()
+    print(f"drive force's fourth differences in the cruise: {content[True]:.2e} smooth, "
+          f"{content[False]:.2e} the element's functions")
+    assert content[False] > 20 * content[True], content
+
+
 @pytest.fixture(scope="module")
 def study_scenarios(fmu, tmp_path_factory):
     """Every scenario of every figure module (the full sets of profiles and masses, simulated
