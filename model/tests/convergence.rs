@@ -5,7 +5,8 @@
 mod support;
 
 use gantry_crane_model::parameters::MotionMode;
-use gantry_crane_model::{CraneOutputs, CraneParameters};
+use gantry_crane_model::CraneParameters;
+use support::forces::Pick;
 use support::scenarios::{braking_mass, planar_without_gantry, run, table1};
 
 const DTS: [f64; 4] = [0.01, 0.005, 0.0025, 0.00125];
@@ -20,8 +21,6 @@ fn fitted_order(dts: &[f64], errors: &[f64]) -> f64 {
     let sxx: f64 = xs.iter().map(|x| (x - mx).powi(2)).sum();
     sxy / sxx
 }
-
-type Pick = fn(&CraneOutputs) -> f64;
 
 /// Convergence of one output: its largest error at each dt against the finest run.
 #[derive(Debug)]

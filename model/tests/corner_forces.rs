@@ -8,7 +8,8 @@ mod support;
 use gantry_crane_model::parameters::MotionMode;
 use gantry_crane_model::{Crane, CraneInputs, CraneOutputs, CraneParameters};
 use proptest::prelude::*;
-use support::reference::{Pick, Reference, FORCES};
+use support::forces::{Pick, FORCES};
+use support::reference::Reference;
 use support::scenarios::{braking_mass, fine_reference_cases, run};
 
 /// One output of one run against its reference.

@@ -10,7 +10,8 @@
 mod support;
 
 use gantry_crane_model::{CraneOutputs, CraneParameters};
-use support::reference::{Reference, FORCES};
+use support::forces::FORCES;
+use support::reference::Reference;
 use support::scenarios::run;
 
 const CRUISE: (f64, f64) = (4.2, 5.9);
@@ -63,8 +64,10 @@ fn cruise_content(smooth: bool) -> Vec<(&'static str, f64, f64)> {
         .filter(|&c| c as f64 * SAMPLE > CRUISE.0 && (c as f64 * SAMPLE) < CRUISE.1)
         .collect();
     assert!(inside.len() >= 8, "{crossings:?}");
+    assert!((period - period.round()).abs() < 1e-9, "{period}");
+    let period = period.round() as usize;
     assert!(
-        inside.windows(2).all(|w| w[1] - w[0] == 20),
+        inside.windows(2).all(|w| w[1] - w[0] == period),
         "{crossings:?}"
     );
     FORCES

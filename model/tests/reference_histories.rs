@@ -10,10 +10,9 @@ mod support;
 
 use gantry_crane_model::CraneOutputs;
 use gantry_crane_model::CraneParameters;
+use support::forces::Pick;
 use support::reference::Reference;
 use support::scenarios::{braking_mass, run};
-
-type Pick = fn(&CraneOutputs) -> f64;
 
 /// Largest difference to the reference over the run, as a fraction of the reference's peak,
 /// leaving out the samples in the windows `skip` (start, end].

@@ -8,11 +8,10 @@
 
 mod support;
 
-use gantry_crane_model::{CraneOutputs, CraneParameters};
+use gantry_crane_model::CraneParameters;
+use support::forces::Pick;
 use support::reference::Reference;
 use support::scenarios::{planar_without_gantry, run, table1};
-
-type Pick = fn(&CraneOutputs) -> f64;
 
 /// Forces that contain accelerations, by reference column and output.
 const FORCES: [(&str, Pick); 5] = [
@@ -68,9 +67,17 @@ fn default_windows(t: &[f64], s: &[f64]) -> Vec<(f64, f64)> {
     windows
 }
 
+/// One force's period-2 content in one window, ours and the reference's.
+struct Ringing {
+    what: String,
+    window: (f64, f64),
+    ours: f64,
+    reference: f64,
+}
+
 /// The period-2 content of each force of the default scenario, ours and the reference's, in
 /// each window (`None`: the default windows).
-fn default_ringing(p: &CraneParameters, windows: Option<&[(f64, f64)]>) -> Vec<(String, f64, f64)> {
+fn default_ringing(p: &CraneParameters, windows: Option<&[(f64, f64)]>) -> Vec<Ringing> {
     let reference = Reference::load("default.csv");
     let history = run(p, 30.0, 0.01);
     let t: Vec<f64> = history.iter().map(|(t, _)| *t).collect();
@@ -82,7 +89,12 @@ fn default_ringing(p: &CraneParameters, windows: Option<&[(f64, f64)]>) -> Vec<(
         for &window in &windows {
             let a = period_two_content(&t, &ours, window, peak(&ours));
             let b = period_two_content(&t, theirs, window, peak(theirs));
-            rows.push((format!("{column} ({:.2}, {:.2})", window.0, window.1), a, b));
+            rows.push(Ringing {
+                what: format!("{column} ({:.2}, {:.2})", window.0, window.1),
+                window,
+                ours: a,
+                reference: b,
+            });
         }
     }
     rows
@@ -93,13 +105,19 @@ fn forces_after_each_jump_ring_no_more_than_the_reference() {
     // At most three times the L-stable reference's period-2 content (plus 1e-7 of the peak,
     // below which the reference's own sampling of its 1 ms steps shows), after each jump.
     let rows = default_ringing(&CraneParameters::default(), None);
-    for (what, ours, reference) in &rows {
-        println!("{what:>24}: {ours:.1e} (reference {reference:.1e})");
+    for r in &rows {
+        println!(
+            "{:>24}: {:.1e} (reference {:.1e})",
+            r.what, r.ours, r.reference
+        );
     }
-    for (what, ours, reference) in rows {
+    for r in rows {
         assert!(
-            ours <= 3.0 * reference + 1e-7,
-            "{what}: {ours:.2e} against the reference's {reference:.2e}"
+            r.ours <= 3.0 * r.reference + 1e-7,
+            "{}: {:.2e} against the reference's {:.2e}",
+            r.what,
+            r.ours,
+            r.reference
         );
     }
 }
@@ -123,7 +141,9 @@ fn neither_the_default_nor_the_average_acceleration_rule_rings_after_the_stops()
     paper.solver.rho_inf = 1.0;
     let undamped = default_ringing(&paper, Some(&windows));
     let damped = default_ringing(&CraneParameters::default(), Some(&windows));
-    for ((what, a, reference), (_, b, _)) in undamped.iter().zip(&damped) {
+    for (paper, default) in undamped.iter().zip(&damped) {
+        let (what, reference) = (&paper.what, paper.reference);
+        let (a, b) = (&paper.ours, &default.ours);
         println!(
             "{what:>24}: average acceleration {a:.1e}, default {b:.1e} (reference {reference:.1e})"
         );
@@ -133,11 +153,7 @@ fn neither_the_default_nor_the_average_acceleration_rule_rings_after_the_stops()
             *b <= 1.5 * reference + 1e-7,
             "{what}: {b:e} against {reference:e}"
         );
-        let allowed = if what.contains("(9.00, 12.00)") {
-            2.0
-        } else {
-            1.5
-        };
+        let allowed = if paper.window == windows[2] { 2.0 } else { 1.5 };
         assert!(
             *a <= allowed * reference + 1e-7,
             "average acceleration {what}: {a:e} against {reference:e}"
